@@ -2,6 +2,7 @@
 (true and planted false claims); bad claims files."""
 
 import json
+from fractions import Fraction
 import os
 
 import pytest
@@ -270,3 +271,22 @@ def test_beyond_the_print_larger_L_certifies_more(he):
         (l3,) = ev["beyond_print"]["3"]
         assert l3["lower"]["float"] < l1["lower"]["float"] < l1["upper"]["float"] < l3["upper"]["float"]
         assert ev["beyond_print"]["3_width_ratio"] > ev["beyond_print"]["2_width_ratio"] > 1
+
+
+def test_areas_on_the_window_measure_the_print_against_the_certified_region(he):
+    """certified ⊆ printed, measured on [−10, 10]²: C^0's print is the exact region (nothing missing); the
+    printed C^1 and C^2 sets over-claim a proven positive area and miss a proven positive area."""
+    def bounds(cid, key):
+        a = v(he, cid).evidence["area_on_window"][key]
+        return Fraction(a["lower"]), Fraction(a["upper"])
+
+    assert bounds("thm-3.1-C0", "certified_not_printed") == (0, 0)
+    assert bounds("thm-3.1-C0", "printed_not_certified") == (0, 0)
+    c0 = bounds("thm-3.1-C0", "certified")
+    assert Fraction(1148, 1000) < c0[0] <= c0[1] < Fraction(1149, 1000)
+    for cid in ("thm-3.1-C1", "thm-3.1-C2"):
+        assert bounds(cid, "printed_not_certified")[0] > 0
+        assert bounds(cid, "certified_not_printed")[0] > 0
+        lo, hi = bounds(cid, "certified")
+        assert 0 < lo <= hi and hi - lo < Fraction(1, 10**9)  # exact in t
+    assert bounds("thm-3.1-C2", "printed_not_certified")[0] > 100  # a quarter of the window, wrongly

@@ -9,7 +9,7 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any, Callable
 
-from flint import fmpq
+from flint import arb, fmpq
 
 from ..analysis import analyze
 from ..analysis.effective import effective_parameters
@@ -363,7 +363,7 @@ def _slope_interval(side: int, bounds, apex, x, y):
     return t_lo, t_hi
 
 
-@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L"})
+@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window"})
 def check_region(claim: Claim, ctx: Context) -> Verdict:
     """Soundness: every point of the printed set (where the mask is defined) satisfies
     ‖(1/m S_{n+1})^L‖∞ < 1. Decided exactly in the invariant t when the family is a pencil; otherwise a
@@ -397,12 +397,15 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
             spans = [_slope_interval(w[0], w[1], eff.apex, x, y) for w in wedges]
             if all(sp is not None and sp[0] is not None and sp[1] is not None for sp in spans):
                 ev["claimed_t_intervals"] = [[str(a), str(b)] for a, b in spans]
+                ev["area_on_window"] = _areas(claim, s, eff, reg, wedges, spans)
                 inside = all(any(_contains(iv, a, b) for iv in reg.intervals) for a, b in spans)
                 if inside:
                     equal = all(any(iv.lower == a and iv.upper == b for iv in reg.intervals) for a, b in spans)
                     return Verdict("confirmed", "each printed branch is the wedge t in (t_lo, t_hi) through the apex "
                                    f"{_apex(eff)}, inside the exact criterion region in t"
                                    + (" (and equal to it: the print is not conservative)" if equal else ""), ev)
+        if "area_on_window" not in ev:
+            ev["area_on_window"] = _box_areas(claim, s, eff, reg, branches)
         witness = _search_witness(ctx, claim.scheme, branches, n, L)  # only once no proof was found
         if witness:
             return _refuted_region(claim, ctx, witness, ev, eff, reg, x, y)
@@ -413,6 +416,63 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("refuted", "an exact point of the printed set where the criterion fails", {**ev, **witness})
     return Verdict("undetermined", "no witness found; a proof over a two-parameter set needs `subcert region` "
                    "(issue #4)", ev)
+
+
+def _window(claim, s):
+    """The claim's bounded window for areas (default [−10, 10]²)."""
+    from ..analysis.wedges import Window
+    from ..region import parse_window
+
+    x, y = s.params
+    given = claim.fields.get("window", {})
+    if not isinstance(given, dict) or set(given) - {x, y}:
+        raise InputError(f"'window' must be a table with keys among {x}, {y}", key=f"{claim.id}.window")
+    ends = []
+    for name in (x, y):
+        text = given.get(name, "-10:10")
+        try:
+            lo, hi = parse_window(str(text))
+        except InputError as e:
+            raise e.located(key=f"{claim.id}.window.{name}") from None
+        if lo is None or hi is None:
+            raise InputError("the window must be bounded", key=f"{claim.id}.window.{name}")
+        ends.append((lo, hi))
+    return Window(ends[0][0], ends[0][1], ends[1][0], ends[1][1])
+
+
+def _areas(claim, s, eff, reg, wedges, spans) -> dict:
+    """certified ⊆ printed, measured: exact-in-t areas of both differences on a bounded window."""
+    from ..analysis.wedges import compare_on_window
+
+    x, y = s.params
+    w = _window(claim, s)
+    apex = (eff.apex[x], eff.apex[y])
+    if not (w.x0 < apex[0] < w.x1 and w.y0 < apex[1] < w.y1):
+        return {"skipped": f"the apex {_apex(eff)} is outside the window"}
+    claimed: dict[int, list] = {}
+    for (side, _), sp in zip(wedges, spans):
+        claimed.setdefault(side, []).append(sp)
+    return compare_on_window(apex, [(iv.lower, iv.upper) for iv in reg.intervals], claimed, w)
+
+
+def _box_areas(claim, s, eff, reg, branches) -> dict:
+    """Areas of the printed set (any shape) against the certified double wedge on the window, with
+    rigorous bounds (wedges.printed_areas)."""
+    from ..analysis.wedges import printed_areas
+
+    x, y = s.params
+
+    def in_printed(xb, yb):
+        balls = {x: xb, y: yb}
+        answers = [[c.on_box(balls) for c in conds] for conds in branches]
+        if any(all(a is True for a in ans) for ans in answers):
+            return True
+        if all(any(a is False for a in ans) for ans in answers):
+            return False
+        return None
+
+    return printed_areas(in_printed, (eff.apex[x], eff.apex[y]), [(iv.lower, iv.upper) for iv in reg.intervals],
+                         _window(claim, s))
 
 
 def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
@@ -444,6 +504,7 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
             return Verdict("undetermined", "a printed interval is unbounded or empty", ev)
         claimed.append((lo, hi))
     ev["claimed"] = [[str(a), str(b)] for a, b in claimed]
+    ev["length_on_window"] = _lengths(claim, p, [(iv.lower, iv.upper) for iv in reg.intervals], claimed)
     for lo, hi in claimed:
         if any(_contains(iv, lo, hi) for iv in reg.intervals):
             continue
@@ -459,6 +520,36 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
                 return Verdict("refuted", f"{p} = {q} lies in the printed interval but the exact norm there is {v} "
                                ">= 1 (or a pole)", ev)
     return Verdict("confirmed", "every printed interval lies inside the exact criterion region", ev)
+
+
+def _lengths(claim, p: str, certified, claimed) -> dict:
+    """certified ⊆ printed, measured in one parameter: lengths of both differences on a bounded window
+    (the claim's ``window = {p = "lo:hi"}``, default [−10, 10]); enclosures with rational bounds."""
+    from ..analysis.wedges import area_dict, minus
+    from ..exact.algebraic import RealAlgebraic
+    from ..region import parse_window
+
+    given = claim.fields.get("window", {})
+    if not isinstance(given, dict) or set(given) - {p}:
+        raise InputError(f"'window' must be a table with the key {p}", key=f"{claim.id}.window")
+    try:
+        lo, hi = parse_window(str(given.get(p, "-10:10")))
+    except InputError as e:
+        raise e.located(key=f"{claim.id}.window.{p}") from None
+    if lo is None or hi is None:
+        raise InputError("the window must be bounded", key=f"{claim.id}.window.{p}")
+    outside = [(None, RealAlgebraic.rational(fmpq(lo.numerator, lo.denominator))),
+               (RealAlgebraic.rational(fmpq(hi.numerator, hi.denominator)), None)]
+
+    def length(spans) -> dict:
+        total = arb(0)
+        for a, b in minus(spans, outside):
+            total += b.enclosure() - a.enclosure()
+        return area_dict(total)
+
+    return {"window": [str(lo), str(hi)], "certified": length(certified), "printed": length(claimed),
+            "certified_not_printed": length(minus(certified, claimed)),
+            "printed_not_certified": length(minus(claimed, certified))}
 
 
 def _apex(eff) -> str:

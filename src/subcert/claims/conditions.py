@@ -53,6 +53,19 @@ class Condition:
             prec *= 4
         raise Undecided(f"cannot decide {self.text!r} at {dict(point)} (the two sides agree to {MAX_PREC} bits)")
 
+    def on_box(self, balls: Mapping[str, arb]) -> bool | None:
+        """True if the condition holds at every point of the box (names bound to balls covering it),
+        False if at none, None if not decided by interval evaluation. Rigorous in both answers."""
+        try:
+            d = _expr.evaluate(self.lhs, _BallBox(balls)) - _expr.evaluate(self.rhs, _BallBox(balls))
+        except Undecided:
+            return None
+        if d > 0:
+            return OPS[self.op](1)
+        if d < 0:
+            return OPS[self.op](-1)
+        return None  # the sign of lhs − rhs changes (or is 0) on the box
+
     def sides_sympy(self):
         return _expr.to_sympy(self.lhs), _expr.to_sympy(self.rhs)
 
@@ -106,3 +119,10 @@ class _BallAt(ArbAlgebra):
         if not (a < 0) and not (a >= 0):
             raise Undecided("sign of a sqrt argument not decided")
         return super().sqrt(a)
+
+
+class _BallBox(_BallAt):
+    """Arb balls with the names bound to balls (a box): interval evaluation."""
+
+    def name(self, n):
+        return self.point[n]
