@@ -75,3 +75,14 @@ def test_bad_region_requests(argv, needle, capsys):
 def test_two_free_parameters_need_boxes_or_at(capsys):
     code, _, err = run(capsys, "region", HE, "--smoothness", "0")
     assert code == 2 and "exactly one free parameter" in err
+
+
+@pytest.mark.parametrize("n", [0, 2])
+def test_two_parameter_exact_and_boxes_agree_on_the_paper_family(capsys, n):
+    """The exact decomposition and the independent box search report the same region (issue #4)."""
+    code, out, _ = run(capsys, "region", HE, "--smoothness", str(n), "--box", "omega=-10:10", "--box", "mu3=-10:10",
+                       "--method", "both", "--json", "--max-seconds", "60")
+    d = json.loads(out)
+    assert code == 0 and d["agreement"]["agree"] and d["agreement"]["points_checked"] > 2000
+    assert d["exact"]["method"].startswith("cylindrical") and d["exact"]["counts"]["inside_sectors"] > 0
+    assert d["boxes"]["areas"]["undecided_area"]["float"] / 400 <= 0.001 + 1e-12

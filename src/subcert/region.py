@@ -53,6 +53,70 @@ def region_2d(scheme: Scheme, n: int, L: int, box, *, workers=1, max_seconds=60.
                             target_undecided=Fraction(1, 1000)), f
 
 
+def region_2d_exact(scheme: Scheme, n: int, L: int, box):
+    """The exact two-parameter region (cylindrical algebraic decomposition) with its formula."""
+    from .analysis.region2d_exact import exact_region
+
+    f = _formula(scheme, n, L)
+    return exact_region(f, box), f
+
+
+def agreement(exact, boxes, per_kind: int = 1000) -> dict:
+    """Do the two independent 2-D methods agree? The corners and centre of each box the branch-and-bound
+    proved inside (outside) must be inside (outside) the exact region: every box when there are at most
+    ``per_kind`` of a kind, else ``per_kind`` boxes evenly spread over the list. Counts and the first
+    disagreement."""
+    checked, first = 0, None
+    for boxes_, want in ((boxes.inside, True), (boxes.outside, False)):
+        step = max(1, -(-len(boxes_) // per_kind))
+        for (x0, x1), (y0, y1) in boxes_[::step]:
+            for pt in ((x0, y0), (x0, y1), (x1, y0), (x1, y1), ((x0 + x1) / 2, (y0 + y1) / 2)):
+                checked += 1
+                if exact.contains(pt) != want and first is None:
+                    first = [str(pt[0]), str(pt[1])]
+    return {"points_checked": checked, "agree": first is None, "first_disagreement": first}
+
+
+def text_2d_exact(r) -> str:
+    d = r.as_dict()["counts"]
+    (x0, x1), (y0, y1) = r.box
+    bps = ", ".join(str(p) for p in r.boundary_polynomials()) or "none"
+    return (f"exact region over {r.params[0]} in [{x0}, {x1}] x {r.params[1]} in [{y0}, {y1}]: "
+            f"{d['columns']} columns, {d['sectors']} sectors ({d['inside_sectors']} inside); "
+            f"boundary curves: {bps}")
+
+
+def plot_2d_exact(r, path: str) -> list[str]:
+    """The inside 2-cells of the exact decomposition, drawn from their exact sections (floats for the eye)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from flint import fmpq
+
+    fig, ax = plt.subplots(figsize=(3.4, 3.0))
+    for col in r.columns:
+        inner = col.lower.rational_between(col.upper)  # a rational inside the column
+        a, b = float(col.lower), float(col.upper)
+        xs = [a + (b - a) * (i + 0.5) / 24 for i in range(24)]
+        xq = [fmpq(Fraction(x).limit_denominator(10**6).numerator, Fraction(x).limit_denominator(10**6).denominator)
+              for x in xs]
+        xq = [q if col.lower < q < col.upper else inner for q in xq]
+        for k, inside in enumerate(col.sectors):
+            if not inside:
+                continue
+            low = [float(col.sections[k].at(q)) for q in xq]
+            up = [float(col.sections[k + 1].at(q)) for q in xq]
+            ax.fill_between([float(q.p) / float(q.q) for q in xq], low, up, color="tab:green", lw=0)
+    (x0, x1), (y0, y1) = r.box
+    ax.set_xlim(float(x0), float(x1))
+    ax.set_ylim(float(y0), float(y1))
+    ax.set_xlabel(r.params[0])
+    ax.set_ylabel(r.params[1])
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def _check_smoothness(scheme: Scheme, n: int) -> None:
     k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
     if n < 0:
