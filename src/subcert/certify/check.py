@@ -1,0 +1,1014 @@
+"""Independent checker of subcert certificates (``*.cert.json``): ``python -m subcert.certify.check FILE...``
+
+Standard library only, and nothing shared with the code that writes certificates: every step is recomputed
+here from the data written in the step, with Python's exact ``Fraction`` arithmetic. A certificate holds iff
+every one of its steps holds. docs/certificates.md states what each step kind means.
+
+Exit status: 0 every certificate holds; 1 some step fails (the file, the first failing step's index and the
+reason are printed); 2 a file is not a certificate (bad JSON or wrong schema; one line naming the key).
+A step with "expect": "fails" holds iff its own relation is false and everything else it states is true;
+the subject's verdict must agree with the expectations and roles of the steps (``verdict_problem``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import sys
+from fractions import Fraction
+from itertools import product
+
+FORMAT = "subcert-certificate/1"
+SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "fact")
+VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails")
+RELATIONS = ("<", "<=", "=", ">=", ">")
+EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
+NEGATABLE = ("norm", "value", "polynomial_identity", "family_value")  # the kinds that may expect "fails"
+LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
+
+
+class Malformed(Exception):
+    """The file is not a certificate: ``key`` names where (e.g. ``steps[2].mask[3]``)."""
+
+    def __init__(self, key: str, why: str):
+        super().__init__(f"key {key}: {why}")
+
+
+class Fails(Exception):
+    """A step does not hold."""
+
+
+class Refuted(Fails):
+    """The step's own relation is false while everything else it states holds (what expect = "fails" asks:
+    a norm's relation, a value's equality, an identity's equality). Raised only by the NEGATABLE kinds."""
+
+
+# ---- reading the data (every accessor checks its type and raises Malformed) ------------------------------
+
+_NUM = re.compile(r"-?[0-9]+(/[0-9]+)?\Z")
+
+
+def num(x, key: str) -> Fraction:
+    if not isinstance(x, str) or len(x) > 100_000 or not _NUM.match(x) or "/" in x and not x.split("/")[1].strip("0"):
+        raise Malformed(key, f"expected an exact rational string 'p' or 'p/q', got {x!r}")
+    return Fraction(x)
+
+
+def integer(x, key: str, lo: int = 0, hi: int = LIMIT) -> int:
+    if isinstance(x, bool) or not isinstance(x, int) or not lo <= x <= hi:
+        raise Malformed(key, f"expected an integer in [{lo}, {hi}], got {x!r}")
+    return x
+
+
+def lst(x, key: str, min_len: int = 0) -> list:
+    if not isinstance(x, list) or len(x) < min_len:
+        raise Malformed(key, f"expected a list of at least {min_len} entries")
+    return x
+
+
+def field(d: dict, name: str, key: str):
+    if name not in d:
+        raise Malformed(f"{key}.{name}", "missing")
+    return d[name]
+
+
+def keys(d, key: str, required: tuple, optional: tuple = ()) -> None:
+    if not isinstance(d, dict):
+        raise Malformed(key, "expected an object")
+    for k in required:
+        field(d, k, key)
+    for k in d:
+        if k not in required and k not in optional and k != "display":
+            raise Malformed(f"{key}.{k}", "unknown key")
+
+
+def upoly(x, key: str) -> list[Fraction]:
+    """A univariate polynomial: coefficient strings, lowest degree first (trailing zeros are dropped)."""
+    return trim([num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key))])
+
+
+def mpoly(x, key: str, nvars: int) -> dict:
+    """A multivariate polynomial: [[coeff, [e_1..e_nvars]], ...] -> {exponents: coefficient}."""
+    out: dict = {}
+    for i, t in enumerate(lst(x, key)):
+        if not isinstance(t, list) or len(t) != 2:
+            raise Malformed(f"{key}[{i}]", "expected [coefficient, [exponents]]")
+        e = lst(t[1], f"{key}[{i}][1]")
+        if len(e) != nvars:
+            raise Malformed(f"{key}[{i}][1]", f"expected {nvars} exponents")
+        e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, 10_000) for j, v in enumerate(e))
+        out[e] = out.get(e, 0) + num(t[0], f"{key}[{i}][0]")
+    return {e: c for e, c in out.items() if c}
+
+
+def quad(x, key: str) -> tuple:
+    """u + v·sqrt(r): a rational string, or {"u", "v", "r"} with r >= 0."""
+    if isinstance(x, str):
+        return (num(x, key), Fraction(0), Fraction(0))
+    keys(x, key, ("u", "v", "r"))
+    u, v, r = (num(x[k], f"{key}.{k}") for k in ("u", "v", "r"))
+    if r < 0:
+        raise Malformed(f"{key}.r", "the radicand must be >= 0")
+    return (u, v, r)
+
+
+def relation(x, key: str) -> str:
+    if x not in RELATIONS:
+        raise Malformed(key, f"expected one of {RELATIONS}")
+    return x
+
+
+def holds(a, rel: str, b) -> bool:
+    return {"<": a < b, "<=": a <= b, "=": a == b, ">=": a >= b, ">": a > b}[rel]
+
+
+def rel_sign(s: int, rel: str) -> bool:
+    return holds(s, rel, 0)
+
+
+# ---- univariate polynomials over Q (lists, lowest degree first, no trailing zeros) -----------------------
+
+def trim(p: list) -> list:
+    while p and p[-1] == 0:
+        p.pop()
+    return p
+
+
+def add(p, q):
+    n = max(len(p), len(q))
+    return trim([(p[i] if i < len(p) else 0) + (q[i] if i < len(q) else 0) for i in range(n)])
+
+
+def scale(p, c):
+    return trim([c * a for a in p])
+
+
+def mul(p, q):
+    if not p or not q:
+        return []
+    out = [0] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        if a:
+            for j, b in enumerate(q):
+                out[i + j] += a * b
+    return trim(out)
+
+
+def power(p, e: int):
+    out = [Fraction(1)]
+    for _ in range(e):
+        out = mul(out, p)
+    return out
+
+
+def divmod_poly(p, q):
+    """(quotient, remainder) of p by q != 0."""
+    p, out = list(p), [Fraction(0)] * max(len(p) - len(q) + 1, 0)
+    for i in range(len(p) - len(q), -1, -1):
+        c = p[i + len(q) - 1] / q[-1]
+        out[i] = c
+        if c:
+            for j, b in enumerate(q):
+                p[i + j] -= c * b
+    return trim(out), trim(p[: len(q) - 1])
+
+
+def deriv(p):
+    return trim([i * a for i, a in enumerate(p)][1:])
+
+
+def evaluate(p, x):
+    v = 0
+    for a in reversed(p):
+        v = v * x + a
+    return v
+
+
+def sigma(m: int) -> list:
+    return [Fraction(1)] * m
+
+
+def upsample(p, k: int):
+    out = [Fraction(0)] * ((len(p) - 1) * k + 1) if p else []
+    for i, a in enumerate(p):
+        out[i * k] = a
+    return out
+
+
+def sign(x) -> int:
+    return (x > 0) - (x < 0)
+
+
+# ---- numbers u + v·sqrt(r) and root counting (Sturm) -------------------------------------------------------
+
+def qsign(u, v, r) -> int:
+    """The sign of u + v·sqrt(r), r >= 0, exactly (by squaring)."""
+    su, sv = sign(u), sign(v) if r else 0
+    if sv == 0 or su == sv:
+        return su or sv
+    if su == 0:
+        return sv
+    d = u * u - v * v * r
+    return su if d > 0 else (sv if d < 0 else 0)
+
+
+def qeval_sign(p, x: tuple) -> int:
+    """The sign of p(x) for x = (u, v, r) = u + v·sqrt(r)."""
+    u0, v0, r = x
+    u, v = Fraction(0), Fraction(0)
+    for a in reversed(p):
+        u, v = u * u0 + v * v0 * r + a, u * v0 + v * u0
+    return qsign(u, v, r)
+
+
+def qcmp(a: tuple, b: tuple) -> int:
+    """sign(a − b) for a = (u, v, r), b = (w, x, s); both irrational parts must use the same radicand."""
+    (u, v, r), (w, x, s) = a, b
+    v, x = (v if r else 0), (x if s else 0)
+    if v and x and r != s:
+        raise Fails("cannot compare two numbers with different radicands")
+    return qsign(u - w, v - x, r if v else s)
+
+
+def squarefree(p):
+    g, h = p, deriv(p)
+    while h:
+        g, h = h, divmod_poly(g, h)[1]
+    return divmod_poly(p, g)[0]
+
+
+_sturm_cache: dict = {}
+
+
+def sturm(p):
+    key = tuple(p)
+    if key not in _sturm_cache:
+        g = squarefree(p)
+        seq = [scale(g, 1 / abs(g[-1])), deriv(g)]
+        while seq[-1]:
+            r = divmod_poly(seq[-2], seq[-1])[1]
+            seq.append(scale(r, -1 / abs(r[-1])) if r else [])
+        _sturm_cache[key] = seq[:-1]
+    return _sturm_cache[key]
+
+
+def variations(seq, x: tuple) -> int:
+    signs = [s for s in (qeval_sign(f, x) for f in seq) if s]
+    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+
+def roots_in(p, a: tuple, b: tuple) -> int:
+    """The number of distinct real roots of p != 0 in the open interval (a, b), a < b.
+    Sturm: with zeros dropped, V(a) − V(b) is the number of roots in (a, b] (p squarefree)."""
+    if len(p) <= 1:
+        return 0
+    seq = sturm(p)
+    return variations(seq, a) - variations(seq, b) - (qeval_sign(seq[0], b) == 0)
+
+
+def positive_on(p, a: tuple, b: tuple, sample: Fraction) -> bool:
+    """p > 0 on the open interval (a, b) (sample lies in it): p(sample) > 0 and no root in (a, b)."""
+    return evaluate(p, sample) > 0 and roots_in(p, a, b) == 0
+
+
+# ---- masks --------------------------------------------------------------------------------------------------
+
+def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
+    """The quotient of Σ_i A[i] z^i by σ_m^n over a coefficient ring (sub(a, b) = a − b; a falsy coefficient
+    is zero), by long division (σ_m is monic in z); Fails unless the division is exact."""
+    A = list(A)
+    for _ in range(n):
+        while A and not A[-1]:
+            A.pop()
+        if len(A) < m:
+            raise Fails(f"sigma_{m}^{n} does not divide the mask")
+        q = [None] * (len(A) - m + 1)
+        for i in range(len(A) - 1, m - 2, -1):
+            c = q[i - m + 1] = A[i]
+            for t in range(m):
+                A[i - m + 1 + t] = sub(A[i - m + 1 + t], c)
+        if any(A[: m - 1]):
+            raise Fails(f"sigma_{m}^{n} does not divide the mask")
+        A = q
+    return A
+
+
+def divide_sigma(a, m: int, n: int, what: str = "mask"):
+    """a / σ_m^n, which must be exact."""
+    q, r = divmod_poly(a, power(sigma(m), n))
+    if r:
+        raise Fails(f"sigma_{m}^{n} does not divide the {what}")
+    return q
+
+
+def difference_mask(a, m: int, k: int):
+    """The coefficients of (m z/σ_m)^k a(z)/m (shift dropped), requiring σ_m^k || a exactly."""
+    q = divide_sigma(a, m, k)
+    if not divmod_poly(q, sigma(m))[1]:
+        raise Fails(f"sigma_{m}^{k + 1} divides the mask: k is not the exact multiplicity")
+    return scale(q, Fraction(m) ** (k - 1))
+
+
+MASK = ("mask", "family", "point")  # a step's mask: "mask", or "family" evaluated at "point"
+
+
+def mask_of(step, key):
+    """The mask a_0..a_s: the list "mask", or the "family" evaluated exactly at the rational "point"."""
+    if "family" in step:
+        if "mask" in step:
+            raise Malformed(f"{key}.mask", "give either a mask or a family")
+        vs, nums, den = family(step["family"], f"{key}.family")
+        pt = field(step, "point", key)
+        keys(pt, f"{key}.point", tuple(vs))
+        x = [num(pt[v], f"{key}.point.{v}") for v in vs]
+        d = mp_eval(den, x)
+        if not d:
+            raise Fails("the family's denominator vanishes at the point")
+        a = trim([mp_eval(p, x) / d for p in nums])
+        if not a:
+            raise Fails("the family is the zero mask at the point")
+        return a
+    if "point" in step:
+        raise Malformed(f"{key}.point", "a point without a family")
+    a = upoly(field(step, "mask", key), f"{key}.mask")
+    if not a:
+        raise Malformed(f"{key}.mask", "the zero mask")
+    return a
+
+
+# ---- the step kinds -------------------------------------------------------------------------------------------
+
+def check_divides(s, key):
+    keys(s, key, ("kind", "m", "n", "quotient"), MASK + ("shift", "note"))
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
+    a, q = mask_of(s, key), upoly(s["quotient"], f"{key}.quotient")
+    if mul(power(sigma(m), n), q) != a:
+        raise Fails(f"mask != sigma_{m}^{n} * quotient")
+
+
+def check_not_divides(s, key):
+    keys(s, key, ("kind", "m", "n", "quotient", "remainder"), MASK + ("shift", "note"))
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 1, 200)
+    a, q = mask_of(s, key), upoly(s["quotient"], f"{key}.quotient")
+    r = upoly(s["remainder"], f"{key}.remainder")
+    if not r:
+        raise Fails("the remainder is zero")
+    if len(r) > n * (m - 1):
+        raise Fails(f"the remainder has degree >= {n * (m - 1)} = deg sigma_{m}^{n}")
+    if add(mul(power(sigma(m), n), q), r) != a:
+        raise Fails(f"mask != sigma_{m}^{n} * quotient + remainder")
+
+
+def check_value(s, key):
+    keys(s, key, ("kind", "quantity", "m", "value"), MASK + ("shift", "k", "actual", "note"))
+    a, m = mask_of(s, key), integer(s["m"], f"{key}.m", 2, 64)
+    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
+    qty = s["quantity"]
+
+    def derivative(k):
+        tot = Fraction(0)
+        for i, c in enumerate(a):
+            f = 1
+            for t in range(k):
+                f *= i + shift - t
+            tot += c * f
+        return tot
+
+    if qty == "sum_rule":
+        got = [sum((c for i, c in enumerate(a) if (i + shift) % m == r), Fraction(0)) for r in range(m)]
+        want, act = ([num(v, f"{key}.{f}[{i}]") for i, v in enumerate(lst(s[f], f"{key}.{f}", m))]
+                     if f in s else None for f in ("value", "actual"))
+        if len(want) != m or act is not None and len(act) != m:
+            raise Malformed(f"{key}.value", f"expected {m} sums")
+    elif qty in ("mask_at_one", "derivative_at_one", "tau"):
+        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else 0
+        got = derivative(1) / m if qty == "tau" else derivative(k)
+        want, act = (num(s[f], f"{key}.{f}") if f in s else None for f in ("value", "actual"))
+    else:
+        raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
+    if act is not None and act != got:  # "actual" (optional, with a failing value): the true quantity
+        raise Fails(f"{qty} is {_fmt(got)}, not the stated actual value {_fmt(act)}")
+    if got != want:
+        raise Refuted(f"{qty} is {_fmt(got)}, not {_fmt(want)}")
+
+
+def _fmt(x):
+    return "[" + ", ".join(map(str, x)) + "]" if isinstance(x, list) else str(x)
+
+
+def norm_value(a, m: int, n: int, L: int) -> Fraction:
+    """‖(1/m S_n)^L‖∞ = max_r Σ_j |c_{r+m^L j}|, c = Π_l a^(n)(z^(m^l)) / m^L, a^(n) = m^n a/σ_m^n."""
+    an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
+    c = [Fraction(1)]
+    for l in range(L):
+        c = mul(c, upsample(an, m**l))
+    M = m**L
+    sums = [Fraction(0)] * M
+    for i, x in enumerate(c):
+        sums[i % M] += abs(x)
+    return max(sums) / M
+
+
+def check_norm(s, key):
+    keys(s, key, ("kind", "m", "n", "L", "value", "relation", "bound"), MASK + ("shift", "note"))
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
+    L = integer(s["L"], f"{key}.L", 1, 30)
+    if m**L > LIMIT:
+        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    a, value, bound = mask_of(s, key), num(s["value"], f"{key}.value"), num(s["bound"], f"{key}.bound")
+    rel = relation(s["relation"], f"{key}.relation")
+    got = norm_value(a, m, n, L)
+    if got != value:
+        raise Fails(f"the norm is {got}, not {value}")
+    if not holds(value, rel, bound):
+        raise Refuted(f"not {value} {rel} {bound}")
+
+
+def mp_mul(p: dict, q: dict) -> dict:
+    out: dict = {}
+    for e, a in p.items():
+        for f, b in q.items():
+            g = tuple(x + y for x, y in zip(e, f))
+            out[g] = out.get(g, 0) + a * b
+    return {e: c for e, c in out.items() if c}
+
+
+def mp_sum_of_products(x, key, nv) -> dict:
+    total: dict = {}
+    for i, prod_ in enumerate(lst(x, key)):
+        acc = {(0,) * nv: Fraction(1)}
+        for j, p in enumerate(lst(prod_, f"{key}[{i}]")):
+            acc = mp_mul(acc, mpoly(p, f"{key}[{i}][{j}]", nv))
+        for e, c in acc.items():
+            total[e] = total.get(e, 0) + c
+    return {e: c for e, c in total.items() if c}
+
+
+def variables(s, key) -> list:
+    v = lst(field(s, "vars", key), f"{key}.vars")
+    if not all(isinstance(x, str) for x in v) or len(set(v)) != len(v):
+        raise Malformed(f"{key}.vars", "expected distinct variable names")
+    return v
+
+
+def check_polynomial_identity(s, key):
+    keys(s, key, ("kind", "vars", "lhs", "rhs"), ("note",))
+    nv = len(variables(s, key))
+    if mp_sum_of_products(s["lhs"], f"{key}.lhs", nv) != mp_sum_of_products(s["rhs"], f"{key}.rhs", nv):
+        raise Refuted("lhs and rhs differ after expansion")
+
+
+def mp_eval(p: dict, point) -> Fraction:
+    tot = Fraction(0)
+    for e, c in p.items():
+        for x, k in zip(point, e):
+            c = c * x**k
+        tot += c
+    return tot
+
+
+def check_point_in_set(s, key):
+    keys(s, key, ("kind", "vars", "point", "conditions"), ("note",))
+    nv = len(variables(s, key))
+    pt = [num(x, f"{key}.point[{i}]") for i, x in enumerate(lst(s["point"], f"{key}.point"))]
+    if len(pt) != nv:
+        raise Malformed(f"{key}.point", f"expected {nv} coordinates")
+    for i, c in enumerate(lst(s["conditions"], f"{key}.conditions", 1)):
+        k = f"{key}.conditions[{i}]"
+        keys(c, k, ("u", "relation"), ("v", "r"))
+        u = mp_eval(mpoly(c["u"], f"{k}.u", nv), pt)
+        v = mp_eval(mpoly(c.get("v", []), f"{k}.v", nv), pt)
+        r = num(c.get("r", "0"), f"{k}.r")
+        if r < 0:
+            raise Malformed(f"{k}.r", "the radicand must be >= 0")
+        rel = relation(c["relation"], f"{k}.relation")
+        if not rel_sign(qsign(u, v, r), rel):
+            raise Fails(f"condition {i} (u + v*sqrt(r) {rel} 0) is false at the point")
+
+
+def criterion_terms(s, key):
+    """(D, {residue: [N_e, ...]}) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m."""
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
+    L = integer(s["L"], f"{key}.L", 1, 30)
+    if m**L > LIMIT:
+        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    A = [upoly(c, f"{key}.mask[{i}]") for i, c in enumerate(lst(s["mask"], f"{key}.mask", 1))]
+    den = upoly(s["den"], f"{key}.den")
+    if not den:
+        raise Malformed(f"{key}.den", "the zero polynomial")
+    A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
+    A = [scale(c, Fraction(m) ** n) for c in A]
+    C = [[Fraction(1)]]
+    for l in range(L):
+        up = [[] for _ in range((len(A) - 1) * m**l + 1)]
+        for i, c in enumerate(A):
+            up[i * m**l] = c
+        out = [[] for _ in range(len(C) + len(up) - 1)]
+        for i, x in enumerate(C):
+            if x:
+                for j, y in enumerate(up):
+                    if y:
+                        out[i + j] = add(out[i + j], mul(x, y))
+        C = out
+    M = m**L
+    classes: dict = {r: [] for r in range(M)}
+    for e, c in enumerate(C):
+        if c:
+            classes[e % M].append(c)
+    return scale(power(den, L), Fraction(M)), classes
+
+
+def check_criterion_on_interval(s, key):
+    keys(s, key, ("kind", "m", "n", "L", "mask", "den", "interval", "breakpoints", "cells"),
+         ("param", "shift", "note", "reparametrisation_of"))
+    if not isinstance(s.get("reparametrisation_of", ""), str):
+        raise Malformed(f"{key}.reparametrisation_of", "expected a string (a note)")
+    D, classes = criterion_terms(s, key)
+    iv = lst(s["interval"], f"{key}.interval", 2)
+    if len(iv) != 2:
+        raise Malformed(f"{key}.interval", "expected [lo, hi]")
+    lo, hi = quad(iv[0], f"{key}.interval[0]"), quad(iv[1], f"{key}.interval[1]")
+    bps = [num(x, f"{key}.breakpoints[{i}]") for i, x in enumerate(lst(s["breakpoints"], f"{key}.breakpoints"))]
+    cells = lst(s["cells"], f"{key}.cells")
+    if len(cells) != len(bps) + 1:
+        raise Malformed(f"{key}.cells", f"expected {len(bps) + 1} cells for {len(bps)} breakpoints")
+    ends = [lo] + [(x, Fraction(0), Fraction(0)) for x in bps] + [hi]
+    M = len(classes)
+    for i, cell in enumerate(cells):
+        k = f"{key}.cells[{i}]"
+        keys(cell, k, ("sample", "signs"))
+        x = num(cell["sample"], f"{k}.sample")
+        a, b, xq = ends[i], ends[i + 1], (x, Fraction(0), Fraction(0))
+        if not (qcmp(a, xq) < 0 and qcmp(xq, b) < 0):
+            raise Fails(f"cell {i}: the sample {x} is not inside the cell (or the ends are not increasing)")
+        if not positive_on(scale(D, sign(evaluate(D, x))), a, b, x):
+            raise Fails(f"cell {i}: the denominator D(p) vanishes in the cell")
+        sD = sign(evaluate(D, x))
+        signs = lst(cell["signs"], f"{k}.signs")
+        if len(signs) != M:
+            raise Malformed(f"{k}.signs", f"expected {M} sign strings (one per residue)")
+        for r, terms in classes.items():
+            sig = signs[r]
+            if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-?"):
+                raise Malformed(f"{k}.signs[{r}]", f"expected a string of {len(terms)} of '+', '-', '?'")
+            base, free = scale(D, sD), []
+            for j, (t, ch) in enumerate(zip(terms, sig)):
+                if ch == "?":
+                    free.append(t)
+                    continue
+                sj = 1 if ch == "+" else -1
+                if not positive_on(scale(t, sj), a, b, x):
+                    raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
+                base = add(base, scale(t, -sj))
+            if len(free) > 16:
+                raise Malformed(f"{k}.signs[{r}]", "more than 16 free terms")
+            for ts in product((1, -1), repeat=len(free)):
+                h = base
+                for t, tj in zip(free, ts):
+                    h = add(h, scale(t, -tj))
+                if not positive_on(h, a, b, x):
+                    raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
+                                f"(free signs {ts})")
+    for i, x in enumerate(bps):
+        d = abs(evaluate(D, x))
+        for r, terms in classes.items():
+            if not sum((abs(evaluate(t, x)) for t in terms), Fraction(0)) < d:
+                raise Fails(f"breakpoint {i} ({x}): the norm at residue {r} is not < 1")
+
+
+# ---- parametric families: identities in Q[params], no evaluation ---------------------------------------------
+
+def mp_add(p: dict, q: dict, c=1) -> dict:
+    """p + c·q."""
+    out = dict(p)
+    for e, a in q.items():
+        out[e] = out.get(e, 0) + c * a
+    return {e: x for e, x in out.items() if x}
+
+
+def family(x, key) -> tuple:
+    """(vars, [N_0..N_s], D) with a_i = N_i/D, polynomials over vars; Fails if D is identically zero."""
+    keys(x, key, ("vars", "numerators", "denominator"), ("note",))
+    vs = variables(x, key)
+    nums = [mpoly(p, f"{key}.numerators[{i}]", len(vs))
+            for i, p in enumerate(lst(x["numerators"], f"{key}.numerators", 1))]
+    den = mpoly(x["denominator"], f"{key}.denominator", len(vs))
+    if not den:
+        raise Fails(f"{key}: the denominator is identically zero")
+    return vs, nums, den
+
+
+def ratfunc(x, key, nv: int) -> tuple:
+    """(N, D) for {"numerator", "denominator"}; Fails if D is identically zero."""
+    keys(x, key, ("numerator", "denominator"))
+    n, d = mpoly(x["numerator"], f"{key}.numerator", nv), mpoly(x["denominator"], f"{key}.denominator", nv)
+    if not d:
+        raise Fails(f"{key}: the denominator is identically zero")
+    return n, d
+
+
+def check_family_divides(s, key):
+    keys(s, key, ("kind", "m", "n", "family"), ("note",))
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
+    _, nums, _ = family(s["family"], f"{key}.family")
+    zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))
+
+
+def check_family_value(s, key):
+    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note"))
+    vs, nums, den = family(s["family"], f"{key}.family")
+    m, qty = integer(s["m"], f"{key}.m", 2, 64), s["quantity"]
+    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
+    top, bot = {}, den
+    if qty == "sum_rule":
+        r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1)
+        for i, p in enumerate(nums):
+            if (i + shift) % m == r:
+                top = mp_add(top, p)
+    elif qty in ("mask_at_one", "derivative_at_one", "tau"):
+        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else int(qty == "tau")
+        for i, p in enumerate(nums):
+            f = 1
+            for t in range(k):
+                f *= i + shift - t
+            top = mp_add(top, p, f)
+        bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
+    else:
+        raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
+    vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
+    if mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1):
+        raise Refuted(f"{qty} differs from the stated value (the cross-multiplied identity fails)")
+
+
+def check_reparametrisation(s, key):
+    keys(s, key, ("kind", "family", "reduced", "t"), ("note",))
+    vs, A, D = family(s["family"], f"{key}.family")
+    ws, Cs, E = family(s["reduced"], f"{key}.reduced")
+    if len(ws) != 1:
+        raise Malformed(f"{key}.reduced.vars", "expected one variable")
+    nv = len(vs)
+    P, Q = ratfunc(s["t"], f"{key}.t", nv)
+    if len(A) != len(Cs):
+        raise Fails(f"the supports differ: {len(A)} and {len(Cs)} coefficients")
+    deg = max((e[0] for p in Cs + [E] for e in p), default=0)
+    one = {(0,) * nv: Fraction(1)}
+    Pk, Qk = [one], [one]
+    for _ in range(deg):
+        Pk.append(mp_mul(Pk[-1], P))
+        Qk.append(mp_mul(Qk[-1], Q))
+    PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]
+
+    def hom(c):  # Q^deg · c(P/Q)
+        out: dict = {}
+        for (k,), a in c.items():
+            out = mp_add(out, PQ[k], a)
+        return out
+
+    Eh = hom(E)
+    if not Eh:
+        raise Fails("the reduced family's denominator vanishes identically at t = P/Q")
+    for i, (a, c) in enumerate(zip(A, Cs)):
+        if mp_add(mp_mul(a, Eh), mp_mul(hom(c), D), -1):
+            raise Fails(f"coefficient {i}: a_{i} != c_{i}(P/Q)")
+
+
+def check_wedge(s, key):
+    keys(s, key, ("kind", "vars", "apex", "side", "bounds", "t_interval"), ("note",))
+    if len(variables(s, key)) != 2:
+        raise Malformed(f"{key}.vars", "expected two variables [x, y]")
+    ap = lst(s["apex"], f"{key}.apex", 2)
+    if len(ap) != 2:
+        raise Malformed(f"{key}.apex", "expected [x*, y*]")
+    xs, ys = num(ap[0], f"{key}.apex[0]"), num(ap[1], f"{key}.apex[1]")
+    side = s["side"]
+    if side not in (1, -1) or isinstance(side, bool):
+        raise Malformed(f"{key}.side", "expected 1 (x > x*) or -1 (x < x*)")
+    iv = lst(s["t_interval"], f"{key}.t_interval", 2)
+    if len(iv) != 2:
+        raise Malformed(f"{key}.t_interval", "expected [lo, hi]")
+    ends = [quad(iv[0], f"{key}.t_interval[0]"), quad(iv[1], f"{key}.t_interval[1]")]  # lo >= hi: both empty
+    seen = set()
+    for i, b in enumerate(lst(s["bounds"], f"{key}.bounds", 2)):
+        k = f"{key}.bounds[{i}]"
+        keys(b, k, ("kind", "line"))
+        if b["kind"] not in ("lower", "upper"):
+            raise Malformed(f"{k}.kind", "expected lower or upper")
+        keys(b["line"], f"{k}.line", ("a0", "a1", "b0", "b1", "r"))
+        a0, a1, b0, b1, r = (num(b["line"][c], f"{k}.line.{c}") for c in ("a0", "a1", "b0", "b1", "r"))
+        if r < 0:
+            raise Malformed(f"{k}.line.r", "the radicand must be >= 0")
+        if a0 + a1 * xs != ys or b0 + b1 * xs != 0:
+            raise Fails(f"bound {i} does not pass through the apex")
+        low_t = (b["kind"] == "lower") == (side == 1)  # for x < x*, a lower bound in y is an upper one in t
+        if qcmp((a1, b1, r), ends[0 if low_t else 1]) != 0:
+            raise Fails(f"bound {i}: its slope is not the {'lower' if low_t else 'upper'} end of the t-interval")
+        seen.add(low_t)
+    if seen != {True, False}:
+        raise Fails("the bounds do not give both ends of the t-interval")
+
+
+def transition_matrices(s, key):
+    """(m, k, d, the rebuilt T_0..T_{m-1}) with (T_e)_{ij} = d_{m i - j + e + offset}, i, j < size."""
+    m, k = integer(s["m"], f"{key}.m", 2, 64), integer(s["k"], f"{key}.k", 1, 200)
+    N = integer(s["size"], f"{key}.size", 1, 200)
+    off = integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT)
+    d = difference_mask(mask_of(s, key), m, k)
+    at = lambda t: d[t] if 0 <= t < len(d) else Fraction(0)  # noqa: E731
+    T = [[[at(m * i - j + e + off) for j in range(N)] for i in range(N)] for e in range(m)]
+    given = lst(s["matrices"], f"{key}.matrices")
+    for e, g in enumerate(given):
+        rows = lst(g, f"{key}.matrices[{e}]")
+        got = [[num(x, f"{key}.matrices[{e}][{i}][{j}]") for j, x in enumerate(lst(row, f"{key}.matrices[{e}][{i}]"))]
+               for i, row in enumerate(rows)]
+        if e >= m or got != T[e]:
+            raise Fails(f"matrices[{e}] is not T_{e} rebuilt from the mask")
+    if len(given) != m:
+        raise Fails(f"expected {m} matrices")
+    return m, k, N, T
+
+
+def matmul(A, B):
+    Bt = list(zip(*B))
+    return [[sum((a * b for a, b in zip(row, col)), Fraction(0)) for col in Bt] for row in A]
+
+
+def charpoly(A) -> list:
+    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q)."""
+    N = len(A)
+    c = [Fraction(0)] * N + [Fraction(1)]
+    Mk = [[Fraction(0)] * N for _ in range(N)]
+    for k in range(1, N + 1):
+        Mk = matmul(A, Mk)
+        for i in range(N):
+            Mk[i][i] += c[N - k + 1]
+        AM = matmul(A, Mk)
+        c[N - k] = -sum(AM[i][i] for i in range(N)) / k
+    return c
+
+
+def alpha_bound(s, key, m, k, rho, upper: bool):
+    """α ≤ a/b (upper) from ρ ≥ rho:  m^((k−1)b − a) ≤ rho^b;  α ≥ a/b (lower) from ρ ≤ rho:  rho^b ≤ m^(...)."""
+    name = "alpha_upper" if upper else "alpha_lower"
+    if name not in s:
+        return
+    al = num(s[name], f"{key}.{name}")
+    if al.denominator > 10_000 or abs(al) > 1000:
+        raise Malformed(f"{key}.{name}", "denominator above 10000 or |alpha| above 1000")
+    lhs, rhs = Fraction(m) ** ((k - 1) * al.denominator - al.numerator), rho**al.denominator
+    if not (lhs <= rhs if upper else rhs <= lhs):
+        raise Fails(f"the bound on rho does not give alpha {'<=' if upper else '>='} {al}")
+
+
+def check_spectral_lower(s, key):
+    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "product", "bracket", "rho"),
+         ("alpha_upper", "shift", "note"))
+    m, k, N, T = transition_matrices(s, key)
+    prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
+    if len(prod_) > 64:
+        raise Malformed(f"{key}.product", "longer than 64")
+    P = T[prod_[0]]
+    for e in prod_[1:]:
+        P = matmul(P, T[e])
+    br = lst(s["bracket"], f"{key}.bracket", 2)
+    x0, x1 = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]")
+    rho = num(s["rho"], f"{key}.rho")
+    if not (rho > 0 and x0 < x1 and (x0 > 0 or x1 < 0)):
+        raise Fails("need rho > 0, x0 < x1 and 0 not in [x0, x1]")
+    chi = charpoly(P)
+    if evaluate(chi, x0) * evaluate(chi, x1) > 0:
+        raise Fails("the characteristic polynomial of the product has no sign change on the bracket")
+    if min(abs(x0), abs(x1)) < rho ** len(prod_):
+        raise Fails(f"min(|x0|, |x1|) < rho^{len(prod_)}")
+    alpha_bound(s, key, m, k, rho, upper=True)
+
+
+def vector(x, key, N):
+    v = [num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key))]
+    if len(v) != N:
+        raise Malformed(key, f"expected {N} entries")
+    return v
+
+
+def check_polytope_upper(s, key):
+    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "rho", "vertices", "basis", "beta",
+                  "coefficients"), ("alpha_lower", "shift", "note"))
+    m, k, N, T = transition_matrices(s, key)
+    rho = num(s["rho"], f"{key}.rho")
+    if rho <= 0:
+        raise Fails("rho must be > 0")
+    V = [vector(v, f"{key}.vertices[{i}]", N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
+    K = len(V)
+    basis = [integer(b, f"{key}.basis[{i}]", 0, K - 1) for i, b in enumerate(lst(s["basis"], f"{key}.basis"))]
+    beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
+    if len(basis) != N or len(beta) != N:
+        raise Malformed(f"{key}.basis", f"expected {N} basis indices and {N} rows of beta")
+    for i in range(N):  # e_i = Σ_k beta_ik v_{basis_k}
+        if [sum((beta[i][t] * V[basis[t]][c] for t in range(N)), Fraction(0)) for c in range(N)] != \
+                [Fraction(int(c == i)) for c in range(N)]:
+            raise Fails(f"beta row {i} does not express e_{i} in the basis vertices")
+    coef = lst(s["coefficients"], f"{key}.coefficients")
+    if len(coef) != m:
+        raise Malformed(f"{key}.coefficients", f"expected {m} lists (one per matrix)")
+    for e in range(m):
+        ce = lst(coef[e], f"{key}.coefficients[{e}]")
+        if len(ce) != K:
+            raise Malformed(f"{key}.coefficients[{e}]", f"expected {K} coefficient vectors")
+        for j in range(K):
+            c = vector(ce[j], f"{key}.coefficients[{e}][{j}]", K)
+            img = [sum((T[e][i][t] * V[j][t] for t in range(N)), Fraction(0)) for i in range(N)]
+            res = [img[i] - rho * sum((c[t] * V[t][i] for t in range(K)), Fraction(0)) for i in range(N)]
+            w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
+            for t in range(N):
+                w[basis[t]] += sum((res[i] * beta[i][t] for i in range(N)), Fraction(0)) / rho
+            if sum(abs(x) for x in w) > 1:
+                raise Fails(f"T_{e} v_{j} is not in rho * absconv(vertices): l1 norm of its coefficients "
+                            f"{sum(abs(x) for x in w)} > 1")
+    alpha_bound(s, key, m, k, rho, upper=False)
+
+
+def check_norms_upper(s, key):
+    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "length", "value", "rho"),
+         ("alpha_lower", "shift", "note"))
+    m, k, N, T = transition_matrices(s, key)
+    ell = integer(s["length"], f"{key}.length", 1, 64)
+    if m**ell > LIMIT:
+        raise Malformed(f"{key}.length", f"m^length exceeds {LIMIT}")
+    rho, value = num(s["rho"], f"{key}.rho"), num(s["value"], f"{key}.value")
+    best = Fraction(0)
+    level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
+    for _ in range(ell):
+        level = [matmul(P, t) for P in level for t in T]
+    for P in level:
+        best = max(best, max(sum(abs(x) for x in row) for row in P))
+    if best != value:
+        raise Fails(f"the largest infinity norm of the products is {best}, not {value}")
+    if rho <= 0 or value > rho**ell:
+        raise Fails(f"not {value} <= rho^{ell}")
+    alpha_bound(s, key, m, k, rho, upper=False)
+
+
+STEPS = {
+    "divides": check_divides, "not_divides": check_not_divides, "value": check_value, "norm": check_norm,
+    "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
+    "criterion_on_interval": check_criterion_on_interval, "spectral_lower": check_spectral_lower,
+    "polytope_upper": check_polytope_upper, "norms_upper": check_norms_upper,
+    "family_divides": check_family_divides, "family_value": check_family_value,
+    "reparametrisation": check_reparametrisation, "wedge": check_wedge,
+}
+
+
+# ---- certificates -----------------------------------------------------------------------------------------------
+
+def check_header(obj) -> None:
+    keys(obj, "(top)", ("format", "subject", "inputs", "tool", "steps"))
+    if obj["format"] != FORMAT:
+        raise Malformed("format", f"expected {FORMAT!r}")
+    sub = obj["subject"]
+    keys(sub, "subject", ("kind", "id", "statement", "verdict"))
+    if sub["kind"] not in SUBJECT_KINDS:
+        raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
+    if sub["verdict"] not in VERDICTS:
+        raise Malformed("subject.verdict", f"expected one of {VERDICTS}")
+    for k in ("id", "statement"):
+        if not isinstance(sub[k], str):
+            raise Malformed(f"subject.{k}", "expected a string")
+    for i, inp in enumerate(lst(obj["inputs"], "inputs")):
+        keys(inp, f"inputs[{i}]", ("path", "sha256"))
+        if not isinstance(inp["path"], str) or not re.fullmatch(r"[0-9a-f]{64}", str(inp["sha256"])):
+            raise Malformed(f"inputs[{i}]", "expected a path and a lowercase hex SHA-256")
+    tool = obj["tool"]
+    keys(tool, "tool", ("subcert", "python-flint", "python"))
+    if not all(isinstance(v, str) for v in tool.values()):
+        raise Malformed("tool", "expected version strings")
+    lst(obj["steps"], "steps", 1)
+
+
+def verdict_problem(verdict: str, marks: list) -> str | None:
+    """Why the steps' (expect, role) marks do not support the verdict, or None. confirmed/holds and
+    undetermined: no step expects "fails"; refuted/fails: at least one does (and, once checked, every step
+    behaves as it expects); corrected: as refuted, plus a step with role "correction" (which must hold)."""
+    fails = any(e == "fails" for e, _ in marks)
+    if verdict in ("confirmed", "holds", "undetermined") and fails:
+        return "a step expects its statement to fail, which contradicts this verdict"
+    if verdict in ("refuted", "fails", "corrected") and not fails:
+        return "no step refutes the printed statement (expect = 'fails')"
+    if verdict == "corrected" and not any(r == "correction" for _, r in marks):
+        return "no step has role 'correction'"
+    return None
+
+
+def check_certificate(obj, inputs_root: str | None = None, first_only: bool = True) -> list[str]:
+    """The failures of a parsed certificate, each 'step I (KIND): reason' (empty list: it holds).
+    Raises Malformed when the object is not a certificate. With ``inputs_root``, every input file
+    (path relative to it) must exist and have the recorded SHA-256."""
+    check_header(obj)
+    failures = []
+    if inputs_root is not None:
+        for i, inp in enumerate(obj["inputs"]):
+            p = os.path.join(inputs_root, inp["path"])
+            try:
+                with open(p, "rb") as fh:
+                    h = hashlib.sha256(fh.read()).hexdigest()
+            except OSError as exc:
+                h = f"unreadable ({exc.strerror})"
+            if h != inp["sha256"]:
+                failures.append(f"input {i} ({inp['path']}): SHA-256 {h} differs from the recorded one")
+    marks = []
+    for i, step in enumerate(obj["steps"]):
+        key = f"steps[{i}]"
+        if not isinstance(step, dict) or not isinstance(step.get("kind"), str) or step["kind"] not in STEPS:
+            raise Malformed(f"{key}.kind", f"expected one of {sorted(STEPS)}")
+        e, r = step.get("expect", "holds"), step.get("role", "proof")
+        if e not in EXPECTS or r not in ROLES:
+            raise Malformed(f"{key}.expect" if e not in EXPECTS else f"{key}.role",
+                            f"expected expect in {EXPECTS} and role in {ROLES}")
+        if e == "fails" and (step["kind"] not in NEGATABLE or r == "correction"):
+            raise Malformed(f"{key}.expect", f"only {', '.join(NEGATABLE)} steps that are not corrections "
+                            "may expect 'fails'")
+        marks.append((e, r))
+    problem = verdict_problem(obj["subject"]["verdict"], marks)
+    if problem:
+        failures.append(f"verdict {obj['subject']['verdict']}: {problem}")
+    for i, step in enumerate(obj["steps"]):
+        if failures and first_only:
+            break
+        key, expect = f"steps[{i}]", marks[i][0]
+        try:
+            refuted = None
+            try:
+                STEPS[step["kind"]]({k: v for k, v in step.items() if k not in ("expect", "role")}, key)
+            except Refuted as exc:
+                refuted = exc
+            if refuted and expect == "holds":
+                raise Fails(str(refuted))
+            if not refuted and expect == "fails":
+                raise Fails("expected to fail (expect = 'fails'), but the statement holds")
+        except (TypeError, KeyError, IndexError, ValueError) as exc:
+            raise Malformed(key, f"unexpected data ({type(exc).__name__}: {exc})") from None
+        except Fails as exc:
+            failures.append(f"step {i} ({step['kind']}): {exc}")
+        except (ArithmeticError, RecursionError, MemoryError) as exc:
+            failures.append(f"step {i} ({step['kind']}): arithmetic error {type(exc).__name__}: {exc}")
+    return failures
+
+
+def _no_float(x: str):
+    raise ValueError(f"a floating-point number {x} (numbers are exact strings; floats only under 'display')")
+
+
+def load(path: str):
+    """Parse a certificate file; floats are refused outside keys named 'display'."""
+    with open(path, "rb") as fh:
+        text = fh.read().decode("utf-8")
+    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_constant=_no_float)
+    _reject_floats(obj, "(top)")
+    return obj
+
+
+def _reject_floats(x, key):
+    if isinstance(x, tuple):
+        raise Malformed(key, f"a floating-point number {x[1]} (floats only under 'display')")
+    if isinstance(x, dict):
+        for k, v in x.items():
+            if k != "display":
+                _reject_floats(v, f"{key}.{k}" if key != "(top)" else k)
+    elif isinstance(x, list):
+        for i, v in enumerate(x):
+            _reject_floats(v, f"{key}[{i}]")
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if hasattr(sys, "set_int_max_str_digits"):
+        sys.set_int_max_str_digits(0)
+    root = None
+    if argv[:1] == ["--inputs"] and len(argv) >= 2:
+        root, argv = argv[1], argv[2:]
+    if not argv or argv[0] in ("-h", "--help"):
+        print("usage: python -m subcert.certify.check [--inputs ROOT] FILE.cert.json ...", file=sys.stderr)
+        return 2
+    status = 0
+    for path in argv:
+        try:
+            failures = check_certificate(load(path), root)
+        except Malformed as exc:
+            print(f"{path}: not a certificate: {exc}")
+            return 2
+        except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+            print(f"{path}: not a certificate: unreadable or malformed JSON: {exc}".splitlines()[0])
+            return 2
+        except Exception as exc:  # a checker bug must still not print a traceback
+            print(f"{path}: not checked: internal error {type(exc).__name__}: {exc}".splitlines()[0])
+            return 2
+        if failures:
+            print(f"{path}: FAILS: {failures[0]}")
+            status = 1
+        else:
+            print(f"{path}: ok")
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
