@@ -1,0 +1,15 @@
+"""Views of the audit and of a scheme for papers: the LaTeX certificate report, table fragments, figures.
+
+- :mod:`.latex`: ``render_certificate(report)``, ``write_certificate(report, reports_dir)``, ``compile_pdf``;
+- :mod:`.tables`: ``write_tables(scheme, out_dir)`` — booktabs fragments to ``\\input``;
+- :mod:`.figures`: ``make_figures(scheme, out_dir, params_list)`` — deterministic PDF and PNG figures.
+
+Everything here renders exact results computed elsewhere (or, for tables and figures, computed exactly here
+with the existing analysis); floats appear only in what is drawn or printed as a decimal approximation.
+"""
+
+from .latex import (Figure, compile_pdf, escape, math_display, render_certificate, report_from_dict,
+                    write_certificate)
+
+__all__ = ["Figure", "compile_pdf", "escape", "math_display", "render_certificate", "report_from_dict",
+           "write_certificate"]
