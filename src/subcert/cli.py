@@ -95,6 +95,27 @@ def cmd_region(args) -> int:
             if len(box) != 2 or len(free) != 2:
                 raise InputError("a two-parameter region needs exactly two free parameters, each with a --box",
                                  file=args.file, key="--box")
+            if args.method in ("exact", "both"):
+                from .region import agreement, plot_2d_exact, region_2d_exact, text_2d_exact
+
+                ex, _ = region_2d_exact(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]))
+                out = ex.as_dict()
+                out.pop("seconds", None)
+                text = text_2d_exact(ex)
+                if args.method == "both":
+                    bar = None if args.json else progress_bar()
+                    res, _ = region_2d(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]),
+                                       workers=args.workers, max_seconds=args.max_seconds,
+                                       progress=(lambda x: bar(int(1000 * x), 1001, "decided area")) if bar else None)
+                    out = {"exact": out, "boxes": res.as_dict(boxes=bool(args.json_boxes)),
+                           "agreement": agreement(ex, res)}
+                    text += "\n" + text_2d(res) + f"\nthe two methods agree: {out['agreement']['agree']}"
+                if args.plot:
+                    out["plot"] = plot_2d_exact(ex, args.plot)
+                print(json.dumps(out, indent=2) if args.json else text)
+                if args.method == "both" and not out["agreement"]["agree"]:
+                    return EXIT_FAIL
+                return EXIT_OK
             bar = None if args.json else progress_bar()
             res, _ = region_2d(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]),
                                workers=args.workers, max_seconds=args.max_seconds,
@@ -125,6 +146,14 @@ def cmd_region(args) -> int:
         out["plot"] = plot_1d(reg, formula, args.plot, window)
     print(json.dumps(out, indent=2) if args.json else text_1d(reg))
     return EXIT_OK
+
+
+def cmd_check(args) -> int:
+    """The independent checker (standard library only); its exit codes are the command's."""
+    from .certify import check
+
+    argv = (["--inputs", args.inputs] if args.inputs else []) + list(args.certificates)
+    return check.main(argv)
 
 
 def cmd_verify(args) -> int:
@@ -162,12 +191,20 @@ def build_parser() -> argparse.ArgumentParser:
     rg.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
     rg.add_argument("--window", metavar="LO:HI", help="one-parameter window (exact ends; empty = unbounded)")
     rg.add_argument("--box", action="append", metavar="NAME=LO:HI", help="two-parameter box (one per parameter)")
+    rg.add_argument("--method", choices=("boxes", "exact", "both"), default="boxes",
+                    help="two parameters: interval branch-and-bound (boxes), the exact cylindrical decomposition "
+                         "(exact; practical for L <= 2), or both with an agreement check")
     rg.add_argument("--workers", type=int, default=1, help="processes for the box search")
     rg.add_argument("--max-seconds", dest="max_seconds", type=float, default=60.0)
     rg.add_argument("--json", action="store_true")
     rg.add_argument("--json-boxes", dest="json_boxes", action="store_true", help="list every box in the JSON")
     rg.add_argument("--plot", metavar="FILE", help="write FILE.pdf and FILE.png")
     rg.set_defaults(func=cmd_region)
+
+    ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
+    ck.add_argument("certificates", nargs="+", metavar="CERT.json")
+    ck.add_argument("--inputs", metavar="ROOT", help="also re-hash the recorded input files under ROOT")
+    ck.set_defaults(func=cmd_check)
 
     v = sub.add_parser("verify", help="re-prove every paper under a proofs directory")
     v.add_argument("proofs", nargs="?", default="proofs")

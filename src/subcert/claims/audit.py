@@ -32,7 +32,7 @@ def run_audit(path: str, progress=None) -> AuditReport:
         if cf.schemes[sid].is_parametric:
             eff = ctx.effective(sid)
             derived[sid] = {"effective_parameters": eff.rank, "invariant": eff.invariant_str()}
-    return AuditReport(cf.paper, cf.files, results, derived)
+    return AuditReport(cf.paper, cf.files, results, derived, figures=cf.figures, context=ctx)
 
 
 def progress_bar(stream=sys.stderr):

@@ -11,18 +11,20 @@ from ..scheme.io import _check_type, _require, _unknown, read_toml
 from ..scheme.model import Scheme
 from .model import Claim
 
-TOP = {"paper", "scheme", "claim", "design"}
+TOP = {"paper", "scheme", "claim", "design", "figure"}
 PAPER = {"title", "source", "id", "note"}
 SCHEME = {"id", "file", "note"}
 CLAIM_COMMON = {"id", "location", "statement", "kind", "scheme", "note"}
 DESIGN = {"id", "arity", "tau", "T", "parameters", "unknowns", "ansatz", "eliminate", "values", "note"}
+FIGURE = {"id", "scheme", "at", "steps", "caption", "claim", "note"}
 
 
 class ClaimsFile:
     def __init__(self, path: str, paper: dict, schemes: dict[str, Scheme], files: dict[str, str],
-                 claims: list[Claim], designs: dict[str, dict] | None = None):
+                 claims: list[Claim], designs: dict[str, dict] | None = None, figures: list[dict] | None = None):
         self.path, self.paper, self.schemes, self.files, self.claims = path, paper, schemes, files, claims
         self.designs = designs or {}
+        self.figures = figures or []  # limit curves and basic limit functions for the report
 
 
 def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
@@ -90,4 +92,30 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
     for c in claims:
         if "design" in c.fields and c.fields["design"] not in designs:
             raise InputError(f"claim names a missing design {c.fields['design']!r}", file=path, key=f"{c.id}.design")
-    return ClaimsFile(path, dict(paper), schemes, files, claims, designs)
+    figures = []
+    for i, f in enumerate(_check_type(data.get("figure", []), list, path, "figure")):
+        key = f"figure[{i}]."
+        _check_type(f, dict, path, f"figure[{i}]")
+        _unknown(f, FIGURE, path, key)
+        fid = _require(f, "id", str, path, key)
+        if not fid.replace("-", "").replace("_", "").isalnum():
+            raise InputError("a figure id may use letters, digits, '-' and '_' only", file=path, key=key + "id")
+        sid = _require(f, "scheme", str, path, key)
+        if sid not in schemes:
+            raise InputError(f"figure names a missing scheme {sid!r}", file=path, key=key + "scheme")
+        steps = f.get("steps", 3)
+        if not isinstance(steps, int) or isinstance(steps, bool) or not 1 <= steps <= 6:
+            raise InputError("steps must be an integer from 1 to 6", file=path, key=key + "steps")
+        if "claim" in f and f["claim"] not in seen:
+            raise InputError(f"figure names a missing claim {f['claim']!r}", file=path, key=key + "claim")
+        from ..scheme.io import parse_point
+
+        at = parse_point(schemes[sid].ring, f.get("at", {}), path, key + "at")
+        unset = [p for p in schemes[sid].params if p not in at]
+        if unset:
+            raise InputError(f"a figure needs every parameter fixed; unset: {', '.join(unset)}", file=path,
+                             key=key + "at")
+        figures.append({"id": fid, "scheme": sid, "at": at, "steps": steps,
+                        "caption": str(_check_type(f.get("caption", ""), str, path, key + "caption")),
+                        "claim": f.get("claim")})
+    return ClaimsFile(path, dict(paper), schemes, files, claims, designs, figures)

@@ -61,6 +61,8 @@ class AuditReport:
     schemes: dict[str, str]  # id -> file
     results: list[ClaimResult]
     derived: dict[str, Any] = field(default_factory=dict)  # shared findings (effective parameters, ...)
+    figures: list[dict] = field(default_factory=list)  # [[figure]] tables of the claims file, for the report
+    context: Any = field(default=None, repr=False, compare=False)  # the audit's cached computations
 
     def counts(self) -> dict[str, int]:
         out = {v: 0 for v in VERDICTS}
