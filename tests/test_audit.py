@@ -63,6 +63,8 @@ EXPECTED = {
     "example-3.3-C1": "corrected",
     "example-3.3-C2": "corrected",
     "example-3.3-best": "confirmed",
+    "example-3.3-best-C2": "confirmed",
+    "example-3.3-nearer-smoother": "refuted",
     "title-dual-interpolatory": "confirmed",
     "parameters-effective": "corrected",
 }
@@ -157,6 +159,23 @@ def test_literature_claims_file_true_and_planted():
     assert got["planted-C1-L2-too-wide"].evidence["counterexample"] == {"w": "1/5"}
     assert got["planted-C1-L2-too-wide"].evidence["value"] == "36/25"
     assert got["planted-cubic-reproduction"].verdict == "refuted"
+    assert got["dd4-C1"].verdict == "confirmed" and got["dd4-C1"].evidence["holder"]["closed_form"] == "2"
+    assert got["planted-C2-at-w-1/32"].verdict == "refuted"
+    assert got["planted-C2-at-w-1/32"].evidence["holder"]["upper_float"] < 2
+
+
+def test_regularity_decides_beyond_the_norm_criterion(he):
+    """At the criterion's witnesses the Hölder engine says more (issue #5): the printed C^1 and C^2 regions of
+    Theorem 3.1 are false at their witnesses, while the Section 3.3 intervals are true at theirs."""
+    for cid, n in (("thm-3.1-C1", 1), ("thm-3.1-C2", 2)):
+        h = v(he, cid).evidence["holder_at_counterexample"]
+        assert Fraction(h["upper"]) < n and "is false at this point" in v(he, cid).reason
+    for cid, n in (("example-3.3-C0", 0), ("example-3.3-C1", 1), ("example-3.3-C2", 2)):
+        h = v(he, cid).evidence["holder_at_counterexample"]
+        assert Fraction(h["lower"]) > n and "the scheme is C^%d at this point" % n in v(he, cid).reason
+    near, far = (v(he, "example-3.3-nearer-smoother").evidence[k]["holder"] for k in ("nearer", "farther"))
+    assert Fraction(near["upper"]) < Fraction(far["lower"])
+    assert 2 < Fraction(v(he, "example-3.3-best-C2").evidence["holder"]["lower"])
 
 
 def test_audit_json_output(tmp_path, capsys):

@@ -37,9 +37,6 @@ def test_published_fact(path, key):
     fact = next(f for f in checker.scheme.facts if f.key == key)
     assert fact.source.strip(), "every fact cites its source"
     r = checker.check(fact)
-    if r.status == "not-checked":
-        assert fact.quantity == "holder", r.detail  # only the regularity engine is missing
-        pytest.skip(r.detail)
     assert r.status == "holds", f"{r.expected!r} stated, {r.computed!r} computed: {r.detail}"
 
 

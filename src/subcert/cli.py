@@ -148,6 +148,129 @@ def cmd_region(args) -> int:
     return EXIT_OK
 
 
+def _holder_json(h) -> dict:
+    """The contract of `subcert regularity --json` for one scheme (exact bounds as strings, floats for people)."""
+    def end(q, f):
+        return None if q is None else {"exact": str(q), "float": f}
+
+    return {"holder": {"lower": end(h.lower, h.lower_float), "upper": end(h.upper, h.upper_float),
+                       "closed_form": h.exact},
+            "smoothness_proved": h.smoothness_proved, "smoothness_refuted": h.smoothness_refuted,
+            "method": h.method, "product": list(h.product), "k": h.k, "convergent": h.convergent,
+            "rho": {"lower": None if h.rho_lower is None else str(h.rho_lower),
+                    "upper": None if h.rho_upper is None else str(h.rho_upper)},
+            "partial": h.partial, "reason": h.reason}
+
+
+def _holder_text(h) -> str:
+    if not h.convergent:
+        return f"not convergent: {h.reason}"
+    up = "unbounded" if h.upper is None else f"{h.upper_float:.9f}"
+    lines = [f"Hoelder exponent: {h.lower_float:.9f} <= alpha <= {up}" + (f"  (alpha = {h.exact})" if h.exact else ""),
+             f"  method {h.method}; spectrum-maximising product {h.product}; sigma multiplicity k = {h.k}",
+             f"  C^{h.smoothness_proved} proved" if h.smoothness_proved >= 0 else "  no smoothness proved",
+             f"  C^{h.smoothness_refuted} refuted (alpha < {h.smoothness_refuted})" if h.smoothness_refuted is not None
+             else "  no smoothness refuted"]
+    if h.partial:
+        lines.append(f"  partial: {h.reason}")
+    return "\n".join(lines)
+
+
+def cmd_regularity(args) -> int:
+    from .analysis.regularity import best_of, best_on_grid, holder_exponent
+    from .claims.audit import progress_bar
+    from .region import parse_window
+    from .scheme import load_scheme
+
+    scheme = load_scheme(args.file)
+    point = _parse_at(args.at or [], scheme.params, args.file)
+    if args.max_length < 1 or args.max_length > 30:
+        raise InputError("--max-length must be from 1 to 30", file=args.file, key="--max-length")
+    kw = {"max_length": args.max_length, "max_seconds": args.max_seconds}
+    try:
+        if args.curve:
+            name, sep, rng = args.curve.partition("=")
+            if not sep or name not in scheme.params or name in point:
+                raise InputError(f"expected NAME=LO:HI with NAME a free parameter, got {args.curve!r}",
+                                 file=args.file, key="--curve")
+            lo, hi = parse_window(rng)
+            if lo is None or hi is None:
+                raise InputError("the curve needs both ends", file=args.file, key="--curve")
+            unset = [p for p in scheme.params if p != name and p not in point]
+            if unset:
+                raise InputError(f"fix the other parameters with --at (unset: {', '.join(unset)})", file=args.file,
+                                 key="--at")
+            if not 2 <= args.points <= 2000:
+                raise InputError("--points must be from 2 to 2000", file=args.file, key="--points")
+            if not 0 <= args.refine <= 10:
+                raise InputError("--refine must be from 0 to 10", file=args.file, key="--refine")
+            lo, hi = Fraction(lo), Fraction(hi)
+            bar = None if args.json else progress_bar()
+            curve: dict = {}
+            for rnd in range(args.refine + 1):
+                # each round: an equally spaced grid; the next one spans the best point's two neighbours
+                h = (hi - lo) / (args.points - 1)
+                grid = [lo + h * i for i in range(args.points)]
+                best = best_on_grid(scheme, name, grid, point,
+                                    progress=(lambda i, n, r=rnd: bar(i - 1, n, f"{name} grid {r + 1}")) if bar else None,
+                                    **kw)
+                curve.update(dict(best.curve))
+                if best.value is None:
+                    break
+                lo, hi = max(lo, best.value - h), min(hi, best.value + h)
+            best = best_of(sorted(curve.items()), name, point)  # the conclusion over every point computed
+            out = {"param": name, "fixed": {k: str(v) for k, v in point.items()}, "refine": args.refine,
+                   "final_grid_step": str(h),
+                   "points": [{"value": str(v), **_holder_json(h)} for v, h in best.curve],
+                   "best": {"value": None if best.value is None else str(best.value),
+                            "certified_best_of_grid": best.is_certified_best,
+                            "not_excluded": [str(v) for v in best.not_excluded], "statement": best.statement}}
+            if args.plot:
+                out["plot"] = _plot_holder_curve(best, name, args.plot)
+            if args.json:
+                print(json.dumps(out, indent=2))
+            else:
+                for v, h in best.curve:
+                    up = "inf" if h.upper is None else f"{h.upper_float:.7f}"
+                    print(f"  {name} = {str(v):>14}  {h.lower_float:.7f} <= alpha <= {up}")
+                print(best.statement)
+            return EXIT_OK
+        if point:
+            scheme = scheme.at(point)
+        h = holder_exponent(scheme, **kw)
+    except DomainError as e:
+        raise InputError(str(e), file=args.file, key="--at") from None
+    except InputError as e:
+        raise e.located(file=args.file) from None
+    print(json.dumps(_holder_json(h), indent=2) if args.json else _holder_text(h))
+    return EXIT_OK
+
+
+def _plot_holder_curve(best, name: str, path: str) -> list[str]:
+    """Certified lower and upper bounds of alpha along the grid (floats for the eye), the best point marked."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .region import _save
+
+    pts = [(float(v), h.lower_float, h.upper_float) for v, h in best.curve if h.convergent and h.upper is not None]
+    fig, ax = plt.subplots(figsize=(3.4, 2.4))
+    if pts:
+        xs, lo, up = zip(*pts)
+        ax.fill_between(xs, lo, up, color="tab:blue", alpha=0.3, lw=0)
+        ax.plot(xs, lo, lw=0.8, color="tab:blue", label=r"certified bounds of $\alpha$")
+        ax.plot(xs, up, lw=0.8, color="tab:blue")
+    if best.value is not None:
+        ax.plot([float(best.value)], [best.result.lower_float], "o", ms=3, color="tab:red", label="best grid point")
+    ax.set_xlabel(name)
+    ax.set_ylabel(r"H\"older exponent $\alpha$")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
 def cmd_check(args) -> int:
     """The independent checker (standard library only); its exit codes are the command's."""
     from .certify import check
@@ -200,6 +323,21 @@ def build_parser() -> argparse.ArgumentParser:
     rg.add_argument("--json-boxes", dest="json_boxes", action="store_true", help="list every box in the JSON")
     rg.add_argument("--plot", metavar="FILE", help="write FILE.pdf and FILE.png")
     rg.set_defaults(func=cmd_region)
+
+    rr = sub.add_parser("regularity", help="certified bounds on the Hoelder exponent (joint spectral radius)")
+    rr.add_argument("file", help="scheme file (TOML)")
+    rr.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
+    rr.add_argument("--max-length", dest="max_length", type=int, default=8,
+                    help="exhaustive search length for products (default 8)")
+    rr.add_argument("--max-seconds", dest="max_seconds", type=float, default=10.0,
+                    help="time budget per scheme; past it the bounds are valid but wider, labelled partial")
+    rr.add_argument("--curve", metavar="NAME=LO:HI", help="alpha along a parameter (the others fixed with --at)")
+    rr.add_argument("--points", type=int, default=21, help="grid points for --curve (default 21)")
+    rr.add_argument("--refine", type=int, default=0,
+                    help="with --curve: zoom ROUNDS times into the best grid point's neighbours (default 0)")
+    rr.add_argument("--plot", metavar="FILE", help="with --curve: write FILE.pdf and FILE.png")
+    rr.add_argument("--json", action="store_true")
+    rr.set_defaults(func=cmd_regularity)
 
     ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
     ck.add_argument("certificates", nargs="+", metavar="CERT.json")

@@ -60,7 +60,7 @@ class FactChecker:
             return result("holds" if computed == expected else "fails", computed)
 
         if q == "holder":
-            return result("not-checked", None, "needs the regularity engine (joint spectral radius, issue #5)")
+            return self._holder(fact, result)
         if q == "region":
             return self._region(fact, result)
         if q == "norm":
@@ -82,6 +82,22 @@ class FactChecker:
             expected = RatFunc.parse(an.scheme.ring, fact.value, allow_z=False)
             return result("holds" if expected == an.tau else "fails", str(an.tau))
         raise InputError(f"unknown quantity {q!r}", key=fact.key)
+
+    def _holder(self, fact: Fact, result) -> FactResult:
+        """The stated α = value ± tolerance holds iff the certified interval [lower, upper] lies inside it."""
+        from .analysis.regularity import holder_exponent
+
+        member = self.scheme.at(dict(fact.at)) if fact.at else self.scheme
+        if member.is_parametric:
+            return result("not-checked", None, "a Hölder fact needs every parameter fixed by 'at'")
+        h = holder_exponent(member)
+        v, tol = _expr.constant(fact.value), _expr.constant(fact.fields["tolerance"])
+        computed = {"lower": None if h.lower is None else str(h.lower),
+                    "upper": None if h.upper is None else str(h.upper), "exact": h.exact, "method": h.method}
+        inside = h.lower is not None and h.upper is not None and v - tol <= h.lower and h.upper <= v + tol
+        detail = f"certified {h.lower_float:.9f} <= alpha <= {h.upper_float:.9f}" + (f" (alpha = {h.exact})"
+                                                                                     if h.exact else "")
+        return result("holds" if inside else "fails", computed, detail)
 
     def _region(self, fact: Fact, result) -> FactResult:
         """The stated set {p : ‖(1/m S_(n+1))^L‖∞ < 1} against the exact criterion region on the whole line:

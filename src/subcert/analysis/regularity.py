@@ -1276,6 +1276,11 @@ def best_on_grid(scheme_family, param: str, values: Iterable, fixed: Mapping[str
     better. Nothing is claimed between grid points.
     """
     curve = holder_curve(scheme_family, param, values, fixed, progress=progress, **kw)
+    return best_of(curve, param, fixed)
+
+
+def best_of(curve: list[tuple[Fraction, HolderResult]], param: str, fixed: Mapping[str, Any] | None = None) -> GridBest:
+    """best_on_grid's conclusion for already computed (value, result) pairs (e.g. the union of refined grids)."""
     conv = [(v, r) for v, r in curve if r.convergent and r.lower is not None]
     if not conv:
         return GridBest(param, None, None, False, [], "no grid point gives a convergent scheme", curve)

@@ -47,6 +47,7 @@ class Context:
         self._an: dict = {}
         self._eff: dict = {}
         self._reg: dict = {}
+        self._holder: dict = {}
 
     def scheme(self, claim: Claim) -> Scheme:
         if claim.scheme is None:
@@ -70,6 +71,15 @@ class Context:
         if did not in self._design:
             self._design[did] = _build_design(self.designs[did], did)
         return self._design[did]
+
+    def holder(self, sid: str, at: dict):
+        """Certified Hölder bounds of the member at the exact point ``at`` (cached)."""
+        from ..analysis.regularity import holder_exponent
+
+        key = (sid, tuple(sorted((k, Fraction(v)) for k, v in at.items())))
+        if key not in self._holder:
+            self._holder[key] = holder_exponent(self.schemes[sid].at(at) if at else self.schemes[sid])
+        return self._holder[key]
 
     def t_region(self, sid: str, n: int, L: int):
         """The exact criterion region ‖(1/m S_n)^L‖ < 1 in the invariant t of a rank-1 pencil family."""
@@ -552,6 +562,29 @@ def _lengths(claim, p: str, certified, claimed) -> dict:
             "printed_not_certified": length(minus(claimed, certified))}
 
 
+def holder_evidence(h) -> dict:
+    return {"lower": None if h.lower is None else str(h.lower), "upper": None if h.upper is None else str(h.upper),
+            "lower_float": h.lower_float, "upper_float": h.upper_float, "closed_form": h.exact,
+            "method": h.method, "product": list(h.product), "smoothness_proved": h.smoothness_proved,
+            "smoothness_refuted": h.smoothness_refuted}
+
+
+def _holder_at_witness(ctx, sid: str, point: dict, n: int) -> tuple[dict, str]:
+    """What the regularity engine says at a witness of the norm criterion: is the printed C^n itself false
+    there (certified α < n), true (α > n, beyond what the criterion proves), or undecided?"""
+    h = ctx.holder(sid, {k: Fraction(v) for k, v in point.items()})
+    ev = holder_evidence(h)
+    if not h.convergent:
+        return ev, " The scheme does not even converge there, so the printed C^%d is false at this point." % n
+    if h.upper is not None and h.upper < n:
+        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at most {h.upper_float:.6f} < {n}, "
+                    f"so the printed C^{n} is false at this point.")
+    if h.lower is not None and h.lower > n:
+        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at least {h.lower_float:.6f} > {n}, "
+                    f"so the scheme is C^{n} at this point; the print is true there but not proved by its criterion.")
+    return ev, " The regularity engine does not decide C^%d at this point." % n
+
+
 def _apex(eff) -> str:
     return ", ".join(f"{k} = {v}" for k, v in eff.apex.items())
 
@@ -569,6 +602,8 @@ def _contains(iv, a, b) -> bool:
 
 def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
     ev.update(witness)
+    ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, witness["counterexample"],
+                                                                int(claim.fields["smoothness"]))
     lines = []
     for iv in reg.intervals:
         if iv.lower is not None and iv.upper is not None:
@@ -577,7 +612,7 @@ def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
             lines.append(f"{x} > {eff.apex[x]} and {lo} < {y} < {hi}, or {x} < {eff.apex[x]} and {hi} < {y} < {lo}")
     corr = "; ".join(lines) if lines else "the criterion holds nowhere"
     return Verdict("corrected", "an exact point of the printed set where the criterion fails; the exact criterion "
-                   f"region is the wedge(s) through {_apex(eff)} given as the correction", ev,
+                   f"region is the wedge(s) through {_apex(eff)} given as the correction." + beyond, ev,
                    correction=f"C^{claim.fields['smoothness']} by the L = {claim.fields['L']} criterion exactly for: "
                               + corr)
 
@@ -775,8 +810,9 @@ def check_example_interval(claim: Claim, ctx: Context) -> Verdict:
         inward = (_round_up(host.lower, digits), _round_down(host.upper, digits))
     ev["counterexample"] = {p: str(wq), **{k: str(v2) for k, v2 in at.items()}}
     ev["value"] = str(v)
+    ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, {**at, p: wq}, n)
     return Verdict("corrected", f"{p} = {wq} lies in the printed interval but the exact norm there is {v} >= 1: the "
-                   f"printed decimals are rounded outward; exact interval ({host.lower}, {host.upper})", ev,
+                   f"printed decimals are rounded outward; exact interval ({host.lower}, {host.upper})." + beyond, ev,
                    correction=f"{inward[0]} < {p} < {inward[1]} (the exact interval rounded inward to {digits} "
                               f"digits; exactly ({host.lower}, {host.upper}) ≈ ({float(host.lower):.8f}, "
                               f"{float(host.upper):.8f}))")
@@ -842,6 +878,54 @@ def check_point(claim: Claim, ctx: Context) -> Verdict:
     bad = [n for n in levels if not an.norm(n + 1, L).value() < 1]
     return Verdict("refuted", f"the criterion fails at this point for n = {bad}",
                    {**ev, "counterexample": ev["at"], "value": vals[str(bad[0])]})
+
+
+# ------------------------------------------------------------------------------------- regularity
+@kind("regularity", required={"at"}, optional={"smoothness", "holder_at_least"})
+def check_regularity(claim: Claim, ctx: Context) -> Verdict:
+    """"C^n" or "Hölder exponent ≥ a" at an exact point, by the certified Hölder bounds (joint spectral
+    radius): confirmed by a lower bound above the claim, refuted by an upper bound below it."""
+    s = ctx.scheme(claim)
+    at = _point(s.ring, claim.fields["at"], claim.id)
+    if "smoothness" not in claim.fields and "holder_at_least" not in claim.fields:
+        raise InputError("a regularity claim needs 'smoothness' or 'holder_at_least'", key=claim.id)
+    h = ctx.holder(claim.scheme, at)
+    ev = {"at": {k: str(v) for k, v in at.items()}, "holder": holder_evidence(h)}
+    if "smoothness" in claim.fields:
+        n = int(claim.fields["smoothness"])
+        if h.lower is not None and h.lower > n:
+            return Verdict("confirmed", f"the certified Hölder exponent is at least {h.lower_float:.9f} > {n}: C^{n}", ev)
+        if not h.convergent or (h.upper is not None and h.upper < n):
+            return Verdict("refuted", (f"not convergent: {h.reason}" if not h.convergent else
+                                       f"the certified Hölder exponent is at most {h.upper_float:.9f} < {n}: not C^{n}"),
+                           {**ev, "counterexample": ev["at"]})
+        return Verdict("undetermined", f"the certified bounds [{h.lower_float:.9f}, {h.upper_float:.9f}] do not decide "
+                       f"C^{n} (the exponent may equal {n})", ev)
+    a = _expr.constant(str(claim.fields["holder_at_least"]))
+    if h.lower is not None and h.lower >= a:
+        return Verdict("confirmed", f"the certified Hölder exponent is at least {h.lower_float:.9f} >= {a}", ev)
+    if h.upper is not None and h.upper < a:
+        return Verdict("refuted", f"the certified Hölder exponent is at most {h.upper_float:.9f} < {a}",
+                       {**ev, "counterexample": ev["at"]})
+    return Verdict("undetermined", "the certified bounds do not decide the printed bound", ev)
+
+
+@kind("holder_order", required={"nearer", "farther"})
+def check_holder_order(claim: Claim, ctx: Context) -> Verdict:
+    """"Smoother nearer a point": the Hölder exponent at ``nearer`` is at least the one at ``farther``.
+    Refuted when the certified upper bound at ``nearer`` is below the certified lower bound at ``farther``."""
+    s = ctx.scheme(claim)
+    p1 = _point(s.ring, claim.fields["nearer"], claim.id + ".nearer")
+    p2 = _point(s.ring, claim.fields["farther"], claim.id + ".farther")
+    h1, h2 = ctx.holder(claim.scheme, p1), ctx.holder(claim.scheme, p2)
+    ev = {"nearer": {"at": {k: str(v) for k, v in p1.items()}, "holder": holder_evidence(h1)},
+          "farther": {"at": {k: str(v) for k, v in p2.items()}, "holder": holder_evidence(h2)}}
+    if h1.upper is not None and h2.lower is not None and h1.upper < h2.lower:
+        return Verdict("refuted", f"alpha(nearer) <= {h1.upper_float:.9f} < {h2.lower_float:.9f} <= alpha(farther): "
+                       "the farther point is strictly smoother", {**ev, "counterexample": ev["farther"]["at"]})
+    if h1.lower is not None and h2.upper is not None and h1.lower >= h2.upper:
+        return Verdict("confirmed", f"alpha(nearer) >= {h1.lower_float:.9f} >= {h2.upper_float:.9f} >= alpha(farther)", ev)
+    return Verdict("undetermined", "the certified intervals overlap", ev)
 
 
 # ------------------------------------------------------------------------------ reproduction for all p
