@@ -255,7 +255,7 @@ def test_checker_imports_only_the_standard_library():
     src = open(CHECK_PATH).read()
     mods = set(re.findall(r"^\s*(?:from|import)\s+([A-Za-z_][\w.]*)", src, re.M))
     assert mods <= {"__future__", "hashlib", "json", "os", "re", "sys", "fractions", "itertools", "math"}, mods
-    assert len(src.splitlines()) < 1050
+    assert len(src.splitlines()) < 1300
 
 
 def test_schema_rejects_what_the_checker_rejects():
@@ -908,6 +908,190 @@ def test_tamper_he_steps(data):
     h = he()
     steps = he_steps_for_tampering()
     step = data.draw(st.sampled_from(steps))
+    tamper_property(step, data.draw(mutations(step)))
+
+
+# ---- Hölder claims, the limit function on the lattice, refinement rules ----------------------------------------
+
+CHAIKIN = [F(1, 4), F(3, 4), F(3, 4), F(1, 4)]  # (1 + z)^3 / 4: the quadratic B-spline, tau = 3/2 (dual lattice)
+B2 = {-1: F(1, 8), F(-1, 2): F(1, 2), 0: F(3, 4), F(1, 2): F(1, 2), 1: F(1, 8)}  # its values on (1/2)Z
+KNOWN_ALPHA = {tuple(W.poly_json(DD4)): 2, tuple(W.poly_json(CUBIC_BSPLINE)): 3}
+
+
+def holder_steps():
+    sl_dd4, pu_dd4 = STEPS[13], STEPS[14]
+    sl_cub, pu_cub = STEPS[16], STEPS[17]
+    dlg = dlg_family()
+    return [
+        W.holder_claim_step(DD4, 2, "C^n", 1, [pu_dd4]),
+        W.holder_claim_step(DD4, 2, "C^n", 3, [sl_dd4, pu_dd4], expect="fails"),
+        W.holder_claim_step(DD4, 2, "alpha >=", 2, [pu_dd4]),
+        W.holder_claim_step(DD4, 2, "alpha >", 2, [sl_dd4], expect="fails"),
+        W.holder_claim_step(CUBIC_BSPLINE, 2, "alpha >", F(5, 2), [pu_cub]),
+        W.holder_claim_step(dlg, 2, "C^n", 1, [pu_dd4], point={"w": F(1, 16)}),  # the DLG member w = 1/16 is DD4
+        W.holder_claim_step(dlg, 2, "C^n", 3, [sl_dd4], point={"w": F(1, 16)}, expect="fails"),
+        W.holder_order_step(2, ">", (CUBIC_BSPLINE, None, [pu_cub]), (DD4, None, [sl_dd4])),
+        W.holder_order_step(2, ">=", (DD4, None, [sl_dd4]), (CUBIC_BSPLINE, None, [pu_cub]), expect="fails"),
+    ]
+
+
+def lattice_steps():
+    dlg = dlg_family()
+    return [
+        W.limit_values_step(DD4, 2, {0: 1}, shift=-3, interpolatory="primal"),
+        W.limit_values_step(dlg, 2, {0: 1}, shift=-3, interpolatory="primal"),
+        W.limit_values_step(CHAIKIN, 2, B2),
+        W.refinement_rules_step(DD4, 2, [(0, [(2, -1), (0, 0), (-2, 1)]), (1, [(-3, 2), (-1, 1), (1, 0), (3, -1)])],
+                                shift=-3),
+        W.refinement_rules_step(dlg, 2, [(1, [(-3, 2), (-1, 1), (1, 0), (3, -1)]), (0, [(2, -1), (0, 0), (-2, 1)])],
+                                shift=-3),
+    ]
+
+
+HOLDER = holder_steps()
+LATTICE = lattice_steps()
+
+
+@pytest.mark.parametrize("i", range(len(HOLDER) + len(LATTICE)))
+def test_holder_and_lattice_kinds_accept_correct_instances(i):
+    s = (HOLDER + LATTICE)[i]
+    c = cert(s)
+    validate(c)
+    assert C.check_certificate(c) == []
+    assert oracle(s)
+    if s.get("expect") == "fails":  # the same step claimed to hold is rejected, and conversely
+        assert not accepts(cert({k: v for k, v in s.items() if k != "expect"}, verdict="holds"))
+    elif s["kind"] in C.NEGATABLE:
+        assert not accepts(cert(s | {"expect": "fails"}))
+
+
+def test_holder_and_lattice_builders_refuse_false_statements():
+    sl, pu = STEPS[13], STEPS[14]
+    for bad in [lambda: W.holder_claim_step(DD4, 2, "C^n", 2, [sl, pu]),               # alpha = 2 decides nothing
+                lambda: W.holder_claim_step(DD4, 2, "C^n", 2, [sl, pu], expect="fails"),
+                lambda: W.holder_claim_step(DD4, 2, "C^n", 1, [sl]),                     # an upper bound proves no C^1
+                lambda: W.holder_claim_step(CUBIC_BSPLINE, 2, "C^n", 1, [pu]),           # another mask's bound
+                lambda: W.holder_order_step(2, ">", (DD4, None, [pu]), (DD4, None, [sl])),
+                lambda: W.limit_values_step(DD4, 2, {0: 1, F(1, 2): 0}, shift=-3),      # not on Z
+                lambda: W.limit_values_step(DD4, 2, {0: F(1, 2), 1: F(1, 2)}, shift=-3),
+                lambda: W.limit_values_step(CHAIKIN, 2, B2, interpolatory="dual"),
+                lambda: W.refinement_rules_step(DD4, 2, [(0, [(2, -1), (0, 0)]), (1, [(-3, 2), (-1, 1), (1, 0),
+                                                                                      (3, -1)])], shift=-3)]:
+        with pytest.raises(ValueError):
+            bad()
+
+
+def test_holder_claim_binds_the_statement():
+    # the refuting step (C^3 of DD4) turned into a claim about C^2, whose bounds decide nothing: rejected
+    s = copy.deepcopy(HOLDER[1])
+    s["bound"] = "2"
+    assert not accepts(cert(s))
+    # a bound that is not about the step's mask (the DLG member w = 1/10 instead of 1/16): rejected
+    s = copy.deepcopy(HOLDER[5])
+    s["point"]["w"] = "1/10"
+    assert not accepts(cert(s))
+    # a refuting bound smuggled into a confirmation, or a proving bound into a refutation: rejected
+    for i, extra in ((0, STEPS[13]), (1, STEPS[14])):
+        s = copy.deepcopy(HOLDER[i])
+        s["bounds"] = [extra]
+        assert not accepts(cert(s))
+    # nested bound steps carry no marks of their own
+    s = copy.deepcopy(HOLDER[0])
+    s["bounds"][0]["expect"] = "holds"
+    with pytest.raises(C.Malformed):
+        C.check_certificate(cert(s))
+
+
+def test_limit_values_agree_with_the_lattice_engine():
+    from subcert.analysis.limit import lattice_values
+
+    for path in ("dubuc-deslauriers-6point", "chaikin", "dubuc-deslauriers-ternary-4point",
+                 "dual-interpolatory-quaternary"):
+        s = load_scheme(os.path.join(ROOT, "proofs", "literature", path + ".toml"))
+        an = analyze(s, max_L=1, max_n=0)
+        lv = lattice_values(s, F(str(an.tau.constant_value())))
+        vals = {F(j, lv.T): F(str(v.constant_value())) for j, v in zip(lv.indices, lv.values) if not v.is_zero()}
+        mask = [c.constant_value() for c in s.mask()]
+        kind = an.interpolatory if an.interpolatory in ("primal", "dual") else None
+        step = W.limit_values_step(mask, s.arity, vals, shift=s.support()[0], interpolatory=kind)
+        assert accepts(cert(step)), path
+        bad = copy.deepcopy(step)
+        bad["values"][0][1] = W.num(F(bad["values"][0][1]) + F(1, 1000))
+        assert not accepts(cert(bad)), path
+
+
+def known_alpha(side):
+    a = numeric_mask(side)
+    if not a:
+        return None
+    a = [W.num(x) for x in W._lstrip0(W.coeffs(a))]
+    return KNOWN_ALPHA.get(tuple(a)), a
+
+
+def holder_truth(s) -> bool:
+    """The step's statement by the known exponents (DD4: 2, cubic B-spline: 3), its bounds by matrix_truth."""
+    sides = [s] if s["kind"] == "holder_claim" else [s.get("first"), s.get("second")]
+    alphas = []
+    for side in sides:
+        if not isinstance(side, dict) or not side.get("bounds"):
+            return False
+        got = known_alpha(side)
+        if got is None or got[0] is None:
+            return False
+        for b in side["bounds"]:
+            name = "alpha_upper" if b.get("kind") == "spectral_lower" else "alpha_lower"
+            if name not in b or b["m"] != s["m"] or [W.num(x) for x in W._lstrip0(fq(c) for c in b["mask"])] != got[1]:
+                return False
+            if not matrix_truth(b):
+                return False
+        alphas.append(got[0])
+    holds = s.get("expect", "holds") == "holds"
+    if s["kind"] == "holder_claim":
+        (a,), b, claim = alphas, fq(s["bound"]), s["claim"]
+        if claim == "C^n":
+            return a > b if holds else a < b
+        return (rel(a, claim[6:], b)) == holds
+    return rel(alphas[0], s["relation"], alphas[1]) == holds
+
+
+def lattice_truth(s) -> bool:
+    """By the writer's FLINT builders (independent of check.py)."""
+    try:
+        mask = family_of(s["family"]) if "family" in s else [fq(c) for c in s["mask"]]
+        if s["kind"] == "refinement_rules":
+            W.refinement_rules_step(mask, s["m"], [(r["residue"], [tuple(t) for t in r["terms"]]) for r in s["rules"]],
+                                    shift=s.get("shift", 0))
+            return True
+        if "family" in s:
+            E = terms_of(s["denominator"])
+            vals = {fq(x): (terms_of(p), E) for x, p in s["values"]}
+            rp = {v: fq(x) for v, x in s["rank_point"].items()}
+        else:
+            vals, rp = {fq(x): fq(p) for x, p in s["values"]}, None
+        ref = W.limit_values_step(mask, s["m"], vals, shift=s.get("shift", 0), rank_point=rp,
+                                  interpolatory=s.get("interpolatory"))
+        return fq(ref["tau"]) == fq(s["tau"])
+    except (ValueError, ZeroDivisionError, KeyError, TypeError):
+        return False
+
+
+for _k in ("holder_claim", "holder_order"):
+    FAMILY_ORACLES[_k] = holder_truth
+for _k in ("limit_values", "refinement_rules"):
+    FAMILY_ORACLES[_k] = lattice_truth
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.data())
+def test_tamper_holder_steps(data):
+    step = data.draw(st.sampled_from(HOLDER))
+    tamper_property(step, data.draw(mutations(step)))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.data())
+def test_tamper_lattice_steps(data):
+    step = data.draw(st.sampled_from(LATTICE))
     tamper_property(step, data.draw(mutations(step)))
 
 

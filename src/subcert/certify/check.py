@@ -25,7 +25,8 @@ SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "fact")
 VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails")
 RELATIONS = ("<", "<=", "=", ">=", ">")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
-NEGATABLE = ("norm", "value", "polynomial_identity", "family_value")  # the kinds that may expect "fails"
+# the kinds that may expect "fails"
+NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order")
 LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
 
 
@@ -42,7 +43,8 @@ class Fails(Exception):
 
 class Refuted(Fails):
     """The step's own relation is false while everything else it states holds (what expect = "fails" asks:
-    a norm's relation, a value's equality, an identity's equality). Raised only by the NEGATABLE kinds."""
+    a norm's relation, a value's equality, an identity's equality, a Hölder claim that its own proved bounds
+    contradict). Raised only by the NEGATABLE kinds."""
 
 
 # ---- reading the data (every accessor checks its type and raises Malformed) ------------------------------
@@ -849,6 +851,228 @@ def check_norms_upper(s, key):
     alpha_bound(s, key, m, k, rho, upper=False)
 
 
+# ---- statements about the Hölder exponent (negatable: they may be refuted by their own data) ---------------
+
+ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
+HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
+
+
+def lstrip0(a: list) -> list:
+    i = 0
+    while i < len(a) and a[i] == 0:
+        i += 1
+    return a[i:]
+
+
+def alpha_interval(s, key, m: int) -> tuple:
+    """(lo, hi): the bounds lo <= α <= hi (None: not bounded on that side) that the steps in ``s["bounds"]``
+    prove for the mask of ``s`` (its "mask", or its "family" at its "point"). Each bound is a spectral_lower
+    (with alpha_upper), polytope_upper or norms_upper (with alpha_lower) object, checked in full, whose mask
+    must be the same one up to leading zeros (a power of z does not change α)."""
+    a = lstrip0(mask_of(s, key))
+    lo = hi = None
+    for i, b in enumerate(lst(field(s, "bounds", key), f"{key}.bounds", 1)):
+        k = f"{key}.bounds[{i}]"
+        kind = b.get("kind") if isinstance(b, dict) else None
+        if kind not in ALPHA_STEPS:
+            raise Malformed(f"{k}.kind", f"expected one of {sorted(ALPHA_STEPS)}")
+        name = ALPHA_STEPS[kind]
+        v = num(field(b, name, k), f"{k}.{name}")
+        try:
+            STEPS[kind](b, k)
+        except Fails as exc:
+            raise Fails(f"bounds[{i}] ({kind}): {exc}") from None
+        if integer(b["m"], f"{k}.m", 2, 64) != m or lstrip0(upoly(b["mask"], f"{k}.mask")) != a:
+            raise Fails(f"bounds[{i}] is about another mask or arity than the step")
+        if name == "alpha_upper":
+            hi = v if hi is None else min(hi, v)
+        else:
+            lo = v if lo is None else max(lo, v)
+    return lo, hi
+
+
+def check_holder_claim(s, key):
+    keys(s, key, ("kind", "m", "claim", "bound", "bounds"), MASK + ("shift", "note"))
+    m, claim, b = integer(s["m"], f"{key}.m", 2, 64), s["claim"], num(s["bound"], f"{key}.bound")
+    if claim not in HOLDER_CLAIMS:
+        raise Malformed(f"{key}.claim", f"expected one of {HOLDER_CLAIMS}")
+    if claim == "C^n" and (b.denominator != 1 or b < 0):
+        raise Malformed(f"{key}.bound", "C^n needs an integer n >= 0")
+    lo, hi = alpha_interval(s, key, m)
+    # C^n: proved by α > n (Hölder exponent above n), refuted by α < n (C^n implies α >= n)
+    proved = lo is not None and (lo >= b if claim == "alpha >=" else lo > b)
+    refuted = hi is not None and (hi <= b if claim == "alpha >" else hi < b)
+    if proved and refuted:
+        raise Fails("the bounds contradict each other")
+    if refuted:
+        raise Refuted(f"alpha <= {hi}, so not {f'C^{b}' if claim == 'C^n' else f'{claim} {b}'}")
+    if not proved:
+        raise Fails(f"the certified bounds ({lo}, {hi}) of alpha decide nothing about the claim")
+
+
+def check_holder_order(s, key):
+    keys(s, key, ("kind", "m", "relation", "first", "second"), ("note",))
+    m, rel = integer(s["m"], f"{key}.m", 2, 64), s["relation"]
+    if rel not in (">", ">="):
+        raise Malformed(f"{key}.relation", "expected '>' or '>='")
+    sides = []
+    for name in ("first", "second"):
+        keys(s[name], f"{key}.{name}", ("bounds",), MASK + ("shift", "note"))
+        sides.append(alpha_interval(s[name], f"{key}.{name}", m))
+    (lo1, hi1), (lo2, hi2) = sides
+    proved = lo1 is not None and hi2 is not None and holds(lo1, rel, hi2)
+    refuted = hi1 is not None and lo2 is not None and (hi1 <= lo2 if rel == ">" else hi1 < lo2)
+    if proved and refuted:
+        raise Fails("the bounds contradict each other")
+    if refuted:
+        raise Refuted(f"alpha(first) <= {hi1}, {lo2} <= alpha(second): not alpha(first) {rel} alpha(second)")
+    if not proved:
+        raise Fails("the certified bounds decide nothing about the claim")
+
+
+# ---- the basic limit function on the lattice, and refinement rules ------------------------------------------
+
+def coefficient_polys(s, key) -> tuple:
+    """(number of variables, [N_0..N_s], D, vars) of a numeric "mask" (no variables) or a "family"."""
+    if "family" in s:
+        if "mask" in s:
+            raise Malformed(f"{key}.mask", "give either a mask or a family")
+        vs, nums, den = family(s["family"], f"{key}.family")
+        return len(vs), nums, den, vs
+    a = upoly(field(s, "mask", key), f"{key}.mask")
+    return 0, [{(): c} if c else {} for c in a], {(): Fraction(1)}, []
+
+
+def mp_scale(p: dict, c) -> dict:
+    return {e: c * x for e, x in p.items() if c * x}
+
+
+def rank(A) -> int:
+    A, r = [list(row) for row in A], 0
+    for c in range(len(A[0]) if A else 0):
+        piv = next((i for i in range(r, len(A)) if A[i][c]), None)
+        if piv is None:
+            continue
+        A[r], A[piv] = A[piv], A[r]
+        for i in range(r + 1, len(A)):
+            if A[i][c]:
+                f = A[i][c] / A[r][c]
+                A[i] = [x - f * y for x, y in zip(A[i], A[r])]
+        r += 1
+    return r
+
+
+def check_limit_values(s, key):
+    keys(s, key, ("kind", "m", "tau", "values"),
+         ("mask", "family", "shift", "denominator", "rank_point", "interpolatory", "note"))
+    m, tau = integer(s["m"], f"{key}.m", 2, 64), num(s["tau"], f"{key}.tau")
+    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
+    nv, N, D, vs = coefficient_polys(s, key)
+    if not N[0] or not N[-1]:
+        raise Fails("the first and the last coefficient must not vanish (identically)")
+    top: dict = {}
+    for i, p in enumerate(N):
+        top = mp_add(top, p, i + shift)
+    if mp_add(top, D, -m * tau):
+        raise Fails(f"tau = a'(1)/m is not {tau}")
+    T, first, last = tau.denominator, shift, shift + len(N) - 1
+    if T > 64:
+        raise Malformed(f"{key}.tau", "a denominator above 64")
+    lo, hi = (first - tau) * T / (m - 1), (last - tau) * T / (m - 1)
+    window = [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]  # φ(j/T) ≠ 0 only there
+    if "denominator" in s and not nv:
+        raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
+    E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
+    if not E:
+        raise Fails("the common denominator of the values is identically zero")
+    P: dict = {}
+    for i, item in enumerate(lst(s["values"], f"{key}.values", 1)):
+        k = f"{key}.values[{i}]"
+        if not isinstance(item, list) or len(item) != 2:
+            raise Malformed(k, "expected [x, numerator]")
+        x = num(item[0], f"{k}[0]")
+        j = x * T
+        if j.denominator != 1 or j not in window:
+            raise Fails(f"values[{i}]: {x} is not a point of (1/{T})Z strictly inside the support")
+        if int(j) in P:
+            raise Malformed(f"{k}[0]", "a point given twice")
+        P[int(j)] = mpoly(item[1], f"{k}[1]", nv) if nv else {(): num(item[1], f"{k}[1]")}
+        P[int(j)] = {e: c for e, c in P[int(j)].items() if c}
+    at = lambda j: P.get(j, {})  # noqa: E731
+    tT = int(tau * T)
+    for j in window:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
+        rhs: dict = {}
+        for idx, Nk in enumerate(N):
+            if Nk and at(m * j + tT - (first + idx) * T):
+                rhs = mp_add(rhs, mp_mul(Nk, at(m * j + tT - (first + idx) * T)))
+        if mp_add(mp_mul(at(j), D), rhs, -1):
+            raise Fails(f"the refinement equation fails at x = {Fraction(j, T)}")
+    for r in range(T):  # partition of unity: Σ_n v((r + nT)/T) = 1
+        tot: dict = {}
+        for j in window:
+            if j % T == r:
+                tot = mp_add(tot, at(j))
+        if mp_add(tot, E, -1):
+            raise Fails(f"the values at x = {Fraction(r, T)} + Z do not sum to 1")
+    pt = []
+    if nv:
+        rp = field(s, "rank_point", key)
+        keys(rp, f"{key}.rank_point", tuple(vs))
+        pt = [num(rp[v], f"{key}.rank_point.{v}") for v in vs]
+    elif "rank_point" in s:
+        raise Malformed(f"{key}.rank_point", "only a family has a rank point")
+    d, e = mp_eval(D, pt), mp_eval(E, pt)
+    if not d or not e:
+        raise Fails("a denominator vanishes at the rank point")
+    a = [mp_eval(p, pt) / d for p in N]
+    pos = {j: c for c, j in enumerate(window)}
+    M = [[-Fraction(int(r == c)) for c in range(len(window))] for r in range(len(window))]
+    for r, j in enumerate(window):
+        for idx, c in enumerate(a):
+            i = m * j + tT - (first + idx) * T
+            if i in pos:
+                M[r][pos[i]] += c
+    if rank(M) != len(window) - 1:
+        raise Fails("the eigenvalue 1 of the lattice matrix is not simple (geometrically) at the rank point")
+    kind = s.get("interpolatory")
+    if kind is not None:
+        if kind not in ("primal", "dual"):
+            raise Malformed(f"{key}.interpolatory", "expected primal or dual")
+        if (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
+            raise Fails(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
+        if 0 not in pos:
+            raise Fails("0 is not inside the support")
+        for j in window:
+            if j % T == 0 and mp_add(at(j), E if j == 0 else {}, -1):
+                raise Fails(f"phi({j // T}) is not {int(j == 0)}")
+
+
+def check_refinement_rules(s, key):
+    keys(s, key, ("kind", "m", "rules"), ("mask", "family", "shift", "note"))
+    m = integer(s["m"], f"{key}.m", 2, 64)
+    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
+    _, N, _, _ = coefficient_polys(s, key)
+    if not N[0] or not N[-1]:
+        raise Fails("the first and the last coefficient must not vanish (identically)")
+    residues, used = [], []
+    for i, rule in enumerate(lst(s["rules"], f"{key}.rules", 1)):
+        k = f"{key}.rules[{i}]"
+        keys(rule, k, ("residue", "terms"))
+        r = integer(rule["residue"], f"{k}.residue", 0, m - 1)
+        residues.append(r)
+        for t, term in enumerate(lst(rule["terms"], f"{k}.terms")):
+            if not isinstance(term, list) or len(term) != 2:
+                raise Malformed(f"{k}.terms[{t}]", "expected [index, offset]")
+            idx, off = (integer(x, f"{k}.terms[{t}][{c}]", -LIMIT, LIMIT) for c, x in enumerate(term))
+            if idx != r - m * off:
+                raise Fails(f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), the convention puts a_{r - m * off}")
+            used.append(idx)
+    if sorted(residues) != list(range(m)):
+        raise Fails(f"the rules do not cover each residue 0..{m - 1} once")
+    if sorted(used) != list(range(shift, shift + len(N))):
+        raise Fails(f"the rules do not use each index {shift}..{shift + len(N) - 1} exactly once")
+
+
 STEPS = {
     "divides": check_divides, "not_divides": check_not_divides, "value": check_value, "norm": check_norm,
     "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
@@ -856,6 +1080,8 @@ STEPS = {
     "polytope_upper": check_polytope_upper, "norms_upper": check_norms_upper,
     "family_divides": check_family_divides, "family_value": check_family_value,
     "reparametrisation": check_reparametrisation, "wedge": check_wedge,
+    "holder_claim": check_holder_claim, "holder_order": check_holder_order,
+    "limit_values": check_limit_values, "refinement_rules": check_refinement_rules,
 }
 
 

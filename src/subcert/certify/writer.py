@@ -29,7 +29,7 @@ import flint
 from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly, fmpz_poly
 
 FORMAT = "subcert-certificate/1"
-NEGATABLE = ("norm", "value", "polynomial_identity", "family_value")
+NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order")
 
 
 # ---- exact data to JSON ----------------------------------------------------------------------------------
@@ -651,6 +651,190 @@ def norms_upper_step(mask, m: int, k: int, size: int, offset: int, length: int, 
     step.update({"length": length, "value": num(value), "rho": num(rho)})
     if alpha_lower is not None:
         step["alpha_lower"] = num(alpha_lower)
+    return step
+
+
+# ---- Hölder claims and comparisons ----------------------------------------------------------------------------
+
+ALPHA_FIELD = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
+
+
+def _lstrip0(a) -> list[fmpq]:
+    a = list(a)
+    while a and a[0] == 0:
+        a.pop(0)
+    return a
+
+
+def _alpha_interval(mask, point, m: int, bounds: Sequence[dict]) -> tuple[dict, fmpq | None, fmpq | None]:
+    """(the mask fields, lo, hi): lo <= α <= hi from built bound steps (spectral_lower with alpha_upper,
+    polytope_upper / norms_upper with alpha_lower) about this mask (up to leading zeros)."""
+    a, fields = _mask_fields(mask, point)
+    if not bounds:
+        raise ValueError("a Hölder statement needs at least one bound step")
+    lo = hi = None
+    for b in bounds:
+        name = ALPHA_FIELD.get(b.get("kind"))
+        if name is None or name not in b:
+            raise ValueError(f"a bound step must be spectral_lower with alpha_upper or polytope_upper/norms_upper "
+                             f"with alpha_lower, not {b.get('kind')}")
+        if b["m"] != m or _lstrip0(q(x) for x in b["mask"]) != _lstrip0(coeffs(a)):
+            raise ValueError("a bound step is about another mask or arity")
+        v = q(b[name])
+        if name == "alpha_upper":
+            hi = v if hi is None else min(hi, v)
+        else:
+            lo = v if lo is None else max(lo, v)
+    return fields, lo, hi
+
+
+def holder_claim_step(mask, m: int, claim: str, bound, bounds: Sequence[dict], *, expect: str = "holds",
+                      point=None) -> dict:
+    """The claim on α = k − 1 − log_m ρ of ``mask`` (a Family with ``point`` allowed): "C^n" (bound n; proved by
+    α > n, refuted by α < n), "alpha >" or "alpha >=" ``bound``, decided by the given bound steps (their
+    alpha_lower proves it; with expect="fails", their alpha_upper refutes it). ValueError if they do not."""
+    _expect(expect)
+    if claim not in ("C^n", "alpha >", "alpha >="):
+        raise ValueError(f"unknown Hölder claim {claim!r}")
+    b = q(bound)
+    if claim == "C^n" and (b.q != 1 or b < 0):
+        raise ValueError("C^n needs an integer n >= 0")
+    fields, lo, hi = _alpha_interval(mask, point, m, bounds)
+    proved = lo is not None and (lo >= b if claim == "alpha >=" else lo > b)
+    refuted = hi is not None and (hi <= b if claim == "alpha >" else hi < b)
+    if (proved, refuted) != ((True, False) if expect == "holds" else (False, True)):
+        raise ValueError(f"the bounds {lo} <= alpha <= {hi} do not {'prove' if expect == 'holds' else 'refute'} "
+                         f"{claim} {b}")
+    step = {"kind": "holder_claim", "m": m, "claim": claim, "bound": num(b), **fields, "bounds": list(bounds)}
+    return step if expect == "holds" else {**step, "expect": "fails"}
+
+
+def holder_order_step(m: int, relation: str, first, second, *, expect: str = "holds") -> dict:
+    """α(first) ``relation`` α(second) (relation ">" or ">="), each side (mask, point, bound steps): proved by
+    lo(first) relation hi(second); with expect="fails" refuted by hi(first) < lo(second) (<= for ">")."""
+    _expect(expect)
+    if relation not in (">", ">="):
+        raise ValueError("relation must be '>' or '>='")
+    (f1, lo1, hi1), (f2, lo2, hi2) = (_alpha_interval(mk, pt, m, bs) for mk, pt, bs in (first, second))
+    proved = lo1 is not None and hi2 is not None and _REL[relation](lo1, hi2)
+    refuted = hi1 is not None and lo2 is not None and (hi1 <= lo2 if relation == ">" else hi1 < lo2)
+    if (proved, refuted) != ((True, False) if expect == "holds" else (False, True)):
+        raise ValueError(f"the bounds do not {'prove' if expect == 'holds' else 'refute'} the order")
+    step = {"kind": "holder_order", "m": m, "relation": relation, "first": {**f1, "bounds": list(first[2])},
+            "second": {**f2, "bounds": list(second[2])}}
+    return step if expect == "holds" else {**step, "expect": "fails"}
+
+
+# ---- the basic limit function on the lattice (1/T)Z, and refinement rules ---------------------------------------
+
+def _coefficient_polys(mask):
+    """(ctx or None, [N_i], D): a Family's numerators and denominator, or a numeric mask's coefficients."""
+    if isinstance(mask, Family):
+        return mask.ctx, list(mask.numerators), mask.denominator
+    return None, coeffs(mask), fmpq(1)
+
+
+def _lattice(m: int, tau: fmpq, first: int, last: int) -> tuple[int, list[int]]:
+    T = int(tau.q)
+    lo, hi = (first - tau) * T / (m - 1), (last - tau) * T / (m - 1)
+    return T, [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]
+
+
+def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_point=None,
+                      interpolatory: str | None = None) -> dict:
+    """v(x) = ``values[x]`` (0 where not given) at the points x of (1/T)Z strictly inside the support of φ
+    satisfies the refinement equation v(x) = Σ_k a_k v(m x − k + τ), the partition of unity and (if given)
+    v(n) = δ_(n,0) with τ ∈ Z ("primal") or Z + 1/2 ("dual"); the eigenvalue 1 of the lattice matrix has
+    geometric multiplicity 1 at ``rank_point`` (a family; default: a small point found here). ``mask`` is a
+    numeric mask (values rationals) or a Family (values rational functions: (num, den), .num/.den objects or
+    polynomials); the first coefficient is that of z^shift. ValueError when any of it is false."""
+    ctx, N, D = _coefficient_polys(mask)
+    if N[0] == 0 or N[-1] == 0:
+        raise ValueError("the end coefficients must not vanish")
+    top = sum((c * (i + shift) for i, c in enumerate(N)), N[0] * 0)
+    if ctx is None:
+        tau = top / m
+    else:
+        tau = fmpq(0) if top == 0 else q(top.leading_coefficient()) / (m * q(D.leading_coefficient()))
+        if top != D * (m * tau):
+            raise ValueError("tau depends on the parameters")
+    T, window = _lattice(m, tau, shift, shift + len(N) - 1)
+    tT = int(tau * T)
+    if any((q(x) * T).q != 1 or int(q(x) * T) not in window for x in values):
+        raise ValueError("a value is not at a point of (1/T)Z strictly inside the support")
+    if ctx is None:
+        P = {int(q(x) * T): q(v) for x, v in values.items()}
+        E = fmpq(1)
+    else:
+        rats = {int(q(x) * T): _ratfunc(v, mask.vars, ctx) for x, v in values.items()}
+        E = ctx.constant(1)
+        for n_, d_ in rats.values():
+            E = E * d_ / E.gcd(d_)
+        E = E / E.leading_coefficient()
+        P = {j: n_ * (E / d_) for j, (n_, d_) in rats.items()}
+    zero = N[0] * 0
+    at = lambda j: P.get(j, zero)  # noqa: E731
+    for j in window:
+        rhs = sum((c * at(m * j + tT - (shift + i) * T) for i, c in enumerate(N)), zero)
+        if at(j) * D != rhs:
+            raise ValueError(f"the refinement equation fails at x = {fmpq(j, T)}")
+    for r in range(T):
+        if sum((at(j) for j in window if j % T == r), zero) != E:
+            raise ValueError(f"the values at {fmpq(r, T)} + Z do not sum to 1")
+    pts = [rank_point] if rank_point is not None or ctx is None else \
+        [{v: fmpq(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(mask.vars)} for i in range(8)]
+    for pt in pts:
+        x = [q(pt[v]) for v in mask.vars] if ctx is not None else []
+        d, e = (_mp_eval(D, x), _mp_eval(E, x)) if ctx is not None else (fmpq(1), fmpq(1))
+        if d == 0 or e == 0:
+            continue
+        a = [(_mp_eval(c, x) if ctx is not None else c) / d for c in N]
+        pos = {j: c for c, j in enumerate(window)}
+        M = [[fmpq(-int(r == c)) for c in range(len(window))] for r in range(len(window))]
+        for r, j in enumerate(window):
+            for i, c in enumerate(a):
+                if m * j + tT - (shift + i) * T in pos:
+                    M[r][pos[m * j + tT - (shift + i) * T]] += c
+        if fmpq_mat(M).rank() == len(window) - 1:
+            rank_point = pt
+            break
+    else:
+        raise ValueError("the eigenvalue 1 is not simple at the rank point(s)")
+    if interpolatory is not None:
+        if interpolatory not in ("primal", "dual") or ((tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q != 1):
+            raise ValueError(f"tau = {tau} does not fit {interpolatory!r}")
+        if any(at(j) != (E if j == 0 else zero) for j in window if j % T == 0) or 0 not in window:
+            raise ValueError("phi(n) is not delta(n, 0)")
+    jvals = lambda p: mpoly_json(p) if ctx is not None else num(p)  # noqa: E731
+    step = {"kind": "limit_values", "m": m, "shift": shift, "tau": num(tau),
+            "values": [[num(fmpq(j, T)), jvals(P[j])] for j in sorted(P) if P[j] != 0]}
+    if ctx is not None:
+        step.update(family=mask.json(), denominator=mpoly_json(E),
+                    rank_point={v: num(rank_point[v]) for v in mask.vars})
+    else:
+        step["mask"] = [num(c) for c in N]
+    if interpolatory is not None:
+        step["interpolatory"] = interpolatory
+    return step
+
+
+def refinement_rules_step(mask, m: int, rules: Sequence, shift: int = 0) -> dict:
+    """The printed rules p^(k+1)_(m i + r) = Σ_(idx, off) a_idx p^k_(i + off) (``rules``: [(r, [(idx, off), ...])])
+    are the convention's p^(k+1)_i = Σ_j a_(i − m j) p^k_j: idx = r − m·off, each residue once, each index of
+    the mask (a_shift..a_(shift+s), ends nonzero) exactly once. ValueError otherwise."""
+    ctx, N, _ = _coefficient_polys(mask)
+    if N[0] == 0 or N[-1] == 0:
+        raise ValueError("the end coefficients must not vanish")
+    used = [idx for r, terms in rules for idx, off in terms if idx == r - m * off]
+    if sorted(r for r, _ in rules) != list(range(m)) or len(used) != sum(len(t) for _, t in rules) \
+            or sorted(used) != list(range(shift, shift + len(N))):
+        raise ValueError("the rules are not the convention's rules for this mask")
+    step = {"kind": "refinement_rules", "m": m, "shift": shift,
+            "rules": [{"residue": int(r), "terms": [[int(i), int(o)] for i, o in terms]} for r, terms in rules]}
+    if ctx is not None:
+        step["family"] = mask.json()
+    else:
+        step["mask"] = [num(c) for c in N]
     return step
 
 

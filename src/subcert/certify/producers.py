@@ -1,0 +1,1141 @@
+"""Producers: the results subcert computes, turned into re-checkable certificates.
+
+Each producer takes one computed result (an :class:`~subcert.analysis.analyze.Analysis`, a
+:class:`~subcert.analysis.regularity.HolderResult`, a :class:`~subcert.analysis.region1d.Region1D`, or a verdict
+of ``subcert audit``) and returns a certificate (``writer.certificate(...)``) whose ``subject.statement`` says what
+the result says and whose steps are exactly the data that re-check it -- or a falsy :class:`NoCertificate` with a
+short reason when that result has no checkable form yet. The steps are built by ``writer``'s builders, which
+recompute every statement with FLINT and refuse false ones; so a producer never returns a certificate that the
+independent checker (``check.py``) rejects (the test suite re-checks every one).
+
+Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
+- ``analysis_certificate``: the exact multiplicity of σ_m (numeric: divides / not_divides; family: identical
+  divisibility and non-divisibility at one rational point, hence generically), a(1), the sum rules, τ, the
+  values a^(j)(1) of the reproduction conditions, and (numeric schemes) every norm ‖(1/m S_n)^L‖∞ the analysis
+  computed whose check is cheap, each compared with 1.
+- ``regularity_certificate``: the bounds on ρ (hence on α = k − 1 − log_m ρ) that the engine's certificate
+  states, where check.py has a step for them (real spectral brackets, invariant polytopes, norms of products).
+- ``region_certificate``: the norm criterion on every bounded interval of an exact one-parameter region whose
+  ends are of degree <= 2 (the criterion *holds* there; maximality of the region is not certified).
+- ``claim_certificate`` / ``audit_certificates``: the audit verdicts listed in :data:`CERTIFIED_KINDS` (regularity
+  and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
+  as limit_values, valid wherever the scheme converges and, for a family, generically; rules as
+  refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Iterable, Mapping
+
+from flint import fmpq, fmpq_poly
+
+from . import writer as W
+
+__all__ = [
+    "NoCertificate",
+    "analysis_certificate",
+    "regularity_certificate",
+    "region_certificate",
+    "claim_certificate",
+    "audit_certificates",
+    "repo_root",
+    "CHECK_BUDGET_OPS",
+    "CERTIFIED_KINDS",
+]
+
+# The standard-library checker does about 5·10^5 exact Fraction products per second on one core of the test
+# machine (measured: the six-ary family of proofs/he2025 at L = 3, 216 residue classes, ~1.4·10^5 products in
+# 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of analysis certificates.
+CHECK_BUDGET_OPS = 450_000
+
+CERTIFIED_KINDS = ("region", "example_interval", "point_in_regions", "value", "derivatives", "divides",
+                   "reproduction_rule", "regularity", "holder_order", "interpolatory", "rules", "prescribed_values")
+
+
+@dataclass(frozen=True)
+class NoCertificate:
+    """No certificate for this result: ``reason`` says why. Falsy, so ``if cert:`` tests for a certificate."""
+
+    reason: str
+
+    def __bool__(self) -> bool:
+        return False
+
+    def __str__(self) -> str:
+        return self.reason
+
+
+# ---- provenance --------------------------------------------------------------------------------------------
+
+def repo_root(path: str) -> str:
+    """The nearest ancestor folder of ``path`` holding pyproject.toml or .git (else the file's folder): input
+    paths are recorded relative to it, so certificates are byte-identical wherever the repository is cloned."""
+    start = os.path.dirname(os.path.abspath(path))
+    d = start
+    while True:
+        if os.path.exists(os.path.join(d, "pyproject.toml")) or os.path.exists(os.path.join(d, ".git")):
+            return d
+        parent = os.path.dirname(d)
+        if parent == d:
+            return start
+        d = parent
+
+
+def _inputs(paths: Iterable[str | None]) -> list[dict]:
+    seen: list[str] = []
+    for p in paths:
+        if p and os.path.isfile(p):
+            p = os.path.normpath(os.path.abspath(p))
+            if p not in seen:
+                seen.append(p)
+    if not seen:
+        return []
+    return W.inputs(seen, repo_root(seen[0]))
+
+
+# ---- small exact helpers -----------------------------------------------------------------------------------
+
+def _F(x) -> Fraction:
+    if isinstance(x, Fraction):
+        return x
+    if isinstance(x, int):
+        return Fraction(x)
+    if isinstance(x, str):
+        return Fraction(x)
+    v = W.q(x)
+    return Fraction(int(v.p), int(v.q))
+
+
+def _numeric_mask(scheme) -> tuple[list[fmpq], int]:
+    """(a_first..a_last as fmpq, first) of a scheme without parameters."""
+    return [c.constant_value() for c in scheme.mask()], scheme.support()[0]
+
+
+def _falling(tau: Fraction, k: int) -> Fraction:
+    out = Fraction(1)
+    for l in range(k):
+        out *= tau - l
+    return out
+
+
+def _norm_ops(mask_len: int, m: int, n: int, L: int) -> int:
+    """The number of exact products the checker's norm recomputation does (its schoolbook products)."""
+    s = max(mask_len - 1 - n * (m - 1), 0)  # degree of a^(n)
+    ops, clen = 0, 1
+    for l in range(L):
+        up = s * m**l + 1
+        ops += clen * up
+        clen += up - 1
+    return ops
+
+
+def _fmt(x) -> str:
+    return str(_F(x)) if not hasattr(x, "num") else str(x)
+
+
+def _rel(v) -> str:
+    return "<" if v < 1 else ">="
+
+
+# ---- 1. `subcert analyze` ----------------------------------------------------------------------------------
+
+def analysis_certificate(scheme, analysis, path: str | None = None) -> dict | NoCertificate:
+    """The certificate of ``analyze(scheme)`` (subject kind "analysis", verdict "holds").
+
+    Numeric scheme: divides σ_m^k and not_divides σ_m^(k+1) (k = analysis.sigma_multiplicity), a(1), the sum
+    rules, τ and a^(j)(1) for the reproduction conditions (value steps with the scheme's shift), and each norm
+    ‖(1/m S_n)^L‖∞ of ``analysis.norms`` with relation "<" 1 or ">=" 1, except those whose check would cost the
+    checker more than about a second (:data:`CHECK_BUDGET_OPS`; the statement lists them).
+    Family: family_divides σ_m^k, not_divides σ_m^(k+1) at one rational point (so not identically), and the
+    family values a(1), τ, the sum rules and a^(j)(1) as identities; norms of families are not certified.
+    ``path`` is the scheme file (recorded with its SHA-256; default ``scheme.path``)."""
+    path = path or getattr(scheme, "path", None)
+    m, k = scheme.arity, analysis.sigma_multiplicity
+    name = scheme.name or "the scheme"
+    steps: list[dict] = []
+    said: list[str] = []
+    if not scheme.is_parametric:
+        mask, shift = _numeric_mask(scheme)
+        if k >= 1:
+            steps.append(W.divides_step(mask, m, k))
+        steps.append(W.not_divides_step(mask, m, k + 1))
+        said.append(f"sigma_{m}^{k} || a(z) exactly (generation degree {k - 1})")
+        a1 = analysis.a_at_1.constant_value()
+        steps.append(W.value_step("mask_at_one", mask, m, shift=shift, value=a1))
+        sums = [c.constant_value() for c in analysis.subsymbol_sums]
+        steps.append(W.value_step("sum_rule", mask, m, shift=shift, value=sums))
+        tau = analysis.tau.constant_value()
+        steps.append(W.value_step("tau", mask, m, shift=shift, value=tau))
+        said.append(f"a(1) = {_fmt(a1)}, sub-symbol sums [{', '.join(_fmt(c) for c in sums)}] (sum rules "
+                    f"{'hold' if analysis.sum_rules else 'fail'}), tau = {_fmt(tau)}")
+        ders = []
+        for j, lhs, _rhs in analysis.reproduction_conditions:
+            v = lhs.constant_value() * m
+            steps.append(W.value_step("derivative_at_one", mask, m, k=j, shift=shift, value=v))
+            ders.append(f"a^({j})(1) = {_fmt(v)}")
+        if ders:
+            said.append("; ".join(ders) + f" (with the multiplicity: reproduction degree "
+                        f"{analysis.reproduction_degree}, Conti-Hormann)")
+        norms, skipped = [], []
+        for f in analysis.norms:
+            if _norm_ops(len(mask), m, f.n, f.L) > CHECK_BUDGET_OPS:
+                skipped.append(f"(n, L) = ({f.n}, {f.L})")
+                continue
+            v = f.value()
+            steps.append(W.norm_step(mask, m, f.n, f.L, _rel(v), 1))
+            norms.append(f"||(1/{m} S_{f.n})^{f.L}||_inf = {_fmt(v)} {_rel(v)} 1")
+        if norms:
+            said.append("; ".join(norms))
+        if analysis.continuity_witness:
+            n_, L_ = analysis.continuity_witness
+            said.append(f"so C^{n_ - 1} by Dyn's criterion (n = {n_}, L = {L_})")
+        if skipped:
+            said.append("not certified (the check would take the checker over ~1 s): the norms at "
+                        + ", ".join(skipped))
+    else:
+        fam, shift = W.family_from_laurent(scheme.symbol)
+        if k >= 1:
+            steps.append(W.family_divides_step(fam, m, k))
+        pt = _non_dividing_point(fam, m, k + 1)
+        if pt is not None:
+            steps.append({**W.not_divides_step(fam, m, k + 1, point=pt),
+                          "note": f"sigma_{m}^{k + 1} does not divide a(z) at this point, so not identically"})
+            said.append(f"sigma_{m}^{k} divides a(z) identically and sigma_{m}^{k + 1} does not (generation degree "
+                        f"{k - 1}, generically)")
+        else:
+            said.append(f"sigma_{m}^{k} divides a(z) identically")
+        steps.append(W.family_value_step("mask_at_one", fam, m, analysis.a_at_1, shift=shift))
+        for r, c in enumerate(analysis.subsymbol_sums):
+            steps.append(W.family_value_step("sum_rule", fam, m, c, residue=r, shift=shift))
+        steps.append(W.family_value_step("tau", fam, m, analysis.tau, shift=shift))
+        said.append(f"identically in {', '.join(scheme.params)}: a(1) = {analysis.a_at_1}, the sub-symbol sums "
+                    f"(sum rules {'hold' if analysis.sum_rules else 'fail'}), tau = {analysis.tau}")
+        ders = []
+        for j, lhs, _rhs in analysis.reproduction_conditions:
+            v = lhs * m
+            steps.append(W.family_value_step("derivative_at_one", fam, m, v, k=j, shift=shift))
+            ders.append(f"a^({j})(1) = {v}")
+        if ders:
+            said.append("; ".join(ders) + f" (reproduction degree {analysis.reproduction_degree} generically)")
+        said.append("norms of the family are not certified")
+    statement = f"{name} ({m}-ary): " + "; ".join(said)
+    return W.certificate(W.subject("analysis", name, statement, "holds"), _inputs([path]), steps)
+
+
+def _non_dividing_point(fam: W.Family, m: int, n: int) -> dict | None:
+    """A small rational point where the family is defined and σ_m^n does not divide its mask."""
+    vals = [Fraction(1, 3), Fraction(-2, 7), Fraction(5, 11), Fraction(3, 2), Fraction(-7, 5), Fraction(2, 13)]
+    for i in range(len(vals)):
+        pt = {v: vals[(i + j) % len(vals)] + j for j, v in enumerate(fam.vars)}
+        try:
+            a = fam.at(pt)
+        except ValueError:
+            continue
+        p = fmpq_poly(a)
+        if p != 0 and divmod(p, fmpq_poly([1] * m) ** n)[1] != 0:
+            return pt
+    return None
+
+
+# ---- 2. Hölder regularity ------------------------------------------------------------------------------------
+
+def regularity_certificate(scheme, result, path: str | None = None) -> dict | NoCertificate:
+    """The certificate of ``holder_exponent(scheme)`` (subject kind "regularity", verdict "holds").
+
+    Conventions are the engine's (regularity.py): the mask from its first nonzero coefficient, d = m^(k−1)
+    a/σ_m^k, N = max(1, ceil(s/(m − 1))), (T_e)_ij = d_(m i − j + e): so the steps use size N and offset 0, and the
+    producer checks that the writer's matrices equal the engine's. Lower bound of ρ (→ α ≤ upper):
+    spectral_lower for a "real" bracket (a bracket [λ, λ] on a rational eigenvalue is widened to a one-sided one);
+    the engine's "complex" (second compound) and "arb" lower bounds have no checker step: omitted, and the
+    statement says that only the lower bound of α is certified. Upper bound of ρ (→ α ≥ lower): polytope_upper
+    from the engine's vertices and (dense) combinations, or norms_upper (max row sums of all products of one
+    length; if the engine's ρ bound came from column sums and does not hold for rows, a ρ bound and α bound are
+    recomputed from the row sums and the statement gives those). Non-convergent schemes: not_divides σ_m or the
+    value a(1) ≠ m."""
+    path = path or getattr(scheme, "path", None)
+    name = getattr(scheme, "name", None) or result.label or "the scheme"
+    cert = result.certificate
+    m, k = cert["m"], cert["k"]
+    mask = [_F(c) for c in cert["mask"]]
+    if not result.convergent:
+        if k == 0:
+            step = W.not_divides_step(mask, m, 1)
+            why = f"sigma_{m} does not divide a(z): no sum rules"
+        else:
+            step = W.value_step("mask_at_one", mask, m, value=sum(mask))
+            why = f"a(1) = {sum(mask)} != {m}"
+        return W.certificate(W.subject("regularity", name, f"{name}: {why}, so the scheme does not converge "
+                                       "(no Hölder exponent)", "holds"), _inputs([path]), [step])
+    hs = _holder_steps(result)
+    if not hs.steps:
+        return NoCertificate("neither bound of the engine's certificate has a checker step")
+    statement = f"{name} ({m}-ary, sigma_{m}^{k} || a): " + hs.summary()
+    return W.certificate(W.subject("regularity", name, statement, "holds"), _inputs([path]), hs.steps)
+
+
+@dataclass
+class _HolderSteps:
+    m: int
+    k: int
+    steps: list
+    said: list
+    alpha_lower: Fraction | None = None  # proved α ≥ this (None: not certified)
+    alpha_upper: Fraction | None = None  # proved α ≤ this
+    exact: str | None = None
+
+    def summary(self) -> str:
+        head = f"alpha = {self.k} - 1 - log_{self.m} rho(T_0..T_{self.m - 1}) "
+        if self.alpha_lower is not None and self.alpha_upper is not None:
+            head += f"satisfies {self.alpha_lower} <= alpha <= {self.alpha_upper}"
+        elif self.alpha_lower is not None:
+            head += f"satisfies alpha >= {self.alpha_lower}"
+        elif self.alpha_upper is not None:
+            head += f"satisfies alpha <= {self.alpha_upper}"
+        if self.exact:
+            head += f"; the two rho bounds coincide, so alpha = {self.exact} exactly"
+        return head + " (" + "; ".join(self.said) + ")"
+
+
+def _holder_steps(result, lower_side: bool = True, upper_side: bool = True) -> _HolderSteps:
+    """The checker steps of a convergent HolderResult: ``upper_side`` the ρ upper bound (α ≥ lower),
+    ``lower_side`` the ρ lower bound (α ≤ upper)."""
+    cert = result.certificate
+    m, k = cert["m"], cert["k"]
+    mask = [_F(c) for c in cert["mask"]]
+    N = cert["index_range"]["N"]
+    T = W.transition_matrices(mask, m, k, N, 0)
+    if [[[W.num(x) for x in row] for row in Te] for Te in T] != cert["matrices"]:
+        raise ValueError("the engine's transition matrices differ from the certificate convention")
+    out = _HolderSteps(m, k, [], [])
+    lower = cert.get("lower")
+    if not lower_side:
+        pass
+    elif lower and lower.get("kind") == "real" and result.upper is not None:
+        x0, x1 = (_F(x) for x in lower["bracket"])
+        if x0 == x1:  # a rational eigenvalue: chi(x0) = 0
+            x0, x1 = (x0, x0 + 1) if x0 > 0 else (x0 - 1, x0)
+        au = _outward(result.upper, True)
+        out.steps.append(W.spectral_lower_step(mask, m, k, N, 0, lower["product"], _F(lower["rho"]), (x0, x1),
+                                               alpha_upper=au))
+        out.alpha_upper = au
+        out.said.append(f"rho >= {lower['rho']} from an eigenvalue of the product {lower['product']}, so alpha <= "
+                        f"{au}" + (f" (the engine's {result.upper} rounded up for the checker)" if au != result.upper
+                                   else ""))
+    elif lower:
+        out.said.append(f"the engine's lower bound of rho (kind {lower.get('kind')!r}) has no checker step, so only "
+                        "the lower bound of alpha is certified")
+    else:
+        out.said.append("no lower bound of rho was found, so only the lower bound of alpha is certified")
+    upper = cert.get("upper") if upper_side else None
+    if upper and upper.get("kind") == "polytope":
+        K = len(upper["vertices"])
+        dense = [[[Fraction(0)] * K for _ in range(K)] for _ in range(m)]
+        for e, j, cs in upper["combinations"]:
+            for t, c in cs:
+                dense[e][j][t] = _F(c)
+        rho = _F(upper["rho"])
+        al = _outward(result.lower, False)
+        try:
+            step = W.polytope_upper_step(mask, m, k, N, 0, rho, upper["vertices"], dense, alpha_lower=al)
+        except ValueError:  # the writer's basis makes the residual test weaker: fall back to norms
+            step = None
+            upper = {"kind": "norms", "length": max(1, min(8, int(math.log(4000) / math.log(m))))}
+        if step is not None:
+            out.steps.append(step)
+            out.alpha_lower = al
+            out.said.append(f"rho <= {rho} by an invariant polytope with {K} vertices, so alpha >= {al}"
+                            + (f" (the engine's {result.lower} rounded down for the checker)" if al != result.lower
+                               else ""))
+    if upper and upper.get("kind") == "norms":
+        length = int(upper["length"])
+        step = None
+        if "rho" in upper:
+            rho = _F(upper["rho"])
+            al = _outward(result.lower, False)
+            try:
+                step = W.norms_upper_step(mask, m, k, N, 0, length, rho, alpha_lower=al)
+                out.alpha_lower = al
+            except ValueError:
+                step = None
+        if step is None:  # the checker takes max row sums: its own rho and alpha bounds
+            rho = _root_above(_max_row_norm(T, length), length)
+            out.alpha_lower = _alpha_below(rho, k, m)
+            step = W.norms_upper_step(mask, m, k, N, 0, length, rho, alpha_lower=out.alpha_lower)
+        out.steps.append(step)
+        out.said.append(f"rho <= {rho} by the norms of all products of length {length}, so alpha >= "
+                        f"{out.alpha_lower}")
+    rhos = {st["rho"] for st in out.steps}
+    if out.alpha_lower is not None and out.alpha_upper is not None and result.exact and len(rhos) == 1:
+        out.exact = result.exact
+    return out
+
+
+ALPHA_MAX_DEN = 10_000  # the checker refuses alpha bounds with larger denominators
+
+
+def _outward(x: Fraction, up: bool) -> Fraction:
+    """The tightest simple rational beyond x (>= x if ``up``, else <=) with denominator <= ALPHA_MAX_DEN."""
+    from ..analysis.regularity import simplest_between
+
+    x = _F(x)
+    if x.denominator <= ALPHA_MAX_DEN:
+        return x
+    for e in range(9, 3, -1):
+        w = Fraction(1, 10**e)
+        c = simplest_between(x, x + w) if up else simplest_between(x - w, x)
+        if c.denominator <= ALPHA_MAX_DEN:
+            return c
+    return Fraction(math.ceil(x * ALPHA_MAX_DEN) if up else math.floor(x * ALPHA_MAX_DEN), ALPHA_MAX_DEN)
+
+
+def _max_row_norm(T, length: int) -> fmpq:
+    from flint import fmpq_mat
+
+    mats = [fmpq_mat(t) for t in T]
+    N = len(T[0])
+    level = [fmpq_mat(N, N, [int(i == j) for i in range(N) for j in range(N)])]
+    for _ in range(length):
+        level = [P * t for P in level for t in mats]
+    return max(max(sum((abs(P[i, j]) for j in range(N)), fmpq(0)) for i in range(N)) for P in level)
+
+
+def _root_above(x, n: int) -> Fraction:
+    """A simple rational r with r^n >= x (x >= 0), within a relative 1e-9."""
+    x = _F(x)
+    if x == 0:
+        return Fraction(1, 10**12)
+    r = Fraction(float(x) ** (1.0 / n)).limit_denominator(10**9) * (1 + Fraction(1, 10**9))
+    while r**n < x:
+        r *= 1 + Fraction(1, 10**8)
+    return r
+
+
+def _alpha_below(rho: Fraction, k: int, m: int) -> Fraction:
+    """A rational a/b with rho^b <= m^((k−1)b − a), i.e. a/b <= k − 1 − log_m rho."""
+    target = (k - 1) - math.log(rho) / math.log(m)
+    for den in (10**4, 10**3, 100, 10):
+        a = Fraction(math.floor(target * den) - 1, den)
+        b = a.denominator
+        lhs, rhs = rho**b, Fraction(m) ** ((k - 1) * b - a.numerator)
+        if lhs <= rhs:
+            return a
+    return Fraction(math.floor(target) - 1)
+
+
+# ---- 3. one-parameter regions ------------------------------------------------------------------------------
+
+def region_certificate(scheme, region, path: str | None = None, n: int | None = None,
+                       L: int | None = None) -> dict | NoCertificate:
+    """The certificate of ``region_1d(scheme, n, L, window)`` (subject kind "region", verdict "holds"): one
+    criterion_on_interval step per bounded interval of the exact region, i.e. ‖(1/m S_(n+1))^L‖∞ < 1 (so C^n)
+    on each open interval. ``n`` is the smoothness as passed to region_1d (region.n = n + 1 is the difference
+    order; passing the difference order itself is accepted too). Intervals unbounded on a side, or with an end of
+    degree > 2 (not of the form u + v·sqrt(r)), are skipped and listed in the statement."""
+    path = path or getattr(scheme, "path", None)
+    if L is not None and L != region.L:
+        raise ValueError(f"the region is for L = {region.L}, not {L}")
+    if n is not None and region.n not in (n, n + 1):
+        raise ValueError(f"the region is for S_{region.n} (C^{region.n - 1}), not C^{n}")
+    m = scheme.arity
+    fam, _ = W.family_from_laurent(scheme.symbol)
+    if len(fam.vars) != 1:
+        return NoCertificate("a one-parameter region needs a family with one parameter")
+    p = fam.vars[0]
+    steps, done, skipped = [], [], []
+    for iv in region.intervals:
+        shown = f"({_end(iv.lower, '-oo')}, {_end(iv.upper, 'oo')})"
+        if iv.lower is None or iv.upper is None:
+            skipped.append(f"{shown}: unbounded")
+            continue
+        if iv.lower.degree > 2 or iv.upper.degree > 2:
+            skipped.append(f"{shown}: an end of degree > 2 cannot be written as u + v*sqrt(r)")
+            continue
+        try:
+            steps.append(W.criterion_interval_step(fam, m, region.n, region.L, iv.lower, iv.upper))
+        except W.CriterionFails as exc:  # not expected for an exact region; never write a failing step
+            skipped.append(f"{shown}: no proof found ({exc})")
+            continue
+        done.append(shown)
+    name = scheme.name or "the family"
+    if not steps:
+        return NoCertificate("no bounded interval with ends of degree <= 2 to certify"
+                             + (f" ({'; '.join(skipped)})" if skipped else ""))
+    statement = (f"{name}: ||(1/{m} S_{region.n})^{region.L}||_inf < 1, so C^{region.n - 1} by Dyn's criterion, "
+                 f"for every {p} in " + " and in ".join(done))
+    if skipped:
+        statement += "; not certified: " + "; ".join(skipped)
+    return W.certificate(W.subject("region", f"{name}-C{region.n - 1}-L{region.L}", statement, "holds"),
+                         _inputs([path]), steps)
+
+
+def _end(e, inf: str) -> str:
+    if e is None:
+        return inf
+    try:
+        return e.closed_form()
+    except Exception:  # noqa: BLE001 - only a label
+        return str(e)
+
+
+# ---- 4. audit verdicts ---------------------------------------------------------------------------------------
+
+def audit_certificates(report, claims_path: str) -> dict[str, dict | NoCertificate]:
+    """{claim id: certificate or NoCertificate(reason)} for every verdict of an audit report (in order)."""
+    return {r.claim.id: claim_certificate(r, report, claims_path) for r in report.results}
+
+
+def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
+    """The certificate of one audit verdict (subject kind "audit-claim", id = the claim id, statement = the
+    printed statement and the verdict's correction, verdict = the audit's), or NoCertificate(reason).
+
+    ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
+    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses."""
+    claim, verdict = result.claim, result.verdict
+    fn = _PRODUCERS.get(claim.kind)
+    if fn is None:
+        return NoCertificate(f"no certificate form for kind {claim.kind} yet")
+    if verdict.verdict == "undetermined":
+        return NoCertificate("the verdict is undetermined: nothing was proved")
+    ctx = report.context
+    if ctx is None:
+        return NoCertificate("the report carries no audit context")
+    made = fn(claim, verdict, ctx)
+    if isinstance(made, NoCertificate):
+        return made
+    steps, used = made
+    statement = claim.statement
+    if verdict.correction:
+        statement += f" -- correction: {verdict.correction}"
+    folder = os.path.dirname(os.path.abspath(claims_path))
+    files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
+    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict), _inputs(files), steps)
+
+
+def _witness(step):
+    return W.with_role(step, "witness")
+
+
+def _correction(step):
+    return W.with_role(step, "correction")
+
+
+def _point_of(ev: Mapping, names) -> dict[str, Fraction] | None:
+    ce = ev.get("counterexample")
+    if not isinstance(ce, dict) or set(ce) != set(names):
+        return None
+    return {v: Fraction(str(ce[v])) for v in names}
+
+
+def _condition_json(cond, vars: list[str]) -> dict:
+    """A printed condition lhs OP rhs as a point_in_set condition u + v·sqrt(r) OP 0 (u, v polynomials over
+    ``vars``); ValueError when it is not of that form (a variable in a denominator, two radicands, '!=')."""
+    import sympy as sp
+
+    if cond.op not in ("<", "<=", "=", ">=", ">"):
+        raise ValueError(f"relation {cond.op!r} has no point_in_set form")
+    lhs, rhs = cond.sides_sympy()
+    e = sp.expand(lhs - rhs)
+    by_name = {str(s): s for s in e.free_symbols}
+    if set(by_name) - set(vars):
+        raise ValueError(f"{cond.text!r} involves {sorted(set(by_name) - set(vars))}")
+    syms = [by_name.get(v, sp.Symbol(v)) for v in vars]
+    rads = {p.base for p in e.atoms(sp.Pow) if p.exp == sp.Rational(1, 2) and p.base.is_Rational}
+    others = [p for p in e.atoms(sp.Pow) if not p.exp.is_Integer and not (p.exp == sp.Rational(1, 2)
+                                                                          and p.base.is_Rational)]
+    if others or len(rads) > 1:
+        raise ValueError(f"{cond.text!r} is not u + v*sqrt(r) with one rational radicand")
+    S = sp.Symbol("__sqrt_r")
+    r = rads.pop() if rads else None
+    if r is not None:
+        e = sp.expand(e.subs(sp.sqrt(r), S))
+    poly = sp.Poly(e, *syms, S)
+    u: dict = {}
+    v: dict = {}
+    for exps, c in poly.terms():
+        if not c.is_Rational:
+            raise ValueError(f"{cond.text!r} has a non-rational coefficient")
+        if exps[-1] > 1:
+            raise ValueError(f"{cond.text!r} has sqrt(r) squared")
+        (v if exps[-1] else u)[tuple(int(x) for x in exps[:-1])] = Fraction(int(c.p), int(c.q))
+    out = {"u": u, "relation": cond.op}
+    if v:
+        out["v"], out["r"] = v, Fraction(int(r.p), int(r.q))
+    return out
+
+
+def _point_in_set(vars, point: Mapping, conds) -> dict:
+    return W.point_in_set_step(list(vars), [point[v] for v in vars], [_condition_json(c, list(vars)) for c in conds])
+
+
+# -- regions ----------------------------------------------------------------------------------------------------
+
+def _claim_region(claim, verdict, ctx):
+    from ..claims.checks import _branches
+
+    s = ctx.scheme(claim)
+    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
+    branches = _branches(claim, s.params)
+    if len(s.params) == 1:
+        return _region_one(claim, verdict, ctx, s, branches, n, L)
+    if len(s.params) == 2:
+        return _region_pencil(claim, verdict, ctx, s, branches, n, L)
+    return NoCertificate("regions in more than two parameters have no certificate form yet")
+
+
+def _printed_interval(conds, p):
+    """The printed conjunction of constant bounds on p as (lo, hi) RealAlgebraic numbers (degree <= 2)."""
+    from ..claims.checks import _line_of
+    from ..claims.lines import quadratic_number
+    from ..exact import expr as _expr
+
+    lo = hi = None
+    for c in conds:
+        if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
+            bound, is_upper = c.rhs, c.op in ("<", "<=")
+        elif c.rhs == ("name", p) and p not in _expr.names_in(c.lhs):
+            bound, is_upper = c.lhs, c.op in (">", ">=")
+        else:
+            return None
+        line = _line_of(bound, p)
+        v = quadratic_number(line.a0, line.b0, line.r)
+        if is_upper:
+            hi = v if hi is None or v < hi else hi
+        else:
+            lo = v if lo is None or v > lo else lo
+    return (lo, hi) if lo is not None and hi is not None and lo < hi else None
+
+
+def _region_one(claim, verdict, ctx, s, branches, n, L):
+    m = s.arity
+    fam, _ = W.family_from_laurent(s.symbol)
+    if verdict.verdict == "confirmed":
+        steps = []
+        for conds in branches:
+            iv = _printed_interval(conds, s.params[0])
+            if iv is None:
+                return NoCertificate("a printed interval is not a bounded conjunction of constant bounds")
+            steps.append(W.criterion_interval_step(fam, m, n + 1, L, iv[0], iv[1]))
+        return steps, [claim.scheme]
+    if verdict.verdict in ("refuted", "corrected"):
+        pt = _point_of(verdict.evidence, s.params)
+        if pt is None:
+            return NoCertificate("the refutation has no rational witness point")
+        conds = next((c for c in branches if all(x.holds_at(pt) for x in c)), None)
+        if conds is None:
+            return NoCertificate("the witness lies in no printed branch")
+        steps = [_witness(_point_in_set(s.params, pt, conds)),
+                 _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+        if verdict.verdict == "corrected":
+            return NoCertificate("one-parameter region corrections have no certificate form yet")
+        return steps, [claim.scheme]
+    return NoCertificate(f"verdict {verdict.verdict}")
+
+
+def _pencil(ctx, sid):
+    """(family, shift, reduced family in t, effective parameters) of a verified pencil family, or None."""
+    eff = ctx.effective(sid)
+    if eff.reduced is None or eff.invariant is None:
+        return None
+    fam, shift = W.family_from_laurent(ctx.schemes[sid].symbol)
+    red, _ = W.family_from_laurent(eff.reduced.symbol)
+    return fam, shift, red, eff
+
+
+def _quad_ok(e) -> bool:
+    return e is not None and e.degree <= 2
+
+
+def _region_pencil(claim, verdict, ctx, s, branches, n, L):
+    from ..claims.checks import _slope_interval, _wedge
+
+    pen = _pencil(ctx, claim.scheme)
+    if pen is None:
+        return NoCertificate("two-parameter regions are certified only for verified pencil families (exact in t)")
+    fam, _, red, eff = pen
+    x, y = s.params
+    m = s.arity
+    apex = (eff.apex[x], eff.apex[y])
+    rep = W.reparametrisation_step(fam, red, eff.invariant)
+    if verdict.verdict == "confirmed":
+        steps, done = [rep], []
+        for conds in branches:
+            w = _wedge(conds, x, y, eff.apex)
+            if w is None:
+                return NoCertificate("a printed branch is not a wedge through the apex")
+            side, bounds = w
+            lo, hi = _slope_interval(side, bounds, eff.apex, x, y)
+            if not (_quad_ok(lo) and _quad_ok(hi)):
+                return NoCertificate("a printed branch has no t-interval with ends of degree <= 2")
+            steps.append(W.wedge_step([x, y], apex, side, (lo, hi),
+                                      [(kd, (ln.a0, ln.a1, ln.b0, ln.b1, ln.r)) for kd, ln in bounds]))
+            if not any(lo == a and hi == b for a, b in done):
+                steps.append(W.criterion_interval_step(red, m, n + 1, L, lo, hi))
+                done.append((lo, hi))
+        return steps, [claim.scheme]
+    if verdict.verdict not in ("refuted", "corrected"):
+        return NoCertificate(f"verdict {verdict.verdict}")
+    pt = _point_of(verdict.evidence, s.params)
+    if pt is None:
+        return NoCertificate("the refutation has no rational witness point")
+    conds = next((c for c in branches if all(cc.holds_at(pt) for cc in c)), None)
+    if conds is None:
+        return NoCertificate("the witness lies in no printed branch")
+    steps = [_witness(_point_in_set(s.params, pt, conds)),
+             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+    if verdict.verdict == "refuted":
+        return steps, [claim.scheme]
+    reg, _ = ctx.t_region(claim.scheme, n + 1, L)
+    corr = []
+    for iv in reg.intervals:
+        if not (_quad_ok(iv.lower) and _quad_ok(iv.upper)):
+            continue
+        for side in (1, -1):
+            corr.append(_correction(W.wedge_step([x, y], apex, side, (iv.lower, iv.upper))))
+        corr.append(_correction(W.criterion_interval_step(red, m, n + 1, L, iv.lower, iv.upper)))
+    if not corr:
+        return NoCertificate("the exact region in t has no bounded interval with ends of degree <= 2")
+    return steps + [rep] + corr, [claim.scheme]
+
+
+def _claim_example_interval(claim, verdict, ctx):
+    from ..analysis.region1d import criterion_region
+    from ..claims.checks import _point
+    from ..exact import expr as _expr
+    from ..exact.ratfunc import to_fmpq
+
+    s = ctx.scheme(claim)
+    at = _point(s.ring, claim.fields["at"], claim.id)
+    p = claim.fields["param"]
+    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
+    lo, hi = (_expr.constant(str(v)) for v in claim.fields["interval"])
+    m = s.arity
+    member = s.at(at)
+    if member.params != (p,):
+        return NoCertificate("fixing 'at' does not leave exactly the parameter 'param'")
+    mfam, _ = W.family_from_laurent(member.symbol)
+    fixed = ", ".join(f"{k} = {v}" for k, v in at.items())
+    note = (f"the member {fixed} of the family {s.name!r} (its coefficients with {fixed} substituted exactly), "
+            f"a family in {p}")
+    if verdict.verdict == "confirmed":
+        step = {**W.criterion_interval_step(mfam, m, n + 1, L, lo, hi), "note": note}
+        return [step], [claim.scheme]
+    pt = _point_of(verdict.evidence, s.params)
+    if pt is None:
+        return NoCertificate("the refutation has no rational witness point")
+    fam, _ = W.family_from_laurent(s.symbol)
+    conds = [{"u": {tuple(int(v == name) for v in fam.vars): 1, (0,) * len(fam.vars): -Fraction(val)},
+              "relation": "="} for name, val in at.items()]
+    e_p = tuple(int(v == p) for v in fam.vars)
+    conds += [{"u": {e_p: 1, (0,) * len(fam.vars): -lo}, "relation": ">"},
+              {"u": {e_p: 1, (0,) * len(fam.vars): -hi}, "relation": "<"}]
+    steps = [_witness(W.point_in_set_step(list(fam.vars), [pt[v] for v in fam.vars], conds)),
+             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+    if verdict.verdict == "refuted":
+        return steps, [claim.scheme]
+    an = ctx.analysis(claim.scheme, at, max_L=L, max_n=n + 1)
+    reg = criterion_region(an.norm(n + 1, L))
+    host = next((iv for iv in reg.intervals if iv.contains_rational(to_fmpq(lo))
+                 or iv.contains_rational(to_fmpq(hi))), reg.intervals[0] if reg.intervals else None)
+    if host is None or not (_quad_ok(host.lower) and _quad_ok(host.upper)):
+        return NoCertificate("the exact interval has an unbounded end or an end of degree > 2")
+    step = {**W.criterion_interval_step(mfam, m, n + 1, L, host.lower, host.upper), "note": note}
+    return steps + [_correction(step)], [claim.scheme]
+
+
+def _claim_point(claim, verdict, ctx):
+    from ..claims.checks import _point
+
+    s = ctx.scheme(claim)
+    at = _point(s.ring, claim.fields["at"], claim.id)
+    L = int(claim.fields["L"])
+    m = s.arity
+    if s.is_parametric:
+        fam, _ = W.family_from_laurent(s.symbol)
+        mask, pt = fam, {v: at[v] for v in fam.vars}
+    else:
+        mask, pt = _numeric_mask(s)[0], None
+    steps = []
+    for lev in (int(x) for x in claim.fields["smoothness"]):
+        value = W.norm_value(fam.at(pt) if pt else mask, m, lev + 1, L)
+        if value < 1:
+            steps.append(W.norm_step(mask, m, lev + 1, L, "<", 1, point=pt))
+        else:
+            steps.append(_witness(W.norm_step(mask, m, lev + 1, L, "<", 1, expect="fails", point=pt)))
+    return steps, [claim.scheme]
+
+
+# -- values -------------------------------------------------------------------------------------------------------
+
+def _fam_or_mask(s):
+    """("family", Family, shift) or ("mask", coefficients, shift)."""
+    if s.is_parametric:
+        fam, shift = W.family_from_laurent(s.symbol)
+        return True, fam, shift
+    mask, shift = _numeric_mask(s)
+    return False, mask, shift
+
+
+def _quantity_step(is_fam, obj, m, quantity, value, shift, k=None, expect="holds"):
+    """A family_value (family) or value (numeric) step: ``quantity`` equals ``value`` (a RatFunc or rational)."""
+    if is_fam:
+        return W.family_value_step(quantity, obj, m, value, k=k, shift=shift, expect=expect)
+    v = value.constant_value() if hasattr(value, "constant_value") else value
+    return W.value_step(quantity, obj, m, k=k, shift=shift, value=v, expect=expect)
+
+
+def _claim_value(claim, verdict, ctx):
+    from ..exact.ratfunc import RatFunc
+
+    f = claim.fields
+    q = f["quantity"]
+    if f.get("at"):
+        return NoCertificate("value claims at a fixed point ('at') have no certificate form yet")
+    s = ctx.scheme(claim)
+    m, ring = s.arity, s.ring
+    if q == "symbol":
+        return _claim_symbol(claim, verdict, ctx)
+    if q == "reproduction_degree":
+        return _claim_reproduction_degree(claim, verdict, ctx)
+    if q == "norm":
+        return NoCertificate("a norm value claim needs 'at'")
+    if q not in ("tau", "a_at_1", "derivative"):
+        return NoCertificate(f"no certificate form for value claims of quantity {q} yet")
+    is_fam, obj, shift = _fam_or_mask(s)
+    quantity = {"tau": "tau", "a_at_1": "mask_at_one", "derivative": "derivative_at_one"}[q]
+    k = int(f["order"]) if q == "derivative" else None
+    scale = m if q == "derivative" else 1  # the printed value is a^(k)(1)/m
+    printed = RatFunc.parse(ring, str(f["expected"]), allow_z=False) * scale
+    if verdict.verdict == "confirmed":
+        return [_quantity_step(is_fam, obj, m, quantity, printed, shift, k)], [claim.scheme]
+    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    got = {"tau": an.tau, "a_at_1": an.a_at_1,
+           "derivative": s.symbol.derivative_at_one(k) if k is not None else None}[q]
+    steps = [_witness(_quantity_step(is_fam, obj, m, quantity, printed, shift, k, expect="fails"))]
+    if verdict.verdict == "corrected":
+        steps.append(_correction(_quantity_step(is_fam, obj, m, quantity, got, shift, k)))
+    return steps, [claim.scheme]
+
+
+def _poly_dict(p) -> dict:
+    return {tuple(int(x) for x in e): c for e, c in p.to_dict().items()}
+
+
+def _claim_symbol(claim, verdict, ctx):
+    """printed = target as Laurent polynomials: cross-multiplied polynomial identities over (z, params)."""
+    s = ctx.scheme(claim)
+    target_id = claim.fields.get("against", claim.scheme)
+    t = ctx.schemes[target_id]
+    if t.ring is not s.ring:
+        return NoCertificate("the printed and the actual symbol have different parameters")
+    from ..exact.laurent import Laurent
+    from ..exact.ratfunc import RatFunc
+
+    ring = s.ring
+    printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(claim.fields["expected"]))).reduced()
+    target = t.symbol.reduced()
+    vars_ = ["z", *ring.params]
+    z = ring.z()
+    s0 = min(printed.shift, target.shift)
+    zp, zt = z ** (printed.shift - s0), z ** (target.shift - s0)
+    P = [_poly_dict(printed.num), _poly_dict(zp), _poly_dict(target.den)]
+    Tt = [_poly_dict(target.num), _poly_dict(zt), _poly_dict(printed.den)]
+    if verdict.verdict == "confirmed":
+        return [W.polynomial_identity_step(vars_, [P], [Tt])], [claim.scheme, target_id]
+    steps = [{**_witness(W.polynomial_identity_step(vars_, [P], [Tt], expect="fails")),
+              "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
+                      "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
+    pfam, pshift = W.family_from_laurent(printed)
+    tfam, tshift = W.family_from_laurent(target)
+    if not (printed.value_at_one() == s.arity):
+        steps.append({**_witness(W.family_value_step("mask_at_one", pfam, s.arity, s.arity, shift=pshift,
+                                                     expect="fails")),
+                      "note": "the printed symbol violates the sum rule a(1) = m"})
+    if verdict.verdict == "corrected":
+        ratio = printed.to_ratfunc() / target.to_ratfunc()
+        if not ring.is_z_free(ratio.num) or not ring.is_z_free(ratio.den):
+            return NoCertificate("the printed symbol is not a parameter multiple of the actual one")
+        steps.append({**_correction(W.polynomial_identity_step(
+            vars_, [P + [_poly_dict(ratio.den)]], [Tt + [_poly_dict(ratio.num)]])),
+            "note": f"printed = ({ratio}) x the scheme's symbol"})
+        steps.append(_correction(W.family_value_step("mask_at_one", tfam, t.arity, t.arity, shift=tshift)))
+    return steps, [claim.scheme, target_id]
+
+
+def _claim_reproduction_degree(claim, verdict, ctx):
+    """Reproduction of degree d (Conti-Hormann): σ_m^(d+1) | a and a^(j)(1) = m τ(τ−1)…(τ−j+1), j = 0..d."""
+    s = ctx.scheme(claim)
+    d = int(claim.fields["expected"])
+    m = s.arity
+    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    is_fam, obj, shift = _fam_or_mask(s)
+    tau = an.tau
+
+    def falling(j):
+        out = tau * 0 + 1
+        for l in range(j):
+            out = out * (tau - l)
+        return out * m
+
+    if verdict.verdict == "confirmed":
+        steps = [W.family_divides_step(obj, m, d + 1) if is_fam else W.divides_step(obj, m, d + 1),
+                 _quantity_step(is_fam, obj, m, "tau", tau, shift)]
+        steps += [_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j) for j in range(d + 1)]
+        return steps, [claim.scheme]
+    if verdict.verdict != "refuted":
+        return NoCertificate(f"verdict {verdict.verdict}")
+    for j in range(d + 1):
+        actual = s.symbol.derivative_at_one(j)
+        if not (actual == falling(j)):
+            steps = [_quantity_step(is_fam, obj, m, "tau", tau, shift),
+                     {**_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j,
+                                                expect="fails")),
+                      "note": f"the Conti-Hormann condition a^({j})(1) = m tau(tau-1)...(tau-{j - 1}), necessary "
+                              f"for reproducing degree {j} <= {d}, fails" + (" identically" if is_fam else "")}]
+            return steps, [claim.scheme]
+    return NoCertificate("every derivative condition holds; only the divisibility fails, and non-divisibility "
+                         "of a family has no expect='fails' step")
+
+
+def _claim_derivatives(claim, verdict, ctx):
+    from ..exact.ratfunc import RatFunc
+
+    s = ctx.scheme(claim)
+    m = s.arity
+    is_fam, obj, shift = _fam_or_mask(s)
+    steps = []
+    for k, printed in claim.fields["values"]:
+        k = int(k)
+        pv = RatFunc.parse(s.ring, str(printed), allow_z=False) * m
+        got = s.symbol.derivative_at_one(k)
+        if got == pv:
+            steps.append(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k))
+        else:
+            steps.append(_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k, expect="fails")))
+            steps.append(_correction(_quantity_step(is_fam, obj, m, "derivative_at_one", got, shift, k)))
+    return steps, [claim.scheme]
+
+
+def _claim_divides(claim, verdict, ctx):
+    from ..exact.laurent import Laurent
+    from ..exact.ratfunc import RatFunc
+
+    if verdict.verdict != "confirmed":
+        return NoCertificate("non-divisibility by a general factor has no step that can expect 'fails'")
+    s = ctx.scheme(claim)
+    fac = Laurent.from_ratfunc(RatFunc.parse(s.ring, str(claim.fields["factor"])))
+    quo, rem = divmod(s.symbol.num, fac.num)
+    if not rem.is_zero():
+        return NoCertificate("the division leaves a remainder")
+    step = W.polynomial_identity_step(["z", *s.ring.params], [[_poly_dict(s.symbol.num)]],
+                                      [[_poly_dict(fac.num), _poly_dict(quo)]])
+    step["note"] = "the numerator of a(z) (without its power of z) = the factor x a quotient"
+    return [step], [claim.scheme]
+
+
+def _claim_reproduction_rule(claim, verdict, ctx):
+    """A witness scheme that reproduces degree d (σ_m^(d+1) | a, the Conti-Hormann values, convergence by a
+    norm < 1) while the printed condition fails at some k <= d."""
+    if verdict.verdict not in ("refuted", "corrected"):
+        return NoCertificate(f"a {verdict.verdict} reproduction rule has no certificate form (it is a theorem "
+                             "about all schemes)")
+    ce = verdict.evidence.get("counterexample", {})
+    sid, k = ce.get("scheme"), ce.get("k")
+    if sid is None or k is None:
+        return NoCertificate("no witness scheme in the evidence")
+    an = ctx.analysis(sid, max_L=3, max_n=1)
+    s = an.scheme
+    m = s.arity
+    mask, shift = _numeric_mask(s)
+    d = an.reproduction_degree
+    tau = _F(an.tau.constant_value())
+    printed = _F(verdict.evidence["value"]["printed_rhs"])
+    conv = next((f for f in an.norms if f.n == 1 and f.value() < 1), None)
+    steps = [W.divides_step(mask, m, d + 1), W.value_step("tau", mask, m, shift=shift, value=tau)]
+    if conv is not None:
+        steps.append({**W.norm_step(mask, m, 1, conv.L, "<", 1), "note": "the witness converges (C^0)"})
+    steps.append({**_witness(W.value_step("derivative_at_one", mask, m, k=int(k), shift=shift, value=printed,
+                                          expect="fails")),
+                  "note": f"the printed right-hand side at k = {k} for the witness {sid}, which reproduces degree {d}"})
+    if verdict.verdict == "corrected":
+        for j in range(d + 1):
+            steps.append({**_correction(W.value_step("derivative_at_one", mask, m, k=j, shift=shift,
+                                                     value=m * _falling(tau, j))),
+                          "note": "Conti-Hormann: a^(j)(1) = m tau(tau-1)...(tau-j+1)"})
+    return steps, [sid]
+
+
+def _holder_mask(s, at):
+    """(mask or Family, point or None) of the scheme ``s`` at the exact point ``at`` (all parameters fixed),
+    or None when ``at`` does not fix every parameter."""
+    if not s.is_parametric:
+        return _numeric_mask(s)[0], None
+    fam, _ = W.family_from_laurent(s.symbol)
+    if set(at) != set(fam.vars):
+        return None
+    return fam, {v: at[v] for v in fam.vars}
+
+
+def _claim_regularity(claim, verdict, ctx):
+    """C^n, or α >= a, at an exact point: a holder_claim step, proved by a certified lower bound of α (an upper
+    bound of ρ) or, refuted (expect "fails"), by a certified upper bound of α (a spectral lower bound of ρ)."""
+    from ..claims.checks import _point
+    from ..exact import expr as _expr
+
+    if verdict.verdict not in ("confirmed", "refuted"):
+        return NoCertificate(f"verdict {verdict.verdict}")
+    if not hasattr(ctx, "holder"):
+        return NoCertificate("the audit context has no Hölder engine")
+    s = ctx.scheme(claim)
+    at = _point(s.ring, claim.fields.get("at", {}), claim.id)
+    mp = _holder_mask(s, at)
+    if mp is None:
+        return NoCertificate("the point does not fix every parameter")
+    h = ctx.holder(claim.scheme, at)
+    if not h.convergent:
+        return NoCertificate("the member does not converge (no Hölder claim step for that)")
+    confirm = verdict.verdict == "confirmed"
+    hs = _holder_steps(h, lower_side=not confirm, upper_side=confirm)
+    if not hs.steps:
+        return NoCertificate("the engine's bound has no checker step")
+    if "smoothness" in claim.fields:
+        what, bound = "C^n", Fraction(int(claim.fields["smoothness"]))
+    else:
+        what, bound = "alpha >=", _F(W.q(_expr.constant(str(claim.fields["holder_at_least"]))))
+    try:
+        step = W.holder_claim_step(mp[0], s.arity, what, bound, hs.steps, point=mp[1],
+                                   expect="holds" if confirm else "fails")
+    except ValueError as exc:
+        return NoCertificate(f"the checkable bounds do not decide the claim ({exc})")
+    fixed = ", ".join(f"{k} = {v}" for k, v in at.items())
+    step["note"] = ((f"the member {fixed} of {s.name!r}: " if fixed else "") + hs.summary()
+                    + ("" if confirm else "; C^n would need alpha >= n"))
+    return [step if confirm else _witness(step)], [claim.scheme]
+
+
+def _claim_holder_order(claim, verdict, ctx):
+    """"Smoother nearer": alpha(nearer) >= alpha(farther), a holder_order step; refuted (expect "fails") by
+    alpha(nearer) <= u1 < l2 <= alpha(farther) (a spectral bound at nearer, a polytope/norms bound at farther)."""
+    from ..claims.checks import _point
+
+    if verdict.verdict not in ("confirmed", "refuted"):
+        return NoCertificate(f"verdict {verdict.verdict}")
+    s = ctx.scheme(claim)
+    sides = []
+    confirm = verdict.verdict == "confirmed"
+    for i, name in enumerate(("nearer", "farther")):
+        at = _point(s.ring, claim.fields[name], f"{claim.id}.{name}")
+        mp = _holder_mask(s, at)
+        h = ctx.holder(claim.scheme, at)
+        if mp is None or not h.convergent:
+            return NoCertificate(f"the {name} point does not give a convergent member")
+        first_upper = (i == 0) != confirm  # refuted: nearer's alpha upper bound, farther's lower bound
+        hs = _holder_steps(h, lower_side=first_upper, upper_side=not first_upper)
+        if not hs.steps:
+            return NoCertificate(f"the engine's bound at the {name} point has no checker step")
+        sides.append((mp[0], mp[1], hs.steps))
+    try:
+        step = W.holder_order_step(s.arity, ">=", sides[0], sides[1], expect="holds" if confirm else "fails")
+    except ValueError as exc:
+        return NoCertificate(f"the checkable bounds do not decide the order ({exc})")
+    step["note"] = "first = the nearer point, second = the farther one; the claim: alpha(nearer) >= alpha(farther)"
+    return [step if confirm else _witness(step)], [claim.scheme]
+
+
+def _lattice_steps(s, an, interpolatory=None):
+    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate)."""
+    lv = an.lattice
+    if lv is None or lv.values is None:
+        return NoCertificate("the lattice values of phi are not determined")
+    is_fam, obj, shift = _fam_or_mask(s)
+    vals = {Fraction(j, lv.T): (v if is_fam else _F(v.constant_value())) for j, v in zip(lv.indices, lv.values)
+            if not v.is_zero()}
+    try:
+        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory)
+    except ValueError as exc:
+        return NoCertificate(f"the lattice values are not certified ({exc})")
+
+
+_LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
+                 "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
+                 "for a family); convergence itself is not part of this step")
+
+
+def _claim_interpolatory(claim, verdict, ctx):
+    if verdict.verdict != "confirmed":
+        return NoCertificate("a refuted interpolation claim has no certificate form yet")
+    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    step = _lattice_steps(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
+    if not step:
+        return step
+    return [{**step, "note": _LATTICE_NOTE}], [claim.scheme]
+
+
+def _claim_rules(claim, verdict, ctx):
+    if verdict.verdict != "confirmed":
+        return NoCertificate("refuted refinement rules have no certificate form yet")
+    s = ctx.scheme(claim)
+    is_fam, obj, shift = _fam_or_mask(s)
+    if [int(x) for x in claim.fields["support"]] != [shift, shift + len(obj.numerators if is_fam else obj) - 1]:
+        return NoCertificate("the printed support is not the stored mask's range")
+    rules = [(int(r["residue"]), [(int(i), int(o)) for i, o in r["terms"]]) for r in claim.fields["rules"]]
+    return [W.refinement_rules_step(obj, s.arity, rules, shift=shift)], [claim.scheme]
+
+
+def _claim_prescribed_values(claim, verdict, ctx):
+    """Refuted: phi's lattice values (limit_values) and, at one lattice point, prescribed != phi identically."""
+    if verdict.verdict != "refuted":
+        return NoCertificate(f"verdict {verdict.verdict}")
+    from ..analysis.design import substitute_all
+    from ..exact.ratfunc import RatFunc
+
+    design, _ = ctx.design(claim.fields["design"])
+    s = ctx.scheme(claim)
+    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    step = _lattice_steps(s, an)
+    if not step or not s.is_parametric:
+        return step or NoCertificate("only families are handled")
+    rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
+    lv = an.lattice
+    fam, _ = W.family_from_laurent(s.symbol)
+    E = {tuple(e): _F(c) for c, e in step["denominator"]}
+    Px = {Fraction(x): {tuple(e): _F(c) for c, e in p} for x, p in step["values"]}
+    for j, phi in zip(lv.indices, lv.values):
+        pv = design.values.get(j, RatFunc.const(design.ring, 0))
+        (pv_s,), _ = substitute_all([pv], design.ring, rel)
+        pv_s = pv_s.substitute(s.ring, {})
+        if pv_s == phi:
+            continue
+        x = Fraction(j, lv.T)
+        n_, d_ = W._ratfunc(pv_s, fam.vars, fam.ctx)
+        ident = W.polynomial_identity_step(list(fam.vars), [[n_, E]],
+                                           [[Px.get(x, {}), d_]], expect="fails")
+        ident["note"] = (f"at x = {x}: the prescribed value Np/Dp = {pv_s} times the common denominator E "
+                         f"of the limit_values step differs from phi's numerator P_x times Dp, so prescribed != phi(x)")
+        return [{**step, "note": _LATTICE_NOTE}, _witness(ident)], [claim.scheme]
+    return NoCertificate("no lattice point where the prescribed value differs")
+
+
+_PRODUCERS = {
+    "regularity": _claim_regularity,
+    "holder_order": _claim_holder_order,
+    "rules": _claim_rules,
+    "prescribed_values": _claim_prescribed_values,
+    "region": _claim_region,
+    "example_interval": _claim_example_interval,
+    "point_in_regions": _claim_point,
+    "value": _claim_value,
+    "derivatives": _claim_derivatives,
+    "divides": _claim_divides,
+    "reproduction_rule": _claim_reproduction_rule,
+    "effective_parameters": lambda claim, verdict, ctx: NoCertificate(
+        "the proof is a reparametrisation (an identity that holds); refuting the printed parameter count needs a "
+        "step that fails, and no negatable step kind states the rank of the Jacobian"),
+    "boundary": lambda claim, verdict, ctx: NoCertificate(
+        "no certificate form for kind boundary yet (that a line lies ON the boundary needs the norm = 1 at an "
+        "irrational end of the region, which no step states)"),
+    "interpolatory": _claim_interpolatory,
+}

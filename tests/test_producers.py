@@ -1,0 +1,397 @@
+"""Producers: every certificate they produce passes the independent checker; tampered ones do not.
+
+The He et al. audit (≈ 30 s) runs once per module (fixture); everything else is cheap.
+"""
+
+from __future__ import annotations
+
+import copy
+import glob
+import json
+import os
+import time
+from fractions import Fraction as F
+
+import pytest
+
+from subcert.analysis import analyze
+from subcert.analysis.regularity import holder_exponent
+from subcert.certify import check as C
+from subcert.certify import producers as P
+from subcert.certify import writer as W
+from subcert.claims.audit import run_audit
+from subcert.region import region_1d
+from subcert.scheme import load_scheme
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LIT = os.path.join(ROOT, "proofs", "literature")
+HE = os.path.join(ROOT, "proofs", "he2025")
+HE_CLAIMS = os.path.join(HE, "claims.toml")
+LIT_CLAIMS = os.path.join(LIT, "claims.toml")
+HE_POINT = {"omega": F(3, 1000), "mu3": F(3734, 10000)}
+
+# verdicts that must get a certificate (a regression below these fails)
+HE_CERTIFIED = {"rules-3.1", "lemma-2.3", "symbol-3.1", "factor-3.1", "prescribed-values-3", "thm-3.1-C0",
+                "thm-3.1-C1", "thm-3.1-C2", "thm-3.2-tau", "thm-3.2-derivatives", "thm-3.2-degree3", "thm-3.2-a4",
+                "example-3.3-C0", "example-3.3-C1", "example-3.3-C2", "example-3.3-best", "example-3.3-best-C2",
+                "example-3.3-nearer-smoother", "title-dual-interpolatory"}
+LIT_CERTIFIED = {"dlg-C1-L2", "planted-C1-L2-too-wide", "dlg-tau", "planted-cubic-reproduction", "dlg-interpolatory",
+                 "dd4-C1", "planted-C2-at-w-1/32"}
+
+
+def accepts(obj, root=None) -> bool:
+    try:
+        return C.check_certificate(json.loads(W.dumps(obj)), inputs_root=root) == []
+    except C.Malformed:
+        return False
+
+
+@pytest.fixture(scope="module")
+def he_audit():
+    report = run_audit(HE_CLAIMS)
+    return report, P.audit_certificates(report, HE_CLAIMS)
+
+
+@pytest.fixture(scope="module")
+def lit_audit():
+    report = run_audit(LIT_CLAIMS)
+    return report, P.audit_certificates(report, LIT_CLAIMS)
+
+
+# ---- audit verdicts ---------------------------------------------------------------------------------------
+
+def _check_all(report, certs, root=ROOT):
+    assert list(certs) == [r.claim.id for r in report.results]
+    for r in report.results:
+        c = certs[r.claim.id]
+        if not c:
+            assert isinstance(c, P.NoCertificate) and c.reason, r.claim.id
+            continue
+        assert c["subject"] == {**c["subject"], "kind": "audit-claim", "id": r.claim.id,
+                                "verdict": r.verdict.verdict}
+        assert c["subject"]["statement"].startswith(r.claim.statement)
+        if r.verdict.correction:
+            assert r.verdict.correction in c["subject"]["statement"]
+        t0 = time.perf_counter()
+        assert C.check_certificate(json.loads(W.dumps(c)), inputs_root=root) == [], r.claim.id
+        assert time.perf_counter() - t0 < 5, r.claim.id
+        paths = [i["path"] for i in c["inputs"]]
+        assert paths and all(not os.path.isabs(p) and not p.startswith("..") for p in paths)
+
+
+def test_literature_audit_certificates(lit_audit):
+    report, certs = lit_audit
+    _check_all(report, certs)
+    got = {k for k, c in certs.items() if c}
+    assert LIT_CERTIFIED <= got
+    assert len(got) >= 7
+    assert certs["dlg-C1-L2"]["inputs"][0]["path"] == "proofs/literature/claims.toml"
+    assert "proofs/literature/dyn-levin-gregory-4point-family.toml" in [i["path"] for i in certs["dlg-C1-L2"]["inputs"]]
+    (lv,) = certs["dlg-interpolatory"]["steps"]
+    assert lv["kind"] == "limit_values" and lv["interpolatory"] == "primal" and "family" in lv
+    (hc,) = certs["planted-C2-at-w-1/32"]["steps"]
+    assert (hc["kind"], hc["claim"], hc["bound"], hc["expect"]) == ("holder_claim", "C^n", "2", "fails")
+    assert hc["point"] == {"w": "1/32"} and [b["kind"] for b in hc["bounds"]] == ["spectral_lower"]
+    (hc,) = certs["dd4-C1"]["steps"]
+    assert (hc["kind"], hc["claim"], hc["bound"], hc.get("expect", "holds")) == ("holder_claim", "C^n", "1", "holds")
+
+
+def test_he_audit_certificates(he_audit):
+    report, certs = he_audit
+    _check_all(report, certs)
+    got = {k for k, c in certs.items() if c}
+    assert HE_CERTIFIED <= got, HE_CERTIFIED - got
+    assert len(got) >= 19
+    assert not certs["parameters-effective"]  # honest: no failing step states the printed rank
+    (ho,) = certs["example-3.3-nearer-smoother"]["steps"]
+    assert ho["kind"] == "holder_order" and ho["relation"] == ">=" and ho["expect"] == "fails"
+    assert [b["kind"] for b in ho["first"]["bounds"]] == ["spectral_lower"]
+    assert ho["first"]["point"] == {"mu3": "1867/5000", "omega": "3/1000"}
+    (lv,) = certs["title-dual-interpolatory"]["steps"]
+    assert lv["interpolatory"] == "dual" and lv["tau"] == "1/2"
+    assert [s["kind"] for s in certs["rules-3.1"]["steps"]] == ["refinement_rules"]
+    pv = certs["prescribed-values-3"]["steps"]
+    assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"),
+                                                                   ("polynomial_identity", "fails")]
+    assert "boundary" in certs["thm-3.1-C0-lower"].reason
+    kinds = [s["kind"] for s in certs["thm-3.1-C0"]["steps"]]
+    assert kinds.count("wedge") == 2 and "reparametrisation" in kinds and "criterion_on_interval" in kinds
+    c1 = certs["thm-3.1-C1"]
+    roles = [(s["kind"], s.get("role", "proof"), s.get("expect", "holds")) for s in c1["steps"]]
+    assert ("point_in_set", "witness", "holds") in roles and ("norm", "witness", "fails") in roles
+    assert ("criterion_on_interval", "correction", "holds") in roles
+    ex = certs["example-3.3-C0"]
+    assert [s.get("role") for s in ex["steps"]] == ["witness", "witness", "correction"]
+    assert ex["steps"][2]["param"] == "mu3"
+    lem = certs["lemma-2.3"]
+    assert any(s.get("expect") == "fails" and s["kind"] == "value" and s["k"] == 1 for s in lem["steps"])
+    sym = certs["symbol-3.1"]
+    assert any(s["kind"] == "polynomial_identity" and s.get("role") == "correction" for s in sym["steps"])
+
+
+def test_counts(he_audit, lit_audit):
+    """How many verdicts get a certificate (at least 19 of the paper's, all 7 of the literature's)."""
+    n_he = sum(1 for c in he_audit[1].values() if c)
+    n_lit = sum(1 for c in lit_audit[1].values() if c)
+    assert n_he >= 19 and n_lit >= 7
+    print(f"certified: he2025 {n_he}/{len(he_audit[1])}, literature {n_lit}/{len(lit_audit[1])}")
+
+
+def test_swapped_verdicts_rejected(he_audit, lit_audit):
+    certs = {**he_audit[1], **lit_audit[1]}
+    for cid, c in certs.items():
+        if not c:
+            continue
+        v = c["subject"]["verdict"]
+        swaps = ["refuted", "corrected"] if v == "confirmed" else ["confirmed", "holds", "undetermined"]
+        for w in swaps:
+            bad = copy.deepcopy(c)
+            bad["subject"]["verdict"] = w
+            assert not accepts(bad), (cid, w)
+
+
+def test_witness_moved_into_certified_region_rejected(he_audit, lit_audit):
+    # literature: w = 1/5 -> 1/10, inside the certified (0, (sqrt 5 - 1)/8); the norm value updated to the truth
+    c = copy.deepcopy(lit_audit[1]["planted-C1-L2-too-wide"])
+    pis, nrm = c["steps"]
+    pis["point"] = ["1/10"]
+    nrm["point"] = {"w": "1/10"}
+    fam = W.Family(["w"], [{(i,): F(x) for i, x in enumerate(co)} for co in [[0, -1], [], [F(1, 2), 1], [1],
+                                                                            [F(1, 2), 1], [], [0, -1]]])
+    nrm["value"] = W.num(W.norm_value(fam.at({"w": F(1, 10)}), 2, 2, 2))
+    assert F(nrm["value"]) < 1
+    assert C.check_certificate(json.loads(W.dumps(lit_audit[1]["planted-C1-L2-too-wide"]))) == []
+    assert not accepts(c)
+    # the paper: the C^1 witness moved onto the exact wedge (t in the certified interval, omega > -2)
+    c = copy.deepcopy(he_audit[1]["thm-3.1-C1"])
+    crit = next(s for s in c["steps"] if s["kind"] == "criterion_on_interval")
+    t = F(crit["cells"][0]["sample"])
+    pt = {"omega": F(-1), "mu3": F(75, 64) + t * (F(-1) + 2)}
+    for s in c["steps"]:
+        if s["kind"] == "point_in_set":
+            s["point"] = [W.num(pt["omega"]), W.num(pt["mu3"])]
+        if s["kind"] == "norm":
+            s["point"] = {k: W.num(v) for k, v in pt.items()}
+            fam = W.Family(s["family"]["vars"], [{tuple(e): F(x) for x, e in n} for n in s["family"]["numerators"]],
+                           {tuple(e): F(x) for x, e in s["family"]["denominator"]})
+            s["value"] = W.num(W.norm_value(fam.at(pt), 6, s["n"], s["L"]))
+            assert F(s["value"]) < 1
+    assert not accepts(c)
+
+
+def test_holder_statements_tampered_rejected(he_audit, lit_audit):
+    # the planted C^2 refutation moved to C^1 (alpha ~ 1.228 does not refute C^1): rejected
+    c = copy.deepcopy(lit_audit[1]["planted-C2-at-w-1/32"])
+    c["steps"][0]["bound"] = "1"
+    assert not accepts(c)
+    # the bound taken at another member of the family than the one the claim names: rejected
+    c = copy.deepcopy(lit_audit[1]["planted-C2-at-w-1/32"])
+    c["steps"][0]["point"]["w"] = "1/16"
+    assert not accepts(c)
+    # the two points of the order claim exchanged: the bounds then decide nothing (and the refutation fails)
+    c = copy.deepcopy(he_audit[1]["example-3.3-nearer-smoother"])
+    st = c["steps"][0]
+    st["first"], st["second"] = st["second"], st["first"]
+    assert not accepts(c)
+    # a limit value changed: the refinement equation fails
+    c = copy.deepcopy(he_audit[1]["title-dual-interpolatory"])
+    c["steps"][0]["values"][0][1][0][0] = W.num(F(c["steps"][0]["values"][0][1][0][0]) + 1)
+    assert not accepts(c)
+    # a printed rule with a term moved to another residue: rejected
+    c = copy.deepcopy(he_audit[1]["rules-3.1"])
+    c["steps"][0]["rules"][0]["terms"][0][1] += 1
+    assert not accepts(c)
+
+
+def test_dropped_correction_rejected(he_audit):
+    for cid, c in he_audit[1].items():
+        if not c or c["subject"]["verdict"] != "corrected":
+            continue
+        bad = copy.deepcopy(c)
+        bad["steps"] = [s for s in bad["steps"] if s.get("role") != "correction"]
+        assert not accepts(bad), cid
+        bad = copy.deepcopy(c)
+        for s in bad["steps"]:
+            if s.get("role") == "correction":
+                s.pop("role")
+        assert not accepts(bad), cid
+        bad = copy.deepcopy(c)  # the refuting step turned into a claim that holds: false
+        for s in bad["steps"]:
+            s.pop("expect", None)
+        assert not accepts(bad), cid
+
+
+def test_deterministic(he_audit, lit_audit):
+    report, certs = he_audit
+    again = P.audit_certificates(report, HE_CLAIMS)
+    for cid, c in certs.items():
+        if c:
+            assert W.dumps(c) == W.dumps(again[cid])
+    rep2 = run_audit(LIT_CLAIMS)  # a fresh audit: the same bytes
+    for cid, c in P.audit_certificates(rep2, LIT_CLAIMS).items():
+        if c:
+            assert W.dumps(c) == W.dumps(lit_audit[1][cid])
+
+
+def test_inputs_hash_the_files(lit_audit):
+    c = lit_audit[1]["dlg-C1-L2"]
+    bad = copy.deepcopy(c)
+    bad["inputs"][0]["sha256"] = "0" * 64
+    assert accepts(c, ROOT) and not accepts(bad, ROOT) and accepts(bad)
+
+
+# ---- analyze ----------------------------------------------------------------------------------------------------
+
+def _schemes():
+    return [p for p in sorted(glob.glob(os.path.join(LIT, "*.toml"))) if not p.endswith("claims.toml")]
+
+
+def test_analysis_certificates_corpus():
+    for path in _schemes() + [os.path.join(HE, "scheme-normalised.toml")]:
+        s = load_scheme(path)
+        an = analyze(s)
+        c = P.analysis_certificate(s, an, path)
+        assert c["subject"]["kind"] == "analysis" and c["subject"]["verdict"] == "holds"
+        assert accepts(c, ROOT), path
+        kinds = [st["kind"] for st in c["steps"]]
+        if s.is_parametric:
+            assert "family_divides" in kinds and "norm" not in kinds and "not_divides" in kinds
+        else:
+            assert kinds[:2] == ["divides", "not_divides"] and kinds.count("norm") == len(an.norms)
+            assert c["steps"][0]["n"] == an.sigma_multiplicity
+        bad = copy.deepcopy(c)
+        bad["subject"]["verdict"] = "fails"
+        assert not accepts(bad)
+
+
+def test_analysis_certificate_he_point_and_budget():
+    s = load_scheme(os.path.join(HE, "scheme-normalised.toml")).at(HE_POINT)
+    an = analyze(s, max_L=3)
+    c = P.analysis_certificate(s, an, os.path.join(HE, "scheme-normalised.toml"))
+    norms = [st for st in c["steps"] if st["kind"] == "norm"]
+    assert len(norms) == 12 and {st["L"] for st in norms} == {1, 2, 3}  # L = 3: 216 classes, still cheap
+    t0 = time.perf_counter()
+    assert accepts(c)
+    assert time.perf_counter() - t0 < 3
+    for st in norms:
+        assert (F(st["value"]) < 1) == (st["relation"] == "<")
+    # L = 4 of a six-ary scheme costs the checker seconds: left out, and said so
+    b = load_scheme(os.path.join(LIT, "bspline-six-ary-order4.toml"))
+    c = P.analysis_certificate(b, analyze(b, max_L=4, max_n=1))
+    assert "(n, L) = (1, 4)" in c["subject"]["statement"]
+    assert max(st["L"] for st in c["steps"] if st["kind"] == "norm") == 3
+    assert accepts(c)
+
+
+# ---- regularity -------------------------------------------------------------------------------------------------
+
+def _regularity(path, at=None):
+    s = load_scheme(path)
+    if at:
+        s = s.at(at)
+    h = holder_exponent(s)
+    c = P.regularity_certificate(s, h, path)
+    t0 = time.perf_counter()
+    assert accepts(c, ROOT), path
+    return h, c, time.perf_counter() - t0
+
+
+def _alpha(c):
+    lo = [F(st["alpha_lower"]) for st in c["steps"] if "alpha_lower" in st]
+    hi = [F(st["alpha_upper"]) for st in c["steps"] if "alpha_upper" in st]
+    return (lo[0] if lo else None), (hi[0] if hi else None)
+
+
+@pytest.mark.parametrize("name, r", [("bspline-binary-order2", 2), ("bspline-binary-order4", 4),
+                                     ("bspline-binary-order5", 5), ("chaikin", 3), ("bspline-ternary-order3", 3),
+                                     ("bspline-ternary-order4", 4), ("bspline-quaternary-order3", 3),
+                                     ("bspline-six-ary-order4", 4)])
+def test_regularity_bsplines(name, r):
+    h, c, secs = _regularity(os.path.join(LIT, name + ".toml"))
+    assert _alpha(c) == (r - 1, r - 1)
+    assert f"alpha = {r - 1} exactly" in c["subject"]["statement"]
+    assert secs < 1
+
+
+def test_regularity_dubuc_deslauriers_and_he():
+    _, c, secs = _regularity(os.path.join(LIT, "dubuc-deslauriers-4point.toml"))
+    assert _alpha(c) == (2, 2) and secs < 1
+    _, c, secs = _regularity(os.path.join(LIT, "dubuc-deslauriers-6point.toml"))
+    lo, hi = _alpha(c)
+    import math
+    assert lo <= math.log2(64 / 9) <= hi and hi - lo < F(1, 10**6) and secs < 1
+    assert "log_2(64/9)" in c["subject"]["statement"]
+    h, c, secs = _regularity(os.path.join(HE, "scheme-normalised.toml"), HE_POINT)
+    lo, hi = _alpha(c)
+    assert lo <= h.lower and h.upper <= hi and 2 < lo and secs < 1
+    kinds = [st["kind"] for st in c["steps"]]
+    assert kinds == ["spectral_lower", "polytope_upper"]
+    assert all(st["size"] == h.certificate["index_range"]["N"] and st["offset"] == 0 for st in c["steps"])
+    bad = copy.deepcopy(c)  # a stronger lower bound than the polytope gives is rejected
+    bad["steps"][1]["alpha_lower"] = W.num(hi + F(1, 1000))
+    assert not accepts(bad)
+
+
+def test_regularity_without_checkable_lower_and_norm_fallback():
+    from subcert.analysis import regularity as R
+
+    s = load_scheme(os.path.join(LIT, "dubuc-deslauriers-6point.toml"))
+    h = holder_exponent(s)
+    h2 = copy.deepcopy(h)
+    h2.certificate["lower"] = {**h2.certificate["lower"], "kind": "complex"}
+    c = P.regularity_certificate(s, h2)
+    assert [st["kind"] for st in c["steps"]] == ["polytope_upper"]
+    assert "only the lower bound of alpha" in c["subject"]["statement"] and accepts(c)
+    h3 = copy.deepcopy(h)  # the engine's norm fallback (column sums): re-done with the checker's row sums
+    d = [F(x) for x in h.certificate["difference_mask"]]
+    rho, up = R._norm_bound([W.q(x) for x in d], 2, 6, time.monotonic() + 5, F(1, 10**6))
+    h3.certificate["upper"] = up
+    c = P.regularity_certificate(s, h3)
+    assert [st["kind"] for st in c["steps"]] == ["spectral_lower", "norms_upper"] and accepts(c)
+    lo, hi = _alpha(c)
+    assert lo <= hi
+
+
+# ---- one-parameter regions ---------------------------------------------------------------------------------------
+
+def test_region_certificates():
+    path = os.path.join(LIT, "hassan-ivrissimtzis-dodgson-sabin-ternary-4point-family.toml")
+    s = load_scheme(path)
+    reg, _ = region_1d(s, 2, 1, (None, None))
+    c = P.region_certificate(s, reg, path, 2, 1)
+    assert accepts(c, ROOT) and c["subject"]["kind"] == "region"
+    (st,) = c["steps"]
+    assert st["interval"] == ["1/15", "1/9"] and st["n"] == 3  # C^2 for 1/15 < mu < 1/9 (Hassan et al. 2002)
+    bad = copy.deepcopy(c)
+    bad["steps"][0]["interval"][1] = "1/8"
+    assert not accepts(bad)
+    # unbounded intervals and ends of degree > 2 are skipped and said so
+    from subcert.analysis.region1d import Interval
+    from subcert.exact.algebraic import RealAlgebraic, real_roots
+    from flint import fmpz_poly
+
+    reg2 = copy.copy(reg)
+    reg2.intervals = [Interval(None, RealAlgebraic.rational(W.q(-5)))] + reg2.intervals
+    c2 = P.region_certificate(s, reg2, path, 2, 1)
+    assert "unbounded" in c2["subject"]["statement"] and len(c2["steps"]) == 1 and accepts(c2)
+    reg3 = copy.copy(reg)
+    cub = real_roots(fmpz_poly([-2, 0, 0, 1000]))[0]  # 2^(1/3)/10 ≈ 0.126, degree 3
+    assert cub.degree == 3
+    reg3.intervals = [Interval(RealAlgebraic.rational(W.q(F(1, 9))), cub)]
+    none = P.region_certificate(s, reg3, path, 2, 1)
+    assert not none and "degree > 2" in none.reason
+    dlg = os.path.join(LIT, "dyn-levin-gregory-4point-family.toml")
+    s = load_scheme(dlg)
+    reg, _ = region_1d(s, 1, 2, (None, None))
+    c = P.region_certificate(s, reg, dlg, 1, 2)
+    assert accepts(c)
+    with pytest.raises(ValueError):
+        P.region_certificate(s, reg, dlg, 1, 3)
+
+
+def test_regularity_not_convergent():
+    for coeffs in ([1, 2], [F(3, 4), F(3, 4)]):  # no sum rule; a(1) = 3/2 != 2
+        h = holder_exponent((coeffs, 2))
+        assert not h.convergent
+        c = P.regularity_certificate(None, h)
+        assert "does not converge" in c["subject"]["statement"] and accepts(c)
