@@ -18,16 +18,56 @@ def _tree(d):
 
 
 def test_verify_is_deterministic_and_passes(tmp_path):
+    """Two runs on the same inputs write byte-identical trees: analyses, audit, certificates, tables,
+    figures and (where TeX is installed) the PDF report; every certificate checks."""
     proofs = tmp_path / "proofs"
     (proofs / "lit").mkdir(parents=True)
-    for f in ("dubuc-deslauriers-4point.toml", "chaikin.toml", "dyn-levin-gregory-4point-family.toml"):
+    for f in ("dubuc-deslauriers-4point.toml", "chaikin.toml", "dyn-levin-gregory-4point-family.toml", "claims.toml"):
         shutil.copy(os.path.join(LITERATURE, f), proofs / "lit" / f)
     log = []
     assert verify(str(proofs), str(tmp_path / "r1"), stream=_Sink(log)) == 0
     assert verify(str(proofs), str(tmp_path / "r2"), stream=_Sink(log)) == 0
     t1, t2 = _tree(tmp_path / "r1"), _tree(tmp_path / "r2")
-    assert t1 == t2 and len(t1) == 3
-    assert not any(k.endswith(".tmp") for k in t1)
+    assert t1.keys() == t2.keys()
+    assert [k for k in t1 if t1[k] != t2[k]] == []
+    assert not any(k.endswith(".tmp") or ".tex-build" in k or k.endswith((".log", ".aux")) for k in t1)
+    certs = [k for k in t1 if k.endswith(".cert.json")]
+    assert len(certs) >= 12  # 3 analyses, 2 regularity, the 7 audit verdicts
+    assert "lit/certificate.tex" in t1 and "lit/tables/chaikin/holder.tex" in t1
+    if shutil.which("latexmk"):
+        assert "lit/certificate.pdf" in t1
+    if shutil.which("pdffonts"):  # no bitmap fonts made on first use by mktexpk: they depend on the machine
+        import subprocess
+
+        fonts = subprocess.run(["pdffonts", str(tmp_path / "r1" / "lit" / "certificate.pdf")], capture_output=True,
+                               text=True).stdout
+        assert "[none]" not in fonts, fonts
+    summary = next(line for line in log if line.startswith("verify:"))
+    assert f"{len(certs)} of {len(certs)} certificates re-checked" in summary
+
+
+def test_a_tampered_certificate_fails_verify(tmp_path, monkeypatch):
+    """verify re-checks what it wrote with the independent checker: a producer bug (here, a tampered step) fails
+    the run and names the file."""
+    from subcert.certify import producers
+
+    real = producers.analysis_certificate
+
+    def tampered(scheme, an, path=None):
+        cert = real(scheme, an, path)
+        for step in cert["steps"]:
+            if step["kind"] == "norm":
+                step["value"] = "1/7"  # a wrong exact norm
+                break
+        return cert
+
+    monkeypatch.setattr(producers, "analysis_certificate", tampered)
+    proofs = tmp_path / "proofs" / "lit"
+    proofs.mkdir(parents=True)
+    shutil.copy(os.path.join(LITERATURE, "dubuc-deslauriers-4point.toml"), proofs)
+    log = []
+    assert verify(str(tmp_path / "proofs"), str(tmp_path / "out"), stream=_Sink(log)) == 1
+    assert any("FAILED" in line and "analysis.cert.json" in line and "does not check" in line for line in log)
 
 
 def test_a_false_fact_fails_verify(tmp_path):

@@ -35,6 +35,20 @@ def _parse_at(items: list[str], params: tuple[str, ...], file: str) -> dict[str,
     return point
 
 
+def _write_cert(made, dest: str | None, what: str) -> None:
+    """Write the certificate a producer made to ``dest`` (if asked for); say plainly when there is none."""
+    if not dest:
+        return
+    from .certify.writer import write_certificate
+
+    if isinstance(made, dict):
+        write_certificate(dest, made)
+        print(f"subcert: certificate written to {dest} (re-check: subcert check {dest})", file=sys.stderr)
+    else:
+        print(f"subcert: no certificate for this {what}: {getattr(made, 'reason', 'nothing to certify')}",
+              file=sys.stderr)
+
+
 def cmd_analyze(args) -> int:
     from .analysis import analyze
     from .scheme import load_scheme
@@ -53,6 +67,10 @@ def cmd_analyze(args) -> int:
         print(json.dumps(an.as_dict(), indent=2, sort_keys=False, ensure_ascii=False))
     else:
         print(an.to_text())
+    if args.cert:
+        from .certify.producers import analysis_certificate
+
+        _write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
     return EXIT_OK
 
 
@@ -64,6 +82,20 @@ def cmd_audit(args) -> int:
     if args.json:
         write_json_atomic(args.json, report.as_dict())
     print(report.to_text())
+    if args.certificates:
+        from .certify.producers import audit_certificates
+        from .certify.writer import write_certificate
+
+        made = audit_certificates(report, args.claims)
+        n = 0
+        for r in report.results:
+            cert = made.get(r.claim.id)
+            if isinstance(cert, dict):
+                safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in r.claim.id)
+                write_certificate(os.path.join(args.certificates, f"{safe}.cert.json"), cert)
+                n += 1
+        print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
+              f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)
     return EXIT_OK
 
 
@@ -145,6 +177,10 @@ def cmd_region(args) -> int:
     if args.plot:
         out["plot"] = plot_1d(reg, formula, args.plot, window)
     print(json.dumps(out, indent=2) if args.json else text_1d(reg))
+    if args.cert:
+        from .certify.producers import region_certificate
+
+        _write_cert(region_certificate(scheme, reg, args.file, args.smoothness, args.L), args.cert, "region")
     return EXIT_OK
 
 
@@ -177,7 +213,7 @@ def _holder_text(h) -> str:
 
 
 def cmd_regularity(args) -> int:
-    from .analysis.regularity import best_of, best_on_grid, holder_exponent
+    from .analysis.regularity import holder_exponent, refined_curve
     from .claims.audit import progress_bar
     from .region import parse_window
     from .scheme import load_scheme
@@ -204,21 +240,10 @@ def cmd_regularity(args) -> int:
                 raise InputError("--points must be from 2 to 2000", file=args.file, key="--points")
             if not 0 <= args.refine <= 10:
                 raise InputError("--refine must be from 0 to 10", file=args.file, key="--refine")
-            lo, hi = Fraction(lo), Fraction(hi)
             bar = None if args.json else progress_bar()
-            curve: dict = {}
-            for rnd in range(args.refine + 1):
-                # each round: an equally spaced grid; the next one spans the best point's two neighbours
-                h = (hi - lo) / (args.points - 1)
-                grid = [lo + h * i for i in range(args.points)]
-                best = best_on_grid(scheme, name, grid, point,
-                                    progress=(lambda i, n, r=rnd: bar(i - 1, n, f"{name} grid {r + 1}")) if bar else None,
+            best, h = refined_curve(scheme, name, Fraction(lo), Fraction(hi), args.points, args.refine, point,
+                                    progress=(lambda i, n, r: bar(i - 1, n, f"{name} grid {r + 1}")) if bar else None,
                                     **kw)
-                curve.update(dict(best.curve))
-                if best.value is None:
-                    break
-                lo, hi = max(lo, best.value - h), min(hi, best.value + h)
-            best = best_of(sorted(curve.items()), name, point)  # the conclusion over every point computed
             out = {"param": name, "fixed": {k: str(v) for k, v in point.items()}, "refine": args.refine,
                    "final_grid_step": str(h),
                    "points": [{"value": str(v), **_holder_json(h)} for v, h in best.curve],
@@ -226,7 +251,9 @@ def cmd_regularity(args) -> int:
                             "certified_best_of_grid": best.is_certified_best,
                             "not_excluded": [str(v) for v in best.not_excluded], "statement": best.statement}}
             if args.plot:
-                out["plot"] = _plot_holder_curve(best, name, args.plot)
+                from .report.region_figures import holder_curve_figure
+
+                out["plot"] = holder_curve_figure(best, name, args.plot)
             if args.json:
                 print(json.dumps(out, indent=2))
             else:
@@ -243,32 +270,47 @@ def cmd_regularity(args) -> int:
     except InputError as e:
         raise e.located(file=args.file) from None
     print(json.dumps(_holder_json(h), indent=2) if args.json else _holder_text(h))
+    if args.cert:
+        from .certify.producers import regularity_certificate
+
+        _write_cert(regularity_certificate(scheme, h, args.file), args.cert, "result")
     return EXIT_OK
 
 
-def _plot_holder_curve(best, name: str, path: str) -> list[str]:
-    """Certified lower and upper bounds of alpha along the grid (floats for the eye), the best point marked."""
-    import matplotlib
+def cmd_report(args) -> int:
+    """Appendix tables (and figures) for any scheme file: \\input-able booktabs fragments."""
+    from .analysis.regularity import holder_exponent
+    from .report.figures import make_figures
+    from .report.tables import write_tables
+    from .scheme import load_scheme
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from .region import _save
-
-    pts = [(float(v), h.lower_float, h.upper_float) for v, h in best.curve if h.convergent and h.upper is not None]
-    fig, ax = plt.subplots(figsize=(3.4, 2.4))
-    if pts:
-        xs, lo, up = zip(*pts)
-        ax.fill_between(xs, lo, up, color="tab:blue", alpha=0.3, lw=0)
-        ax.plot(xs, lo, lw=0.8, color="tab:blue", label=r"certified bounds of $\alpha$")
-        ax.plot(xs, up, lw=0.8, color="tab:blue")
-    if best.value is not None:
-        ax.plot([float(best.value)], [best.result.lower_float], "o", ms=3, color="tab:red", label="best grid point")
-    ax.set_xlabel(name)
-    ax.set_ylabel(r"H\"older exponent $\alpha$")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    return _save(fig, path)
+    scheme = load_scheme(args.file)
+    point = _parse_at(args.at or [], scheme.params, args.file)
+    if not args.tables and not args.figures:
+        raise InputError("say what to write: --tables DIR and/or --figures DIR", file=args.file, key="--tables")
+    if args.max_L < 1 or args.max_L > 3:
+        raise InputError("--max-L must be 1, 2 or 3", file=args.file, key="--max-L")
+    full = set(point) == set(scheme.params)
+    try:
+        member = scheme.at(point) if point else scheme
+        written = []
+        if args.tables:
+            rows = None
+            if full:
+                h = holder_exponent(member)
+                label = ", ".join(f"{k} = {v}" for k, v in point.items()) or scheme.name
+                rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf")]
+            written += write_tables(scheme, args.tables, max_L=args.max_L, points=[point] if point and full else (),
+                                    holder=rows)
+        if args.figures:
+            if not full:
+                raise InputError("figures need every parameter fixed with --at", file=args.file, key="--at")
+            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps)
+    except DomainError as e:
+        raise InputError(str(e), file=args.file, key="--at") from None
+    for w in written:
+        print(w)
+    return EXIT_OK
 
 
 def cmd_check(args) -> int:
@@ -298,12 +340,14 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--max-n", dest="max_n", type=int, default=None,
                    help="largest difference order for the norms (default: the sigma_m multiplicity)")
     a.add_argument("--json", action="store_true", help="print one JSON object")
+    a.add_argument("--cert", metavar="FILE.cert.json", help="also write a certificate of the analysis")
     a.set_defaults(func=cmd_analyze)
 
     au = sub.add_parser("audit", help="audit a paper's claims file: one verdict per claim")
     au.add_argument("claims", help="claims file (TOML)")
     au.add_argument("--json", metavar="OUT", help="write the audit as JSON to OUT")
     au.add_argument("--quiet", action="store_true", help="no progress bar")
+    au.add_argument("--certificates", metavar="DIR", help="write one certificate per certifiable verdict into DIR")
     au.set_defaults(func=cmd_audit)
 
     rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")
@@ -322,6 +366,7 @@ def build_parser() -> argparse.ArgumentParser:
     rg.add_argument("--json", action="store_true")
     rg.add_argument("--json-boxes", dest="json_boxes", action="store_true", help="list every box in the JSON")
     rg.add_argument("--plot", metavar="FILE", help="write FILE.pdf and FILE.png")
+    rg.add_argument("--cert", metavar="FILE.cert.json", help="one parameter: also write a certificate")
     rg.set_defaults(func=cmd_region)
 
     rr = sub.add_parser("regularity", help="certified bounds on the Hoelder exponent (joint spectral radius)")
@@ -337,7 +382,17 @@ def build_parser() -> argparse.ArgumentParser:
                     help="with --curve: zoom ROUNDS times into the best grid point's neighbours (default 0)")
     rr.add_argument("--plot", metavar="FILE", help="with --curve: write FILE.pdf and FILE.png")
     rr.add_argument("--json", action="store_true")
+    rr.add_argument("--cert", metavar="FILE.cert.json", help="at a point: also write a certificate")
     rr.set_defaults(func=cmd_regularity)
+
+    rp = sub.add_parser("report", help="appendix tables and figures for a scheme file")
+    rp.add_argument("file", help="scheme file (TOML)")
+    rp.add_argument("--tables", metavar="DIR", help="write mask.tex, norms.tex, region.tex, holder.tex into DIR")
+    rp.add_argument("--figures", metavar="DIR", help="write limit curves and the basic limit function into DIR")
+    rp.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
+    rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="largest L in the norm table (default 2)")
+    rp.add_argument("--steps", type=int, default=3, help="subdivision steps for the limit curves (default 3)")
+    rp.set_defaults(func=cmd_report)
 
     ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
     ck.add_argument("certificates", nargs="+", metavar="CERT.json")

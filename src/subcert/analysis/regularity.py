@@ -1298,3 +1298,22 @@ def best_of(curve: list[tuple[Fraction, HolderResult]], param: str, fixed: Mappi
               f"{', '.join(str(v) for v in not_excl)} have upper bounds >= {L} and are not excluded. "
               "Nothing is claimed between grid points.")
     return GridBest(param, v_best, r_best, not not_excl, not_excl, st, curve)
+
+
+def refined_curve(scheme_family, param: str, lo: Fraction, hi: Fraction, points: int, refine: int = 0,
+                  fixed: Mapping[str, Any] | None = None, progress=None, **kw) -> tuple[GridBest, Fraction]:
+    """Certified Hölder bounds on an equally spaced grid of ``points`` values of ``param`` in [lo, hi], then
+    ``refine`` rounds, each a grid of the same size spanning the best point's two neighbours. Returns the
+    conclusion over every point computed (best_of) and the last grid step. ``progress(i, n, round)``."""
+    curve: dict = {}
+    h = (hi - lo) / (points - 1)
+    for rnd in range(refine + 1):
+        h = (hi - lo) / (points - 1)
+        grid = [lo + h * i for i in range(points)]
+        best = best_on_grid(scheme_family, param, grid, fixed,
+                            progress=(lambda i, n, r=rnd: progress(i, n, r)) if progress else None, **kw)
+        curve.update(dict(best.curve))
+        if best.value is None:
+            break
+        lo, hi = max(lo, best.value - h), min(hi, best.value + h)
+    return best_of(sorted(curve.items()), param, fixed), h

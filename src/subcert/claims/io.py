@@ -16,7 +16,7 @@ PAPER = {"title", "source", "id", "note"}
 SCHEME = {"id", "file", "note"}
 CLAIM_COMMON = {"id", "location", "statement", "kind", "scheme", "note"}
 DESIGN = {"id", "arity", "tau", "T", "parameters", "unknowns", "ansatz", "eliminate", "values", "note"}
-FIGURE = {"id", "scheme", "at", "steps", "caption", "claim", "note"}
+FIGURE = {"id", "scheme", "at", "steps", "caption", "claim", "note", "curve", "points", "refine"}
 
 
 class ClaimsFile:
@@ -111,11 +111,31 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
         from ..scheme.io import parse_point
 
         at = parse_point(schemes[sid].ring, f.get("at", {}), path, key + "at")
-        unset = [p for p in schemes[sid].params if p not in at]
+        curve = None
+        if "curve" in f:  # the certified Hölder exponent along one parameter: NAME = "LO:HI"
+            from ..region import parse_window
+
+            c = _check_type(f["curve"], dict, path, key + "curve")
+            if len(c) != 1 or next(iter(c)) not in schemes[sid].params or next(iter(c)) in at:
+                raise InputError("curve must be a table with one free parameter, e.g. { mu3 = \"0.36:0.39\" }",
+                                 file=path, key=key + "curve")
+            (name, rng), = c.items()
+            try:
+                lo, hi = parse_window(str(rng))
+            except InputError as e:
+                raise e.located(file=path, key=key + "curve") from None
+            if lo is None or hi is None:
+                raise InputError("the curve needs both ends", file=path, key=key + "curve")
+            pts, ref = f.get("points", 11), f.get("refine", 0)
+            for k, v, top in (("points", pts, 101), ("refine", ref, 6)):
+                if not isinstance(v, int) or isinstance(v, bool) or not (2 if k == "points" else 0) <= v <= top:
+                    raise InputError(f"{k} must be an integer up to {top}", file=path, key=key + k)
+            curve = {"param": name, "lo": lo, "hi": hi, "points": pts, "refine": ref}
+        unset = [p for p in schemes[sid].params if p not in at and not (curve and p == curve["param"])]
         if unset:
             raise InputError(f"a figure needs every parameter fixed; unset: {', '.join(unset)}", file=path,
                              key=key + "at")
-        figures.append({"id": fid, "scheme": sid, "at": at, "steps": steps,
+        figures.append({"id": fid, "scheme": sid, "at": at, "steps": steps, "curve": curve,
                         "caption": str(_check_type(f.get("caption", ""), str, path, key + "caption")),
                         "claim": f.get("claim")})
     return ClaimsFile(path, dict(paper), schemes, files, claims, designs, figures)

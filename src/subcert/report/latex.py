@@ -596,6 +596,12 @@ PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
 \setlength{\emergencystretch}{3em}
 \allowdisplaybreaks
 \setcounter{tocdepth}{1}
+% Only Type 1 fonts: the default OT1 text fonts take these symbols from TS1, whose fonts are bitmaps
+% generated on first use (mktexpk), which would make the PDF depend on the machine's font cache.
+\renewcommand{\labelitemi}{\ensuremath{\bullet}}
+\renewcommand{\labelitemiii}{\ensuremath{\ast}}
+\renewcommand{\labelitemiv}{\ensuremath{\cdot}}
+\DeclareRobustCommand{\$}{\ensuremath{\mathdollar}}
 """
 
 
@@ -667,7 +673,7 @@ def _correction_tex(corr: str) -> str:
     return (escape(head, breakable=True) if head else "(typeset from the audit's exact expression)") + "\n" + disp
 
 
-def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None) -> str:
+def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None, cert: str | None = None) -> str:
     c, v = r.claim, r.verdict
     title = f"{escape(c.id)} ({escape(c.location)})"
     parts = [f"\\section{{{title}}}\\label{{{_claim_label(i)}}}",
@@ -682,6 +688,11 @@ def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | No
     parts.append(rf"\item[Reason] {escape(v.reason, True)}")
     if c.note:
         parts.append(rf"\item[Note] {escape(c.note, True)}")
+    if cert:
+        if cert.startswith("no certificate"):
+            parts.append(rf"\item[Certificate] none yet ({escape(cert[len('no certificate: '):], True)})")
+        else:
+            parts.append(rf"\item[Certificate] {_tt('certificates/' + cert)}")
     parts.append("\\end{description}")
     if v.evidence:
         parts.append("\\paragraph{Evidence (exact).}" + evidence_tex(v.evidence))
@@ -691,13 +702,20 @@ def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | No
     return "\n".join(parts) + "\n"
 
 
-def _recheck(paper_id: str) -> str:
+def _recheck(paper_id: str, certificates: dict[str, str] | None = None, n_claims: int = 0) -> str:
     pid = escape(paper_id)
+    if certificates is None:
+        stored = "The results of the exact arithmetic are stored as re-checkable certificates. "
+    else:
+        n = sum(1 for v in certificates.values() if v and not v.startswith("no certificate"))
+        stored = (f"{n} of the {n_claims} verdicts above are stored as re-checkable certificates (each claim's "
+                  "section names its file; the others have no certificate form yet, and their sections say why). ")
     return ("\\section*{How to re-check}\n\\addcontentsline{toc}{section}{How to re-check}\n"
-            "Every verdict above rests on exact arithmetic whose results are stored as re-checkable certificates. "
+            + stored +
             "The checker is small, uses only the Python standard library and imports nothing else of subcert:\n"
             "\\begin{quote}\\ttfamily\n"
-            f"subcert check reports/{pid}/certificates/*.cert.json\n"
+            + (f"subcert check reports/{pid}/certificates/*.cert.json\n" if paper_id != "." else
+               "subcert check certificates/*.cert.json \\normalfont\\quad(in the folder of this report)\n") +
             "\\end{quote}\n"
             "To re-run the whole audit and every analysis from the scheme and claims files (the reports are "
             "byte-identical across runs on the same inputs):\n"
@@ -709,7 +727,8 @@ def _paper_id(report: AuditReport) -> str:
     return re.sub(r"[^A-Za-z0-9._-]", "_", pid) or "paper"
 
 
-def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_dir: str | None = None) -> str:
+def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_dir: str | None = None,
+                       certificates: dict[str, str] | None = None, folder: str | None = None) -> str:
     """The certificate report of ``report`` as a complete LaTeX document (a str).
 
     Guarantees: a deterministic function of ``report`` and ``figures`` (no dates, no environment); every
@@ -718,6 +737,8 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
     table (id, location, printed statement, verdict), the schemes, one section per claim (printed and
     corrected statement, verdict, reason, exact evidence, its figures), remaining figures, "How to re-check".
     ``tex_dir``: folder the .tex will be written to (absolute figure paths are made relative to it).
+    ``certificates``: claim id -> certificate file name, or "no certificate: reason" (each claim's section
+    says which); ``folder``: the reports folder named in "How to re-check" (default: the paper's id).
     Raises ValueError for a figure whose path LaTeX cannot take safely.
     """
     paper = report.paper or {}
@@ -748,11 +769,12 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
             _summary(report),
             _schemes(report)]
     for i, r in enumerate(report.results):
-        body.append(_claim_section(i, r, by_claim.get(r.claim.id, []), tex_dir))
+        body.append(_claim_section(i, r, by_claim.get(r.claim.id, []), tex_dir,
+                                   None if certificates is None else certificates.get(r.claim.id, "")))
     if loose:
         body.append("\\section*{Figures}\n\\addcontentsline{toc}{section}{Figures}\n")
         body += [_figure_tex(f, tex_dir) for f in loose]
-    body.append(_recheck(_paper_id(report)))
+    body.append(_recheck(folder or _paper_id(report), certificates, len(report.results)))
     body.append("\\end{document}\n")
     return "\n".join(body)
 
@@ -762,19 +784,11 @@ def write_certificate(report: AuditReport, reports_dir: str = "reports", figures
     """Write ``reports_dir``/<paper id>/``name`` (atomically: temporary file and rename); return its path.
 
     The paper id is reduced to ``[A-Za-z0-9._-]`` for the folder name."""
+    from ..atomic import write_text_atomic
+
     out_dir = os.path.join(reports_dir, _paper_id(report))
-    os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, name)
-    text = render_certificate(report, figures, tex_dir=os.path.abspath(out_dir))
-    fd, tmp = tempfile.mkstemp(dir=out_dir, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_text_atomic(path, render_certificate(report, figures, tex_dir=os.path.abspath(out_dir)))
     return path
 
 
@@ -835,9 +849,21 @@ def compile_pdf(tex_path: str, timeout: float = 300) -> tuple[bool, str]:
     if shutil.which("latexmk") is None or shutil.which("pdflatex") is None:
         return False, f"TeX is not installed: wrote {tex_path} only"
     env = dict(os.environ, SOURCE_DATE_EPOCH="0", FORCE_SOURCE_DATE="1")
-    cmd = ["latexmk", "-norc", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error", name]
+    # TeX's auxiliary files (and its log, which has dates) go to a scratch folder: the report folder then
+    # holds only deterministic files, and a failed run leaves no half-written PDF
+    build = tempfile.mkdtemp(dir=folder, prefix=".tex-build-")
+    try:
+        return _latexmk(folder, name, build, env, timeout)
+    finally:
+        shutil.rmtree(build, ignore_errors=True)
+
+
+def _latexmk(folder: str, name: str, build: str, env: dict, timeout: float) -> tuple[bool, str]:
+    cmd = ["latexmk", "-norc", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+           f"-outdir={os.path.basename(build)}", name]
     stem = os.path.splitext(name)[0]
-    log = os.path.join(folder, stem + ".log")
+    log = os.path.join(build, stem + ".log")
+    kept_log = os.path.join(folder, stem + ".log")
     try:
         proc = subprocess.Popen(cmd, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True)
@@ -851,10 +877,15 @@ def compile_pdf(tex_path: str, timeout: float = 300) -> tuple[bool, str]:
         except ProcessLookupError:
             pass
         proc.communicate()
-        return False, f"latexmk did not finish within {timeout:g} s (log: {log})"
-    pdf = os.path.join(folder, stem + ".pdf")
-    if proc.returncode != 0 or not os.path.exists(pdf):
+        return False, f"latexmk did not finish within {timeout:g} s"
+    built, pdf = os.path.join(build, stem + ".pdf"), os.path.join(folder, stem + ".pdf")
+    if proc.returncode != 0 or not os.path.exists(built):
         errors = _log_errors(log) or out.decode("utf-8", "replace")[-2000:]
-        return False, f"latexmk failed (exit {proc.returncode}); log: {log}\n{errors}"
+        if os.path.exists(log):
+            shutil.copyfile(log, kept_log)
+        return False, f"latexmk failed (exit {proc.returncode}); log: {kept_log}\n{errors}"
     n = _overfull(log)
-    return True, f"wrote {pdf}" + (f" ({n} overfull lines, see {log})" if n else "")
+    os.replace(built, pdf)
+    if os.path.exists(kept_log):
+        os.unlink(kept_log)  # a log of an earlier failed run
+    return True, f"wrote {pdf}" + (f" ({n} overfull lines)" if n else "")

@@ -1,0 +1,126 @@
+"""Pictures of printed regions against the certified ones, for the certificate report (they prove nothing).
+
+For a pencil family (effective.py) the certified criterion region is a band t in (t_lo, t_hi) of the
+invariant t = (y − y*)/(x − x*); the printed set is drawn in the same (x, t) coordinates, so a reader sees at
+once whether the print lies inside the band (confirmed) or leaves it (the witness region). Floats only:
+the verdicts are in the audit, exactly.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Sequence
+
+import numpy as np
+
+from ..exact import expr as _expr
+
+
+class _Floats(_expr.Algebra):
+    """numpy evaluation of a printed expression (display only: nan where a sqrt argument is negative)."""
+
+    def __init__(self, names):
+        self.names = names
+
+    def num(self, q):
+        return float(q)
+
+    def name(self, n):
+        return self.names[n]
+
+    def div(self, a, b):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return a / b
+
+    def sqrt(self, a):
+        with np.errstate(invalid="ignore"):
+            return np.sqrt(a)
+
+
+_OPS = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal}
+
+
+def printed_mask(branches, names: dict) -> np.ndarray:
+    """Where a union of conjunctions of printed conditions holds on a grid (floats; display only)."""
+    alg = _Floats(names)
+    out = None
+    for conds in branches:
+        m = None
+        for c in conds:
+            lhs, rhs = _expr.evaluate(c.lhs, alg), _expr.evaluate(c.rhs, alg)
+            with np.errstate(invalid="ignore"):
+                v = _OPS.get(c.op, np.less)(lhs, rhs)
+            m = v if m is None else (m & v)
+        out = m if out is None else (out | m)
+    return out
+
+
+def pencil_region_figure(path: str, params: Sequence[str], apex, branches, certified: Sequence[tuple],
+                         invariant: str, title: str, window=(-10.0, 10.0)) -> list[str]:
+    """Draw the printed set and the certified band in the coordinates (x, t): PDF and PNG at ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..region import _save
+
+    x, y = params
+    ax0, ay0 = float(apex[0]), float(apex[1])
+    ends = [float(e) for iv in certified for e in iv if e is not None]
+    lo, hi = (min(ends), max(ends)) if ends else (-1.0, 1.0)
+    w = max(hi - lo, 1e-9)
+    t0, t1 = lo - 3 * w, hi + 3 * w
+    xs = np.linspace(window[0], window[1], 801)
+    ts = np.linspace(t0, t1, 601)
+    X, T = np.meshgrid(xs, ts)
+    Y = ay0 + T * (X - ax0)
+    inside = printed_mask(branches, {x: X, y: Y})
+    fig, ax = plt.subplots(figsize=(3.4, 2.6))
+    for a, b in certified:
+        ax.axhspan(t0 if a is None else float(a), t1 if b is None else float(b), color="tab:green", alpha=0.35, lw=0,
+                   label="certified (exact ends)")
+    ax.contourf(X, T, inside.astype(float), levels=[0.5, 1.5], colors=["tab:red"], alpha=0.35)
+    ax.contour(X, T, inside.astype(float), levels=[0.5], colors=["tab:red"], linewidths=0.6)
+    ax.plot([], [], color="tab:red", lw=4, alpha=0.35, label="printed")
+    ax.axvline(ax0, color="gray", lw=0.5, ls=":")
+    ax.set_xlim(window)
+    ax.set_ylim(t0, t1)
+    ax.set_xlabel(x)
+    ax.set_ylabel("t = " + invariant, fontsize=6)
+    ax.set_title(title, fontsize=7)
+    handles, labels = ax.get_legend_handles_labels()
+    uniq = dict(zip(labels, handles))
+    ax.legend(uniq.values(), uniq.keys(), fontsize=6, loc="upper right")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    return _save(fig, path)
+
+
+def holder_curve_figure(best, name: str, path: str) -> list[str]:
+    """Certified lower and upper bounds of the Hölder exponent along a grid (floats for the eye; the bounds
+    themselves are exact rationals in the results), the best grid point marked: PDF and PNG at ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..region import _save
+
+    pts = [(float(v), h.lower_float, h.upper_float) for v, h in best.curve if h.convergent and h.upper is not None]
+    fig, ax = plt.subplots(figsize=(3.4, 2.4))
+    if pts:
+        xs, lo, up = zip(*pts)
+        ax.fill_between(xs, lo, up, color="tab:blue", alpha=0.3, lw=0)
+        ax.plot(xs, lo, lw=0.8, color="tab:blue", marker=".", ms=2, label=r"certified bounds of $\alpha$")
+        ax.plot(xs, up, lw=0.8, color="tab:blue")
+        for n in range(0, int(max(up)) + 1):
+            ax.axhline(n, color="gray", lw=0.4, ls=":")
+    if best.value is not None:
+        ax.plot([float(best.value)], [best.result.lower_float], "o", ms=3, color="tab:red", label="best grid point")
+    ax.set_xlabel(name)
+    ax.set_ylabel(r"Hölder exponent $\alpha$")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    return _save(fig, path)
