@@ -23,6 +23,10 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) bench/bench_analyze.py
+	$(PY) bench/bench_region1d.py
+	$(PY) bench/bench_region2d.py
+	$(PY) bench/bench_region2d_exact.py
+	$(PY) bench/bench_regularity.py
 
 clean:
 	rm -rf $(VENV) build src/*.egg-info .pytest_cache .hypothesis

@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import functools
 import json
+import math
 import os
 import re
 import subprocess
@@ -255,7 +256,7 @@ def test_checker_imports_only_the_standard_library():
     src = open(CHECK_PATH).read()
     mods = set(re.findall(r"^\s*(?:from|import)\s+([A-Za-z_][\w.]*)", src, re.M))
     assert mods <= {"__future__", "hashlib", "json", "os", "re", "sys", "fractions", "itertools", "math"}, mods
-    assert len(src.splitlines()) < 1300
+    assert len(src.splitlines()) < 1600
 
 
 def test_schema_rejects_what_the_checker_rejects():
@@ -1102,3 +1103,103 @@ def he_steps_for_tampering():
             W.reparametrisation_step(h.fam, h.red, h.eff.invariant),
             W.wedge_step(["omega", "mu3"], h.apex, 1, he_t_interval(1), [("lower", line("E1")), ("upper", line("E2"))]),
             W.norm_step(h.fam, 6, 3, 1, "<", 1, expect="fails", point={"omega": 2, "mu3": -1})]
+
+
+# ---- boundaries, solutions, divisibility everywhere, parameter counts, printed class sums ----------------------
+
+DLG_FAM = W.Family(["w"], [{(i,): F(x) for i, x in enumerate(co)} for co in DLG])
+DLG2 = W.Family(["x", "y"], [{(i - j, j): F(x) * math.comb(i, j) for i, x in enumerate(co) for j in range(i + 1)}
+                             for co in DLG])  # a(x, y) = DLG at w = x + y: one effective parameter
+
+
+def new_kind_steps():
+    hold = dlg_step(lo=0)                                   # the criterion holds on (0, (√5 − 1)/8)
+    fail = W.criterion_fails_beside(DLG, 2, 2, 2, SQRT5_END, 1)  # and fails just above
+    bl = W.boundary_line_step(["x", "y"], (0, 0), 1, (0, F(-1, 8), 0, F(1, 8), 5), [hold, fail])
+    refute = W.boundary_line_step(["x", "y"], (0, 0), 1, (0, F(1, 10), 0, 0, 0), [hold], x=1, expect="fails")
+    # a''(1) = 1 − 16w for DLG (shift −3); a''(1) = 1 − 16w + w^2 + 1 has no real solution, = 1 − 16w + w^2 − 1 has
+    nos = W.no_solution_step("derivative_at_one", DLG_FAM, 2, {(0,): 2, (1,): -16, (2,): 1}, k=2, shift=-3)
+    sol = W.no_solution_step("derivative_at_one", DLG_FAM, 2, {(1,): -16, (2,): 1}, k=2, shift=-3,
+                             point={"w": 1}, expect="fails")
+    ndv = W.nowhere_divides_step(DLG_FAM, 2, 5)
+    eff_no = W.effective_parameters_step(DLG2, 2, reduced=DLG_FAM, t={(1, 0): 1, (0, 1): 1}, expect="fails")
+    eff_yes = W.effective_parameters_step(DLG2, 1, point={"x": F(1, 3), "y": F(1, 5)}, rows=[0], cols=[0])
+    classes, Dn = W._exact_classes(DLG_FAM, 2, 2, 1)
+    cls = W.class_sum_step(DLG_FAM, 2, 2, 1, [(1, N, Dn) for N in classes[0]])
+    wrong = W.class_sum_step(DLG_FAM, 2, 2, 1, [(2, N, Dn) for N in classes[0]], point={"w": F(1, 7)}, expect="fails")
+    return dict(hold=hold, fail=fail, bl=bl, refute=refute, nos=nos, sol=sol, ndv=ndv, eff_no=eff_no,
+                eff_yes=eff_yes, cls=cls, wrong=wrong)
+
+
+NEW = new_kind_steps()
+
+
+@pytest.mark.parametrize("name", sorted(NEW))
+def test_new_kinds_accept_correct_instances(name):
+    c = cert(NEW[name])
+    validate(c)
+    t0 = time.perf_counter()
+    assert C.check_certificate(c) == [], name
+    assert time.perf_counter() - t0 < 1
+
+
+def test_new_kinds_builders_refuse_false_statements():
+    with pytest.raises(ValueError):  # the criterion holds below (√5 − 1)/8
+        W.criterion_fails_step(DLG, 2, 2, 2, F(1, 10), F(3, 20))
+    with pytest.raises(ValueError):  # one side only: not a boundary
+        W.boundary_line_step(["x", "y"], (0, 0), 1, (0, F(-1, 8), 0, F(1, 8), 5), [NEW["hold"]])
+    with pytest.raises(ValueError):  # the line misses the apex
+        W.boundary_line_step(["x", "y"], (0, 0), 1, (F(1, 100), F(-1, 8), 0, F(1, 8), 5), [NEW["hold"], NEW["fail"]])
+    with pytest.raises(ValueError):  # 1 − 16w = 1 − 16w + w^2 − 1 has real solutions w = ±1
+        W.no_solution_step("derivative_at_one", DLG_FAM, 2, {(1,): -16, (2,): 1}, k=2, shift=-3)
+    with pytest.raises(ValueError):  # w = 1/2 is no solution
+        W.no_solution_step("derivative_at_one", DLG_FAM, 2, {(1,): -16, (2,): 1}, k=2, shift=-3,
+                           point={"w": F(1, 2)}, expect="fails")
+    with pytest.raises(ValueError):  # sigma_2^4 divides at w = 1/16 (Dubuc–Deslauriers)
+        W.nowhere_divides_step(DLG_FAM, 2, 4)
+    with pytest.raises(ValueError):  # a genuinely two-parameter minor does not exist
+        W.effective_parameters_step(DLG2, 2, point={"x": F(1, 3), "y": F(1, 5)}, rows=[0, 2], cols=[0, 1])
+    classes, Dn = W._exact_classes(DLG_FAM, 2, 2, 1)
+    with pytest.raises(ValueError):  # the true class is a class sum everywhere
+        W.class_sum_step(DLG_FAM, 2, 2, 1, [(1, N, Dn) for N in classes[0]], point={"w": F(1, 7)}, expect="fails")
+
+
+def _mut(step, f):
+    s = copy.deepcopy(step)
+    f(s)
+    return s
+
+
+def test_new_kinds_tampered_rejected():
+    n = NEW
+    bad = [
+        _mut(n["fail"], lambda s: s.update(interval=["1/10", s["interval"][1]])),  # reaches into the region
+        _mut(n["fail"], lambda s: s.update(signs="".join("-" if c == "+" else "+" for c in s["signs"]))),
+        _mut(n["fail"], lambda s: s.update(sample="1")),                            # outside the interval
+        _mut(n["bl"], lambda s: s["line"].update(a0="1/1000")),                     # misses the apex
+        _mut(n["bl"], lambda s: s["steps"].reverse() or s["steps"].__setitem__(0, s["steps"][1])),
+        _mut(n["refute"], lambda s: s.update(x="-1")),                              # not on the branch
+        _mut(n["refute"], lambda s: s["line"].update(a1="1/5")),                    # t0 = 1/5 outside (0, 0.1545)
+        _mut(n["nos"], lambda s: s["value"]["numerator"].__setitem__(0, ["0", [0]])),  # 1 − w^2 = 0 at w = ±1
+        _mut(n["sol"], lambda s: s.update(point={"w": "1/3"})),
+        _mut(n["ndv"], lambda s: s.update(n=4)),
+        _mut(n["ndv"], lambda s: s.update(n=2)),                                    # divides identically
+        _mut(n["eff_no"], lambda s: s.update(count=1)),
+        _mut(n["eff_no"], lambda s: s["t"]["numerator"].__setitem__(0, ["2", [1, 0]])),  # t = 2x + y is wrong
+        _mut(n["eff_yes"], lambda s: s.update(rows=[1])),                           # a_1 is constant (zero)
+        _mut(n["cls"], lambda s: s["terms"][0].__setitem__(0, "2")),
+        _mut(n["cls"], lambda s: s.update(residue=1)),
+        _mut(n["wrong"], lambda s: s["terms"][0].__setitem__(0, "1") or
+             [t.__setitem__(0, "1") for t in s["terms"]]),                          # the true class: no refutation
+    ]
+    for i, b in enumerate(bad):
+        expect_fail = b.get("expect") == "fails"
+        c = cert(b, verdict="refuted" if expect_fail else "holds")
+        assert not accepts(c), i
+    # a refuting step marked as holding, and a proving one marked as failing: both rejected
+    assert not accepts(cert({k: v for k, v in n["refute"].items() if k != "expect"}, verdict="holds"))
+    assert not accepts(cert({**n["bl"], "expect": "fails"}, verdict="refuted"))
+    raw = cert(n["ndv"])
+    raw["steps"][0]["expect"], raw["subject"]["verdict"] = "fails", "refuted"
+    with pytest.raises(C.Malformed):  # nowhere_divides is not negatable
+        C.check_certificate(raw)

@@ -34,7 +34,9 @@ HE_POINT = {"omega": F(3, 1000), "mu3": F(3734, 10000)}
 HE_CERTIFIED = {"rules-3.1", "lemma-2.3", "symbol-3.1", "factor-3.1", "prescribed-values-3", "thm-3.1-C0",
                 "thm-3.1-C1", "thm-3.1-C2", "thm-3.2-tau", "thm-3.2-derivatives", "thm-3.2-degree3", "thm-3.2-a4",
                 "example-3.3-C0", "example-3.3-C1", "example-3.3-C2", "example-3.3-best", "example-3.3-best-C2",
-                "example-3.3-nearer-smoother", "title-dual-interpolatory"}
+                "example-3.3-nearer-smoother", "title-dual-interpolatory", "thm-3.1-C0-lower", "thm-3.1-C0-upper",
+                "thm-3.1-C1-lower", "thm-3.1-C1-upper", "thm-3.1-C2-lower", "thm-3.1-C2-upper", "thm-3.2-no-degree4",
+                "thm-3.2-no-degree4-argument", "parameters-effective", "norm-S1", "norm-S2", "norm-S3"}
 LIT_CERTIFIED = {"dlg-C1-L2", "planted-C1-L2-too-wide", "dlg-tau", "planted-cubic-reproduction", "dlg-interpolatory",
                  "dd4-C1", "planted-C2-at-w-1/32"}
 
@@ -101,8 +103,12 @@ def test_he_audit_certificates(he_audit):
     _check_all(report, certs)
     got = {k for k, c in certs.items() if c}
     assert HE_CERTIFIED <= got, HE_CERTIFIED - got
-    assert len(got) >= 19
-    assert not certs["parameters-effective"]  # honest: no failing step states the printed rank
+    assert len(got) >= 31
+    pe = certs["parameters-effective"]
+    assert [(st["kind"], st.get("expect", "holds"), st.get("role", "proof")) for st in pe["steps"]] == [
+        ("effective_parameters", "fails", "witness"), ("effective_parameters", "holds", "correction"),
+        ("reparametrisation", "holds", "correction")]
+    assert pe["steps"][0]["count"] == 2 and pe["steps"][1]["count"] == 1
     (ho,) = certs["example-3.3-nearer-smoother"]["steps"]
     assert ho["kind"] == "holder_order" and ho["relation"] == ">=" and ho["expect"] == "fails"
     assert [b["kind"] for b in ho["first"]["bounds"]] == ["spectral_lower"]
@@ -113,7 +119,20 @@ def test_he_audit_certificates(he_audit):
     pv = certs["prescribed-values-3"]["steps"]
     assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"),
                                                                    ("polynomial_identity", "fails")]
-    assert "boundary" in certs["thm-3.1-C0-lower"].reason
+    b0 = certs["thm-3.1-C0-lower"]["steps"]
+    assert [st["kind"] for st in b0] == ["reparametrisation", "boundary_line", "boundary_line"]
+    assert all([x["kind"] for x in st["steps"]] == ["criterion_on_interval", "criterion_fails_on_interval"]
+               for st in b0[1:])
+    b1 = [(st["kind"], st.get("expect", "holds"), st.get("role", "proof")) for st in certs["thm-3.1-C1-lower"]["steps"]]
+    assert b1 == [("reparametrisation", "holds", "proof"), ("boundary_line", "holds", "proof"),
+                  ("boundary_line", "fails", "witness"), ("boundary_line", "holds", "correction")]
+    (ns,) = certs["thm-3.2-no-degree4-argument"]["steps"]
+    assert ns["kind"] == "no_solution" and ns["expect"] == "fails" and isinstance(ns["point"]["mu3"], dict)
+    assert [st["kind"] for st in certs["thm-3.2-no-degree4"]["steps"]] == ["family_divides", "reparametrisation",
+                                                                           "nowhere_divides", "nowhere_divides"]
+    assert certs["norm-S3"]["subject"]["verdict"] == "undetermined"
+    assert [st["kind"] for st in certs["norm-S3"]["steps"]] == ["class_sum"] * 3
+    assert not certs["lhs-3"] and not certs["families-3"]
     kinds = [s["kind"] for s in certs["thm-3.1-C0"]["steps"]]
     assert kinds.count("wedge") == 2 and "reparametrisation" in kinds and "criterion_on_interval" in kinds
     c1 = certs["thm-3.1-C1"]
@@ -130,10 +149,10 @@ def test_he_audit_certificates(he_audit):
 
 
 def test_counts(he_audit, lit_audit):
-    """How many verdicts get a certificate (at least 19 of the paper's, all 7 of the literature's)."""
+    """How many verdicts get a certificate (at least 31 of the paper's 33, all 7 of the literature's)."""
     n_he = sum(1 for c in he_audit[1].values() if c)
     n_lit = sum(1 for c in lit_audit[1].values() if c)
-    assert n_he >= 19 and n_lit >= 7
+    assert n_he >= 31 and n_lit >= 7
     print(f"certified: he2025 {n_he}/{len(he_audit[1])}, literature {n_lit}/{len(lit_audit[1])}")
 
 
@@ -143,7 +162,8 @@ def test_swapped_verdicts_rejected(he_audit, lit_audit):
         if not c:
             continue
         v = c["subject"]["verdict"]
-        swaps = ["refuted", "corrected"] if v == "confirmed" else ["confirmed", "holds", "undetermined"]
+        # (undetermined and confirmed both forbid failing steps: the rules cannot tell them apart)
+        swaps = ["refuted", "corrected"] if v in ("confirmed", "undetermined") else ["confirmed", "holds", "undetermined"]
         for w in swaps:
             bad = copy.deepcopy(c)
             bad["subject"]["verdict"] = w
@@ -200,6 +220,59 @@ def test_holder_statements_tampered_rejected(he_audit, lit_audit):
     # a printed rule with a term moved to another residue: rejected
     c = copy.deepcopy(he_audit[1]["rules-3.1"])
     c["steps"][0]["rules"][0]["terms"][0][1] += 1
+    assert not accepts(c)
+
+
+def test_boundary_and_new_statements_tampered_rejected(he_audit):
+    certs = he_audit[1]
+    # a confirmed boundary line whose slope is moved off the region end: no longer proved
+    c = copy.deepcopy(certs["thm-3.1-C0-lower"])
+    c["steps"][1]["line"]["a1"] = W.num(F(c["steps"][1]["line"]["a1"]) + F(1, 10**6))
+    assert not accepts(c)
+    # the outside (failing) interval dropped: one side only does not make a boundary
+    c = copy.deepcopy(certs["thm-3.1-C0-lower"])
+    c["steps"][1]["steps"] = c["steps"][1]["steps"][:1]
+    assert not accepts(c)
+    # the failing interval widened into the region: the criterion holds there, the failure check rejects it
+    c = copy.deepcopy(certs["thm-3.1-C0-lower"])
+    out = c["steps"][1]["steps"][1]
+    ends = out["interval"]
+    k = 0 if isinstance(ends[1], dict) else 1  # the rational end is the far one; move the exact end inwards
+    ins = c["steps"][1]["steps"][0]["interval"]
+    far = next(e for e in ins if isinstance(e, str))
+    out["interval"][1 - k] = far
+    assert not accepts(c)
+    # the witness point of a wrong branch moved to the other side of the apex: not on the branch
+    c = copy.deepcopy(certs["thm-3.1-C1-lower"])
+    wit = next(st for st in c["steps"] if st.get("expect") == "fails")
+    wit["x"] = W.num(2 * F(c["steps"][1]["apex"][0]) - F(wit["x"]))
+    assert not accepts(c)
+    # the correction's line replaced by the printed (wrong) one: rejected
+    c = copy.deepcopy(certs["thm-3.1-C1-lower"])
+    corr = next(st for st in c["steps"] if st.get("role") == "correction")
+    corr["line"] = dict(wit["line"])
+    assert not accepts(c)
+    # the exact solution perturbed: no longer a solution
+    c = copy.deepcopy(certs["thm-3.2-no-degree4-argument"])
+    c["steps"][0]["point"]["mu3"]["u"] = W.num(F(c["steps"][0]["point"]["mu3"]["u"]) + F(1, 10**9))
+    assert not accepts(c)
+    # sigma^4 does divide (generation degree 3): nowhere_divides with n = 4 is false
+    c = copy.deepcopy(certs["thm-3.2-no-degree4"])
+    c["steps"][2]["n"] = 4
+    assert not accepts(c)
+    # the printed count lowered to 1: a one-variable reparametrisation does not refute it
+    c = copy.deepcopy(certs["parameters-effective"])
+    c["steps"][0]["count"] = 1
+    assert not accepts(c)
+    # a printed class weight changed: the match no longer adds up; the witness of S1 moved onto the
+    # correct class: the printed sum there is a class sum again (or the checker rejects the point)
+    c = copy.deepcopy(certs["norm-S3"])
+    c["steps"][0]["terms"][0][0] = W.num(F(c["steps"][0]["terms"][0][0]) * 2)
+    assert not accepts(c)
+    c = copy.deepcopy(certs["norm-S1"])
+    good = next(st for st in c["steps"] if st["kind"] == "class_sum" and st.get("role", "proof") == "proof")
+    wit = c["steps"][0]
+    wit["terms"] = good["terms"]
     assert not accepts(c)
 
 

@@ -26,7 +26,8 @@ VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails
 RELATIONS = ("<", "<=", "=", ">=", ">")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
-NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order")
+NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
+             "no_solution", "effective_parameters", "class_sum")
 LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
 
 
@@ -402,15 +403,7 @@ def _fmt(x):
 
 def norm_value(a, m: int, n: int, L: int) -> Fraction:
     """‖(1/m S_n)^L‖∞ = max_r Σ_j |c_{r+m^L j}|, c = Π_l a^(n)(z^(m^l)) / m^L, a^(n) = m^n a/σ_m^n."""
-    an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
-    c = [Fraction(1)]
-    for l in range(L):
-        c = mul(c, upsample(an, m**l))
-    M = m**L
-    sums = [Fraction(0)] * M
-    for i, x in enumerate(c):
-        sums[i % M] += abs(x)
-    return max(sums) / M
+    return max(class_sums(a, m, n, L))
 
 
 def check_norm(s, key):
@@ -621,24 +614,8 @@ def check_family_divides(s, key):
 def check_family_value(s, key):
     keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note"))
     vs, nums, den = family(s["family"], f"{key}.family")
-    m, qty = integer(s["m"], f"{key}.m", 2, 64), s["quantity"]
-    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
-    top, bot = {}, den
-    if qty == "sum_rule":
-        r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1)
-        for i, p in enumerate(nums):
-            if (i + shift) % m == r:
-                top = mp_add(top, p)
-    elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else int(qty == "tau")
-        for i, p in enumerate(nums):
-            f = 1
-            for t in range(k):
-                f *= i + shift - t
-            top = mp_add(top, p, f)
-        bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
-    else:
-        raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
+    qty = s["quantity"]
+    top, bot = family_quantity(s, key, vs, nums, den)
     vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
     if mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1):
         raise Refuted(f"{qty} differs from the stated value (the cross-multiplied identity fails)")
@@ -709,6 +686,343 @@ def check_wedge(s, key):
         seen.add(low_t)
     if seen != {True, False}:
         raise Fails("the bounds do not give both ends of the t-interval")
+
+
+# ---- boundaries, solutions and parameter counts (negatable: a witness in the step refutes them) -------------
+
+def check_criterion_fails_on_interval(s, key):
+    keys(s, key, ("kind", "m", "n", "L", "mask", "den", "interval", "residue", "signs", "sample"),
+         ("param", "shift", "note"))
+    D, classes = criterion_terms(s, key)
+    iv = lst(s["interval"], f"{key}.interval", 2)
+    if len(iv) != 2:
+        raise Malformed(f"{key}.interval", "expected [lo, hi]")
+    a, b = quad(iv[0], f"{key}.interval[0]"), quad(iv[1], f"{key}.interval[1]")
+    x = num(s["sample"], f"{key}.sample")
+    xq = (x, Fraction(0), Fraction(0))
+    if not (qcmp(a, xq) < 0 and qcmp(xq, b) < 0):
+        raise Fails(f"the sample {x} is not inside the interval (or the ends are not increasing)")
+    sD = sign(evaluate(D, x))
+    if not sD or not positive_on(scale(D, sD), a, b, x):
+        raise Fails("the denominator D(p) vanishes in the interval")
+    r = integer(s["residue"], f"{key}.residue", 0, len(classes) - 1)
+    sig, terms = s["signs"], classes[r]
+    if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
+        raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
+    h = scale(D, -sD)  # Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
+    for t, ch in zip(terms, sig):
+        h = add(h, t if ch == "+" else scale(t, -1))
+    if not positive_on(h, a, b, x):
+        raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
+
+
+def slope_line(s, key, xs, ys) -> tuple:
+    """(through the apex?, slope a1 + b1 sqrt(r), (a0, a1, b0, b1, r)) of s["line"]."""
+    ln = s["line"]
+    keys(ln, f"{key}.line", ("a0", "a1", "b0", "b1", "r"))
+    a0, a1, b0, b1, r = (num(ln[c], f"{key}.line.{c}") for c in ("a0", "a1", "b0", "b1", "r"))
+    if r < 0:
+        raise Malformed(f"{key}.line.r", "the radicand must be >= 0")
+    return a0 + a1 * xs == ys and b0 + b1 * xs == 0, (a1, b1, r), (a0, a1, b0, b1, r)
+
+
+def apex_of(s, key) -> tuple:
+    if len(variables(s, key)) != 2:
+        raise Malformed(f"{key}.vars", "expected two variables [x, y]")
+    ap = lst(s["apex"], f"{key}.apex", 2)
+    if len(ap) != 2:
+        raise Malformed(f"{key}.apex", "expected [x*, y*]")
+    return num(ap[0], f"{key}.apex[0]"), num(ap[1], f"{key}.apex[1]")
+
+
+CRITERIA = ("criterion_on_interval", "criterion_fails_on_interval")
+
+
+def check_boundary_line(s, key):
+    keys(s, key, ("kind", "vars", "apex", "side", "line", "steps"), ("x", "note"))
+    xs, ys = apex_of(s, key)
+    side = s["side"]
+    if side not in (1, -1) or isinstance(side, bool):
+        raise Malformed(f"{key}.side", "expected 1 (x > x*) or -1 (x < x*)")
+    through, slope, (a0, a1, b0, b1, r) = slope_line(s, key, xs, ys)
+    ivs, same = [], None
+    for i, st in enumerate(lst(s["steps"], f"{key}.steps", 1)):
+        k = f"{key}.steps[{i}]"
+        if not isinstance(st, dict) or st.get("kind") not in CRITERIA:
+            raise Malformed(f"{k}.kind", f"expected one of {CRITERIA}")
+        try:
+            STEPS[st["kind"]](st, k)
+        except Fails as exc:
+            raise Fails(f"steps[{i}] ({st['kind']}): {exc}") from None
+        fam = [st.get(f) for f in ("m", "n", "L", "mask", "den")]
+        if same is not None and fam != same:
+            raise Fails(f"steps[{i}] is about another family or criterion than steps[0]")
+        same = fam
+        ivs.append((st["kind"] == CRITERIA[0], quad(st["interval"][0], k), quad(st["interval"][1], k)))
+    # proved: through the apex, and the slope ends an interval where the criterion holds and, on the other
+    # side, one where it fails
+    proved = through and any(h and not g and (qcmp(slope, a) == 0 and qcmp(slope, d) == 0
+                                               or qcmp(slope, b) == 0 and qcmp(slope, c) == 0)
+                             for h, a, b in ivs for g, c, d in ivs)
+    refuted = False
+    if "x" in s:  # a point of the branch whose t lies strictly inside an interval: interior, not boundary
+        x0 = num(s["x"], f"{key}.x")
+        if side * (x0 - xs) <= 0:
+            raise Fails(f"x = {x0} is not on the branch side of x* = {xs}")
+        t0 = ((a0 + a1 * x0 - ys) / (x0 - xs), (b0 + b1 * x0) / (x0 - xs), r)
+        refuted = any(qcmp(a, t0) < 0 < qcmp(b, t0) for _, a, b in ivs)
+    if proved and refuted:
+        raise Fails("the steps contradict each other")
+    if refuted:
+        raise Refuted(f"the point x = {s['x']} of the line is interior to the criterion set or its complement")
+    if not proved:
+        raise Fails("the steps do not put the line on the boundary (apex, slope and both sides needed)")
+
+
+def qmul(a: tuple, b: tuple, r) -> tuple:
+    return (a[0] * b[0] + a[1] * b[1] * r, a[0] * b[1] + a[1] * b[0])
+
+
+def qmp_eval(p: dict, pt: list, r) -> tuple:
+    """p at a point of Q(sqrt r)^k: (u, v) with p(pt) = u + v sqrt(r)."""
+    tot = (Fraction(0), Fraction(0))
+    for e, c in p.items():
+        t = (c, Fraction(0))
+        for x, k in zip(pt, e):
+            for _ in range(k):
+                t = qmul(t, x, r)
+        tot = (tot[0] + t[0], tot[1] + t[1])
+    return tot
+
+
+def real_root_count(p) -> int:
+    """The number of distinct real roots of p != 0 (Sturm between -oo and +oo)."""
+    if len(p) <= 1:
+        return 0
+    seq = sturm(p)
+    at = lambda inf: sum(1 for a, b in zip(seq, seq[1:])  # noqa: E731
+                         if sign(a[-1]) * inf ** (len(a) - 1) != sign(b[-1]) * inf ** (len(b) - 1))
+    return at(-1) - at(1)
+
+
+def family_quantity(s, key, vs, nums, den) -> tuple:
+    """(T, B) with quantity = T/B, as in family_value."""
+    m, qty = integer(s["m"], f"{key}.m", 2, 64), s["quantity"]
+    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
+    top, bot = {}, den
+    if qty == "sum_rule":
+        r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1)
+        for i, p in enumerate(nums):
+            if (i + shift) % m == r:
+                top = mp_add(top, p)
+    elif qty in ("mask_at_one", "derivative_at_one", "tau"):
+        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else int(qty == "tau")
+        for i, p in enumerate(nums):
+            f = 1
+            for t in range(k):
+                f *= i + shift - t
+            top = mp_add(top, p, f)
+        bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
+    else:
+        raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
+    return top, bot
+
+
+def univariate(p: dict, i: int) -> list:
+    out: list = []
+    for e, c in p.items():
+        out = add(out, [Fraction(0)] * e[i] + [c])
+    return out
+
+
+def check_no_solution(s, key):
+    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
+    vs, nums, den = family(s["family"], f"{key}.family")
+    top, bot = family_quantity(s, key, vs, nums, den)
+    vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
+    F = mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)  # quantity = value  <=>  F = 0 where B, vd != 0
+    if not F:
+        raise Refuted("the equation holds identically")
+    if "point" not in s:  # proof: one variable, F has no real root at all
+        if len(vs) != 1:
+            raise Fails("a proof of no solution needs a one-variable family")
+        if real_root_count(univariate(F, 0)):
+            raise Fails("the equation has real solutions")
+        return
+    pt = field(s, "point", key)
+    keys(pt, f"{key}.point", tuple(vs))
+    xs = [quad(pt[v], f"{key}.point.{v}") for v in vs]
+    rads = {x[2] for x in xs if x[1] and x[2]}
+    if len(rads) > 1:
+        raise Malformed(f"{key}.point", "all coordinates must use one radicand")
+    r = rads.pop() if rads else Fraction(0)
+    xs = [(x[0], x[1] if x[2] else Fraction(0)) for x in xs]
+    for p, what in ((bot, "the family's denominator"), (vd, "the value's denominator")):
+        if qsign(*qmp_eval(p, xs, r), r) == 0:
+            raise Fails(f"{what} vanishes at the point")
+    if qsign(*qmp_eval(F, xs, r), r) != 0:
+        raise Fails("the point does not solve the equation")
+    raise Refuted("the point solves the equation")
+
+
+def gcd_poly(f, g):
+    while g:
+        f, g = g, divmod_poly(f, g)[1]
+    return f
+
+
+def divmod_sigma(A: list, m: int, n: int) -> list:
+    """The remainder of Σ_i A[i] z^i (A[i] univariate polynomials) modulo the monic σ_m^n, over Q[p]."""
+    S = [int(c) for c in power(sigma(m), n)]
+    A, d = [list(c) for c in A], len(S) - 1
+    for i in range(len(A) - 1, d - 1, -1):
+        c = A[i]
+        if c:
+            for j, sj in enumerate(S):
+                A[i - d + j] = add(A[i - d + j], scale(c, -sj))
+    return A[:d]
+
+
+def check_nowhere_divides(s, key):
+    keys(s, key, ("kind", "m", "n", "family"), ("fix", "note"))
+    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 1, 200)
+    vs, nums, den = family(s["family"], f"{key}.family")
+    fix = s.get("fix", {})
+    if not isinstance(fix, dict) or set(fix) - set(vs) or len(vs) - len(fix) != 1:
+        raise Malformed(f"{key}.fix", "fix {name: rational} must leave exactly one free variable")
+    i = next(j for j, v in enumerate(vs) if v not in fix)
+    pt = [num(fix[v], f"{key}.fix.{v}") if v in fix else Fraction(1) for v in vs]
+
+    def restrict(p):  # the fixed variables substituted: a polynomial in the free one
+        out: list = []
+        for e, c in p.items():
+            for j, (x, k) in enumerate(zip(pt, e)):
+                c = c if j == i else c * x**k
+            out = add(out, [Fraction(0)] * e[i] + [c])
+        return out
+
+    rem = [r for r in divmod_sigma([restrict(p) for p in nums], m, n) if r]
+    if not rem:
+        raise Fails(f"sigma_{m}^{n} divides the numerator identically")
+    g, Dp = rem[0], restrict(den)
+    for r in rem[1:]:  # g = gcd of the remainders, then free of the factors it shares with D
+        g = gcd_poly(g, r)
+    while len(gcd_poly(g, Dp)) > 1:
+        g = divmod_poly(g, gcd_poly(g, Dp))[0]
+    if real_root_count(g):
+        raise Fails("the remainder's coefficients have a common real zero where D does not vanish")
+
+
+def jacobian_minor(vs, nums, den, rows, cols, x) -> Fraction:
+    """det (∂a_i/∂v_j) at x over the given rows and columns, a_i = N_i/D (quotient rule, exact)."""
+    def d(p, j):
+        return {tuple(c - (t == j) for t, c in enumerate(e)): a * e[j] for e, a in p.items() if e[j]}
+    Dx = mp_eval(den, x)
+    M = [[(mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x)) / Dx**2
+          for j in cols] for i in rows]
+    return rank(M) == len(M)
+
+
+def check_effective_parameters(s, key):
+    keys(s, key, ("kind", "family", "count"), ("point", "rows", "cols", "reduced", "t", "note"))
+    vs, nums, den = family(s["family"], f"{key}.family")
+    k = integer(s["count"], f"{key}.count", 1, len(vs))
+    proved = refuted = False
+    if "point" in s:
+        pt = s["point"]
+        keys(pt, f"{key}.point", tuple(vs))
+        x = [num(pt[v], f"{key}.point.{v}") for v in vs]
+        rows = [integer(i, f"{key}.rows[{j}]", 0, len(nums) - 1) for j, i in enumerate(lst(s["rows"], f"{key}.rows"))]
+        cols = [integer(i, f"{key}.cols[{j}]", 0, len(vs) - 1) for j, i in enumerate(lst(s["cols"], f"{key}.cols"))]
+        if len(rows) != k or len(cols) != k or len(set(cols)) != k:
+            raise Malformed(f"{key}.rows", f"expected {k} rows and {k} distinct columns")
+        if not mp_eval(den, x):
+            raise Fails("the denominator vanishes at the point")
+        proved = jacobian_minor(vs, nums, den, rows, cols, x)
+        if not proved:
+            raise Fails("the Jacobian minor vanishes at the point")
+    if "reduced" in s:
+        check_reparametrisation({"kind": "reparametrisation", "family": s["family"], "reduced": s["reduced"],
+                                 "t": field(s, "t", key)}, key)
+        refuted = k >= 2
+        if not refuted:
+            raise Fails("a reparametrisation through one variable does not refute one parameter")
+    if proved and refuted:
+        raise Fails("the data contradict each other")
+    if refuted:
+        raise Refuted(f"the family is a function of one combination t, so it has fewer than {k} parameters")
+    if not proved:
+        raise Fails("neither a nonzero Jacobian minor nor a reparametrisation is given")
+
+
+def class_sums(a, m: int, n: int, L: int) -> list:
+    """[Σ_j |c_{r+m^L j}| for r = 0..m^L − 1], c = Π_l a^(n)(z^(m^l)) / m^L (the norm is their max)."""
+    an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
+    c = [Fraction(1)]
+    for l in range(L):
+        c = mul(c, upsample(an, m**l))
+    sums = [Fraction(0)] * m**L
+    for i, x in enumerate(c):
+        sums[i % m**L] += abs(x) / m**L
+    return sums
+
+
+def check_class_sum(s, key):
+    keys(s, key, ("kind", "family", "m", "n", "L", "terms"), ("residue", "match", "point", "note"))
+    vs, nums, den = family(s["family"], f"{key}.family")
+    nv = len(vs)
+    m, n, L = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200), integer(s["L"], f"{key}.L", 1, 3)
+    if m**L > LIMIT:
+        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    terms = []
+    for i, t in enumerate(lst(s["terms"], f"{key}.terms", 1)):
+        k = f"{key}.terms[{i}]"
+        if not isinstance(t, list) or len(t) != 3:
+            raise Malformed(k, "expected [weight, P, Q]")
+        w, P, Q = num(t[0], f"{k}[0]"), mpoly(t[1], f"{k}[1]", nv), mpoly(t[2], f"{k}[2]", nv)
+        if w <= 0 or not Q:
+            raise Malformed(k, "expected a weight > 0 and Q not identically zero")
+        terms.append((w, P, Q))
+    if "point" in s:  # refutation: at the point, the printed sum is none of the residue-class sums
+        pt = s["point"]
+        keys(pt, f"{key}.point", tuple(vs))
+        x = [num(pt[v], f"{key}.point.{v}") for v in vs]
+        if not mp_eval(den, x) or any(not mp_eval(Q, x) for _, _, Q in terms):
+            raise Fails("a denominator vanishes at the point")
+        got = sum(w * abs(mp_eval(P, x) / mp_eval(Q, x)) for w, P, Q in terms)
+        sums = class_sums(trim([mp_eval(p, x) / mp_eval(den, x) for p in nums]), m, n, L)
+        if got in sums:
+            raise Fails(f"the printed sum {got} equals a residue-class sum at the point")
+        raise Refuted(f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})")
+    # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
+    q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
+    C = [{(0,) * nv: Fraction(1)}]
+    for l in range(L):
+        out = [{} for _ in range(len(C) + (len(q) - 1) * m**l)]
+        for i, c in enumerate(C):
+            for j, d in enumerate(q):
+                if c and d:
+                    out[i + j * m**l] = mp_add(out[i + j * m**l], mp_mul(c, d))
+        C = out
+    Dn = {(0,) * nv: Fraction(m) ** L}
+    for _ in range(L):
+        Dn = mp_mul(Dn, den)
+    r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)
+    exact = [c for e, c in enumerate(C) if e % m**L == r and c]
+    match = lst(field(s, "match", key), f"{key}.match")
+    if len(match) != len(exact):
+        raise Fails(f"residue {r} has {len(exact)} terms, the match lists {len(match)}")
+    tot = [Fraction(0)] * len(terms)
+    for j, (Nj, mt) in enumerate(zip(exact, match)):
+        if not isinstance(mt, list) or len(mt) != 2:
+            raise Malformed(f"{key}.match[{j}]", "expected [k, lambda]")
+        kk, lam = integer(mt[0], f"{key}.match[{j}][0]", 0, len(terms) - 1), num(mt[1], f"{key}.match[{j}][1]")
+        w, P, Q = terms[kk]
+        if mp_add(mp_mul(Nj, Q), mp_scale(mp_mul(P, Dn), lam), -1):
+            raise Fails(f"exact term {j} of residue {r} is not {lam} times printed term {kk}")
+        tot[kk] += abs(lam)
+    if tot != [w for w, _, _ in terms]:
+        raise Fails("the weights of the printed terms are not the sums of the matched |lambda|")
 
 
 def transition_matrices(s, key):
@@ -1082,6 +1396,9 @@ STEPS = {
     "reparametrisation": check_reparametrisation, "wedge": check_wedge,
     "holder_claim": check_holder_claim, "holder_order": check_holder_order,
     "limit_values": check_limit_values, "refinement_rules": check_refinement_rules,
+    "criterion_fails_on_interval": check_criterion_fails_on_interval, "boundary_line": check_boundary_line,
+    "no_solution": check_no_solution, "nowhere_divides": check_nowhere_divides,
+    "effective_parameters": check_effective_parameters, "class_sum": check_class_sum,
 }
 
 

@@ -52,6 +52,8 @@ __all__ = [
 # 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of analysis certificates.
 CHECK_BUDGET_OPS = 450_000
 
+PARTIAL_KINDS = ("norm_classes",)  # undetermined verdicts that still certify the parts they decided
+
 CERTIFIED_KINDS = ("region", "example_interval", "point_in_regions", "value", "derivatives", "divides",
                    "reproduction_rule", "regularity", "holder_order", "interpolatory", "rules", "prescribed_values")
 
@@ -498,7 +500,7 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     fn = _PRODUCERS.get(claim.kind)
     if fn is None:
         return NoCertificate(f"no certificate form for kind {claim.kind} yet")
-    if verdict.verdict == "undetermined":
+    if verdict.verdict == "undetermined" and claim.kind not in PARTIAL_KINDS:
         return NoCertificate("the verdict is undetermined: nothing was proved")
     ctx = report.context
     if ctx is None:
@@ -1119,6 +1121,270 @@ def _claim_prescribed_values(claim, verdict, ctx):
     return NoCertificate("no lattice point where the prescribed value differs")
 
 
+# -- boundaries, solutions, parameter counts -----------------------------------------------------------------
+
+def _near_end(e: W.Quad, other: W.Quad, direction: int) -> fmpq:
+    """A simple rational strictly between the end e and the other end (on side ``direction`` of e), near e."""
+    lo, hi = e.bounds(64)
+    ol, oh = other.bounds(64)
+    if direction > 0:
+        return W._simplest_between(hi + (ol - hi) / 16, hi + (ol - hi) / 8)
+    return W._simplest_between(lo - (lo - oh) / 8, lo - (lo - oh) / 16)
+
+
+def _end_steps(red, m, n, L, reg, end):
+    """[criterion_on_interval beside the exact region end ``end`` (inside), criterion_fails beside it (outside)]."""
+    for iv in reg.intervals:
+        for e, o, inside_dir in ((iv.lower, iv.upper, 1), (iv.upper, iv.lower, -1)):
+            if e is None or o is None or not (e == end) or not _quad_ok(e) or not _quad_ok(o):
+                continue
+            eq, oq = W.Quad.of(e).canonical(), W.Quad.of(o).canonical()
+            near = _near_end(eq, oq, inside_dir)
+            inside = W.criterion_interval_step(red, m, n, L, *((eq, near) if inside_dir > 0 else (near, eq)))
+            outside = W.criterion_fails_beside(red, m, n, L, eq, -inside_dir)
+            return [inside, outside]
+    return None
+
+
+def _around(red, m, n, L, reg, t0: W.Quad):
+    """A criterion step on a small rational interval around t0 (holds or fails there), or None."""
+    lo0, hi0 = t0.bounds(64)
+    for k in range(4, 40, 3):
+        w = fmpq(1, 2**k)
+        a, b = W._simplest_between(lo0 - 2 * w, lo0 - w), W._simplest_between(hi0 + w, hi0 + 2 * w)
+        try:
+            return W.criterion_interval_step(red, m, n, L, a, b)
+        except W.CriterionFails:
+            pass
+        try:
+            return W.criterion_fails_step(red, m, n, L, a, b)
+        except ValueError:
+            pass
+    return None
+
+
+def _claim_boundary(claim, verdict, ctx):
+    """Each printed branch curve as a boundary_line step: on the boundary (the line t = T through the apex, the
+    criterion holding on one side of T and failing on the other), or refuted by a point of the curve whose t lies
+    inside an interval where the criterion holds or fails throughout; corrections are the true lines."""
+    from ..claims.lines import line_through, read_line
+
+    pen = _pencil(ctx, claim.scheme)
+    if pen is None:
+        return NoCertificate("boundaries are certified only for verified pencil families (exact in t)")
+    fam, _, red, eff = pen
+    s = ctx.scheme(claim)
+    x, y = s.params
+    n, L = int(claim.fields["smoothness"]) + 1, int(claim.fields["L"])
+    m = s.arity
+    xs, ys = eff.apex[x], eff.apex[y]
+    reg, _ = ctx.t_region(claim.scheme, n, L)
+    ends = [e for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None]
+    steps = [W.reparametrisation_step(fam, red, eff.invariant)]
+    by_verdict = {e["curve"]: e for e in verdict.evidence.get("branches", [])}
+    for br in claim.fields["branches"]:
+        curve = str(br["curve"])
+        side = 1 if any(">" in str(w) for w in br.get("where", [])) else -1
+        line = read_line(curve.partition("=")[2], x, s.params)
+        lt = (line.a0, line.a1, line.b0, line.b1, line.r)
+        a, b = line.at(xs)
+        match = next((e for e in ends if e == line.slope()), None) if a == ys and b == 0 else None
+        note = f"the printed branch {curve} for {', '.join(map(str, br.get('where', [])))}"
+        if match is not None:
+            es = _end_steps(red, m, n, L, reg, match)
+            if es is None:
+                return NoCertificate("a region end has no certificate form (degree > 2 or unbounded)")
+            steps.append({**W.boundary_line_step([x, y], (xs, ys), side, lt, es), "note": note})
+            continue
+        ev = by_verdict.get(curve, {})
+        if "corrected_curve" not in ev and verdict.verdict == "corrected":
+            return NoCertificate("a wrong branch has no correction in the evidence")
+        wit = None
+        for dx in (1, 2, 3, 5, 7, 10):
+            x0 = Fraction(xs) + side * dx
+            u, v = line.at(x0)
+            t0 = W.Quad((u - ys) / (x0 - xs), v / (x0 - xs), line.r)
+            if line.r == 1 or t0.v == 0:
+                t0 = W.Quad(t0.u + t0.v * (1 if line.r == 1 else 0))
+            st = _around(red, m, n, L, reg, t0)
+            if st is not None:
+                wit = _witness({**W.boundary_line_step([x, y], (xs, ys), side, lt, [st], x=x0, expect="fails"),
+                                "note": note + f": at {x} = {x0} its t lies inside an interval of constant status"})
+                break
+        if wit is None:
+            return NoCertificate("no point of a wrong branch was placed in an interval of constant status")
+        steps.append(wit)
+        if verdict.verdict == "corrected":
+            nearest = min(ends, key=lambda e: (line_through(xs, ys, e).r != line.r, abs(float(e) - float(line.slope()))))
+            good = line_through(xs, ys, nearest)
+            es = _end_steps(red, m, n, L, reg, nearest)
+            if es is None:
+                return NoCertificate("the true boundary end has no certificate form")
+            steps.append({**_correction(W.boundary_line_step([x, y], (xs, ys), side,
+                                                             (good.a0, good.a1, good.b0, good.b1, good.r), es)),
+                          "note": f"the corrected branch {ev.get('corrected_curve')}"})
+    return steps, [claim.scheme]
+
+
+def _claim_max_reproduction(claim, verdict, ctx):
+    """Reproduction degree <= d everywhere: degree d + 1 needs σ_m^(d+2) | a, which nowhere_divides excludes at
+    every real t of the pencil (through the reparametrisation) and on the line x = x* (t = infinity)."""
+    if verdict.verdict != "confirmed":
+        return NoCertificate(f"verdict {verdict.verdict}")
+    pen = _pencil(ctx, claim.scheme)
+    if pen is None:
+        return NoCertificate("only verified pencil families are handled")
+    fam, _, red, eff = pen
+    d, m = int(claim.fields["degree"]), ctx.scheme(claim).arity
+    x = eff.reduced_from
+    try:
+        steps = [W.family_divides_step(fam, m, d + 1), W.reparametrisation_step(fam, red, eff.invariant),
+                 {**W.nowhere_divides_step(red, m, d + 2),
+                  "note": f"no real t: sigma_{m}^{d + 2} never divides the family in t"},
+                 {**W.nowhere_divides_step(fam, m, d + 2, fix={x: eff.apex[x]}),
+                  "note": f"the line {x} = {eff.apex[x]} (t = infinity)"}]
+    except ValueError as exc:
+        return NoCertificate(f"the divisibility conditions are not excluded everywhere ({exc})")
+    return steps, [claim.scheme]
+
+
+def _claim_no_solution(claim, verdict, ctx):
+    """Refuted: an exact solution (a point of Q(sqrt r)^2 on a line through the apex) of the printed equation."""
+    from ..exact.ratfunc import RatFunc
+
+    if verdict.verdict != "refuted":
+        return NoCertificate(f"verdict {verdict.verdict}")
+    s = ctx.scheme(claim)
+    lhs, _, rhs = str(claim.fields["equation"]).partition("=")
+    lhs = lhs.strip()
+    if not (lhs.startswith("d") and lhs[1:].isdigit()):
+        return NoCertificate("only equations a^(k)(1)/m = value are handled")
+    k = int(lhs[1:])
+    value = RatFunc.parse(s.ring, rhs.strip(), allow_z=False) * s.arity
+    pen = _pencil(ctx, claim.scheme)
+    roots = verdict.evidence.get("real_solutions_t")
+    if pen is None or not roots:
+        return NoCertificate("no exact solution in the evidence")
+    fam, shift, red, eff = pen
+    from ..exact.algebraic import real_roots
+    from flint import fmpz_poly
+
+    x, y = s.params
+    for rd in roots:
+        poly = fmpz_poly([int(c) for c in reversed(_coeffs_of(rd["minimal_polynomial"]))])
+        for r in real_roots(poly):
+            if str(r) != rd["exact"] and r.closed_form() != rd["exact"]:
+                continue
+            t0 = W.Quad.of(r)
+            for dx in (1, -1, 2):
+                x0 = Fraction(eff.apex[x]) + dx
+                y0 = (t0.u * dx + W.q(eff.apex[y]), t0.v * dx, t0.r)
+                try:
+                    st = W.no_solution_step("derivative_at_one", fam, s.arity, value, k=k, shift=shift,
+                                            point={x: x0, y: y0}, expect="fails")
+                except ValueError:
+                    continue
+                st["note"] = f"t = {rd['exact']} on the line through the apex, at {x} = {x0}: an exact solution"
+                return [_witness(st)], [claim.scheme]
+    return NoCertificate("no exact solution point was verified")
+
+
+def _coeffs_of(text: str) -> list[int]:
+    """Integer coefficients (highest first) of 'a*x^2 + b*x + c' as printed by the evidence."""
+    import sympy as sp
+
+    X = sp.Symbol("x")
+    return [int(c) for c in sp.Poly(sp.sympify(text.replace("^", "**")), X).all_coeffs()]
+
+
+def _claim_effective(claim, verdict, ctx):
+    """count parameters: proved by a nonzero Jacobian minor at a rational point; refuted (count >= 2) by a
+    reparametrisation through one combination t, which is the correction with a nonzero derivative."""
+    s = ctx.scheme(claim)
+    fam, _ = W.family_from_laurent(s.symbol)
+    count = int(claim.fields["count"])
+    eff = ctx.effective(claim.scheme)
+    pts = [{v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(fam.vars)} for i in range(8)]
+
+    def minor(k):
+        from itertools import combinations
+
+        for pt in pts:
+            for rows in combinations(range(len(fam.numerators)), k):
+                for cols in combinations(range(len(fam.vars)), k):
+                    try:
+                        return W.effective_parameters_step(fam, k, point=pt, rows=rows, cols=cols)
+                    except (ValueError, ZeroDivisionError):
+                        continue
+        return None
+
+    if verdict.verdict == "confirmed":
+        st = minor(count)
+        return ([st], [claim.scheme]) if st else NoCertificate("no nonzero Jacobian minor found")
+    pen = _pencil(ctx, claim.scheme)
+    if pen is None or count < 2 or eff.rank != 1:
+        return NoCertificate("only a one-combination reparametrisation refutes a parameter count")
+    _, _, red, _ = pen
+    wit = {**_witness(W.effective_parameters_step(fam, count, reduced=red, t=eff.invariant, expect="fails")),
+           "note": f"a_i(x, y) = c_i(t), t = {eff.invariant}: the Jacobian has rank <= 1 wherever defined"}
+    st = minor(1)
+    if verdict.verdict == "refuted" or st is None:
+        return ([wit], [claim.scheme]) if verdict.verdict == "refuted" else NoCertificate("no nonzero derivative")
+    return [wit, _correction({**st, "note": "and the family is not constant: one effective parameter"}),
+            _correction(W.reparametrisation_step(fam, red, eff.invariant))], [claim.scheme]
+
+
+def _claim_norm_classes(claim, verdict, ctx):
+    """Each legible printed class as a class_sum step: one of the exact residue-class sums (proof), or, refuted at a
+    rational point, none of them (witness); a correction writes every exact class sum."""
+    from ..exact.ratfunc import RatFunc
+
+    s = ctx.scheme(claim)
+    if not s.is_parametric:
+        return NoCertificate("only families are handled")
+    m, n, L = s.arity, int(claim.fields["n"]), int(claim.fields["L"])
+    fam, _ = W.family_from_laurent(s.symbol)
+    ring = s.ring
+    den = RatFunc.parse(ring, str(claim.fields.get("denominator", "1")), allow_z=False)
+    steps = []
+    for i, spec in enumerate(claim.fields["classes"]):
+        if "illegible" in spec:
+            continue
+        if "constant" in spec:
+            c = RatFunc.parse(ring, str(spec["constant"]), allow_z=False)
+            raw = [(abs(_F(c.constant_value())), 1, 1)]
+        else:
+            sc = RatFunc.parse(ring, str(spec.get("scale", "1")), allow_z=False).constant_value()
+            raw = []
+            for c, e in spec["terms"]:
+                t = RatFunc.parse(ring, str(e), allow_z=False) / den
+                n_, d_ = W._ratfunc(t, fam.vars, fam.ctx)
+                raw.append((abs(_F(sc) * Fraction(c)), n_, d_))
+        note = f"printed class {i}"
+        try:
+            steps.append({**W.class_sum_step(fam, m, n, L, raw), "note": note})
+            continue
+        except ValueError:
+            pass
+        for j in range(12):
+            pt = {v: Fraction(3 + 2 * j + k, 7 + 3 * k + j) for k, v in enumerate(fam.vars)}
+            try:
+                steps.append({**_witness(W.class_sum_step(fam, m, n, L, raw, point=pt, expect="fails")),
+                              "note": note + ": at this point it is none of the exact class sums"})
+                break
+            except (ValueError, ZeroDivisionError):
+                continue
+        else:
+            return NoCertificate(f"printed class {i} is wrong but no refuting point was found")
+    if verdict.verdict == "corrected":
+        classes, Dn = W._exact_classes(fam, m, n, L)
+        for r, exact in classes.items():
+            if exact:
+                steps.append({**_correction(W.class_sum_step(fam, m, n, L, [(1, N, Dn) for N in exact])),
+                              "note": f"the exact residue class {r}"})
+    return steps, [claim.scheme]
+
+
 _PRODUCERS = {
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
@@ -1131,11 +1397,10 @@ _PRODUCERS = {
     "derivatives": _claim_derivatives,
     "divides": _claim_divides,
     "reproduction_rule": _claim_reproduction_rule,
-    "effective_parameters": lambda claim, verdict, ctx: NoCertificate(
-        "the proof is a reparametrisation (an identity that holds); refuting the printed parameter count needs a "
-        "step that fails, and no negatable step kind states the rank of the Jacobian"),
-    "boundary": lambda claim, verdict, ctx: NoCertificate(
-        "no certificate form for kind boundary yet (that a line lies ON the boundary needs the norm = 1 at an "
-        "irrational end of the region, which no step states)"),
+    "effective_parameters": _claim_effective,
+    "max_reproduction": _claim_max_reproduction,
+    "no_solution": _claim_no_solution,
+    "boundary": _claim_boundary,
+    "norm_classes": _claim_norm_classes,
     "interpolatory": _claim_interpolatory,
 }

@@ -29,7 +29,8 @@ import flint
 from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly, fmpz_poly
 
 FORMAT = "subcert-certificate/1"
-NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order")
+NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
+             "no_solution", "effective_parameters", "class_sum")
 
 
 # ---- exact data to JSON ----------------------------------------------------------------------------------
@@ -1157,6 +1158,297 @@ def _criterion_step(mask_polys, den, m, n, L, lo, hi, D, classes, bps, param, ca
 def _show(x: Quad) -> str:
     j = x.json()
     return j if isinstance(j, str) else f"{j['u']} + {j['v']}*sqrt({j['r']})"
+
+
+# ---- boundaries, solutions, divisibility everywhere, parameter counts ------------------------------------------
+
+def criterion_fails_step(mask_polys, m: int, n: int, L: int, lo, hi, den=(1,), param: str = "p") -> dict:
+    """'criterion_fails_on_interval': ‖(1/m S_n)^L‖∞(p) > 1 for every p in the open interval (lo, hi), shown by
+    one residue class r with Σ_j s_j N_j − |D| > 0 on the interval (signs s_j taken at a sample). ValueError when
+    no residue shows it on the whole interval."""
+    if isinstance(mask_polys, Family):
+        if len(mask_polys.vars) == 1 and param == "p":
+            param = mask_polys.vars[0]
+        mask_polys, den = mask_polys.univariate()
+    lo, hi = Quad.of(lo).canonical(), Quad.of(hi).canonical()
+    D, classes = criterion_polys(mask_polys, den, m, n, L)
+    x = _rational_inside(lo, hi)
+    sD = 1 if D(x) > 0 else -1
+    cache: dict = {}
+    if D(x) == 0 or not _positive_on(D * sD, lo, hi, x, cache):
+        raise ValueError("the denominator vanishes in the interval")
+    for r in sorted(classes):
+        signs = "".join("+" if t(x) >= 0 else "-" for t in classes[r])
+        h = -sD * D
+        for t, ch in zip(classes[r], signs):
+            h = h + (t if ch == "+" else -t)
+        if _positive_on(h, lo, hi, x, cache):
+            return {"kind": "criterion_fails_on_interval", "param": param, "m": m, "n": n, "L": L,
+                    "mask": [poly_json(c) for c in mask_polys], "den": poly_json(den),
+                    "interval": [lo.json(), hi.json()], "residue": r, "signs": signs, "sample": num(x)}
+    raise ValueError("no residue class exceeds 1 on the whole interval")
+
+
+def criterion_fails_beside(mask_polys, m: int, n: int, L: int, end, direction: int, den=(1,), width=fmpq(1, 64)):
+    """A criterion_fails_on_interval step on (end − w, end) (direction −1) or (end, end + w) (direction 1), the
+    largest w = width/2^k that works (ValueError after 40 halvings)."""
+    e = Quad.of(end).canonical()
+    for k in range(40):
+        w = q(width) / 2**k
+        lo_, hi_ = e.bounds(64)
+        other = _simplest_between(lo_ - w, lo_ - w / 2) if direction < 0 else _simplest_between(hi_ + w / 2, hi_ + w)
+        try:
+            return criterion_fails_step(mask_polys, m, n, L, *((other, e) if direction < 0 else (e, other)), den=den)
+        except ValueError:
+            continue
+    raise ValueError("the criterion does not fail beside the end")
+
+
+def _line_json(line) -> tuple[dict, Quad, tuple]:
+    a0, a1, b0, b1, r = (q(c) for c in line)
+    c = Quad(a1, b1, r).canonical()
+    if b1 != 0 and r != 0 and c.v != 0:  # the canonical radicand (as the wedge builder does)
+        k = c.v / b1
+        b0, b1, r = b0 * k, c.v, c.r
+    elif b1 != 0 and r != 0:
+        a0, a1, b0, b1, r = a0 + b0 * (c.u - a1) / b1, c.u, fmpq(0), fmpq(0), fmpq(0)
+    return ({"a0": num(a0), "a1": num(a1), "b0": num(b0), "b1": num(b1), "r": num(r)}, Quad(a1, b1, r),
+            (a0, a1, b0, b1, r))
+
+
+def boundary_line_step(vars: Sequence[str], apex: Sequence, side: int, line, steps: Sequence[dict], *, x=None,
+                       expect: str = "holds") -> dict:
+    """'boundary_line': every point of the branch {y = line(x), side·(x − x*) > 0} is a boundary point of the
+    criterion set pulled back through t = (y − y*)/(x − x*). ``line`` = (a0, a1, b0, b1, r); ``steps`` are built
+    criterion_on_interval / criterion_fails_on_interval steps about one family in t. Holds: the line passes through
+    the apex and its slope ends a holding interval and, on the other side, a failing one. expect='fails' (with
+    ``x``): t at the point (x, line(x)) lies strictly inside one of the intervals. ValueError otherwise."""
+    _expect(expect)
+    xs, ys = q(apex[0]), q(apex[1])
+    lj, slope, (a0, a1, b0, b1, r) = _line_json(line)
+    through = a0 + a1 * xs == ys and b0 + b1 * xs == 0
+    ivs = [(st["kind"] == "criterion_on_interval", *(Quad.of(_quad_of_json(e)) for e in st["interval"]))
+           for st in steps]
+    proved = through and any(h and not g and (slope.cmp_quad(a) == 0 == slope.cmp_quad(d)
+                                              or slope.cmp_quad(b) == 0 == slope.cmp_quad(c))
+                             for h, a, b in ivs for g, c, d in ivs)
+    refuted = False
+    if x is not None:
+        x0 = q(x)
+        if side * (x0 - xs) <= 0:
+            raise ValueError("x is not on the branch")
+        t0 = Quad((a0 + a1 * x0 - ys) / (x0 - xs), (b0 + b1 * x0) / (x0 - xs), r)
+        refuted = any(a.cmp_quad(t0) < 0 < b.cmp_quad(t0) for _, a, b in ivs)
+    if (proved, refuted) != ((True, False) if expect == "holds" else (False, True)):
+        raise ValueError(f"the steps do not {'prove' if expect == 'holds' else 'refute'} the boundary line")
+    step = {"kind": "boundary_line", "vars": list(vars), "apex": [num(xs), num(ys)], "side": side, "line": lj,
+            "steps": list(steps)}
+    if x is not None:
+        step["x"] = num(x)
+    return step if expect == "holds" else {**step, "expect": "fails"}
+
+
+def _quad_of_json(e):
+    return q(e) if isinstance(e, str) else (q(e["u"]), q(e["v"]), q(e["r"]))
+
+
+def _qmp(p: fmpq_mpoly, pt: Sequence[Quad], r) -> Quad:
+    tot = Quad(0, 0, r)
+    for e, c in p.to_dict().items():
+        t = Quad(q(c), 0, r)
+        for x, k in zip(pt, e):
+            for _ in range(int(k)):
+                t = Quad(t.u * x.u + t.v * x.v * r, t.u * x.v + t.v * x.u, r)
+        tot = Quad(tot.u + t.u, tot.v + t.v, r)
+    return tot
+
+
+def no_solution_step(quantity: str, family: Family, m: int, value, *, k=None, residue=None, shift: int = 0,
+                     point: Mapping | None = None, expect: str = "holds") -> dict:
+    """'no_solution': quantity(family) = value has no real solution where the denominators do not vanish.
+    Holds (one-variable family): the cross-multiplied equation has no real root. expect='fails': ``point``
+    {name: rational or (u, v, r)} (one radicand) solves it exactly, with the denominators nonzero there."""
+    _expect(expect)
+    family_quantity(quantity, family, m, k, residue, shift)  # validates the quantity and its fields
+    top = family.ctx.constant(0)
+    if quantity == "sum_rule":
+        for i, c in enumerate(family.numerators):
+            if (i + shift) % m == residue:
+                top += c
+        B = family.denominator
+    else:
+        kk = k if quantity == "derivative_at_one" else int(quantity == "tau")
+        for i, c in enumerate(family.numerators):
+            f = 1
+            for t in range(kk):
+                f *= i + shift - t
+            top += c * f
+        B = family.denominator * (m if quantity == "tau" else 1)
+    vn, vd = _ratfunc(value, family.vars, family.ctx)
+    Fq = top * vd - vn * B
+    if Fq == 0:
+        raise ValueError("the equation holds identically")
+    step = {"kind": "no_solution", "quantity": quantity, "family": family.json(), "m": m, "shift": shift,
+            "value": {"numerator": mpoly_json(vn), "denominator": mpoly_json(vd)}}
+    if quantity == "derivative_at_one":
+        step["k"] = k
+    if quantity == "sum_rule":
+        step["residue"] = residue
+    if expect == "holds":
+        from ..exact.algebraic import real_roots
+
+        if len(family.vars) != 1 or point is not None:
+            raise ValueError("a proof of no solution needs a one-variable family and no point")
+        if real_roots(fmpq_poly(_upoly(Fq)).numer()):
+            raise ValueError("the equation has a real solution")
+        return step
+    if point is None:
+        raise ValueError("expect='fails' needs a solving point")
+    pts = [Quad.of(point[v]) for v in family.vars]
+    rads = {p.r for p in pts if p.v != 0 and p.r != 0}
+    if len(rads) > 1:
+        raise ValueError("the point's coordinates use several radicands")
+    r = rads.pop() if rads else fmpq(0)
+    if _qmp(B, pts, r).sign() == 0 or _qmp(vd, pts, r).sign() == 0 or _qmp(Fq, pts, r).sign() != 0:
+        raise ValueError("the point does not solve the equation where it is defined")
+    step["point"] = {v: p.json() for v, p in zip(family.vars, pts)}
+    return {**step, "expect": "fails"}
+
+
+def nowhere_divides_step(family: Family, m: int, n: int, fix: Mapping | None = None) -> dict:
+    """'nowhere_divides': with the variables in ``fix`` set to rationals and one variable p left, σ_m^n does not
+    divide Σ_i N_i z^i at any real p: the remainder's coefficients (polynomials in p) have no common real zero."""
+    from ..exact.algebraic import real_roots
+
+    fix = dict(fix or {})
+    free = [v for v in family.vars if v not in fix]
+    if len(free) != 1 or set(fix) - set(family.vars):
+        raise ValueError("fix must leave exactly one free variable")
+    i = family.vars.index(free[0])
+    def restrict(c) -> fmpq_poly:
+        d: dict = {}
+        for e, a in c.to_dict().items():
+            t = q(a)
+            for j, (v, kk) in enumerate(zip(family.vars, e)):
+                if j != i:
+                    t *= q(fix[v]) ** int(kk)
+            d[int(e[i])] = d.get(int(e[i]), fmpq(0)) + t
+        return fmpq_poly([d.get(j, 0) for j in range(max(d) + 1)]) if d else fmpq_poly([])
+
+    polys = [restrict(c) for c in family.numerators]
+    S = _sigma_pow(m, n).coeffs()
+    A, dg = list(polys), len(S) - 1
+    for j in range(len(A) - 1, dg - 1, -1):
+        c = A[j]
+        if c != 0:
+            for t, st in enumerate(S):
+                A[j - dg + t] = A[j - dg + t] - c * st
+    rem = [p for p in A[:dg] if p != 0]
+    if not rem:
+        raise ValueError(f"sigma_{m}^{n} divides identically")
+    g = rem[0]
+    for p in rem[1:]:
+        g = g.gcd(p)
+    Dp = restrict(family.denominator)
+    while g.gcd(Dp).degree() > 0:  # zeros of D are not parameter values of the family
+        g = g / g.gcd(Dp)
+    if g.degree() > 0 and real_roots(g.numer()):
+        raise ValueError("the remainder's coefficients have a common real zero where D does not vanish")
+    step = {"kind": "nowhere_divides", "m": m, "n": n, "family": family.json()}
+    if fix:
+        step["fix"] = {v: num(x) for v, x in fix.items()}
+    return step
+
+
+def effective_parameters_step(family: Family, count: int, *, point: Mapping | None = None, rows=None, cols=None,
+                              reduced: Family | None = None, t=None, expect: str = "holds") -> dict:
+    """'effective_parameters': the family depends on at least ``count`` parameters (generic Jacobian rank).
+    Holds: the count×count minor (rows, cols) of ∂a_i/∂v_j at the rational ``point`` is nonzero. expect='fails'
+    (count >= 2): ``reduced`` (one variable) and t with a_i = c_i(t) identically (a reparametrisation)."""
+    _expect(expect)
+    step = {"kind": "effective_parameters", "family": family.json(), "count": count}
+    if expect == "holds":
+        x = [q(point[v]) for v in family.vars]
+        D = family.denominator
+        if D(*x) == 0:
+            raise ValueError("the denominator vanishes at the point")
+        M = [[(family.numerators[i].derivative(family.vars[j])(*x) * D(*x)
+               - family.numerators[i](*x) * D.derivative(family.vars[j])(*x)) / D(*x) ** 2 for j in cols]
+             for i in rows]
+        if len(rows) != count or len(cols) != count or fmpq_mat(M).rank() != count:
+            raise ValueError("the Jacobian minor vanishes at the point")
+        step.update(point={v: num(point[v]) for v in family.vars}, rows=list(rows), cols=list(cols))
+        return step
+    if count < 2 or reduced is None:
+        raise ValueError("a refutation needs count >= 2 and a reparametrisation")
+    rep = reparametrisation_step(family, reduced, t)
+    step.update(reduced=rep["reduced"], t=rep["t"])
+    return {**step, "expect": "fails"}
+
+
+def _exact_classes(family: Family, m: int, n: int, L: int):
+    """({residue: [N_e, ...]}, Dn): the coefficients c_e = N_e/Dn of Π_l a^(n)(z^(m^l))/m^L, Dn = m^L D^L."""
+    qs = [c * m**n for c in _zdiv_sigma(family.numerators, m, n)]
+    C = [family.ctx.constant(1)]
+    for l in range(L):
+        out = [family.ctx.constant(0)] * (len(C) + (len(qs) - 1) * m**l)
+        for i, c in enumerate(C):
+            for j, d in enumerate(qs):
+                if c != 0 and d != 0:
+                    out[i + j * m**l] += c * d
+        C = out
+    classes: dict = {r: [] for r in range(m**L)}
+    for e, c in enumerate(C):
+        if c != 0:
+            classes[e % m**L].append(c)
+    return classes, family.denominator**L * m**L
+
+
+def class_sum_step(family: Family, m: int, n: int, L: int, terms: Sequence, *, point: Mapping | None = None,
+                   expect: str = "holds") -> dict:
+    """'class_sum': the printed sum Σ_k w_k |P_k/Q_k| (``terms`` [(w, P, Q)], w > 0) is one of the residue-class sums
+    of ‖(1/m S_n)^L‖∞ of the family, identically (holds: a residue and a term-by-term match are found here).
+    expect='fails': at the rational ``point`` it equals none of the class sums there."""
+    _expect(expect)
+    T = [(q(w), _mp(P, family.vars, family.ctx), _mp(Q, family.vars, family.ctx)) for w, P, Q in terms]
+    step = {"kind": "class_sum", "family": family.json(), "m": m, "n": n, "L": L,
+            "terms": [[num(w), mpoly_json(P), mpoly_json(Q)] for w, P, Q in T]}
+    if expect == "fails":
+        x = [q(point[v]) for v in family.vars]
+        a = family.at(point)
+        got = sum((w * abs(P(*x) / Q(*x)) for w, P, Q in T), fmpq(0))
+        an = _mask(a)
+        quo, rem = divmod(an, _sigma_pow(m, n))
+        c = fmpq_poly([1])
+        for l in range(L):
+            up = [fmpq(0)] * (quo.degree() * m**l + 1)
+            for i, v in enumerate(quo.coeffs()):
+                up[i * m**l] = v * m**n
+            c *= fmpq_poly(up)
+        sums = [fmpq(0)] * m**L
+        for i, v in enumerate(c.coeffs()):
+            sums[i % m**L] += abs(fmpq(v)) / m**L
+        if rem != 0 or got in sums:
+            raise ValueError("the printed sum equals a class sum at the point (or sigma does not divide)")
+        return {**step, "point": {v: num(point[v]) for v in family.vars}, "expect": "fails"}
+    classes, Dn = _exact_classes(family, m, n, L)
+    for r, exact in classes.items():
+        match, tot = [], [fmpq(0)] * len(T)
+        for Nj in exact:
+            for k, (w, P, Q) in enumerate(T):
+                lhs, rhs = Nj * Q, P * Dn
+                if rhs == 0:
+                    continue
+                lam = q(lhs.leading_coefficient()) / q(rhs.leading_coefficient())
+                if tot[k] + abs(lam) <= w and lhs == rhs * lam:
+                    match.append([k, num(lam)])
+                    tot[k] += abs(lam)
+                    break
+            else:
+                break
+        if len(match) == len(exact) and tot == [w for w, _, _ in T]:
+            return {**step, "residue": r, "match": match}
+    raise ValueError("the printed sum is no residue-class sum")
 
 
 # ---- certificates -------------------------------------------------------------------------------------------
