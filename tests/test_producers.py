@@ -36,7 +36,8 @@ HE_CERTIFIED = {"rules-3.1", "lemma-2.3", "symbol-3.1", "factor-3.1", "prescribe
                 "example-3.3-C0", "example-3.3-C1", "example-3.3-C2", "example-3.3-best", "example-3.3-best-C2",
                 "example-3.3-nearer-smoother", "title-dual-interpolatory", "thm-3.1-C0-lower", "thm-3.1-C0-upper",
                 "thm-3.1-C1-lower", "thm-3.1-C1-upper", "thm-3.1-C2-lower", "thm-3.1-C2-upper", "thm-3.2-no-degree4",
-                "thm-3.2-no-degree4-argument", "parameters-effective", "norm-S1", "norm-S2", "norm-S3"}
+                "thm-3.2-no-degree4-argument", "parameters-effective", "norm-S1", "norm-S2", "norm-S3", "lhs-3",
+                "families-3"}
 LIT_CERTIFIED = {"dlg-C1-L2", "planted-C1-L2-too-wide", "dlg-tau", "planted-cubic-reproduction", "dlg-interpolatory",
                  "dd4-C1", "planted-C2-at-w-1/32"}
 
@@ -103,7 +104,7 @@ def test_he_audit_certificates(he_audit):
     _check_all(report, certs)
     got = {k for k, c in certs.items() if c}
     assert HE_CERTIFIED <= got, HE_CERTIFIED - got
-    assert len(got) >= 31
+    assert len(got) >= 33
     pe = certs["parameters-effective"]
     assert [(st["kind"], st.get("expect", "holds"), st.get("role", "proof")) for st in pe["steps"]] == [
         ("effective_parameters", "fails", "witness"), ("effective_parameters", "holds", "correction"),
@@ -132,7 +133,20 @@ def test_he_audit_certificates(he_audit):
                                                                            "nowhere_divides", "nowhere_divides"]
     assert certs["norm-S3"]["subject"]["verdict"] == "undetermined"
     assert [st["kind"] for st in certs["norm-S3"]["steps"]] == ["class_sum"] * 3
-    assert not certs["lhs-3"] and not certs["families-3"]
+    (lhs,) = certs["lhs-3"]["steps"]
+    assert lhs["kind"] == "polynomial_identity" and lhs.get("expect", "holds") == "holds"
+    assert len(lhs["rhs"]) == 7 and "handed over" in lhs["note"]
+    assert "handed over" in certs["lhs-3"]["subject"]["statement"]
+    fam = certs["families-3"]
+    assert [(st["kind"], st.get("expect", "holds"), st.get("role", "proof")) for st in fam["steps"]] == [
+        ("design_solution", "fails", "witness"), ("design_solution", "holds", "correction")] * 2 + [
+        ("design_solution", "holds", "proof"), ("design_solution", "fails", "witness"),
+        ("design_solution", "holds", "correction")]
+    assert all(st["ansatz"] == fam["steps"][0]["ansatz"] and st["values"] == fam["steps"][0]["values"]
+               for st in fam["steps"])
+    assert [len(f) for f in fam["steps"][0]["ansatz"][0]] == [1, 6, 6, 6, 6, 8]  # 1/216, sigma_6^4, B (printed)
+    assert fam["steps"][0]["shift"] == -13 and [e[0] for e in fam["steps"][0]["eliminate"]] == ["b3"]
+    assert "not certified" in fam["subject"]["statement"]
     kinds = [s["kind"] for s in certs["thm-3.1-C0"]["steps"]]
     assert kinds.count("wedge") == 2 and "reparametrisation" in kinds and "criterion_on_interval" in kinds
     c1 = certs["thm-3.1-C1"]
@@ -149,10 +163,10 @@ def test_he_audit_certificates(he_audit):
 
 
 def test_counts(he_audit, lit_audit):
-    """How many verdicts get a certificate (at least 31 of the paper's 33, all 7 of the literature's)."""
+    """How many verdicts get a certificate (all 33 of the paper's, all 7 of the literature's)."""
     n_he = sum(1 for c in he_audit[1].values() if c)
     n_lit = sum(1 for c in lit_audit[1].values() if c)
-    assert n_he >= 31 and n_lit >= 7
+    assert n_he >= 33 and n_lit >= 7
     print(f"certified: he2025 {n_he}/{len(he_audit[1])}, literature {n_lit}/{len(lit_audit[1])}")
 
 
@@ -273,6 +287,43 @@ def test_boundary_and_new_statements_tampered_rejected(he_audit):
     good = next(st for st in c["steps"] if st["kind"] == "class_sum" and st.get("role", "proof") == "proof")
     wit = c["steps"][0]
     wit["terms"] = good["terms"]
+    assert not accepts(c)
+
+
+def test_design_certificates_tampered_rejected(he_audit):
+    certs = he_audit[1]
+
+    def rel(st, var):
+        return next(r for r in st["relations"] if r[0] == var)[1]
+
+    # family 1's repair omega = -2 put back to the printed omega = 2: the correction no longer holds
+    c = copy.deepcopy(certs["families-3"])
+    rel(c["steps"][1], "omega")["numerator"][0][0] = "2"
+    assert not accepts(c)
+    # the printed family 1 replaced by its repair while still marked as failing: it is a solution, rejected
+    c = copy.deepcopy(certs["families-3"])
+    c["steps"][0]["relations"] = c["steps"][1]["relations"]
+    assert not accepts(c)
+    # family 4's added mu1 dropped from the correction: mu1 stays free, the equations do not vanish
+    c = copy.deepcopy(certs["families-3"])
+    c["steps"][6]["relations"] = [r for r in c["steps"][6]["relations"] if r[0] != "mu1"]
+    assert not accepts(c)
+    # a prescribed value changed (phi(1/2) = 75 omega/128 + mu3 -> 75 omega/128 + 2 mu3): family 3 no longer solves
+    c = copy.deepcopy(certs["families-3"])
+    for st in c["steps"]:
+        for x, p in st["values"]:
+            if x in ("1/2", "-1/2"):
+                for t in p:
+                    if t[0] == "1":
+                        t[0] = "2"
+    assert not accepts(c)
+    # the ansatz's sigma_6^4 made sigma_6^3: the sum rules fail for every family
+    c = copy.deepcopy(certs["families-3"])
+    c["steps"][4]["ansatz"][0].pop(1)
+    assert not accepts(c)
+    # the Lemma 2.4 identity with one prescribed value changed: the two sides differ
+    c = copy.deepcopy(certs["lhs-3"])
+    c["steps"][0]["rhs"][0][0][0][0] = W.num(F(c["steps"][0]["rhs"][0][0][0][0]) + 1)
     assert not accepts(c)
 
 

@@ -27,7 +27,7 @@ RELATIONS = ("<", "<=", "=", ">=", ">")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
-             "no_solution", "effective_parameters", "class_sum")
+             "no_solution", "effective_parameters", "class_sum", "design_solution")
 LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
 
 
@@ -1276,6 +1276,13 @@ def rank(A) -> int:
     return r
 
 
+def lattice_window(first: int, last: int, m: int, tau: Fraction) -> tuple:
+    """(T, W): T = the denominator of τ, W = the j with (first − τ)T/(m − 1) < j < (last − τ)T/(m − 1)."""
+    T = tau.denominator
+    lo, hi = (first - tau) * T / (m - 1), (last - tau) * T / (m - 1)
+    return T, [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]
+
+
 def check_limit_values(s, key):
     keys(s, key, ("kind", "m", "tau", "values"),
          ("mask", "family", "shift", "denominator", "rank_point", "interpolatory", "note"))
@@ -1289,11 +1296,10 @@ def check_limit_values(s, key):
         top = mp_add(top, p, i + shift)
     if mp_add(top, D, -m * tau):
         raise Fails(f"tau = a'(1)/m is not {tau}")
-    T, first, last = tau.denominator, shift, shift + len(N) - 1
-    if T > 64:
+    if tau.denominator > 64:
         raise Malformed(f"{key}.tau", "a denominator above 64")
-    lo, hi = (first - tau) * T / (m - 1), (last - tau) * T / (m - 1)
-    window = [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]  # φ(j/T) ≠ 0 only there
+    first = shift
+    T, window = lattice_window(first, shift + len(N) - 1, m, tau)
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
@@ -1387,6 +1393,78 @@ def check_refinement_rules(s, key):
         raise Fails(f"the rules do not use each index {shift}..{shift + len(N) - 1} exactly once")
 
 
+def substitute(p: dict, rels: dict) -> dict:
+    """Π_i Q_i^(d_i) · p(x_i = P_i/Q_i for i in rels), d_i = deg_(x_i) p: a polynomial, zero iff p vanishes
+    identically under the substitution (the Q_i are not identically zero)."""
+    d = {i: max((e[i] for e in p), default=0) for i in rels}
+    out: dict = {}
+    for e, c in p.items():
+        t = {tuple(0 if i in rels else x for i, x in enumerate(e)): c}
+        for i, (P, Q) in rels.items():
+            for f in [P] * e[i] + [Q] * (d[i] - e[i]):
+                t = mp_mul(t, f)
+        out = mp_add(out, t)
+    return out
+
+
+def assignments(s, name, key, vs, banned: set) -> dict:
+    """{index of var: (P, Q)} of [[var, {numerator, denominator}], ...]: each var of vs once and none in banned, no
+    expression using an assigned or banned variable (so var = P/Q is one simultaneous substitution)."""
+    out: dict = {}
+    for i, it in enumerate(lst(s.get(name, []), f"{key}.{name}")):
+        if not isinstance(it, list) or len(it) != 2 or it[0] not in vs or vs.index(it[0]) in set(out) | banned:
+            raise Malformed(f"{key}.{name}[{i}]", "expected [variable, rational function], each variable once")
+        out[vs.index(it[0])] = ratfunc(it[1], f"{key}.{name}[{i}][1]", len(vs))
+    if any(e[j] for pq in out.values() for p in pq for e in p for j in set(out) | banned):
+        raise Malformed(f"{key}.{name}", "an expression uses a substituted variable")
+    return out
+
+
+def check_design_solution(s, key):
+    keys(s, key, ("kind", "vars", "m", "tau", "shift", "ansatz", "values", "relations"), ("eliminate", "note"))
+    vs = variables(s, key)
+    nv, m, tau = len(vs), integer(s["m"], f"{key}.m", 2, 64), num(s["tau"], f"{key}.tau")
+    shift, one = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT), {(0,) * len(vs): Fraction(1)}
+    if "z" in vs or tau.denominator > 64:
+        raise Malformed(key, "z is the ansatz's variable (not one of vars); tau needs a denominator <= 64")
+    elim = assignments(s, "eliminate", key, vs, set())
+    if any(set(Q) != {(0,) * nv} for _, Q in elim.values()):
+        raise Malformed(f"{key}.eliminate", "an eliminated variable needs a polynomial expression")
+    elim = {i: (mp_scale(P, 1 / Q[(0,) * nv]), one) for i, (P, Q) in elim.items()}
+    rels = assignments(s, "relations", key, vs, set(elim))
+    coef: dict = {}  # a_k = the coefficient of z^(k − shift) of the ansatz, with the eliminations substituted
+    for e, c in mp_sum_of_products(s["ansatz"], f"{key}.ansatz", nv + 1).items():
+        coef.setdefault(e[0] + shift, {})[e[1:]] = c
+    a = {k: q for k, q in ((k, substitute(p, elim)) for k, p in sorted(coef.items())) if q}
+    if not a:
+        raise Fails("the ansatz vanishes identically")
+    T, window = lattice_window(min(a), max(a), m, tau)
+    v: dict = {}  # v_j = the prescribed φ(j/T) (a polynomial), 0 at the other points of the window
+    for i, it in enumerate(lst(s["values"], f"{key}.values")):
+        if not isinstance(it, list) or len(it) != 2:
+            raise Malformed(f"{key}.values[{i}]", "expected [x, polynomial]")
+        j = num(it[0], f"{key}.values[{i}][0]") * T
+        if j.denominator != 1 or j not in window or int(j) in v:
+            raise Fails(f"values[{i}]: {it[0]} is not a new point of (1/{T})Z strictly inside the support")
+        v[int(j)] = mpoly(it[1], f"{key}.values[{i}][1]", nv)
+    if any(e[x] for p in v.values() for e in p for x in elim):
+        raise Malformed(f"{key}.values", "a value uses an eliminated variable")
+    eqs, tT = [], int(tau * T)
+    for j in window:  # v_j − Σ_k a_k v_(m j + τT − kT)
+        rhs: dict = {}
+        for k, p in a.items():
+            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + tT - k * T, {})))
+        eqs.append((f"the eigen-equation at x = {Fraction(j, T)}", mp_add(v.get(j, {}), rhs, -1)))
+    for r in range(m):  # Σ_(k ≡ r) a_k − 1
+        tot = mp_add({}, one, -1)
+        for k in (k for k in a if (k - r) % m == 0):
+            tot = mp_add(tot, a[k])
+        eqs.append((f"the sum rule of residue {r}", tot))
+    bad = [label for label, p in eqs if substitute(p, rels)]
+    if bad:
+        raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
+
+
 STEPS = {
     "divides": check_divides, "not_divides": check_not_divides, "value": check_value, "norm": check_norm,
     "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
@@ -1399,6 +1477,7 @@ STEPS = {
     "criterion_fails_on_interval": check_criterion_fails_on_interval, "boundary_line": check_boundary_line,
     "no_solution": check_no_solution, "nowhere_divides": check_nowhere_divides,
     "effective_parameters": check_effective_parameters, "class_sum": check_class_sum,
+    "design_solution": check_design_solution,
 }
 
 

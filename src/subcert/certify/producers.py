@@ -20,7 +20,11 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 - ``claim_certificate`` / ``audit_certificates``: the audit verdicts listed in :data:`CERTIFIED_KINDS` (regularity
   and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
   as limit_values, valid wherever the scheme converges and, for a family, generically; rules as
-  refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity).
+  refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity; lemma24_lhs as
+  a polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) with the prescribed values handed over; design_families as
+  one design_solution step per printed family, the checker recomputing the design equations from the printed ansatz
+  and the prescribed values, and one per repaired family; completeness of the printed list and uniqueness of a
+  repair are not certified).
 """
 
 from __future__ import annotations
@@ -55,7 +59,8 @@ CHECK_BUDGET_OPS = 450_000
 PARTIAL_KINDS = ("norm_classes",)  # undetermined verdicts that still certify the parts they decided
 
 CERTIFIED_KINDS = ("region", "example_interval", "point_in_regions", "value", "derivatives", "divides",
-                   "reproduction_rule", "regularity", "holder_order", "interpolatory", "rules", "prescribed_values")
+                   "reproduction_rule", "regularity", "holder_order", "interpolatory", "rules", "prescribed_values",
+                   "lemma24_lhs", "design_families")
 
 
 @dataclass(frozen=True)
@@ -508,10 +513,12 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     made = fn(claim, verdict, ctx)
     if isinstance(made, NoCertificate):
         return made
-    steps, used = made
+    steps, used, *scope = made  # an optional third entry: what the steps certify, appended to the statement
     statement = claim.statement
     if verdict.correction:
         statement += f" -- correction: {verdict.correction}"
+    if scope:
+        statement += f" [{scope[0]}]"
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
     return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict), _inputs(files), steps)
@@ -1385,6 +1392,130 @@ def _claim_norm_classes(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
+# -- the design problem (a [[design]] table): the Lemma 2.4 left-hand side and the printed solution families -------
+
+def _design_data(ctx, did: str):
+    """(design, names, eliminate {var: RatFunc}, values {x: polynomial}, (shift, ansatz products)) or NoCertificate.
+    The ansatz is the printed expression's top-level product (sympy): z^k gives the shift, each other factor (a
+    polynomial over z and the unknowns and parameters, a power repeated) is one factor of the one product."""
+    import sympy as sp
+
+    design, elim = ctx.design(did)
+    d = ctx.designs[did]
+    names = [str(x) for x in d["unknowns"]] + [str(x) for x in d["parameters"]]
+    if int(d["T"]) != design.tau.denominator:
+        return NoCertificate("the lattice (1/T)Z of the design is not that of tau")
+    values = {}
+    for j, v in sorted(design.values.items()):
+        if not v.den.is_constant():
+            return NoCertificate("a prescribed value is not a polynomial")
+        values[Fraction(j, design.T)] = v.num * (1 / v.den.leading_coefficient())
+    syms = {n: sp.Symbol(n) for n in ["z", *names]}
+    expr = sp.sympify(str(d["ansatz"]).replace("^", "**"), locals=syms)
+    shift, factors = 0, []
+    for f in sp.Mul.make_args(expr):
+        if f.is_Rational:
+            factors.append({(0,) * (len(names) + 1): Fraction(int(f.p), int(f.q))})
+            continue
+        base, e = f.as_base_exp()
+        if base == syms["z"] and e.is_integer:
+            shift += int(e)
+            continue
+        if not (e.is_integer and e > 0) or not base.is_polynomial(*syms.values()):
+            return NoCertificate("a factor of the ansatz is not a polynomial")
+        poly = sp.Poly(base, *syms.values()).as_dict()
+        factors += [{k: Fraction(int(c.p), int(c.q)) for k, c in poly.items()}] * int(e)
+    return design, names, elim, values, (shift, [factors])
+
+
+def _claim_lemma24_lhs(claim, verdict, ctx):
+    """printed = (1/T) Σ_x φ(x) z^(mT x) (x = j/T, so z^(m j)) with the prescribed values: a polynomial identity after
+    multiplying by z^(-s0); refuted: the identity fails."""
+    from ..exact.laurent import Laurent
+    from ..exact.ratfunc import RatFunc
+
+    dd = _design_data(ctx, str(claim.fields["design"]))
+    if not dd:
+        return dd
+    design, _, _, values, _ = dd
+    ring, m, T = design.ring, design.m, design.T
+    printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(claim.fields["expected"]))).reduced()
+    vars_ = ["z", *ring.params]
+    zk = lambda k: {(k,) + (0,) * len(ring.params): 1}  # noqa: E731
+    s0 = min([printed.shift] + [int(m * x * T) for x in values])
+    lhs = [[_poly_dict(printed.num), zk(printed.shift - s0)]]
+    rhs = [[_poly_dict(p), {(0,) * len(vars_): Fraction(1, T)}, zk(int(m * x * T) - s0), _poly_dict(printed.den)]
+           for x, p in values.items()]
+    try:
+        expect = "holds" if verdict.verdict == "confirmed" else "fails"
+        step = W.polynomial_identity_step(vars_, lhs, rhs, expect=expect)
+    except ValueError as exc:
+        return NoCertificate(f"the identity does not agree with the verdict ({exc})")
+    step["note"] = (f"z^({-s0}) times: lhs = the printed z^{printed.shift} N/D as N z^(shift - s0) (D = "
+                    f"{ring.to_str(printed.den)} moved to the right); rhs = the sum over the prescribed points x of "
+                    f"phi(x) * (1/{T}) * z^({m}*{T}*x - s0) * D, phi(x) handed over as written in the [[design]] table "
+                    f"(x = {', '.join(str(x) for x in values)}; phi = 0 at every other lattice point)")
+    if verdict.verdict != "confirmed":
+        step = _witness(step)
+    return [step], [], "the prescribed values phi(x) are handed over in the step, as in the [[design]] table"
+
+
+def _claim_design_families(claim, verdict, ctx):
+    """Each printed family: a design_solution step (holds: a solution; fails: not one, a witness), and for each
+    family that is not one the repair the audit found (fix_one_relation / solve_missing, recomputed here) as a
+    design_solution correction."""
+    from ..analysis.design import _lift, fix_one_relation, solve_missing
+    from ..exact.ratfunc import RatFunc
+
+    did = str(claim.fields["design"])
+    dd = _design_data(ctx, did)
+    if not dd:
+        return dd
+    design, names, elim, values, (shift, ansatz) = dd
+    ring, eqs = design.ring, design.equations()
+    params = [str(p) for p in ctx.designs[did]["parameters"]]
+    rows = {r["family"]: r for r in verdict.evidence.get("families", [])}
+    steps = []
+
+    src = (f"; the checker recomputes the equations from the printed ansatz (one product of its factors, "
+           f"z^{shift}), the elimination {', '.join(f'{k} = {v}' for k, v in elim.items())} and the prescribed "
+           f"values, phi(-x) = phi(x) as the [[design]] table prescribes them, phi = 0 at the other lattice points")
+
+    def step(rel, note, expect="holds"):
+        st = W.design_solution_step(names, design.m, design.tau, shift, ansatz, values, rel,
+                                    eliminate=elim, expect=expect)
+        return {**st, "note": note + src}
+
+    for fam in claim.fields["families"]:
+        name = str(fam["name"])
+        rel = {k: RatFunc.parse(ring, str(v), allow_z=False) for k, v in fam["relations"].items()}
+        row = rows.get(name, {})
+        try:
+            if row.get("verdict") == "solution":
+                steps.append(step(rel, f"family {name} as printed solves every design equation"))
+                continue
+            steps.append(_witness(step(rel, f"family {name} as printed: some design equation does not vanish "
+                                            "identically", "fails")))
+            if "correction" not in row:
+                continue
+            fix = fix_one_relation(eqs, ring, rel)
+            if fix is not None:
+                text = f"{fix[0]} = {fix[1]} (printed {rel[fix[0]]})"
+                good = {**rel, fix[0]: RatFunc.const(ring, fix[1])}
+            else:
+                sol = solve_missing(eqs, ring, rel, [p for p in params if p not in rel]) or {}
+                text = "add " + ", ".join(f"{k} = {v}" for k, v in sol.items())
+                good = {**rel, **{k: _lift(v, ring) for k, v in sol.items()}}
+            if text != row["correction"]:
+                return NoCertificate(f"family {name}: the recomputed repair differs from the verdict's")
+            steps.append(_correction(step(good, f"family {name} repaired: {text}")))
+        except ValueError as exc:
+            return NoCertificate(f"family {name}: the design_solution step does not agree with the verdict ({exc})")
+    return steps, [], ("each family is substituted into the design equations, which the checker recomputes from the "
+                       "printed ansatz, its elimination and the prescribed values; that the list holds every solution, "
+                       "and that a repair is the only one, is not certified")
+
+
 _PRODUCERS = {
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
@@ -1403,4 +1534,6 @@ _PRODUCERS = {
     "boundary": _claim_boundary,
     "norm_classes": _claim_norm_classes,
     "interpolatory": _claim_interpolatory,
+    "lemma24_lhs": _claim_lemma24_lhs,
+    "design_families": _claim_design_families,
 }

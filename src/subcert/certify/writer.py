@@ -30,7 +30,7 @@ from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mp
 
 FORMAT = "subcert-certificate/1"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
-             "no_solution", "effective_parameters", "class_sum")
+             "no_solution", "effective_parameters", "class_sum", "design_solution")
 
 
 # ---- exact data to JSON ----------------------------------------------------------------------------------
@@ -837,6 +837,78 @@ def refinement_rules_step(mask, m: int, rules: Sequence, shift: int = 0) -> dict
     else:
         step["mask"] = [num(c) for c in N]
     return step
+
+
+def _substitute(p: fmpq_mpoly, rels: Mapping, ctx) -> fmpq_mpoly:
+    """Π_i Q_i^(d_i) · p(x_i = P_i/Q_i) (d_i = deg_(x_i) p) for rels {name: (P, Q)} over ctx: zero iff p vanishes."""
+    names = ctx.names()
+    idx = {names.index(v): pq for v, pq in rels.items()}
+    deg = {i: max((int(e[i]) for e in p.to_dict()), default=0) for i in idx}
+    out = ctx.constant(0)
+    for e, c in p.to_dict().items():
+        t = ctx.from_dict({tuple(0 if i in idx else int(x) for i, x in enumerate(e)): c})
+        for i, (P, Q) in idx.items():
+            t *= P ** int(e[i]) * Q ** (deg[i] - int(e[i]))
+        out += t
+    return out
+
+
+def design_solution_step(vars: Sequence[str], m: int, tau, shift: int, ansatz, values: Mapping, relations: Mapping,
+                         *, eliminate: Mapping | None = None, expect: str = "holds") -> dict:
+    """The printed family ``relations`` {var: rational function over the other vars} solves the design problem:
+    with a(z) = z^shift · Σ_products Π factors (``ansatz``: [[factor, ...], ...], polynomials over (z, *vars)),
+    ``eliminate`` {var: polynomial} substituted into it, and v = ``values`` {x: polynomial} (0 at the other
+    points of the window), every eigen-equation v_j − Σ_k a_k v_(m j + τT − kT) and every sum rule
+    Σ_(k ≡ r) a_k − 1 vanishes identically once the relations are substituted (expect='fails': some does not).
+    ValueError otherwise. The checker recomputes all of it from these data (docs/certificates.md)."""
+    _expect(expect)
+    vars, zvars, eliminate = tuple(vars), ("z",) + tuple(vars), dict(eliminate or {})
+    ctx, zctx = fmpq_mpoly_ctx.get(vars, "lex"), fmpq_mpoly_ctx.get(zvars, "lex")
+    elim = {v: _ratfunc(e, vars, ctx) for v, e in eliminate.items()}
+    if any(not d.is_constant() for _, d in elim.values()):
+        raise ValueError("an eliminated variable needs a polynomial expression")
+    elim = {v: (n_ / d, ctx.constant(1)) for v, (n_, d) in elim.items()}
+    rels = {v: _ratfunc(e, vars, ctx) for v, e in relations.items()}
+    used = lambda ps: {vars[i] for p_ in ps for e in p_.to_dict() for i, k in enumerate(e) if k}  # noqa: E731
+    banned = set(elim) | set(rels)  # eliminations first (they may use related variables), then the relations
+    if set(elim) & set(rels) or not banned <= set(vars) or used(p_ for pq in elim.values() for p_ in pq) & set(elim) \
+            or used(p_ for pq in rels.values() for p_ in pq) & banned:
+        raise ValueError("the substitutions are not var = expression in the other variables")
+    A = zctx.constant(0)
+    for prod_ in ansatz:
+        acc = zctx.constant(1)
+        for f in prod_:
+            acc *= _mp(f, zvars, zctx)
+        A += acc
+    coef: dict = {}
+    for e, c in A.to_dict().items():
+        coef.setdefault(int(e[0]) + shift, {})[tuple(int(x) for x in e[1:])] = q(c)
+    a = {k: _substitute(ctx.from_dict(d), elim, ctx) for k, d in sorted(coef.items())}
+    a = {k: c for k, c in a.items() if c != 0}
+    if not a:
+        raise ValueError("the ansatz vanishes identically")
+    tau = q(tau)
+    T, window = _lattice(m, tau, min(a), max(a))
+    v = {int(q(x) * T): _mp(p_, vars, ctx) for x, p_ in values.items()}
+    if used(v.values()) & set(elim):
+        raise ValueError("a value uses an eliminated variable")
+    if len(v) != len(values) or any((q(x) * T).q != 1 or int(q(x) * T) not in window for x in values):
+        raise ValueError("a value is not at a point of (1/T)Z strictly inside the support")
+    zero, tT = ctx.constant(0), int(tau * T)
+    eqs = [v.get(j, zero) - sum((c * v.get(m * j + tT - k * T, zero) for k, c in a.items()), zero) for j in window]
+    eqs += [sum((c for k, c in a.items() if (k - r) % m == 0), zero) - 1 for r in range(m)]
+    solves = all(_substitute(e, rels, ctx) == 0 for e in eqs)
+    if solves != (expect == "holds"):
+        raise ValueError("the family does not solve the design equations" if expect == "holds" else
+                         "the family solves every design equation")
+    rf = lambda pq: {"numerator": mpoly_json(pq[0]), "denominator": mpoly_json(pq[1])}  # noqa: E731
+    step = {"kind": "design_solution", "vars": list(vars), "m": m, "tau": num(tau), "shift": shift,
+            "ansatz": [[mpoly_json(_mp(f, zvars, zctx)) for f in prod_] for prod_ in ansatz],
+            "values": [[num(fmpq(j, T)), mpoly_json(v[j])] for j in sorted(v)],
+            "relations": [[k, rf(pq)] for k, pq in rels.items()]}
+    if eliminate:
+        step["eliminate"] = [[k, rf(_ratfunc(e, vars, ctx))] for k, e in eliminate.items()]
+    return step if expect == "holds" else {**step, "expect": "fails"}
 
 
 # ---- numbers u + v sqrt(r) (writer side) --------------------------------------------------------------------
