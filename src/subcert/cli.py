@@ -63,14 +63,14 @@ def cmd_analyze(args) -> int:
         an = analyze(scheme, max_L=args.max_L, max_n=args.max_n)
     except (DomainError, ResourceError) as e:
         raise InputError(str(e), file=args.file, key="--at" if isinstance(e, DomainError) else "--max-L") from None
+    if args.cert:  # before the output: a closed pipe must not lose the certificate
+        from .certify.producers import analysis_certificate
+
+        _write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
     if args.json:
         print(json.dumps(an.as_dict(), indent=2, sort_keys=False, ensure_ascii=False))
     else:
         print(an.to_text())
-    if args.cert:
-        from .certify.producers import analysis_certificate
-
-        _write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
     return EXIT_OK
 
 
@@ -81,8 +81,7 @@ def cmd_audit(args) -> int:
     report = run_audit(args.claims, progress=None if args.quiet else progress_bar())
     if args.json:
         write_json_atomic(args.json, report.as_dict())
-    print(report.to_text())
-    if args.certificates:
+    if args.certificates:  # before the output: a closed pipe must not lose the certificates
         from .certify.producers import audit_certificates
         from .certify.writer import write_certificate
 
@@ -96,6 +95,7 @@ def cmd_audit(args) -> int:
                 n += 1
         print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
               f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)
+    print(report.to_text())
     return EXIT_OK
 
 
@@ -176,11 +176,11 @@ def cmd_region(args) -> int:
     out = region_1d_dict(reg)
     if args.plot:
         out["plot"] = plot_1d(reg, formula, args.plot, window)
-    print(json.dumps(out, indent=2) if args.json else text_1d(reg))
-    if args.cert:
+    if args.cert:  # before the output: a closed pipe must not lose the certificate
         from .certify.producers import region_certificate
 
         _write_cert(region_certificate(scheme, reg, args.file, args.smoothness, args.L), args.cert, "region")
+    print(json.dumps(out, indent=2) if args.json else text_1d(reg))
     return EXIT_OK
 
 
@@ -269,11 +269,11 @@ def cmd_regularity(args) -> int:
         raise InputError(str(e), file=args.file, key="--at") from None
     except InputError as e:
         raise e.located(file=args.file) from None
-    print(json.dumps(_holder_json(h), indent=2) if args.json else _holder_text(h))
-    if args.cert:
+    if args.cert:  # before the output: a closed pipe must not lose the certificate
         from .certify.producers import regularity_certificate
 
         _write_cert(regularity_certificate(scheme, h, args.file), args.cert, "result")
+    print(json.dumps(_holder_json(h), indent=2) if args.json else _holder_text(h))
     return EXIT_OK
 
 
@@ -417,6 +417,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("subcert: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (e.g. `| head`): not an error of subcert's
+        try:
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            pass
+        return EXIT_OK
     except RecursionError:
         print("subcert: error: input nested too deeply", file=sys.stderr)
         return EXIT_INPUT

@@ -596,25 +596,14 @@ def _claim_region(claim, verdict, ctx):
 
 
 def _printed_interval(conds, p):
-    """The printed conjunction of constant bounds on p as (lo, hi) RealAlgebraic numbers (degree <= 2)."""
-    from ..claims.checks import _line_of
-    from ..claims.lines import quadratic_number
-    from ..exact import expr as _expr
+    """The printed conjunction of constant bounds on p as (lo, hi) RealAlgebraic numbers (degree <= 2), or None."""
+    from ..claims.checks import printed_interval
+    from ..errors import InputError
 
-    lo = hi = None
-    for c in conds:
-        if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
-            bound, is_upper = c.rhs, c.op in ("<", "<=")
-        elif c.rhs == ("name", p) and p not in _expr.names_in(c.lhs):
-            bound, is_upper = c.lhs, c.op in (">", ">=")
-        else:
-            return None
-        line = _line_of(bound, p)
-        v = quadratic_number(line.a0, line.b0, line.r)
-        if is_upper:
-            hi = v if hi is None or v < hi else hi
-        else:
-            lo = v if lo is None or v > lo else lo
+    try:
+        lo, hi = printed_interval(conds, p, "")
+    except InputError:
+        return None
     return (lo, hi) if lo is not None and hi is not None and lo < hi else None
 
 

@@ -485,31 +485,38 @@ def _box_areas(claim, s, eff, reg, branches) -> dict:
                          _window(claim, s))
 
 
+def printed_interval(conds, p: str, cid: str):
+    """A printed conjunction of constant bounds on the one parameter p as (lo, hi): exact numbers of degree
+    <= 2, None for a missing side. InputError for a condition that is not a constant bound on p."""
+    from .lines import quadratic_number
+
+    lo = hi = None
+    for c in conds:
+        if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
+            bound, is_upper = c.rhs, c.op in ("<", "<=")
+        elif c.rhs == ("name", p) and p not in _expr.names_in(c.lhs):
+            bound, is_upper = c.lhs, c.op in (">", ">=")
+        else:
+            raise InputError(f"expected bounds on {p}, got {c.text!r}", key=cid)
+        line = _line_of(bound, p)
+        v = quadratic_number(line.a0, line.b0, line.r)
+        if is_upper:
+            hi = v if hi is None or v < hi else hi
+        else:
+            lo = v if lo is None or v > lo else lo
+    return lo, hi
+
+
 def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
     """One parameter: each printed conjunction of constant bounds is an interval with exact algebraic ends,
     compared with the exact criterion region (claimed ⊆ certified, exactly; else a rational witness)."""
-    from .lines import quadratic_number
-
     (p,) = s.params
     an = ctx.analysis(claim.scheme, max_L=L, max_n=n + 1)
     reg = criterion_region(an.norm(n + 1, L))
     ev["certified"] = [_iv(iv) for iv in reg.intervals]
     claimed = []
     for conds in branches:
-        lo = hi = None
-        for c in conds:
-            if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
-                bound, is_upper = c.rhs, c.op in ("<", "<=")
-            elif c.rhs == ("name", p) and p not in _expr.names_in(c.lhs):
-                bound, is_upper = c.lhs, c.op in (">", ">=")
-            else:
-                raise InputError(f"expected bounds on {p}, got {c.text!r}", key=claim.id)
-            line = _line_of(bound, p)
-            v = quadratic_number(line.a0, line.b0, line.r)
-            if is_upper:
-                hi = v if hi is None or v < hi else hi
-            else:
-                lo = v if lo is None or v > lo else lo
+        lo, hi = printed_interval(conds, p, claim.id)
         if lo is None or hi is None or not lo < hi:
             return Verdict("undetermined", "a printed interval is unbounded or empty", ev)
         claimed.append((lo, hi))
