@@ -858,32 +858,66 @@ def compile_pdf(tex_path: str, timeout: float = 300) -> tuple[bool, str]:
         shutil.rmtree(build, ignore_errors=True)
 
 
-def _latexmk(folder: str, name: str, build: str, env: dict, timeout: float) -> tuple[bool, str]:
-    cmd = ["latexmk", "-norc", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-           f"-outdir={os.path.basename(build)}", name]
-    stem = os.path.splitext(name)[0]
-    log = os.path.join(build, stem + ".log")
-    kept_log = os.path.join(folder, stem + ".log")
+def _run(cmd: list[str], folder: str, env: dict, timeout: float) -> tuple[int | None, bytes]:
+    """Run a TeX program in its own process group; (None, b"") on timeout (the whole group is killed)."""
+    proc = subprocess.Popen(cmd, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            stdin=subprocess.DEVNULL, start_new_session=True)
     try:
-        proc = subprocess.Popen(cmd, cwd=folder, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                stdin=subprocess.DEVNULL, start_new_session=True)
-    except OSError as e:
-        return False, f"cannot run latexmk: {e}"
-    try:
-        out, _ = proc.communicate(timeout=timeout)
+        out, _ = proc.communicate(timeout=max(timeout, 1))
     except subprocess.TimeoutExpired:
         try:
             os.killpg(proc.pid, signal.SIGKILL)
         except ProcessLookupError:
             pass
         proc.communicate()
+        return None, b""
+    return proc.returncode, out
+
+
+def _aux_state(build: str) -> dict:
+    """The files a pdflatex pass reads back on the next one (table of contents, labels, bookmarks)."""
+    state = {}
+    for f in sorted(os.listdir(build)):
+        if f.endswith((".aux", ".toc", ".out", ".lof", ".lot")):
+            with open(os.path.join(build, f), "rb") as fh:
+                state[f] = fh.read()
+    return state
+
+
+def _latexmk(folder: str, name: str, build: str, env: dict, timeout: float) -> tuple[bool, str]:
+    import time
+
+    deadline = time.monotonic() + timeout
+    cmd = ["latexmk", "-norc", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+           f"-outdir={os.path.basename(build)}", name]
+    stem = os.path.splitext(name)[0]
+    log = os.path.join(build, stem + ".log")
+    kept_log = os.path.join(folder, stem + ".log")
+    try:
+        rc, out = _run(cmd, folder, env, timeout)
+        # latexmk decides its reruns from what it saw change; a pass whose .aux/.toc it writes equal to the
+        # ones it read is a fixed point, and only that PDF is the same on every machine and every run
+        for _ in range(4):
+            if rc != 0:
+                break
+            before = _aux_state(build)
+            rc, out = _run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+                            f"-output-directory={os.path.basename(build)}", name], folder, env,
+                           deadline - time.monotonic())
+            if rc == 0 and _aux_state(build) == before:
+                break
+        else:
+            rc, out = 1, b"the table of contents and labels did not settle within 4 extra passes"
+    except OSError as e:
+        return False, f"cannot run latexmk: {e}"
+    if rc is None:
         return False, f"latexmk did not finish within {timeout:g} s"
     built, pdf = os.path.join(build, stem + ".pdf"), os.path.join(folder, stem + ".pdf")
-    if proc.returncode != 0 or not os.path.exists(built):
+    if rc != 0 or not os.path.exists(built):
         errors = _log_errors(log) or out.decode("utf-8", "replace")[-2000:]
         if os.path.exists(log):
             shutil.copyfile(log, kept_log)
-        return False, f"latexmk failed (exit {proc.returncode}); log: {kept_log}\n{errors}"
+        return False, f"TeX failed (exit {rc}); log: {kept_log}\n{errors}"
     n = _overfull(log)
     os.replace(built, pdf)
     if os.path.exists(kept_log):
