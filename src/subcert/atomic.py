@@ -4,7 +4,14 @@ either the old file or the complete new one, never a half-written report."""
 from __future__ import annotations
 
 import os
+import re
 import tempfile
+
+
+def safe_filename(name: str) -> str:
+    """``name`` (a claim id, a scheme stem: data from a file) as a file name: ASCII letters, digits, '.', '_'
+    and '-' only, every other character replaced by '_' (so no path separators, no leading '/')."""
+    return re.sub(r"[^A-Za-z0-9._-]", "_", name) or "_"
 
 
 def write_text_atomic(path: str, text: str) -> None:

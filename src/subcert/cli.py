@@ -82,6 +82,7 @@ def cmd_audit(args) -> int:
     if args.json:
         write_json_atomic(args.json, report.as_dict())
     if args.certificates:  # before the output: a closed pipe must not lose the certificates
+        from .atomic import safe_filename
         from .certify.producers import audit_certificates
         from .certify.writer import write_certificate
 
@@ -90,8 +91,7 @@ def cmd_audit(args) -> int:
         for r in report.results:
             cert = made.get(r.claim.id)
             if isinstance(cert, dict):
-                safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in r.claim.id)
-                write_certificate(os.path.join(args.certificates, f"{safe}.cert.json"), cert)
+                write_certificate(os.path.join(args.certificates, f"{safe_filename(r.claim.id)}.cert.json"), cert)
                 n += 1
         print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
               f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)

@@ -23,6 +23,7 @@ import time
 from collections import Counter
 
 from .analysis import analyze
+from .atomic import safe_filename as _safe
 from .atomic import write_text_atomic
 from .claims.audit import run_audit
 from .errors import InputError, SubcertError
@@ -40,10 +41,6 @@ def _paper_dirs(proofs: str) -> list[str]:
     if not os.path.isdir(proofs):
         raise InputError("not a directory", file=proofs)
     return sorted(d for d in os.listdir(proofs) if os.path.isdir(os.path.join(proofs, d)))
-
-
-def _safe(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9._-]", "_", name)
 
 
 class _Run:
