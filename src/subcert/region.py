@@ -108,13 +108,7 @@ def plot_2d_exact(r, path: str) -> list[str]:
             low = [float(col.sections[k].at(q)) for q in xq]
             up = [float(col.sections[k + 1].at(q)) for q in xq]
             ax.fill_between([float(q.p) / float(q.q) for q in xq], low, up, color="tab:green", lw=0)
-    (x0, x1), (y0, y1) = r.box
-    ax.set_xlim(float(x0), float(x1))
-    ax.set_ylim(float(y0), float(y1))
-    ax.set_xlabel(r.params[0])
-    ax.set_ylabel(r.params[1])
-    fig.tight_layout()
-    return _save(fig, path)
+    return _save_box_figure(fig, ax, r.box, r.params, path)
 
 
 def _check_smoothness(scheme: Scheme, n: int) -> None:
@@ -216,11 +210,16 @@ def plot_2d(res, path: str) -> list[str]:
                  for (x0, x1), (y0, y1) in boxes]
         # rasterised: a window has ~10^5 boxes, far too many vector paths for a LaTeX figure
         ax.add_collection(PolyCollection(polys, facecolors=color, edgecolors="none", rasterized=True))
-    (x0, x1), (y0, y1) = res.box
+    return _save_box_figure(fig, ax, res.box, res.params, path)
+
+
+def _save_box_figure(fig, ax, box, params, path: str) -> list[str]:
+    """A two-parameter figure: the axes span the box, labelled by the parameters; then saved."""
+    (x0, x1), (y0, y1) = box
     ax.set_xlim(float(x0), float(x1))
     ax.set_ylim(float(y0), float(y1))
-    ax.set_xlabel(res.params[0])
-    ax.set_ylabel(res.params[1])
+    ax.set_xlabel(params[0])
+    ax.set_ylabel(params[1])
     fig.tight_layout()
     return _save(fig, path)
 

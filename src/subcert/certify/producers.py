@@ -619,18 +619,26 @@ def _region_one(claim, verdict, ctx, s, branches, n, L):
             steps.append(W.criterion_interval_step(fam, m, n + 1, L, iv[0], iv[1]))
         return steps, [claim.scheme]
     if verdict.verdict in ("refuted", "corrected"):
-        pt = _point_of(verdict.evidence, s.params)
-        if pt is None:
-            return NoCertificate("the refutation has no rational witness point")
-        conds = next((c for c in branches if all(x.holds_at(pt) for x in c)), None)
-        if conds is None:
-            return NoCertificate("the witness lies in no printed branch")
-        steps = [_witness(_point_in_set(s.params, pt, conds)),
-                 _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+        steps = _region_witness(verdict, s, branches, fam, m, n, L)
+        if isinstance(steps, NoCertificate):
+            return steps
         if verdict.verdict == "corrected":
             return NoCertificate("one-parameter region corrections have no certificate form yet")
         return steps, [claim.scheme]
     return NoCertificate(f"verdict {verdict.verdict}")
+
+
+def _region_witness(verdict, s, branches, fam, m, n, L):
+    """The witness steps of a refuted region: the exact point lies in a printed branch, and there the
+    printed criterion ‖(1/m S_(n+1))^L‖∞ < 1 fails (expect = "fails"); NoCertificate when there is none."""
+    pt = _point_of(verdict.evidence, s.params)
+    if pt is None:
+        return NoCertificate("the refutation has no rational witness point")
+    conds = next((c for c in branches if all(x.holds_at(pt) for x in c)), None)
+    if conds is None:
+        return NoCertificate("the witness lies in no printed branch")
+    return [_witness(_point_in_set(s.params, pt, conds)),
+            _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
 
 
 def _pencil(ctx, sid):
@@ -676,14 +684,9 @@ def _region_pencil(claim, verdict, ctx, s, branches, n, L):
         return steps, [claim.scheme]
     if verdict.verdict not in ("refuted", "corrected"):
         return NoCertificate(f"verdict {verdict.verdict}")
-    pt = _point_of(verdict.evidence, s.params)
-    if pt is None:
-        return NoCertificate("the refutation has no rational witness point")
-    conds = next((c for c in branches if all(cc.holds_at(pt) for cc in c)), None)
-    if conds is None:
-        return NoCertificate("the witness lies in no printed branch")
-    steps = [_witness(_point_in_set(s.params, pt, conds)),
-             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+    steps = _region_witness(verdict, s, branches, fam, m, n, L)
+    if isinstance(steps, NoCertificate):
+        return steps
     if verdict.verdict == "refuted":
         return steps, [claim.scheme]
     reg, _ = ctx.t_region(claim.scheme, n + 1, L)
