@@ -1,21 +1,31 @@
-"""Reading claims files (TOML): the paper, its schemes and its claims. Data from strangers: checked key by key."""
+"""Reading claims files (TOML): the paper, its schemes and its claims. Data from strangers: checked key by key.
+
+Guarantees of :func:`load_claims`: the whole file is read and validated before anything is computed -- every
+claim against its kind's table in :mod:`.schema` (types, ranges, cross-references; unknown fields are errors),
+every scheme file confined to the proofs tree by its real path and read with a size cap (:mod:`.paths`). Any
+violation raises one InputError naming the file, the key and the reason; nothing else escapes.
+"""
 
 from __future__ import annotations
 
 import os
+import tomllib
 from typing import Any
 
 from ..errors import InputError
-from ..scheme import load_scheme
-from ..scheme.io import _check_type, _require, _unknown, read_toml
+from ..region import parse_window
+from ..scheme.io import MAX_FILE_BYTES, parse_point, scheme_from_dict
 from ..scheme.model import Scheme
+from . import schema as S
 from .model import Claim
+from .paths import confined, read_capped
 
 TOP = {"paper", "scheme", "claim", "design", "figure"}
-PAPER = {"title", "source", "id", "note"}
-SCHEME = {"id", "file", "note"}
-CLAIM_COMMON = {"id", "location", "statement", "kind", "scheme", "note"}
-DESIGN = {"id", "arity", "tau", "T", "parameters", "unknowns", "ansatz", "eliminate", "values", "note"}
+PAPER = {"title": S.Text(), "source": S.Text()}
+PAPER_OPTIONAL = {"id": S.Text(), "note": S.Text()}
+SCHEME = {"id": S.Text(), "file": S.Text("relative path")}
+SCHEME_OPTIONAL = {"note": S.Text()}
+CLAIM_COMMON = set(S.GENERAL)
 FIGURE = {"id", "scheme", "at", "steps", "caption", "claim", "note", "curve", "points", "refine"}
 
 
@@ -27,96 +37,89 @@ class ClaimsFile:
         self.figures = figures or []  # limit curves and basic limit functions for the report
 
 
-def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
-    """Read and validate a claims file; ``kinds`` maps each kind to (required fields, optional fields).
+def _toml(raw: bytes, file: str) -> dict:
+    try:
+        return tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise InputError("not valid UTF-8", file=file) from None
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"not valid TOML: {e}", file=file) from None
 
-    Scheme files are resolved relative to the claims file and loaded (and validated) eagerly.
+
+def _list(data: dict, key: str, path: str, required: bool = False) -> list:
+    if key not in data:
+        if required:
+            raise InputError("missing required key", file=path, key=key)
+        return []
+    v = data[key]
+    if not isinstance(v, list) or (required and not v):
+        raise InputError(f"must be a {'non-empty ' if required else ''}list of [[{key}]] tables", file=path, key=key)
+    return v
+
+
+def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> ClaimsFile:
+    """Read and validate a claims file against :data:`.schema.KINDS` (``kinds``, the checks' registry, must
+    name the same kinds: a kind without a check is refused).
+
+    Scheme files are resolved relative to the claims file, confined to the proofs tree and loaded eagerly.
     """
-    data = read_toml(path)
-    _unknown(data, TOP, path)
-    paper = _check_type(_require(data, "paper", dict, path), dict, path, "paper")
-    _unknown(paper, PAPER, path, "paper.")
-    for k in ("title", "source"):
-        _require(paper, k, str, path, "paper.")
-    base = os.path.dirname(os.path.abspath(path))
+    data = _toml(read_capped(path, MAX_FILE_BYTES, file=path), path)
+    env = S.Env(path, {}, {})
+    S.read_fields(data, {"paper": S.Record(PAPER, PAPER_OPTIONAL)}, {k: S.Spec() for k in TOP - {"paper"}}, env, "")
+    paper = data["paper"]
     schemes: dict[str, Scheme] = {}
     files: dict[str, str] = {}
-    for i, entry in enumerate(_check_type(data.get("scheme", []), list, path, "scheme")):
+    for i, entry in enumerate(_list(data, "scheme", path)):
         key = f"scheme[{i}]."
-        _check_type(entry, dict, path, f"scheme[{i}]")
-        _unknown(entry, SCHEME, path, key)
-        sid = _require(entry, "id", str, path, key)
-        f = _require(entry, "file", str, path, key)
+        S.Record(SCHEME, SCHEME_OPTIONAL).read(entry, env, f"scheme[{i}]")
+        sid, f = entry["id"], entry["file"]
         if sid in schemes:
             raise InputError(f"scheme id {sid!r} used twice", file=path, key=key + "id")
-        full = os.path.normpath(os.path.join(base, f))
-        root = os.path.dirname(base)  # the proofs tree: a paper may cite the literature corpus beside it
-        if os.path.isabs(f) or not full.startswith(root + os.sep):
-            raise InputError("a scheme file must be a relative path inside the proofs tree", file=path,
-                             key=key + "file")
-        schemes[sid] = load_scheme(full)
+        real = confined(f, path, file=path, key=key + "file")
+        shown = os.path.normpath(os.path.join(os.path.dirname(path), f))
+        schemes[sid] = scheme_from_dict(_toml(read_capped(real, MAX_FILE_BYTES, file=shown), shown), file=shown)
         files[sid] = f
+    env.schemes = schemes
     designs: dict[str, dict] = {}
-    for i, d in enumerate(_check_type(data.get("design", []), list, path, "design")):
-        key = f"design[{i}]."
-        _check_type(d, dict, path, f"design[{i}]")
-        _unknown(d, DESIGN, path, key)
-        for k in ("id", "arity", "tau", "T", "parameters", "unknowns", "ansatz", "values"):
-            _require(d, k, object, path, key)
+    for i, d in enumerate(_list(data, "design", path)):
+        S.read_design(d, i, env)
+        if d["id"] in designs:
+            raise InputError(f"design id {d['id']!r} used twice", file=path, key=f"design[{i}].id")
         designs[d["id"]] = dict(d)
+    env.designs = designs
     claims: list[Claim] = []
     seen: set[str] = set()
-    for i, c in enumerate(_check_type(_require(data, "claim", list, path), list, path, "claim")):
-        key = f"claim[{i}]."
-        _check_type(c, dict, path, f"claim[{i}]")
-        cid = _require(c, "id", str, path, key)
+    for i, c in enumerate(_list(data, "claim", path, required=True)):
+        fields: dict[str, Any] = S.read_claim(c, i, env)
+        cid, kind = c["id"], c["kind"]
         if cid in seen:
-            raise InputError(f"claim id {cid!r} used twice", file=path, key=key + "id")
+            raise InputError(f"claim id {cid!r} used twice", file=path, key=f"claim[{i}].id")
         seen.add(cid)
-        kind = _require(c, "kind", str, path, key)
-        if kind not in kinds:
-            raise InputError(f"unknown claim kind {kind!r} (known: {', '.join(sorted(kinds))})", file=path,
-                             key=key + "kind")
-        required, optional = kinds[kind]
-        _unknown(c, CLAIM_COMMON | required | optional, path, key)
-        for r in sorted(required):
-            _require(c, r, object, path, key)
-        for k in ("location", "statement"):
-            _require(c, k, str, path, key)
-        sid = c.get("scheme")
-        if sid is not None and sid not in schemes:
-            raise InputError(f"claim names a missing scheme {sid!r} (schemes: {', '.join(schemes) or 'none'})",
-                             file=path, key=key + "scheme")
-        fields: dict[str, Any] = {k: v for k, v in c.items() if k not in CLAIM_COMMON}
-        claims.append(Claim(cid, c["location"], c["statement"], kind, sid, fields, c.get("note")))
-    for c in claims:
-        if "design" in c.fields and c.fields["design"] not in designs:
-            raise InputError(f"claim names a missing design {c.fields['design']!r}", file=path, key=f"{c.id}.design")
+        if kinds is not None and kind not in kinds:
+            raise InputError(f"no check for the claim kind {kind!r} (checked: {', '.join(sorted(kinds))})",
+                             file=path, key=f"claim[{i}].kind")
+        claims.append(Claim(cid, c["location"], c["statement"], kind, c.get("scheme"), fields, c.get("note")))
     figures = []
-    for i, f in enumerate(_check_type(data.get("figure", []), list, path, "figure")):
+    for i, f in enumerate(_list(data, "figure", path)):
         key = f"figure[{i}]."
-        _check_type(f, dict, path, f"figure[{i}]")
-        _unknown(f, FIGURE, path, key)
-        fid = _require(f, "id", str, path, key)
+        if not isinstance(f, dict):
+            raise InputError("must be a table", file=path, key=f"figure[{i}]")
+        S.read_fields(f, {"id": S.Text(), "scheme": S.SchemeRef()}, {k: S.Spec() for k in FIGURE - {"id", "scheme"}},
+                      env, key)
+        fid = f["id"]
         if not fid.replace("-", "").replace("_", "").isalnum():
             raise InputError("a figure id may use letters, digits, '-' and '_' only", file=path, key=key + "id")
-        sid = _require(f, "scheme", str, path, key)
-        if sid not in schemes:
-            raise InputError(f"figure names a missing scheme {sid!r}", file=path, key=key + "scheme")
+        sid = f["scheme"]
         steps = f.get("steps", 3)
         if not isinstance(steps, int) or isinstance(steps, bool) or not 1 <= steps <= 6:
             raise InputError("steps must be an integer from 1 to 6", file=path, key=key + "steps")
         if "claim" in f and f["claim"] not in seen:
             raise InputError(f"figure names a missing claim {f['claim']!r}", file=path, key=key + "claim")
-        from ..scheme.io import parse_point
-
         at = parse_point(schemes[sid].ring, f.get("at", {}), path, key + "at")
         curve = None
         if "curve" in f:  # the certified Hölder exponent along one parameter: NAME = "LO:HI"
-            from ..region import parse_window
-
-            c = _check_type(f["curve"], dict, path, key + "curve")
-            if len(c) != 1 or next(iter(c)) not in schemes[sid].params or next(iter(c)) in at:
+            c = f["curve"]
+            if not isinstance(c, dict) or len(c) != 1 or next(iter(c)) not in schemes[sid].params or next(iter(c)) in at:
                 raise InputError("curve must be a table with one free parameter, e.g. { mu3 = \"0.36:0.39\" }",
                                  file=path, key=key + "curve")
             (name, rng), = c.items()
@@ -124,8 +127,8 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
                 lo, hi = parse_window(str(rng))
             except InputError as e:
                 raise e.located(file=path, key=key + "curve") from None
-            if lo is None or hi is None:
-                raise InputError("the curve needs both ends", file=path, key=key + "curve")
+            if lo is None or hi is None or not lo < hi:
+                raise InputError("the curve needs both ends, the lower first", file=path, key=key + "curve")
             pts, ref = f.get("points", 11), f.get("refine", 0)
             for k, v, top in (("points", pts, 101), ("refine", ref, 6)):
                 if not isinstance(v, int) or isinstance(v, bool) or not (2 if k == "points" else 0) <= v <= top:
@@ -136,6 +139,6 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]]) -> ClaimsFile:
             raise InputError(f"a figure needs every parameter fixed; unset: {', '.join(unset)}", file=path,
                              key=key + "at")
         figures.append({"id": fid, "scheme": sid, "at": at, "steps": steps, "curve": curve,
-                        "caption": str(_check_type(f.get("caption", ""), str, path, key + "caption")),
+                        "caption": S.Text().read(f["caption"], env, key + "caption") if "caption" in f else "",
                         "claim": f.get("claim")})
     return ClaimsFile(path, dict(paper), schemes, files, claims, designs, figures)

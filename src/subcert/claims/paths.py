@@ -1,0 +1,67 @@
+"""Files a claims file names, confined to its proofs tree and read with a size cap.
+
+The rule (docs/claims-format.md): a claims file's *proofs tree* is the folder that contains the claims file's
+folder (for proofs/he2025/claims.toml it is proofs/, so a paper may cite the literature corpus beside it). Every
+file a claims file names is a relative path whose real location -- every symbolic link resolved -- lies inside
+the proofs tree, is a regular file (no FIFO, device or folder) and has at most the cap in bytes.
+
+Guarantees: :func:`confined` returns a real path inside the root or raises InputError; :func:`read_capped` never
+blocks on a FIFO, reads at most ``cap + 1`` bytes and raises InputError (never OSError) when it cannot deliver the
+whole regular file.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+
+from ..errors import InputError
+
+
+def proofs_root(claims_path: str) -> str:
+    """The real path of the proofs tree of the claims file at ``claims_path``."""
+    return os.path.dirname(os.path.dirname(os.path.realpath(claims_path)))
+
+
+def confined(name: str, claims_path: str, *, file: str | None, key: str) -> str:
+    """The real path of ``name`` (relative to the claims file's folder), checked to lie in the proofs tree."""
+    if not isinstance(name, str) or not name or "\x00" in name or len(name) > 4096:
+        raise InputError("must be a non-empty relative path", file=file, key=key)
+    if os.path.isabs(name):
+        raise InputError("a file named by a claims file must be a relative path inside the proofs tree (the "
+                         "folder that contains the claims file's folder)", file=file, key=key)
+    base = os.path.dirname(os.path.realpath(claims_path))
+    root = proofs_root(claims_path)
+    real = os.path.realpath(os.path.join(base, name))
+    if os.path.commonpath([root, real]) != root or real == root:
+        raise InputError("a file named by a claims file must be a relative path inside the proofs tree (the "
+                         "folder that contains the claims file's folder); this one resolves outside it",
+                         file=file, key=key)
+    return real
+
+
+def read_capped(path: str, cap: int, *, file: str | None = None, key: str | None = None) -> bytes:
+    """The bytes of the regular file at ``path`` (at most ``cap``); InputError for anything else."""
+    where = {"file": file or path, "key": key}
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
+    except OSError as e:
+        raise InputError(f"cannot read file: {e.strerror}", **where) from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):  # checked on the open descriptor: no race with a swapped name
+            raise InputError("not a regular file (a folder, FIFO or device)", **where)
+        chunks, got = [], 0
+        while got <= cap:
+            chunk = os.read(fd, min(1 << 20, cap + 1 - got))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            got += len(chunk)
+    except OSError as e:
+        raise InputError(f"cannot read file: {e.strerror}", **where) from None
+    finally:
+        os.close(fd)
+    if got > cap:
+        raise InputError(f"file larger than {cap} bytes", **where)
+    return b"".join(chunks)
