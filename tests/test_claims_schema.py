@@ -9,6 +9,7 @@ import json
 import os
 import shutil
 import tomllib
+from fractions import Fraction
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
@@ -464,3 +465,27 @@ def test_mutated_cheap_claims_exit_2_or_run(field, value, tmp_path_factory, caps
     code, out, err, js = audit(write(tmp, body), tmp, capsys)
     assert "internal error" not in err and "Traceback" not in err
     assert (code == 0 and js.exists()) or (code == 2 and len(err.strip().splitlines()) == 1), (code, err)
+
+
+@pytest.mark.parametrize("change,key", [({"claim": "{}"}, "figure[0].claim"),
+                                        ({"claim": '"nope"'}, "figure[0].claim"),
+                                        ({"scheme": '"nope"'}, "figure[0].scheme"),
+                                        ({"at": "{}", "curve": '{ w = "0.1:0.05" }'}, "figure[0].curve.w"),
+                                        ({"at": "{}", "curve": '{ w = "0.1:" }'}, "figure[0].curve.w"),
+                                        ({"steps": "true"}, "figure[0].steps"),
+                                        ({"colour": '"red"'}, "figure[0].colour"),
+                                        ({"points": "3"}, "figure[0].points"),
+                                        ({"at": "{}", "curve": '{ w = "0:1" }', "points": "1"}, "figure[0].points")])
+def test_bad_figures_exit_2(change, key, tmp_path, capsys):
+    fig = {"id": '"f"', "scheme": '"dlg"', "at": '{ w = "1/16" }', **change}
+    body = claim("value", 'quantity = "tau"\nexpected = "0"') + "[[figure]]\n" + "".join(
+        f"{k} = {v}\n" for k, v in fig.items())
+    assert_refused(write(tmp_path, body), key, tmp_path, capsys)
+
+
+def test_a_good_figure_curve_loads(tmp_path):
+    body = claim("value", 'quantity = "tau"\nexpected = "0"') + '[[figure]]\nid = "f"\nscheme = "dlg"\n' \
+        'curve = { w = "0:1/8" }\npoints = "3"\nsteps = "2"\n'
+    (f,) = load_claims(write(tmp_path, body), CHECK_KINDS).figures
+    assert f["curve"]["lo"] == 0 and f["curve"]["hi"] == Fraction(1, 8) and f["curve"]["points"] == 3
+    assert f["steps"] == 2 and type(f["steps"]) is int

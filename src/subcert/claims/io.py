@@ -13,7 +13,6 @@ import tomllib
 from typing import Any
 
 from ..errors import InputError
-from ..region import parse_window
 from ..scheme.io import MAX_FILE_BYTES, parse_point, scheme_from_dict
 from ..scheme.model import Scheme
 from . import schema as S
@@ -26,7 +25,9 @@ PAPER_OPTIONAL = {"id": S.Text(), "note": S.Text()}
 SCHEME = {"id": S.Text(), "file": S.Text("relative path")}
 SCHEME_OPTIONAL = {"note": S.Text()}
 CLAIM_COMMON = set(S.GENERAL)
-FIGURE = {"id", "scheme", "at", "steps", "caption", "claim", "note", "curve", "points", "refine"}
+FIGURE_REQUIRED = {"id": S.Text(), "scheme": S.SchemeRef()}
+FIGURE_OPTIONAL = {"at": S.Spec(), "steps": S.Integer(1, 6), "caption": S.Text(), "claim": S.Text("claim id"),
+                   "note": S.Text(), "curve": S.Spec(), "points": S.Integer(2, 101), "refine": S.Integer(0, 6)}
 
 
 class ClaimsFile:
@@ -104,15 +105,12 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> C
         key = f"figure[{i}]."
         if not isinstance(f, dict):
             raise InputError("must be a table", file=path, key=f"figure[{i}]")
-        S.read_fields(f, {"id": S.Text(), "scheme": S.SchemeRef()}, {k: S.Spec() for k in FIGURE - {"id", "scheme"}},
-                      env, key)
+        f = S.read_fields(f, FIGURE_REQUIRED, FIGURE_OPTIONAL, env, key)
         fid = f["id"]
         if not fid.replace("-", "").replace("_", "").isalnum():
             raise InputError("a figure id may use letters, digits, '-' and '_' only", file=path, key=key + "id")
         sid = f["scheme"]
         steps = f.get("steps", 3)
-        if not isinstance(steps, int) or isinstance(steps, bool) or not 1 <= steps <= 6:
-            raise InputError("steps must be an integer from 1 to 6", file=path, key=key + "steps")
         if "claim" in f and f["claim"] not in seen:
             raise InputError(f"figure names a missing claim {f['claim']!r}", file=path, key=key + "claim")
         at = parse_point(schemes[sid].ring, f.get("at", {}), path, key + "at")
@@ -123,22 +121,19 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> C
                 raise InputError("curve must be a table with one free parameter, e.g. { mu3 = \"0.36:0.39\" }",
                                  file=path, key=key + "curve")
             (name, rng), = c.items()
-            try:
-                lo, hi = parse_window(str(rng))
-            except InputError as e:
-                raise e.located(file=path, key=key + "curve") from None
-            if lo is None or hi is None or not lo < hi:
-                raise InputError("the curve needs both ends, the lower first", file=path, key=key + "curve")
+            env.scheme = schemes[sid]
+            S.Window().read(c, env, key + "curve")  # bounded, lo < hi exactly
+            lo, hi = (S.Number().exact(t.strip(), env, key + "curve") for t in rng.split(":"))
             pts, ref = f.get("points", 11), f.get("refine", 0)
-            for k, v, top in (("points", pts, 101), ("refine", ref, 6)):
-                if not isinstance(v, int) or isinstance(v, bool) or not (2 if k == "points" else 0) <= v <= top:
-                    raise InputError(f"{k} must be an integer up to {top}", file=path, key=key + k)
             curve = {"param": name, "lo": lo, "hi": hi, "points": pts, "refine": ref}
+        for k in ("points", "refine"):
+            if k in f and curve is None:
+                raise InputError("only a figure with a 'curve' takes this field", file=path, key=key + k)
         unset = [p for p in schemes[sid].params if p not in at and not (curve and p == curve["param"])]
         if unset:
             raise InputError(f"a figure needs every parameter fixed; unset: {', '.join(unset)}", file=path,
                              key=key + "at")
         figures.append({"id": fid, "scheme": sid, "at": at, "steps": steps, "curve": curve,
-                        "caption": S.Text().read(f["caption"], env, key + "caption") if "caption" in f else "",
+                        "caption": f.get("caption", ""),
                         "claim": f.get("claim")})
     return ClaimsFile(path, dict(paper), schemes, files, claims, designs, figures)
