@@ -193,7 +193,7 @@ BAD_CLAIMS = {
                        'quantity = "tau"\nexpected = "0"\n', "missing scheme 'nope'"),
     "unsafe condition": ('[[claim]]\nid = "x"\nlocation = "l"\nstatement = "s"\nkind = "region"\nscheme = "dlg"\n'
                          'smoothness = 1\nL = 1\ncondition = ["__import__(\'os\').system(\'touch pwned\') < w"]\n',
-                         "claim x"),
+                         "key 'claim[0].condition[0]'"),
     "duplicate id": ('[[claim]]\nid = "x"\nlocation = "l"\nstatement = "s"\nkind = "value"\nscheme = "dlg"\n'
                      'quantity = "tau"\nexpected = "0"\n[[claim]]\nid = "x"\nlocation = "l"\nstatement = "s"\n'
                      'kind = "value"\nscheme = "dlg"\nquantity = "tau"\nexpected = "0"\n', "used twice"),

@@ -24,6 +24,7 @@ from ..errors import DomainError, InputError
 from ..exact import expr as _expr
 from ..scheme.io import parse_point
 from ..scheme.model import Scheme
+from .conditions import parse_conditions
 
 MAX_L = 12  # the L-th power of an m-ary scheme is m^L-ary: beyond 12 no engine finishes (and most refuse earlier)
 MAX_SMOOTHNESS = 63  # C^n for n above this is not a statement any engine here can decide
@@ -62,6 +63,23 @@ def _shown(v: Any) -> str:
                                                "a table" if isinstance(v, dict) else
                                                "a list" if isinstance(v, list) else str(v))
     return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _params(env: Env) -> tuple:
+    return tuple(env.scheme.params)
+
+
+def _params_z(env: Env) -> tuple:
+    return (*env.scheme.params, "z")
+
+
+def _design_names(env: Env) -> tuple:
+    d = env.designs.get(env.current.get("design"), {})
+    return tuple(str(x) for x in (*d.get("parameters", []), *d.get("unknowns", [])))
+
+
+def _design_names_z(env: Env) -> tuple:
+    return (*_design_names(env), "z")
 
 
 # ------------------------------------------------------------------------------------------ field types
@@ -127,16 +145,37 @@ class Choice(Spec):
 
 
 class Expression(Spec):
-    """An expression for the safe parser: a non-empty string, or an integer (kept as given)."""
+    """An expression for the safe parser: a non-empty string, or an integer (kept as given). With ``names``
+    (the names it may use, from the claim's scheme or design), the string is parsed here, before any
+    computation: its syntax and its names are checked, nothing is evaluated."""
 
-    def __init__(self, text: str = "expression"):
-        self.text = text
+    def __init__(self, text: str = "expression", names: Callable[[Env], tuple] | None = None):
+        self.text, self.names = text, names
 
     def read(self, v, env, key):
         if isinstance(v, int) and not isinstance(v, bool):
             return v
         if not isinstance(v, str) or not v.strip() or len(v) > MAX_TEXT or "\x00" in v:
             _fail(env, key, f"must be an {self.text} written as a string (got {_shown(v)})")
+        if self.names is not None:
+            try:
+                _expr.parse(v, self.names(env))
+            except InputError as e:
+                raise InputError(e.reason, file=env.file, key=key) from None
+        return v
+
+
+class Condition(Spec):
+    """A printed condition (``lhs OP rhs``, or a chain) in the parameters of the claim's scheme, parsed here."""
+
+    text = "condition"
+
+    def read(self, v, env, key):
+        Text("condition").read(v, env, key)
+        try:
+            parse_conditions(v, env.scheme.params)
+        except InputError as e:
+            raise InputError(e.reason, file=env.file, key=key) from None
         return v
 
 
@@ -297,7 +336,7 @@ class Relations(Spec):
         for name, e in v.items():
             if name not in names:
                 _fail(env, f"{key}.{name}", f"unknown name (the design's parameters and unknowns: {', '.join(names)})")
-            Expression().read(e, env, f"{key}.{name}")
+            Expression(names=_design_names).read(e, env, f"{key}.{name}")
         return v
 
 
@@ -403,6 +442,16 @@ def _support_ordered(f: dict, env: Env, prefix: str):
             _fail(env, f"{prefix}rules[{i}].residue", f"must be an integer 0..{m - 1} (got {r['residue']})")
 
 
+def _curves(f: dict, env: Env, prefix: str):
+    """each `curve` reads `NAME = expression`, NAME a parameter, the expression in the parameters."""
+    for i, br in enumerate(f["branches"]):
+        key = f"{prefix}branches[{i}].curve"
+        lhs, eq, rhs = br["curve"].partition("=")
+        if not eq or lhs.strip() not in env.scheme.params:
+            _fail(env, key, f"must read 'NAME = expression', NAME one of {', '.join(env.scheme.params)}")
+        Expression("expression in the parameters", _params).read(rhs, env, key)
+
+
 def _derivative_orders_once(f: dict, env: Env, prefix: str):
     """each order k is listed once."""
     seen = set()
@@ -413,16 +462,19 @@ def _derivative_orders_once(f: dict, env: Env, prefix: str):
 
 
 def _equation(f: dict, env: Env, prefix: str):
-    """`equation` is one equation LHS = RHS."""
+    """`equation` is one equation LHS = RHS, LHS `d`k (a^(k)(1)/m) or an expression in the parameters."""
     lhs, eq, rhs = f["equation"].partition("=")
     if not eq or not lhs.strip() or not rhs.strip() or "=" in rhs or lhs.rstrip()[-1:] in "<>!":
         _fail(env, prefix + "equation", "must be one equation LHS = RHS (e.g. \"d4 = -15/16\")")
+    if not re.fullmatch(r"d[0-9]{1,2}", lhs.strip()):  # d4 = a^(4)(1)/m, else an expression in the parameters
+        Expression("equation side", _params).read(lhs, env, prefix + "equation")
+    Expression("equation side", _params).read(rhs, env, prefix + "equation")
 
 
 # --------------------------------------------------------------------------------------------- the kinds
 L_SPEC = Integer(1, MAX_L)
 N_SPEC = Integer(0, MAX_SMOOTHNESS)
-CONDITIONS = ListOf(Text("condition"), text="list of conditions (strings, non-empty)")
+CONDITIONS = ListOf(Condition(), text="list of conditions (strings, non-empty)")
 
 
 @dataclass(frozen=True)
@@ -440,10 +492,11 @@ class Kind:
 
 
 VALUE_QUANTITIES: dict[str, Kind] = {
-    "tau": Kind("tau = a'(1)/m", required={"expected": Expression("expression in the parameters")}),
-    "a_at_1": Kind("a(1)", required={"expected": Expression("expression in the parameters")}),
-    "derivative": Kind("a^(k)(1)/m with k = `order`", required={"expected": Expression("expression in the parameters"),
-                                                              "order": Integer(0, MAX_ORDER)}),
+    "tau": Kind("tau = a'(1)/m", required={"expected": Expression("expression in the parameters", _params)}),
+    "a_at_1": Kind("a(1)", required={"expected": Expression("expression in the parameters", _params)}),
+    "derivative": Kind("a^(k)(1)/m with k = `order`",
+                       required={"expected": Expression("expression in the parameters", _params),
+                                 "order": Integer(0, MAX_ORDER)}),
     "generation_degree": Kind("degree of polynomial generation", required={"expected": Integer(0, None)}),
     "reproduction_degree": Kind("degree of polynomial reproduction", required={"expected": Integer(0, None)}),
     "sigma_multiplicity": Kind("k with σ_m^k ‖ a(z)", required={"expected": Integer(0, None)}),
@@ -452,7 +505,7 @@ VALUE_QUANTITIES: dict[str, Kind] = {
                  required={"expected": Number(), "n": Integer(1, MAX_SMOOTHNESS + 1), "L": L_SPEC},
                  rules=(_smoothness_fits("n", offset=0, at="at"),)),
     "symbol": Kind("the symbol a(z), against the scheme `against` (default: the claim's)",
-                   required={"expected": Expression("expression in z and the parameters")},
+                   required={"expected": Expression("expression in z and the parameters", _params_z)},
                    optional={"against": SchemeRef()}),
 }
 
@@ -467,11 +520,11 @@ KINDS: dict[str, Kind] = {
     "value": Kind("one quantity, exactly; `quantity` decides which further fields it takes",
                   required={"quantity": Choice(*VALUE_QUANTITIES)}, optional={"at": Point()},
                   variants=VALUE_QUANTITIES),
-    "divides": Kind("a factor of a(z)", required={"factor": Expression("polynomial in z")}),
+    "divides": Kind("a factor of a(z)", required={"factor": Expression("polynomial in z", _params_z)}),
     "interpolatory": Kind("primal or dual interpolatory (or not)", required={"expected": Choice("primal", "dual", "no")}),
     "reproduction_rule": Kind("a printed reproduction condition, tested on schemes with proved reproduction",
                               scheme="forbidden",
-                              required={"factor": Expression("expression in tau and l"),
+                              required={"factor": Expression("expression in tau and l", lambda env: ("tau", "l")),
                                         "witnesses": ListOf(SchemeRef(), unique=True)}),
     "effective_parameters": Kind("the number of independent parameters", required={"count": Integer(0, 1000)}),
     "region": Kind("a printed smoothness region, by ‖(1/m S_(n+1))^L‖∞ < 1",
@@ -485,20 +538,20 @@ KINDS: dict[str, Kind] = {
                    rules=(_smoothness_fits("smoothness"), _beyond_exceeds_L)),
     "boundary": Kind("printed boundary curves of a region (pencil families)",
                      required={"branches": ListOf(Record({"curve": Text('equation "y = f(x)"')},
-                                                         {"where": ListOf(Text("condition"), min_len=0)},
+                                                         {"where": ListOf(Condition(), min_len=0)},
                                                          text='{curve = "y = f(x)", where = [conditions]}')),
                                "smoothness": N_SPEC, "L": L_SPEC},
-                     rules=(_smoothness_fits("smoothness"),)),
+                     rules=(_smoothness_fits("smoothness"), _curves)),
     "norm_classes": Kind("printed residue-class sums of ‖(1/m S_n)^L‖∞",
                          required={"n": Integer(1, MAX_SMOOTHNESS + 1), "L": L_SPEC,
                                    "classes": ListOf(Variants(
-                                       Record({"terms": ListOf(Pair(Integer(1, 10**9), Expression(),
+                                       Record({"terms": ListOf(Pair(Integer(1, 10**9), Expression(names=_params),
                                                                     "[weight, numerator]"))},
-                                              {"scale": Expression()}),
-                                       Record({"constant": Expression()}),
+                                              {"scale": Expression(names=_params)}),
+                                       Record({"constant": Expression(names=_params)}),
                                        Record({"illegible": Text()}),
                                        text="{scale, terms = [[weight, numerator], …]} \\| {constant} \\| {illegible}"))},
-                         optional={"denominator": Expression("expression in the parameters")},
+                         optional={"denominator": Expression("expression in the parameters", _params)},
                          rules=(_smoothness_fits("n", offset=0),)),
     "example_interval": Kind("a printed decimal interval of one parameter, the others fixed",
                              required={"at": Point(), "param": Param(),
@@ -515,8 +568,9 @@ KINDS: dict[str, Kind] = {
                              required={"at": Point(full=True), "smoothness": ListOf(N_SPEC, unique=True),
                                        "L": L_SPEC},
                              rules=(_smoothness_fits("smoothness", at="at"),)),
-    "derivatives": Kind("printed a^(k)(1)/m", required={"values": ListOf(Pair(Integer(0, MAX_ORDER), Expression(),
-                                                                            "[k, a^(k)(1)/m]"))},
+    "derivatives": Kind("printed a^(k)(1)/m",
+                        required={"values": ListOf(Pair(Integer(0, MAX_ORDER), Expression(names=_params),
+                                                        "[k, a^(k)(1)/m]"))},
                         rules=(_derivative_orders_once,)),
     "max_reproduction": Kind("reproduction degree at most `degree` at every admissible point",
                              required={"degree": Integer(0, None)}),
@@ -524,7 +578,8 @@ KINDS: dict[str, Kind] = {
                         required={"equation": Text('equation "LHS = RHS" (d4 = a^(4)(1)/m, …)')},
                         rules=(_equation,)),
     "lemma24_lhs": Kind("the Lemma 2.4 left-hand side of a design", scheme="forbidden",
-                        required={"design": DesignRef(), "expected": Expression("expression in z and the parameters")}),
+                        required={"design": DesignRef(),
+                                  "expected": Expression("expression in z and the parameters", _design_names_z)}),
     "design_families": Kind("the printed solution families of a design", scheme="forbidden",
                             required={"design": DesignRef(),
                                       "families": ListOf(Record({"name": Text(), "relations": Relations()}, text="{name, relations = {NAME = expression}}"))}),
@@ -552,9 +607,14 @@ def read_design(d: Any, i: int, env: Env) -> dict:
     both = set(out["parameters"]) & set(out["unknowns"])
     if both:
         _fail(env, prefix + "unknowns", f"{', '.join(sorted(both))} is both a parameter and an unknown")
-    for k in out.get("eliminate", {}):
+    names = (*out["unknowns"], *out["parameters"])
+    Expression(names=lambda env: (*names, "z")).read(out["ansatz"], env, prefix + "ansatz")
+    for k, e in out.get("eliminate", {}).items():
         if k not in out["unknowns"]:
             _fail(env, f"{prefix}eliminate.{k}", f"must name an unknown ({', '.join(out['unknowns'])})")
+        Expression(names=lambda env: names).read(e, env, f"{prefix}eliminate.{k}")
+    for x, e in out["values"].items():
+        Expression(names=lambda env: names).read(e, env, f"{prefix}values.{x}")
     for x in out["values"]:
         if (Number().exact(x, env, f"{prefix}values.{x}") * out["T"]).denominator != 1:
             _fail(env, f"{prefix}values.{x}", f"{x} is not on the lattice (1/{out['T']})Z")
