@@ -398,7 +398,11 @@ def env():
         {"id": "w", "location": "l", "statement": "s", "kind": "region", "scheme": "dlg", "smoothness": 1, "L": 2,
          "any_of": [["0 < w", "w < 1/8"]], "window": {"w": "-1:1"}},
     ]
-    return S.Env("claims.toml", schemes, designs), he["claim"] + lit["claim"] + extra
+    claims = he["claim"] + lit["claim"] + extra
+    assert {c["kind"] for c in claims} == set(S.KINDS)  # every kind is mutated
+    assert {c["quantity"] for c in claims if c["kind"] == "value"} >= {"tau", "symbol", "derivative", "norm",
+                                                                       "reproduction_degree", "sum_rules"}
+    return S.Env("claims.toml", schemes, designs), claims
 
 
 VALUES = st.one_of(st.integers(-10**7, 10**7), st.floats(allow_nan=True), st.booleans(), st.text(max_size=6),
@@ -470,25 +474,48 @@ def test_mutated_claims_are_refused_or_typed(env, data):
         _integer_fields_are_ints(specs[name], value)
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(field=st.sampled_from(["expected", "quantity", "scheme", "id", "kind"]), value=VALUES)
-def test_mutated_cheap_claims_exit_2_or_run(field, value, tmp_path_factory, capsys):
-    """Through the command line: exit 0 with a verdict, or exit 2 with one line; never an internal error."""
+def toml_value(v) -> str:
+    """A TOML inline value (the tests write mutated claims back to files)."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return "nan" if v != v else ("inf" if v > 0 else "-inf") if v in (float("inf"), float("-inf")) else repr(v)
+    if isinstance(v, (int, str)):
+        return json.dumps(v)
+    if isinstance(v, list):
+        return "[" + ", ".join(toml_value(x) for x in v) + "]"
+    return "{ " + ", ".join(f"{json.dumps(k)} = {toml_value(x)}" for k, x in v.items()) + " }"
+
+
+CHEAP = [  # claims of the literature file and a few more on the 4-point family: each checked in well under a second
+    *tomllib.loads(open(LIT, encoding="utf-8").read())["claim"],
+    {"id": "n", "location": "l", "statement": "s", "kind": "value", "scheme": "dlg", "quantity": "norm",
+     "n": 2, "L": 2, "at": {"w": "1/16"}, "expected": "3/4"},
+    {"id": "d", "location": "l", "statement": "s", "kind": "derivatives", "scheme": "dlg",
+     "values": [[0, "1"], [1, "0"]]},
+    {"id": "p", "location": "l", "statement": "s", "kind": "point_in_regions", "scheme": "dlg",
+     "at": {"w": "1/16"}, "smoothness": [0, 1], "L": 1},
+    {"id": "f", "location": "l", "statement": "s", "kind": "divides", "scheme": "dlg", "factor": "(1+z)^2"},
+    {"id": "e", "location": "l", "statement": "s", "kind": "effective_parameters", "scheme": "dlg", "count": 1},
+]
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_mutated_claims_exit_2_or_run(data, tmp_path_factory, capsys):
+    """Through the command line: exit 0 with one verdict, or exit 2 with one line; never an internal error."""
     tmp = tmp_path_factory.mktemp("m")
-    c = {"id": "x", "location": "l", "statement": "s", "kind": "value", "scheme": "dd4",
-         "quantity": "reproduction_degree", "expected": 3}
-    if value is None:
-        c.pop(field)
-    else:
-        c[field] = value
-    body = "[[claim]]\n" + "".join(f"{k} = {json.dumps(v)}\n" for k, v in c.items())
-    try:
-        tomllib.loads(body)
-    except (tomllib.TOMLDecodeError, ValueError):
-        return  # not expressible in TOML (e.g. a float nan via JSON)
+    c = copy.deepcopy(data.draw(st.sampled_from(CHEAP)))
+    path = data.draw(st.sampled_from([p for p, _ in _paths(c) if p]))
+    _set(c, path, data.draw(VALUES))
+    body = "[[claim]]\n" + "".join(f"{json.dumps(k)} = {toml_value(v)}\n" for k, v in c.items())
     code, out, err, js = audit(write(tmp, body), tmp, capsys)
     assert "internal error" not in err and "Traceback" not in err
-    assert (code == 0 and js.exists()) or (code == 2 and len(err.strip().splitlines()) == 1), (code, err)
+    if code == 0:
+        (r,) = json.loads(js.read_text())["claims"]
+        assert r["verdict"] in ("confirmed", "refuted", "corrected", "undetermined")
+    else:
+        assert code == 2 and len(err.strip().splitlines()) == 1 and not js.exists(), (code, err)
 
 
 @pytest.mark.parametrize("change,key", [({"claim": "{}"}, "figure[0].claim"),
