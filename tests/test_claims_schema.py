@@ -206,6 +206,12 @@ BAD = {
         "value", 'quantity = "tau"\nexpected = "0"'), "design[0].ansatz", "'b1'"),
     "norm class numerator names an unknown": (claim("norm_classes", 'n = 1\nL = 1\nclasses = [{ terms = [[1, "q"]] }]',
                                                     scheme="he"), "claim[0].classes[0].terms[0][1]", "'q'"),
+    "unknown field with a newline in its name": (claim("value", 'quantity = "tau"\nexpected = "0"\n"a\\nb" = 1'),
+                                                 "claim[0].'a\\nb'", "unknown field"),
+    "point name with a newline": (claim("regularity", 'at = { "w\\n" = "1" }\nsmoothness = 1'),
+                                  "claim[0].at.'w\\n'", "unknown parameter"),
+    "expression with a control character": (claim("value", 'quantity = "tau"\nexpected = "1\\u0007 + w"'),
+                                            "claim[0].expected", None),
     "statement missing": ('[[claim]]\nid = "x"\nlocation = "l"\nkind = "divides"\nscheme = "dlg"\nfactor = "1+z"\n',
                           "claim[0].statement", "missing"),
 }

@@ -5,8 +5,9 @@ declares (unknown fields are errors), each of the declared type and range, every
 ids, witness ids, design ids, parameter names of the claim's scheme, relation names of the design), no empty or
 reversed interval or window, and every integer-valued field normalised to a Python ``int`` (an integer, or a
 string holding one, such as ``"3"``; a boolean is never a number). Anything else raises :class:`InputError`
-located at ``claim[i].FIELD`` (nested: ``claim[i].branches[0].curve``). Expressions are checked here for type
-only (a non-empty string, or an integer); the safe parser reads them in the check, where the ring is known.
+located at ``claim[i].FIELD`` (nested: ``claim[i].branches[0].curve``), in one line (names from the file are
+shown escaped). Expressions and conditions are parsed here by the safe parser with the names their claim may use
+(nothing is evaluated); the check reads them again in its ring.
 
 The tables are also the documentation: :func:`markdown` renders the field tables of docs/claims-format.md, and a
 test keeps the committed document equal to it.
@@ -56,6 +57,16 @@ class Env:
 
 def _fail(env: Env, key: str, reason: str):
     raise InputError(reason, file=env.file, key=key)
+
+
+def _one_line(reason: str) -> str:
+    return reason if reason.isprintable() else "".join(ch if ch.isprintable() else repr(ch)[1:-1] for ch in reason)
+
+
+def safe_key(name: Any) -> str:
+    """A table key from the file as it may appear in a one-line message: as is when printable, else escaped."""
+    text = str(name)
+    return text if text.isprintable() and len(text) <= 60 and "'" not in text else repr(text[:60])
 
 
 def _shown(v: Any) -> str:
@@ -161,7 +172,7 @@ class Expression(Spec):
             try:
                 _expr.parse(v, self.names(env))
             except InputError as e:
-                raise InputError(e.reason, file=env.file, key=key) from None
+                raise InputError(_one_line(e.reason), file=env.file, key=key) from None
         return v
 
 
@@ -175,7 +186,7 @@ class Condition(Spec):
         try:
             parse_conditions(v, env.scheme.params)
         except InputError as e:
-            raise InputError(e.reason, file=env.file, key=key) from None
+            raise InputError(_one_line(e.reason), file=env.file, key=key) from None
         return v
 
 
@@ -295,6 +306,11 @@ class Point(Spec):
 
     def read(self, v, env, key):
         ring = env.scheme.ring
+        if isinstance(v, dict):
+            for name in v:
+                if name not in ring.params:
+                    _fail(env, f"{key}.{safe_key(name)}", f"unknown parameter (parameters: "
+                                                         f"{', '.join(ring.params) or 'none'})")
         parse_point(ring, v, env.file, key)
         unset = [p for p in ring.params if p not in v]
         if self.full and unset:
@@ -311,7 +327,7 @@ class Window(Spec):
         if not isinstance(v, dict):
             _fail(env, key, f"must be a table NAME = \"lo:hi\" (got {_shown(v)})")
         for name, text in v.items():
-            k = f"{key}.{name}"
+            k = f"{key}.{safe_key(name)}"
             Param().read(name, env, k)
             if not isinstance(text, str) or text.count(":") != 1:
                 _fail(env, k, f"must be a string \"lo:hi\" (got {_shown(text)})")
@@ -335,7 +351,8 @@ class Relations(Spec):
         names = [str(x) for x in d.get("parameters", [])] + [str(x) for x in d.get("unknowns", [])]
         for name, e in v.items():
             if name not in names:
-                _fail(env, f"{key}.{name}", f"unknown name (the design's parameters and unknowns: {', '.join(names)})")
+                _fail(env, f"{key}.{safe_key(name)}", f"unknown name (the design's parameters and unknowns: "
+                                                      f"{', '.join(names)})")
             Expression(names=_design_names).read(e, env, f"{key}.{name}")
         return v
 
@@ -359,8 +376,8 @@ class Table(Spec):
         if not isinstance(v, dict) or len(v) < self.min_len:
             _fail(env, key, f"must be a {'non-empty ' if self.min_len else ''}table (got {_shown(v)})")
         for k, x in v.items():
-            self.keys.read(k, env, f"{key}.{k}")
-            self.values.read(x, env, f"{key}.{k}")
+            self.keys.read(k, env, f"{key}.{safe_key(k)}")
+            self.values.read(x, env, f"{key}.{safe_key(k)}")
         return v
 
 
@@ -370,7 +387,7 @@ def read_fields(data: Mapping, required: Mapping[str, Spec], optional: Mapping[s
     allowed = set(required) | set(optional) | set(general)
     for k in data:
         if k not in allowed:
-            _fail(env, prefix + str(k), f"unknown field (allowed here: {', '.join(sorted(allowed))})")
+            _fail(env, prefix + safe_key(k), f"unknown field (allowed here: {', '.join(sorted(allowed))})")
     out = {}
     for k, spec in required.items():
         if k not in data:
