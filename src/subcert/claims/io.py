@@ -117,7 +117,8 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> C
         curve = None
         if "curve" in f:  # the certified Hölder exponent along one parameter: NAME = "LO:HI"
             c = f["curve"]
-            if not isinstance(c, dict) or len(c) != 1 or next(iter(c)) not in schemes[sid].params or next(iter(c)) in at:
+            if not isinstance(c, dict) or len(c) != 1 or next(iter(c)) not in schemes[sid].params \
+                    or next(iter(c)) in at:
                 raise InputError("curve must be a table with one free parameter, e.g. { mu3 = \"0.36:0.39\" }",
                                  file=path, key=key + "curve")
             (name, rng), = c.items()

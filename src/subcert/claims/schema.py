@@ -419,7 +419,7 @@ def _smoothness_fits(*names: str, offset: int = 1, at: str | None = None):
                     _fail(env, key, f"{what} needs sigma_{s.arity}(z)^{n + offset} | a(z), but sigma_{s.arity}^{k} "
                                     f"is the highest power dividing a(z): at most {k - offset}")
     shown = " and ".join(f"`{x}`" for x in names)
-    rule.__doc__ = (f"{shown} + {offset} <= k, where σ_m^k ‖ a(z)" if offset else f"{shown} <= k, where σ_m^k ‖ a(z)") \
+    rule.__doc__ = (f"{shown} + {offset}" if offset else shown) + " <= k, where σ_m^k ‖ a(z)" \
         + (f" (of the member at `{at}`)" if at else " (generically)") + ": the difference scheme must exist."
     return rule
 
@@ -428,8 +428,7 @@ def _interval_ordered(f: dict, env: Env, prefix: str):
     """`interval` is ordered and not empty: lo < hi exactly."""
     lo, hi = (Number().exact(x, env, f"{prefix}interval[{i}]") for i, x in enumerate(f["interval"]))
     if not lo < hi:
-        _fail(env, prefix + "interval", f"the interval is empty or reversed ({f['interval'][0]} >= "
-                                        f"{f['interval'][1]})")
+        _fail(env, prefix + "interval", f"the interval is empty or reversed (exactly {lo} >= {hi})")
 
 
 def _param_free(f: dict, env: Env, prefix: str):
@@ -538,7 +537,8 @@ KINDS: dict[str, Kind] = {
                   required={"quantity": Choice(*VALUE_QUANTITIES)}, optional={"at": Point()},
                   variants=VALUE_QUANTITIES),
     "divides": Kind("a factor of a(z)", required={"factor": Expression("polynomial in z", _params_z)}),
-    "interpolatory": Kind("primal or dual interpolatory (or not)", required={"expected": Choice("primal", "dual", "no")}),
+    "interpolatory": Kind("primal or dual interpolatory (or not)",
+                          required={"expected": Choice("primal", "dual", "no")}),
     "reproduction_rule": Kind("a printed reproduction condition, tested on schemes with proved reproduction",
                               scheme="forbidden",
                               required={"factor": Expression("expression in tau and l", lambda env: ("tau", "l")),
@@ -567,7 +567,8 @@ KINDS: dict[str, Kind] = {
                                               {"scale": Expression(names=_params)}),
                                        Record({"constant": Expression(names=_params)}),
                                        Record({"illegible": Text()}),
-                                       text="{scale, terms = [[weight, numerator], …]} \\| {constant} \\| {illegible}"))},
+                                       text="{scale, terms = [[weight, numerator], …]} \\| {constant} "
+                                            "\\| {illegible}"))},
                          optional={"denominator": Expression("expression in the parameters", _params)},
                          rules=(_smoothness_fits("n", offset=0),)),
     "example_interval": Kind("a printed decimal interval of one parameter, the others fixed",
@@ -599,7 +600,8 @@ KINDS: dict[str, Kind] = {
                                   "expected": Expression("expression in z and the parameters", _design_names_z)}),
     "design_families": Kind("the printed solution families of a design", scheme="forbidden",
                             required={"design": DesignRef(),
-                                      "families": ListOf(Record({"name": Text(), "relations": Relations()}, text="{name, relations = {NAME = expression}}"))}),
+                                      "families": ListOf(Record({"name": Text(), "relations": Relations()},
+                                                                text="{name, relations = {NAME = expression}}"))}),
     "prescribed_values": Kind("the prescribed values of φ against the scheme's exact eigenvector",
                               required={"design": DesignRef(), "relations": Relations()}),
 }
@@ -631,10 +633,11 @@ def read_design(d: Any, i: int, env: Env) -> dict:
             _fail(env, f"{prefix}eliminate.{k}", f"must name an unknown ({', '.join(out['unknowns'])})")
         Expression(names=lambda env: names).read(e, env, f"{prefix}eliminate.{k}")
     for x, e in out["values"].items():
-        Expression(names=lambda env: names).read(e, env, f"{prefix}values.{x}")
-    for x in out["values"]:
-        if (Number().exact(x, env, f"{prefix}values.{x}") * out["T"]).denominator != 1:
-            _fail(env, f"{prefix}values.{x}", f"{x} is not on the lattice (1/{out['T']})Z")
+        key = f"{prefix}values.{safe_key(x)}"
+        Expression(names=lambda env: names).read(e, env, key)
+        q = Number().exact(x, env, key)
+        if (q * out["T"]).denominator != 1:
+            _fail(env, key, f"{q} is not on the lattice (1/{out['T']})Z")
     return out
 
 
@@ -726,7 +729,8 @@ def markdown() -> str:
                                                for q, v in k.variants.items() for r in v.rules]
         if notes:
             lines.extend(["Also checked before any computation: " + "; ".join(x.rstrip(".") for x in notes) + ".", ""])
-    lines += ["### `[[design]]`", "", "A design problem (claims of the kinds that name a `design` refer to its `id`).", "",
+    lines += ["### `[[design]]`", "",
+              "A design problem (claims of the kinds that name a `design` refer to its `id`).", "",
               "| field | | type |", "|---|---|---|"]
     lines += [f"| `{f}` | required | {s.text} |" for f, s in DESIGN_REQUIRED.items()]
     lines += [f"| `{f}` | optional | {s.text} |" for f, s in DESIGN_OPTIONAL.items()]
