@@ -10,7 +10,10 @@ VERDICTS = ("confirmed", "refuted", "corrected", "undetermined")
 
 @dataclass(frozen=True)
 class Claim:
-    """One printed statement: where it is, what it says, what kind of check decides it, and its fields."""
+    """One printed statement: where it is, what it says, what kind of check decides it, and its fields.
+
+    ``fields`` (read by :func:`.io.load_claims`) are exactly the fields the kind declares in :mod:`.schema`,
+    validated there: of the declared types and ranges, cross-references resolved, integer fields as ``int``."""
 
     id: str
     location: str
