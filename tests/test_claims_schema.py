@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from subcert.claims import schema as S
 from subcert.claims.checks import KINDS as CHECK_KINDS
 from subcert.claims.io import load_claims
-from subcert.claims.paths import confined, read_capped
+from subcert.claims.paths import confined, proofs_root, read_capped
 from subcert.cli import main
 from subcert.errors import InputError
 from subcert.scheme import load_scheme
@@ -336,7 +336,16 @@ def test_reading_is_capped(tmp_path):
     with pytest.raises(InputError, match="larger than 100 bytes"):
         read_capped(str(f), 100)
     with pytest.raises(InputError, match="not a regular file"):
-        read_capped("/dev/null", 100)
+        read_capped(str(tmp_path), 100)
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(InputError, match="not a regular file"):  # and returns at once: no writer is awaited
+        read_capped(str(tmp_path / "fifo"), 100)
+
+
+def test_the_proofs_tree_is_never_the_file_system_root():
+    assert proofs_root("/tmp/claims.toml") == os.path.realpath("/tmp")
+    with pytest.raises(InputError, match="outside"):
+        confined("../etc/passwd", "/tmp/claims.toml", file=None, key="k")
 
 
 def test_confined_resolves_real_paths(tmp_path):

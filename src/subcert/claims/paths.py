@@ -1,7 +1,8 @@
 """Files a claims file names, confined to its proofs tree and read with a size cap.
 
 The rule (docs/claims-format.md): a claims file's *proofs tree* is the folder that contains the claims file's
-folder (for proofs/he2025/claims.toml it is proofs/, so a paper may cite the literature corpus beside it). Every
+folder (for proofs/he2025/claims.toml it is proofs/, so a paper may cite the literature corpus beside it), or
+that folder itself when it lies directly under the file system's root (for /tmp/claims.toml: /tmp). Every
 file a claims file names is a relative path whose real location -- every symbolic link resolved -- lies inside
 the proofs tree, is a regular file (no FIFO, device or folder) and has at most the cap in bytes.
 
@@ -19,8 +20,11 @@ from ..errors import InputError
 
 
 def proofs_root(claims_path: str) -> str:
-    """The real path of the proofs tree of the claims file at ``claims_path``."""
-    return os.path.dirname(os.path.dirname(os.path.realpath(claims_path)))
+    """The real path of the proofs tree of the claims file at ``claims_path``: the parent of its folder, or the
+    folder itself when that parent is the file system's root (a tree is never the whole file system)."""
+    folder = os.path.dirname(os.path.realpath(claims_path))
+    parent = os.path.dirname(folder)
+    return folder if os.path.dirname(parent) == parent else parent
 
 
 def confined(name: str, claims_path: str, *, file: str | None, key: str) -> str:
