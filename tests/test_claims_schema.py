@@ -223,6 +223,29 @@ def test_bad_claim_exits_2_with_one_line_naming_the_key(case, tmp_path, capsys):
     assert_refused(write(tmp_path, body), key, tmp_path, capsys, needle)
 
 
+TAU = claim("value", 'quantity = "tau"\nexpected = "0"')
+BAD_FILES = {  # name -> (whole file, key)
+    "no paper": (SCHEMES + TAU, "paper"),
+    "paper is a string": ('paper = "p"\n' + SCHEMES + TAU, "paper"),
+    "paper without a title": ('[paper]\nsource = "s"\n' + SCHEMES + TAU, "paper.title"),
+    "unknown top-level table": (HEAD + SCHEMES + TAU + "[[claims]]\nid = 1\n", "claims"),
+    "no claim": (HEAD + SCHEMES, "claim"),
+    "claim is a string": ('claim = "x"\n' + HEAD + SCHEMES, "claim"),
+    "claim entry is not a table": ('claim = [1]\n' + HEAD + SCHEMES, "claim[0]"),
+    "scheme is a list of strings": ('scheme = ["dlg"]\n' + HEAD + TAU, "scheme[0]"),
+    "scheme without a file": (HEAD + '[[scheme]]\nid = "dlg"\n' + TAU, "scheme[0].file"),
+    "scheme id twice": (HEAD + SCHEMES + '[[scheme]]\nid = "dlg"\nfile = "dlg.toml"\n' + TAU, "scheme[3].id"),
+    "claim id twice": (HEAD + SCHEMES + TAU + TAU, "claim[1].id"),
+    "design is a string": ('design = "d"\n' + HEAD + SCHEMES + TAU, "design"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_FILES))
+def test_bad_file_shapes_exit_2(case, tmp_path, capsys):
+    text, key = BAD_FILES[case]
+    assert_refused(write(tmp_path, text, schemes="", head=""), key, tmp_path, capsys)
+
+
 def test_a_bad_claim_after_good_ones_stops_the_audit_before_any_computation(tmp_path, capsys):
     body = claim("value", 'quantity = "tau"\nexpected = "0"', cid="good") + claim("region", "smoothness = 1\nL = 0\n"
                                                                                    'condition = ["0 < w"]', cid="bad")
@@ -513,6 +536,21 @@ CHEAP = [  # claims of the literature file and a few more on the 4-point family:
     {"id": "f", "location": "l", "statement": "s", "kind": "divides", "scheme": "dlg", "factor": "(1+z)^2"},
     {"id": "e", "location": "l", "statement": "s", "kind": "effective_parameters", "scheme": "dlg", "count": 1},
 ]
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_mutated_designs_are_refused_or_typed(env, data):
+    e, _ = env
+    d = copy.deepcopy(next(iter(e.designs.values())))
+    path = data.draw(st.sampled_from([p for p, _ in _paths(d) if p]))
+    _set(d, path, data.draw(VALUES))
+    try:
+        out = S.read_design(d, 0, e)
+    except InputError as err:
+        assert err.key and err.key.startswith("design[0]") and "\n" not in err.message()
+        return
+    assert type(out["arity"]) is int and type(out["T"]) is int and set(out["parameters"]).isdisjoint(out["unknowns"])
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
