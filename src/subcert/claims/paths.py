@@ -2,7 +2,7 @@
 
 The rule (docs/claims-format.md): a claims file's *proofs tree* is the folder that contains the claims file's
 folder (for proofs/he2025/claims.toml it is proofs/, so a paper may cite the literature corpus beside it), or
-that folder itself when it lies directly under the file system's root (for /tmp/claims.toml: /tmp). Every
+that folder itself when it lies directly under the file system's root. Every
 file a claims file names is a relative path whose real location -- every symbolic link resolved -- lies inside
 the proofs tree, is a regular file (no FIFO, device or folder) and has at most the cap in bytes.
 
