@@ -7,6 +7,7 @@ tables are the schema's."""
 import copy
 import json
 import os
+import pathlib
 import shutil
 import tomllib
 from fractions import Fraction
@@ -526,7 +527,7 @@ def toml_value(v) -> str:
 
 
 CHEAP = [  # claims of the literature file and a few more on the 4-point family: each checked in well under a second
-    *tomllib.loads(open(LIT, encoding="utf-8").read())["claim"],
+    *tomllib.loads(pathlib.Path(LIT).read_text(encoding="utf-8"))["claim"],
     {"id": "n", "location": "l", "statement": "s", "kind": "value", "scheme": "dlg", "quantity": "norm",
      "n": 2, "L": 2, "at": {"w": "1/16"}, "expected": "3/4"},
     {"id": "d", "location": "l", "statement": "s", "kind": "derivatives", "scheme": "dlg",
