@@ -75,27 +75,16 @@ def cmd_analyze(args) -> int:
 
 
 def cmd_audit(args) -> int:
-    from .claims.audit import progress_bar, run_audit
-    from .verify import write_json_atomic
+    from .review import audit_command
 
-    report = run_audit(args.claims, progress=None if args.quiet else progress_bar())
-    if args.json:
-        write_json_atomic(args.json, report.as_dict())
-    if args.certificates:  # before the output: a closed pipe must not lose the certificates
-        from .atomic import safe_filename
-        from .certify.producers import audit_certificates
-        from .certify.writer import write_certificate
-
-        made = audit_certificates(report, args.claims)
-        n = 0
-        for r in report.results:
-            cert = made.get(r.claim.id)
-            if isinstance(cert, dict):
-                write_certificate(os.path.join(args.certificates, f"{safe_filename(r.claim.id)}.cert.json"), cert)
-                n += 1
-        print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
-              f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)
+    report, status = audit_command(args.claims, json_out=args.json, pdf=args.pdf, tex=args.tex, only=args.only,
+                                   certificates=args.certificates, quiet=args.quiet)
     print(report.to_text())
+    if status is not None:
+        ok, msg = status
+        print(f"subcert: {msg}" if ok else f"subcert: the report did not compile: {msg}", file=sys.stderr)
+        if not ok:
+            return EXIT_FAIL
     return EXIT_OK
 
 
@@ -346,8 +335,14 @@ def build_parser() -> argparse.ArgumentParser:
     au = sub.add_parser("audit", help="audit a paper's claims file: one verdict per claim")
     au.add_argument("claims", help="claims file (TOML)")
     au.add_argument("--json", metavar="OUT", help="write the audit as JSON to OUT")
-    au.add_argument("--quiet", action="store_true", help="no progress bar")
-    au.add_argument("--certificates", metavar="DIR", help="write one certificate per certifiable verdict into DIR")
+    au.add_argument("--quiet", action="store_true", help="no progress line per claim")
+    au.add_argument("--certificates", metavar="DIR",
+                    help="write one certificate per certifiable verdict into DIR, each as its verdict is reached")
+    au.add_argument("--only", metavar="ID,...", action="append",
+                    help="audit only these claims (comma-separated ids; repeatable)")
+    au.add_argument("--pdf", metavar="FILE.pdf", help="write the referee report as PDF (needs latexmk)")
+    au.add_argument("--tex", metavar="FILE.tex",
+                    help="write the referee report as LaTeX (its figures go to FILE-figures/ beside it)")
     au.set_defaults(func=cmd_audit)
 
     rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")

@@ -15,9 +15,7 @@ across runs on the same inputs (sorted keys, no timestamps).
 
 from __future__ import annotations
 
-import json
 import os
-import re
 import sys
 import time
 from collections import Counter
@@ -28,13 +26,9 @@ from .atomic import write_text_atomic
 from .claims.audit import run_audit
 from .errors import InputError, SubcertError
 from .facts import check_facts
+from .review import TEX_PACKAGES, write_json_atomic
 from .scheme import scheme_from_dict
 from .scheme.io import read_toml
-
-
-def write_json_atomic(path: str, data) -> None:
-    """Write JSON to ``path`` via a temporary file and a rename: never a half-written report."""
-    write_text_atomic(path, json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
 
 
 def _paper_dirs(proofs: str) -> list[str]:
@@ -182,94 +176,24 @@ def _split(made):
 
 
 def _audit(run: _Run, path: str, paper: str, fname: str, index: dict, tex: bool) -> None:
-    from .certify import producers
+    from .review import CertificateSink, build_figures
 
-    report = run_audit(path)
+    cert_dir = os.path.join(run.out, paper, "certificates")
+    sink = CertificateSink(cert_dir, path)  # each verdict's certificate is written as soon as it is reached
+    report = run_audit(path, on_result=sink)
     stem = fname[: -len(".toml")].replace("claims", "audit")
     write_json_atomic(os.path.join(run.out, paper, f"{stem}.json"), report.as_dict())
     counts = report.counts()
     run.verdicts.update(counts)
     summary = ", ".join(f"{v} {k}" for k, v in counts.items())
     run.audits.append(f"{paper}: {summary}")
-    cert_dir = os.path.join(run.out, paper, "certificates")
-    made = producers.audit_certificates(report, path)
-    n_cert = 0
-    for r in report.results:
-        cid = r.claim.id
-        cert, why = _split(made.get(cid))
-        if cert is None:
-            index[cid] = f"no certificate: {why or 'none produced'}"
-            run.uncertified["audit"] += 1
-            continue
-        out = os.path.join(cert_dir, f"{_safe(cid)}.cert.json")
-        run.write_certificate(out, cert)
-        index[cid] = os.path.basename(out)
-        n_cert += 1
-    figures = _figures(report, os.path.join(run.out, paper))
-    _tex_report(run, report, paper, figures, tex, {k: v for k, v in index.items() if k in {r.claim.id for r in report.results}})
-    run.say(f"  {path}: audited {len(report.results)} claims: {summary}; {n_cert} certificates")
-
-
-def _figures(report, paper_out: str) -> list:
-    """The claims file's [[figure]] entries and one picture per pencil region claim, as report Figures."""
-    from .report.figures import make_figures
-    from .report.latex import Figure
-
-    figdir = os.path.join(paper_out, "figures")
-    out = []
-    for f in report.figures:
-        scheme = report.context.schemes[f["scheme"]]
-        if f.get("curve"):
-            out.append(_holder_curve(f, scheme, figdir, paper_out))
-            continue
-        paths = make_figures(scheme, figdir, [(f["id"], dict(f["at"]))], steps=f["steps"])
-        for p in paths:
-            if not p.endswith(".pdf"):
-                continue
-            base = os.path.basename(p)
-            what = ("limit curve after %d step(s) against the control polygon" % f["steps"] if base.startswith("limit")
-                    else "the basic limit function" if base.startswith("phi-" + f["id"])
-                    else "a derivative of the basic limit function (drawn where the criterion proves it exists)")
-            out.append(Figure(os.path.relpath(p, paper_out), f"{f['caption']}: {what}", f.get("claim")))
-    out.extend(_region_figures(report, figdir, paper_out))
-    return out
-
-
-def _holder_curve(f: dict, scheme, figdir: str, paper_out: str):
-    """The certified Hölder exponent along one parameter (a [[figure]] with ``curve``), with the best point."""
-    from .analysis.regularity import refined_curve
-    from .report.latex import Figure
-    from .report.region_figures import holder_curve_figure
-
-    c = f["curve"]
-    best, h = refined_curve(scheme, c["param"], c["lo"], c["hi"], c["points"], c["refine"], dict(f["at"]))
-    paths = holder_curve_figure(best, c["param"], os.path.join(figdir, f"holder-{_safe(f['id'])}"))
-    return Figure(os.path.relpath(paths[0], paper_out), f"{f['caption']}. Certified: {best.statement}", f.get("claim"))
-
-
-def _region_figures(report, figdir: str, paper_out: str) -> list:
-    from .claims.checks import _branches
-    from .report.latex import Figure
-    from .report.region_figures import pencil_region_figure
-
-    ctx, out = report.context, []
-    for r in report.results:
-        if r.claim.kind != "region" or "certified_t_region" not in r.verdict.evidence:
-            continue
-        s = ctx.schemes[r.claim.scheme]
-        eff = ctx.effective(r.claim.scheme)
-        n, L = int(r.claim.fields["smoothness"]), int(r.claim.fields["L"])
-        reg, _ = ctx.t_region(r.claim.scheme, n + 1, L)
-        x, y = s.params
-        stem = re.sub(r"[^A-Za-z0-9_-]", "_", r.claim.id)  # no dots: the stem must not look like an extension
-        paths = pencil_region_figure(os.path.join(figdir, f"region-{stem}"), s.params,
-                                     (eff.apex[x], eff.apex[y]), _branches(r.claim, s.params),
-                                     [(iv.lower, iv.upper) for iv in reg.intervals], eff.invariant_str(),
-                                     f"{r.claim.id}: C^{n}, L = {L}")
-        out.append(Figure(os.path.relpath(paths[0], paper_out),
-                          f"{r.claim.id}: the printed set (red) and the exact criterion region (green) in the "
-                          f"coordinates ({x}, t), t the invariant of the pencil", r.claim.id))
-    return out
+    run.certificates.extend(sink.written)
+    run.uncertified["audit"] += len(sink.missing())
+    index.update(sink.index)
+    paper_out = os.path.join(run.out, paper)
+    figures = build_figures(report, os.path.join(paper_out, "figures"), paper_out)
+    _tex_report(run, report, paper, figures, tex, dict(sink.index))
+    run.say(f"  {path}: audited {len(report.results)} claims: {summary}; {len(sink.written)} certificates")
 
 
 def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certificates: dict) -> None:
@@ -278,7 +202,8 @@ def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certifi
     folder = os.path.join(run.out, paper)  # beside audit.json, whatever the paper's id says
     path = os.path.join(folder, "certificate.tex")
     write_text_atomic(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
-                                                certificates=certificates, folder="."))
+                                                certificates=certificates, folder=f"reports/{paper}/certificates",
+                                                cert_folder="certificates"))
     if not tex:
         run.tex.append(f"{path} written (PDF not requested)")
         return
@@ -286,7 +211,7 @@ def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certifi
     if ok:
         run.tex.append(msg)
     elif msg.startswith("TeX is not installed"):
-        run.tex.append(msg + " (install latexmk and texlive-latex-extra for the PDF)")
+        run.tex.append(msg + f" (install {TEX_PACKAGES} for the PDF)")
     else:
         run.failures.append(f"{path}: {msg}")
 

@@ -673,7 +673,8 @@ def _correction_tex(corr: str) -> str:
     return (escape(head, breakable=True) if head else "(typeset from the audit's exact expression)") + "\n" + disp
 
 
-def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None, cert: str | None = None) -> str:
+def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None, cert: str | None = None,
+                   cert_folder: str = "certificates") -> str:
     c, v = r.claim, r.verdict
     title = f"{escape(c.id)} ({escape(c.location)})"
     parts = [f"\\section{{{title}}}\\label{{{_claim_label(i)}}}",
@@ -692,7 +693,7 @@ def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | No
         if cert.startswith("no certificate"):
             parts.append(rf"\item[Certificate] none yet ({escape(cert[len('no certificate: '):], True)})")
         else:
-            parts.append(rf"\item[Certificate] {_tt('certificates/' + cert)}")
+            parts.append(rf"\item[Certificate] {_tt(cert_folder.rstrip('/') + '/' + cert)}")
     parts.append("\\end{description}")
     if v.evidence:
         parts.append("\\paragraph{Evidence (exact).}" + evidence_tex(v.evidence))
@@ -702,8 +703,7 @@ def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | No
     return "\n".join(parts) + "\n"
 
 
-def _recheck(paper_id: str, certificates: dict[str, str] | None = None, n_claims: int = 0) -> str:
-    pid = escape(paper_id)
+def _recheck(cert_path: str, certificates: dict[str, str] | None = None, n_claims: int = 0) -> str:
     if certificates is None:
         stored = "The results of the exact arithmetic are stored as re-checkable certificates. "
     else:
@@ -714,8 +714,7 @@ def _recheck(paper_id: str, certificates: dict[str, str] | None = None, n_claims
             + stored +
             "The checker is small, uses only the Python standard library and imports nothing else of subcert:\n"
             "\\begin{quote}\\ttfamily\n"
-            + (f"subcert check reports/{pid}/certificates/*.cert.json\n" if paper_id != "." else
-               "subcert check certificates/*.cert.json \\normalfont\\quad(in the folder of this report)\n") +
+            + f"subcert check {escape(cert_path.rstrip('/') + '/*.cert.json')}\n" +
             "\\end{quote}\n"
             "To re-run the whole audit and every analysis from the scheme and claims files (the reports are "
             "byte-identical across runs on the same inputs):\n"
@@ -728,7 +727,8 @@ def _paper_id(report: AuditReport) -> str:
 
 
 def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_dir: str | None = None,
-                       certificates: dict[str, str] | None = None, folder: str | None = None) -> str:
+                       certificates: dict[str, str] | None = None, folder: str | None = None,
+                       cert_folder: str | None = None) -> str:
     """The certificate report of ``report`` as a complete LaTeX document (a str).
 
     Guarantees: a deterministic function of ``report`` and ``figures`` (no dates, no environment); every
@@ -738,7 +738,9 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
     corrected statement, verdict, reason, exact evidence, its figures), remaining figures, "How to re-check".
     ``tex_dir``: folder the .tex will be written to (absolute figure paths are made relative to it).
     ``certificates``: claim id -> certificate file name, or "no certificate: reason" (each claim's section
-    says which); ``folder``: the reports folder named in "How to re-check" (default: the paper's id).
+    says which); ``folder``: the certificates folder named in "How to re-check" (default
+    reports/<paper id>/certificates); ``cert_folder``: the folder each claim's certificate file is named in,
+    relative to the report (default "certificates").
     Raises ValueError for a figure whose path LaTeX cannot take safely.
     """
     paper = report.paper or {}
@@ -770,11 +772,12 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
             _schemes(report)]
     for i, r in enumerate(report.results):
         body.append(_claim_section(i, r, by_claim.get(r.claim.id, []), tex_dir,
-                                   None if certificates is None else certificates.get(r.claim.id, "")))
+                                   None if certificates is None else certificates.get(r.claim.id, ""),
+                                   cert_folder or "certificates"))
     if loose:
         body.append("\\section*{Figures}\n\\addcontentsline{toc}{section}{Figures}\n")
         body += [_figure_tex(f, tex_dir) for f in loose]
-    body.append(_recheck(folder or _paper_id(report), certificates, len(report.results)))
+    body.append(_recheck(folder or f"reports/{_paper_id(report)}/certificates", certificates, len(report.results)))
     body.append("\\end{document}\n")
     return "\n".join(body)
 
