@@ -85,8 +85,10 @@ def he2025_dict(request):
 
 @pytest.fixture(scope="module")
 def he2025_tex(he2025_dict, tmp_path_factory):
+    """The he2025 report, with the claims' fields read back from the claims file (as `subcert audit` has them)."""
     out = tmp_path_factory.mktemp("reports")
-    return R.write_certificate(R.report_from_dict(he2025_dict), str(out))
+    rep = R.report_from_dict(he2025_dict, os.path.join(PROOFS, "he2025", "claims.toml"))
+    return R.write_certificate(rep, str(out))
 
 
 # ---------------------------------------------------------------------------------------------- escaping
@@ -134,12 +136,13 @@ def test_small_report_structure_and_determinism():
     rep = _small_report()
     tex = R.render_certificate(rep)
     assert tex == R.render_certificate(rep)
-    assert tex.count(r"\section{") == 3
-    for s in ("Summary", "How to re-check", "subcert check reports/toy\\_paper/certificates/*.cert.json", "make verify",
-              r"\begin{longtable}", r"\toprule", r"\midrule", r"\bottomrule", r"\item[Corrected]", r"\item[Printed]"):
+    assert tex.count(r"\section[") == 3
+    for s in ("Summary", "Errata", "How to re-check", "subcert check reports/toy\\_paper/certificates/*.cert.json",
+              "make verify", r"\begin{longtable}", r"\toprule", r"\midrule", r"\bottomrule", r"\item[Correction]",
+              r"\item[Printed]", r"\item[Transcribed]", r"\item[Proof]"):
         assert s in tex
-    assert r"\(\mu_{3} = \frac{3}{4}\), \(w = \frac{1}{3}\)" in tex  # a small dict of formulas, inline
-    assert r"\frac{\left(z + 1\right)^{2} \left(16 w - 1\right)}{32 z}" in tex  # exactly factored
+    assert r"Witness: \(\mu_{3} = \frac{3}{4}\), \(w = \frac{1}{3}\)" in tex  # the deciding point, inline
+    assert "junk" not in tex and "too deep" not in tex  # the raw evidence stays in the JSON
     assert r"\pdftrailerid{}" in tex and r"\date{}" in tex
 
 
@@ -155,8 +158,10 @@ def test_figure_paths_are_checked(tmp_path):
     rep = _small_report()
     tex = R.render_certificate(rep, [R.Figure("figs/limit-C0.pdf", "Limit & curve", claim="thm-1"),
                                      R.Figure("figs/phi.pdf", "phi_1")])
-    assert r"\includegraphics[width=0.48\linewidth]{figs/limit-C0.pdf}" in tex and "Limit \\& curve" in tex
-    assert tex.index("figs/limit-C0.pdf") < tex.index(r"\section{norm")  # in its claim's section
+    assert r"\includegraphics[width=\linewidth]{figs/limit-C0.pdf}" in tex and "Limit \\& curve" in tex
+    assert r"\begin{figure}[H]" in tex  # placed where it is written, not floated into another claim's section
+    assert tex.index(r"\section[\texorpdfstring{\texttt{thm-1}") < tex.index("figs/limit-C0.pdf") \
+        < tex.index(r"\section[\texorpdfstring{\texttt{norm")  # in its claim's section
     with pytest.raises(ValueError):
         R.render_certificate(rep, [R.Figure("figs/evil}\\input{x}.pdf", "x")])
 
@@ -166,12 +171,26 @@ def test_figure_paths_are_checked(tmp_path):
 def test_he2025_renders(he2025_dict, he2025_tex):
     tex = open(he2025_tex, encoding="utf-8").read()
     assert he2025_tex.endswith(os.path.join("he2025", "certificate.tex"))
-    assert tex.count(r"\section{") == len(he2025_dict["claims"])
+    assert tex.count(r"\section[") == len(he2025_dict["claims"])
     assert "A Six-" in tex and "Advances in Applied Mathematics" in tex
-    assert r"\begin{multline*}" in tex  # the long exact formulas are typeset and broken
     assert r"\omega" in tex and r"\mu_{3}" in tex
     for c in he2025_dict["claims"]:
         assert R.escape(c["id"]) in tex
+    # the printed statements typeset: no ASCII formula left in the headings, the summary or the TOC
+    for typeset in (r"\sqrt{72756769} \omega", r"\(C^{1}\)", r"\(\|(1/6) S_{2}\|_\infty\)", r"\texorpdfstring{"):
+        assert typeset in tex, typeset
+    headings = [line for line in tex.splitlines() if line.startswith((r"\section", r"\subsection"))]
+    assert headings and not any("||" in h or "\\_inf" in h or "sqrt(" in h for h in headings)
+    # the errata: every refuted or corrected statement, the minimal change in the printed form
+    errata = tex[tex.index(r"\section*{Errata}"):tex.index(r"\section*{Schemes}")]
+    n_false = sum(c["verdict"] in ("refuted", "corrected") for c in he2025_dict["claims"])
+    assert errata.count(r"\subsection*{") == n_false
+    flat = errata.replace(r"\allowbreak{}", "").replace(r"\(", "").replace(r"\)", "")
+    for change in ("42072096 should read 42072069", "4846 should read 4864", "4622208 should read 4373376",
+                   "151072 should read 1510272", "lacks the factor", r"(\tau  - 1) should read (\tau  - l)"):
+        assert change in flat, change
+    # each scheme's symbol and (numeric) mask typeset
+    assert r"Mask \((a_{-3}, \dots, a_{3})\)" in tex and r"\begin{multline*}" in tex
 
 
 @needs_tex
@@ -182,11 +201,15 @@ def test_he2025_compiles(he2025_dict, he2025_tex):
     assert "overfull" not in msg
     pdf = he2025_tex[:-4] + ".pdf"
     text = subprocess.run(["pdftotext", "-layout", pdf, "-"], capture_output=True, text=True, check=True).stdout
-    for s in ("Certificate report", "Summary", "How to re-check", "make verify", "Printed statement", "Verdict"):
+    for s in ("Referee report", "Summary", "Errata", "How to re-check", "make verify", "Printed statement", "Verdict"):
         assert s in text, s
     for c in he2025_dict["claims"]:
         assert c["id"] in text, c["id"]
     assert "15 corrected" in text
+    if shutil.which("pdfinfo"):  # a document to attach, not a dump: the JSON-tree report had 39 pages
+        info = subprocess.run(["pdfinfo", pdf], capture_output=True, text=True, check=True).stdout
+        pages = int(next(line.split()[-1] for line in info.splitlines() if line.startswith("Pages:")))
+        assert pages <= 26, pages
 
 
 @needs_tex

@@ -454,6 +454,215 @@ def math_inline(text: str, max_width: float = 40) -> str | None:
 
 
 # ---------------------------------------------------------------------------------------------------------
+# prose with formulas: statements, locations and reasons as people write them in ASCII
+# ("C^1 for 0.372 < mu3 < 0.3756", "||(1/6) S_2||_inf", "sqrt(72756769) omega") typeset with inline math
+
+_MATH_UNICODE = {"≈": r"\approx ", "≤": r"\le ", "≥": r"\ge ", "≠": r"\ne ", "‖": r"\|", "∞": r"\infty ",
+                 "−": "-", "·": r"\cdot ", "×": r"\times ", "±": r"\pm ", "∈": r"\in ", "→": r"\to ",
+                 "²": "^{2}", "³": "^{3}"}
+_MATH_UNICODE.update({chr(0x3B1 + i): rf"\{g} " for i, g in enumerate(
+    "alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi omicron pi rho varsigma sigma tau "
+    "upsilon varphi chi psi omega".split()) if g != "omicron"})
+_GREEK_TEX = {g: ("varphi" if g == "phi" else g) for g in _GREEK}
+_PROSE_WORDS = {"a", "A", "I", "iff", "if", "and", "or", "for", "the", "of", "in", "is", "at", "to", "by", "not",
+                "with", "e.g.", "i.e.", "no", "on", "as", "be", "it", "its", "has", "are", "from", "than", "inf"}
+_MATHY = re.compile(r"[\^_=<>|*/]|\d|\.\.\.|^[A-Za-z]$|^[A-Za-z]\d+$|^(?:%s)\d*$" % "|".join(_GREEK))
+_OPS = {"+", "-", "<", ">", "=", "<=", ">=", "!=", "...", "|", "*", "/", "≈", "≤", "≥", "−", "→", "⇒"}
+
+
+def _split_word(w: str) -> tuple[str, str, str]:
+    """(text before, the core, text after): unbalanced brackets and trailing punctuation stay text."""
+    pre = post = ""
+    while w and w[0] in "'\"`":
+        pre += w[0]
+        w = w[1:]
+    while w and w[-1] in "'\"" and not re.search(r"[A-Za-z]'+$", w):
+        post = w[-1] + post
+        w = w[:-1]
+    while w and w[-1] in ",;:." and not w.endswith("..."):
+        post = w[-1] + post
+        w = w[:-1]
+    while w.startswith("(") and w.count("(") > w.count(")"):
+        pre += "("
+        w = w[1:]
+    while w.endswith(")") and w.count(")") > w.count("("):
+        post = ")" + post
+        w = w[:-1]
+    while w and w[-1] in ",;:" :
+        post = w[-1] + post
+        w = w[:-1]
+    return pre, w, post
+
+
+def _is_math_word(w: str) -> bool:
+    if not w or w in _PROSE_WORDS:
+        return False
+    if w in _OPS:
+        return True
+    if re.fullmatch(r"[A-Za-z]{2,}(?:_[A-Za-z]{2,})+", w):
+        return False  # an identifier of the format (snake_case): a word, not a formula
+    if re.fullmatch(r"[A-Za-z]{2,}[-']?[A-Za-z]*", w) and w not in _GREEK and not re.fullmatch(
+            r"(?:%s)\d*" % "|".join(_GREEK), w):
+        return False  # an English word
+    if re.fullmatch(r"[A-Za-z]{2,}-\w+|[A-Za-z]+-[A-Za-z]+", w):
+        return False  # hyphenated words: "one-parameter", "degree-4"
+    return bool(_MATHY.search(w)) or any(ch in w for ch in "()")
+
+
+def _replace_call(s: str, name: str, build) -> str | None:
+    """Replace every ``name(...)`` (balanced) by ``build(inner)``; None on unbalanced parentheses."""
+    out, i = [], 0
+    pat = re.compile(r"(?<![A-Za-z])" + name + r"\(")
+    while True:
+        m = pat.search(s, i)
+        if not m:
+            out.append(s[i:])
+            return "".join(out)
+        depth, j = 0, m.end() - 1
+        while j < len(s):
+            depth += {"(": 1, ")": -1}.get(s[j], 0)
+            if depth == 0:
+                break
+            j += 1
+        if j >= len(s):
+            return None
+        out.append(s[i:m.start()] + build(s[m.end():j]))
+        i = j + 1
+
+
+def _braces_ok(s: str) -> bool:
+    depth = 0
+    t = s.replace(r"\{", "").replace(r"\}", "")
+    for ch in t:
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        if depth < 0:
+            return False
+    return depth == 0
+
+
+def ascii_math(run: str) -> str | None:
+    """LaTeX math (without delimiters) for an ASCII formula as people type it, or None when it is not one this
+    can typeset safely. Guarantees: the result has no control sequence of the input's (a backslash, ``$``, ``&``,
+    ``%``, ``#``, ``~`` in the input give None), balanced braces, and every ``^``/``_`` has an argument."""
+    s = run.strip()
+    if not s or len(s) > 600 or re.search(r"[\\$&%#~\x00-\x1f\"`]", s):
+        return None
+    if re.sub(r"[A-Za-z]'+(?=\()", "", s).count("'"):
+        return None  # a quote, not a derivative's prime (a prime after a superscript would stop TeX)
+    for ch in set(s):
+        if ord(ch) > 126:
+            if ch not in _MATH_UNICODE:
+                return None
+            s = s.replace(ch, _MATH_UNICODE[ch])
+    s = re.sub(r"\|\|(.+?)\|\|_inf\b", r"\\|\1\\|_\\infty", s)
+    s = s.replace("||", r"\|")
+    s = re.sub(r"_inf\b", r"_\\infty", s)
+    s = _replace_call(s, "sqrt", lambda inner: r"\sqrt{" + inner + "}")
+    if s is None:
+        return None
+    s = re.sub(r"(?<![A-Za-z\\])(prod|sum)_\{", r"\\\1_{", s)
+    s = re.sub(r"(?<![A-Za-z\\])max\{", r"\\max\\{", s)
+    # a brace not after ^ or _ (or a command) is a set brace, typeset as such
+    out, stack = [], []
+    for i, ch in enumerate(s):
+        if ch == "{":
+            grouping = i > 0 and (s[i - 1] in "^_" or s[i - 1].isalpha() and re.search(r"\\[a-z]+$", s[:i]))
+            if s[i - 1:i] == "\\":
+                stack.append("set")
+                out.append(ch)
+                continue
+            stack.append("group" if grouping else "set")
+            out.append("{" if grouping else r"\{")
+        elif ch == "}":
+            if not stack:
+                return None
+            kind = stack.pop()
+            if out and out[-1] == "\\":
+                out.append("}")
+            else:
+                out.append("}" if kind == "group" else r"\}")
+        else:
+            out.append(ch)
+    if stack:
+        return None
+    s = "".join(out)
+    s = re.sub(r"\^\(([^()]*)\)", r"^{(\1)}", s)
+    s = re.sub(r"_\(([^()]*)\)", r"_{\1}", s)
+    s = re.sub(r"([\^_])(-?[A-Za-z0-9]+)", r"\1{\2}", s)
+    s = re.sub(r"(?<![A-Za-z\\])(%s)(\d+)(?![A-Za-z])" % "|".join(_GREEK), lambda m: "\\" + _GREEK_TEX[m.group(1)]
+               + "_{" + m.group(2) + "}", s)
+    s = re.sub(r"(?<![A-Za-z\\])(%s)(?![A-Za-z])" % "|".join(_GREEK), lambda m: "\\" + _GREEK_TEX[m.group(1)] + " ", s)
+    s = re.sub(r"(?<![A-Za-z\\])([A-Za-z])(\d+)(?![A-Za-z\d])", r"\1_{\2}", s)
+    s = re.sub(r"(?<![A-Za-z\\])(log|exp|min|gcd|deg)(?![A-Za-z])", r"\\\1 ", s)
+    s = re.sub(r"(?<![A-Za-z\\])([A-Za-z]{2,})(?![A-Za-z])",
+               lambda m: m.group(1) if m.group(1) in ("infty", "sqrt", "prod", "sum", "max") else
+               r"\mathrm{" + m.group(1) + "}", s)
+    s = s.replace("<=", r"\le ").replace(">=", r"\ge ").replace("!=", r"\ne ").replace("...", r"\dots ")
+    s = s.replace("..", r",\dots,")
+    s = re.sub(r"(?<=\d)\s*\*\s*(?=\d)", r"\\cdot ", s).replace("*", r"\,")
+    if (not _braces_ok(s) or re.search(r"[\^_](?![{\\])", s)
+            or re.search(r"\^\{[^{}]*\}\s*\^|_\{[^{}]*\}\s*_", s)):
+        return None  # TeX would stop on it: leave the formula as text
+    return s
+
+
+def prose_tex(text: Any, clip: int | None = None) -> str:
+    """``text`` (ASCII prose with formulas, from a claims file or a verdict) as LaTeX: formulas in inline math
+    (:func:`ascii_math`), everything else escaped (:func:`escape`). Guarantees: no LaTeX syntax of the input
+    survives outside what ascii_math produces; what it cannot typeset stays text, escaped. ``clip``: at most
+    about that many characters of the input (cut at a word, with an ellipsis)."""
+    s = " ".join(str(text).split())
+    if clip is not None and len(s) > clip:
+        s = s[:clip].rsplit(" ", 1)[0] + " …"
+    pieces: list[tuple[bool, str, bool]] = []  # (is a formula, source, a space before it)
+    for wi, w in enumerate(s.split(" ")):
+        pre, core, post = _split_word(w)
+        is_core = _is_math_word(core)
+        if is_core:  # brackets next to a formula belong to it
+            core, pre = pre + core, ""
+            k = len(post) - len(post.lstrip(")"))
+            core, post = core + post[:k], post[k:]
+        first = True
+        for is_m, part in ((False, pre), (is_core, core), (False, post)):
+            if part:
+                pieces.append((is_m, part, first and wi > 0))
+                first = False
+    out: list[str] = []
+    i = 0
+    while i < len(pieces):
+        is_m, src, space = pieces[i]
+        if space:
+            out.append(" ")
+        if not is_m:
+            out.append(escape(src, len(src) > 20))
+            i += 1
+            continue
+        run, j = src, i
+        while j + 1 < len(pieces) and pieces[j + 1][0]:  # consecutive formula words are one formula
+            j += 1
+            run += (" " if pieces[j][2] else "") + pieces[j][1]
+        m = ascii_math(run) if re.search(r"[A-Za-z0-9]", run) else None
+        out.append(r"\(" + m + r"\)" if m is not None else escape(run, True))
+        i = j + 1
+    return "".join(out)
+
+
+def pdf_plain(text: Any, limit: int = 90) -> str:
+    """A plain-text version of ``text`` for PDF bookmarks (letters, digits and simple punctuation only)."""
+    s = " ".join(str(text).split())
+    s = re.sub(r"\|\|(.+?)\|\|_inf\b", r"norm \1", s)
+    s = re.sub(r"[^A-Za-z0-9 .,:;()+=/-]", "", s.replace("^", "").replace("_", " "))
+    s = " ".join(s.split())
+    return s if len(s) <= limit else s[: limit - 3].rsplit(" ", 1)[0] + "..."
+
+
+def heading_tex(text: Any) -> str:
+    r"""A heading (section title, TOC entry) typeset with :func:`prose_tex`, with its plain form for the PDF
+    bookmarks: ``\texorpdfstring{typeset}{plain}``."""
+    return r"\texorpdfstring{" + prose_tex(text) + "}{" + escape(pdf_plain(text)) + "}"
+
+
+# ---------------------------------------------------------------------------------------------------------
 # evidence: nested dicts and lists of exact strings
 
 _MAX_DEPTH = 4  # LaTeX nests itemize at most 4 deep; the evidence list starts at level 1
@@ -562,7 +771,8 @@ class Figure:
 _SAFE_PATH = re.compile(r"[A-Za-z0-9._/\-]+")
 
 
-def _figure_tex(fig: Figure, tex_dir: str | None) -> str:
+def _figure_path(fig: Figure, tex_dir: str | None) -> str:
+    """The figure's path as LaTeX gets it (relative to ``tex_dir``); ValueError for characters LaTeX cannot take."""
     path = fig.path
     if tex_dir is not None and os.path.isabs(path):
         path = os.path.relpath(path, tex_dir)
@@ -571,11 +781,7 @@ def _figure_tex(fig: Figure, tex_dir: str | None) -> str:
         raise ValueError(f"figure path {fig.path!r} has characters LaTeX cannot take safely; rename the file")
     if not re.fullmatch(r"[\\a-z0-9.]+", fig.width):
         raise ValueError(f"bad figure width {fig.width!r}")
-    stem, ext = os.path.splitext(path)
-    # \detokenize keeps dots and slashes inert; the extension is given explicitly to graphicx
-    return ("\\begin{figure}[htbp]\n\\centering\n"
-            f"\\includegraphics[width={fig.width}]{{{stem}{ext}}}\n"
-            f"\\caption{{{escape(fig.caption, breakable=True)}}}\n\\end{{figure}}\n")
+    return path
 
 
 PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
@@ -591,6 +797,8 @@ PREAMBLE = r"""\documentclass[10pt,a4paper]{article}
 \usepackage{longtable}
 \usepackage{array}
 \usepackage{graphicx}
+\usepackage{float}
+\usepackage{multicol}
 \usepackage[table]{xcolor}
 \usepackage[pdfcreator={},pdfproducer={},hidelinks,bookmarksnumbered]{hyperref}
 \setlength{\emergencystretch}{3em}
@@ -617,95 +825,259 @@ def _clip(text: str, n: int = 220) -> str:
 def _summary(report: AuditReport) -> str:
     rows = []
     for i, r in enumerate(report.results):
-        rows.append(rf"\hyperref[{_claim_label(i)}]{{{_tt(r.claim.id)}}} & {escape(r.claim.location, True)} & "
-                    rf"{escape(_clip(r.claim.statement), True)} & {_verdict(r.verdict.verdict)} \\")
+        rows.append(rf"\hyperref[{_claim_label(i)}]{{{_tt(r.claim.id)}}} & {prose_tex(r.claim.location)} & "
+                    rf"{prose_tex(r.claim.statement, clip=170)} & {_verdict(r.verdict.verdict)} \\")
     counts = report.counts()
     tally = ", ".join(f"{n} {escape(v)}" for v, n in counts.items())
     head = (r"\textbf{Claim} & \textbf{Location} & \textbf{Printed statement} & \textbf{Verdict} \\")
     return ("\\section*{Summary}\n\\addcontentsline{toc}{section}{Summary}\n"
             f"{len(report.results)} claims: {tally}.\n\n"
             "{\\small\\sloppy\n"
-            "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.16\\linewidth}"
-            ">{\\raggedright\\arraybackslash}p{0.19\\linewidth}"
-            ">{\\raggedright\\arraybackslash}p{0.42\\linewidth}l@{}}\n"
+            "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.15\\linewidth}"
+            ">{\\raggedright\\arraybackslash}p{0.17\\linewidth}"
+            ">{\\raggedright\\arraybackslash}p{0.46\\linewidth}l@{}}\n"
             "\\toprule\n" + head + "\n\\midrule\n\\endfirsthead\n"
             "\\toprule\n" + head + "\n\\midrule\n\\endhead\n"
             "\\bottomrule\n\\endfoot\n" + "\n".join(rows) + "\n\\end{longtable}\n}\n")
 
 
+def _has_words(text: str) -> bool:
+    """True when ``text`` has two English words in a row (prose, not a formula)."""
+    words = re.findall(r"(?<![\\\w])[A-Za-z]{2,}(?![\w(])", text)
+    return sum(1 for w in words if w not in _GREEK and w not in ("sqrt", "max", "inf", "log")) >= 2
+
+
+def printed_form(text: str) -> str:
+    """A formula in its printed form (terms, factors and their order as written, :func:`ascii_math`), set as
+    its own paragraph of inline math that breaks at operators; prose (escaped) where it is not a formula."""
+    parts = re.split(r" (and|or|for) ", " ".join(str(text).split()))
+    body = []
+    for k, part in enumerate(parts):
+        if k % 2:
+            body.append(r"\quad " + part + r"\quad ")  # the connective stays a word
+            continue
+        m = None if _has_words(part) else ascii_math(part)
+        body.append(r"\(" + m + r"\)" if m is not None else prose_tex(part))
+    return "\\begin{quote}\\raggedright\n" + "".join(body) + "\n\\end{quote}"
+
+
+def _formula_block(text: str | None) -> str:
+    """Formulas separated by '; ', each in its printed form (:func:`printed_form`)."""
+    if not text:
+        return ""
+    return "\n".join(printed_form(p) for p in str(text).split("; ") if p.strip())
+
+
+def _errata(report: AuditReport, ids: dict[str, int]) -> str:
+    from ..claims.corrections import errata
+
+    items = errata(report.results)
+    if not items:
+        return ("\\section*{Errata}\n\\addcontentsline{toc}{section}{Errata}\n"
+                "No statement was refuted or corrected.\n")
+    out = ["\\section*{Errata}\n\\addcontentsline{toc}{section}{Errata}\n"
+           f"{len(items)} printed statements are false as printed. Each is given as printed, with the least change "
+           "that makes it true (proved in the section named), in the paper's notation.\n"]
+    for e in items:
+        ref = rf"\hyperref[{_claim_label(ids[e.claim_id])}]{{{_tt(e.claim_id)}}}" if e.claim_id in ids else _tt(e.claim_id)
+        block = [rf"\subsection*{{{heading_tex(e.location)}}}", r"{\sloppy\begin{description}",
+                 rf"\item[Printed] " + (_formula_block(e.printed) if e.printed else prose_tex(e.location)),
+                 rf"\item[{'Change' if e.verdict == 'corrected' else 'Refuted'}] {prose_tex(e.change)}"
+                 + (" (re-checked exactly)" if e.verified else "") + f" --- see {ref}."]
+        if e.corrected:
+            block.append(r"\item[Corrected] " + _formula_block(e.corrected))
+        block.append(r"\end{description}}")
+        out.append("\n".join(block))
+    return "\n".join(out) + "\n"
+
+
+def _scheme_tex(sid: str, path: str, report: AuditReport) -> str:
+    ctx = report.context
+    s = getattr(ctx, "schemes", {}).get(sid) if ctx is not None else None
+    lines = [rf"\subsection*{{Scheme {escape(sid)}}}"]
+    if s is None:
+        lines.append(rf"File {_tt(path)}.")
+        return "\n".join(lines)
+    first, last = s.support()
+    params = ", ".join(_latex_name(p) for p in s.params)
+    lines.append(rf"{escape(s.name, True)} (file {_tt(path)}). Arity \(m = {s.arity}\), mask support "
+                 rf"\([{first}, {last}]\)" + (rf", parameters \({params}\)" if params else "") + ". Symbol:")
+    sym = math_display("a(z) = " + str(s.symbol.to_ratfunc()))
+    lines.append(sym if sym is not None else _tt(str(s.symbol.to_ratfunc())))
+    if not s.is_parametric:
+        coeffs = [math_inline(str(c), 20) for c in s.mask()]
+        if len(coeffs) <= 40 and all(coeffs):
+            lines.append(rf"Mask \((a_{{{first}}}, \dots, a_{{{last}}})\) = (" + ", ".join(coeffs) + ").")
+    else:
+        lines.append(r"The mask \(a_i\) is the list of coefficients of \(z^i\) in \(a(z)\).")
+    d = report.derived.get(sid) if isinstance(report.derived, dict) else None
+    if isinstance(d, dict) and "effective_parameters" in d:
+        inv = d.get("invariant")
+        m = math_inline(str(inv), 60) if inv else None
+        lines.append(f"Effective parameters: {escape(d['effective_parameters'])}"
+                     + (("; the mask depends on them only through " + (m or _tt(inv))) if inv else "") + ".")
+    return "\n".join(lines)
+
+
 def _schemes(report: AuditReport) -> str:
     if not report.schemes:
         return ""
-    items = []
-    for sid, path in sorted(report.schemes.items()):
-        line = r"\item " + _tt(sid) + ": " + _tt(path)
-        d = report.derived.get(sid) if isinstance(report.derived, dict) else None
-        if isinstance(d, dict):
-            if "effective_parameters" in d:
-                line += f"; effective parameters: {escape(d['effective_parameters'])}"
-            inv = d.get("invariant")
-            if inv:
-                m = math_inline(str(inv), 60)
-                line += "; invariant: " + (m if m is not None else _tt(inv))
-        items.append(line)
-    extra = {k: v for k, v in (report.derived or {}).items() if k not in report.schemes}
-    out = ("\\section*{Schemes}\n\\addcontentsline{toc}{section}{Schemes}\n"
-           "The scheme files the claims refer to (paths relative to the claims file).\n"
-           "\\begin{itemize}\n" + "\n".join(items) + "\n\\end{itemize}\n")
-    if extra:
-        out += "Further shared findings:" + evidence_tex(extra)
+    return ("\\section*{Schemes}\n\\addcontentsline{toc}{section}{Schemes}\n"
+            "Conventions: \\(p^{k+1}_i = \\sum_j a_{i-mj}\\, p^k_j\\), symbol \\(a(z) = \\sum_i a_i z^i\\), "
+            "\\(\\sigma_m(z) = 1 + z + \\dots + z^{m-1}\\), \\(\\tau = a'(1)/m\\); smoothness \\(C^n\\) by the "
+            "criterion \\(\\|(\\tfrac1m S_{n+1})^L\\|_\\infty < 1\\) on the difference scheme \\(S_{n+1}\\), or by "
+            "certified bounds on the H\\\"older exponent.\n"
+            + "\n".join(_scheme_tex(sid, path, report) for sid, path in sorted(report.schemes.items())) + "\n")
+
+
+# ---- the printed statement, typeset from the claim's machine-readable fields ------------------------------
+
+def _printed_from_fields(c: Claim) -> str | None:
+    """Display math for what the claim's fields say (the checked form of the statement), or None."""
+    f = c.fields or {}
+    try:
+        if c.kind in ("boundary",) and isinstance(f.get("branches"), list):
+            rows = []
+            for b in f["branches"]:
+                where = ", ".join(str(w) for w in b.get("where", []))
+                rows.append(printed_form(str(b.get("curve", "")) + (" for " + where if where else "")))
+            return "\n".join(rows)
+        if c.kind == "region" and isinstance(f.get("any_of"), list):
+            rows = [printed_form(" and ".join(_chain([str(x) for x in branch]))) for branch in f["any_of"]]
+            return (f"\\(C^{{{escape(f.get('smoothness', 'n'))}}}\\) on the union of\n" + "\n".join(rows))
+        if c.kind == "example_interval" and isinstance(f.get("interval"), list):
+            at = ", ".join(f"{k} = {v}" for k, v in (f.get("at") or {}).items())
+            chain = f"{f['interval'][0]} < {f.get('param', 'x')} < {f['interval'][1]}"
+            d = math_inline(chain, 60)
+            return (rf"\(C^{{{escape(f.get('smoothness', 'n'))}}}\) for {d or escape(chain)}"
+                    + (f" at {prose_tex(at)}" if at else "") + ".")
+        if c.kind == "value" and isinstance(f.get("expected"), (str, int)) and f.get("quantity"):
+            q = str(f["quantity"])
+            lhs = {"symbol": "a(z)", "tau": "tau", "derivative": f"a^({f.get('order', 'k')})(1)/m"}.get(q)
+            if lhs is None:
+                return rf"{escape(q.replace('_', ' '))} \(=\) " + (math_inline(str(f["expected"]), 60)
+                                                                 or _tt(f["expected"])) + "."
+            return printed_form(f"{lhs} = " + " ".join(str(f["expected"]).split()))
+        if c.kind == "divides" and isinstance(f.get("factor"), str):
+            d = math_inline(f["factor"], 80)
+            return (d + r" divides \(a(z)\)" + (f" at {prose_tex(f['at'])}" if f.get("at") else "") + ".") if d else None
+        if c.kind == "derivatives" and isinstance(f.get("values"), list):
+            parts = []
+            for k, v in f["values"]:
+                mv = math_inline(str(v), 30)
+                if mv is None:
+                    return None
+                parts.append(rf"\(a^{{({int(k)})}}(1)/m = {mv[2:-2]}\)")
+            return ", ".join(parts) + "."
+    except (TypeError, ValueError, KeyError, AttributeError):
+        return None
+    return None
+
+
+def _chain(conds: list[str]) -> list[str]:
+    """``["x < a", "b < y", "y < c"]`` as ``["x < a", "b < y < c"]`` (chained where two conditions share y)."""
+    out: list[str] = []
+    for cond in conds:
+        if out and " < " in cond and " < " in out[-1]:
+            left, _, right = cond.partition(" < ")
+            if out[-1].rsplit(" < ", 1)[1].strip() == left.strip():
+                out[-1] = out[-1] + " < " + right
+                continue
+        out.append(cond)
     return out
 
 
-def _correction_tex(corr: str) -> str:
-    """The correction as printed by the audit (escaped) and, when it (or its part after the last ': ') is a
-    formula, typeset; a long formula is shown typeset only."""
-    disp = math_display(corr)
-    head = ""
-    if disp is None and ": " in corr:
-        head, _, tail = corr.rpartition(": ")
-        disp = math_display(tail)
-        head += ":"
-    if disp is None:
-        return escape(corr, breakable=True)
-    if len(corr) <= 160:
-        return escape(corr, breakable=True) + "\n" + disp
-    return (escape(head, breakable=True) if head else "(typeset from the audit's exact expression)") + "\n" + disp
+def _witness_tex(c: Claim, v: Verdict, arity: int | None) -> str:
+    """The deciding numbers of a refutation: the exact witness point and the value there."""
+    ev = v.evidence or {}
+    cx, val = ev.get("counterexample"), ev.get("value")
+    if not isinstance(cx, dict) or not cx or v.verdict not in ("refuted", "corrected"):
+        return ""
+    pt = _inline_dict({k: x for k, x in cx.items() if isinstance(x, (str, int))})
+    if pt is None:
+        return ""
+    s = "Witness: " + pt
+    if isinstance(val, str) and (mv := math_inline(val, 40)) is not None:
+        approx = ""
+        try:
+            approx = rf" \(\approx {float(Fraction(val)):.6g}\)"
+        except (ValueError, ZeroDivisionError):
+            pass
+        if c.kind in ("region", "boundary", "example_interval") and "smoothness" in (c.fields or {}):
+            n, L = int(c.fields["smoothness"]), int(c.fields.get("L", 1))
+            m = arity if arity else "m"
+            s += (rf", where \(\|(\tfrac1{{{m}}} S_{{{n + 1}}})^{{{L}}}\|_\infty = {mv[2:-2]}\){approx}, "
+                  r"so the criterion fails there")
+        else:
+            s += f", where the value is {mv}{approx}"
+    return s + "."
 
 
 def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None, cert: str | None = None,
-                   cert_folder: str = "certificates") -> str:
+                   cert_folder: str = "certificates", arity: int | None = None, err=None) -> str:
     c, v = r.claim, r.verdict
-    title = f"{escape(c.id)} ({escape(c.location)})"
-    parts = [f"\\section{{{title}}}\\label{{{_claim_label(i)}}}",
+    tid = r"\texttt{" + escape(c.id) + "}"
+    head = r"\texorpdfstring{" + tid + ": " + prose_tex(c.location) + "}{" + escape(pdf_plain(c.id + ": " + c.location)) + "}"
+    parts = [rf"\section[{head}]{{{head}}}\label{{{_claim_label(i)}}}",
              "{\\sloppy",
-             "\\begin{description}",
-             rf"\item[Location] {escape(c.location, True)}" + (rf"; scheme {_tt(c.scheme)}" if c.scheme else "")
-             + rf"; kind {_tt(c.kind)}.",
-             rf"\item[Printed] {escape(c.statement, True)}"]
+             "\\begin{description}"]
+    typeset = _printed_from_fields(c)
+    parts.append(r"\item[Printed] " + (typeset if typeset is not None else prose_tex(c.statement)))
+    parts.append(r"\item[Transcribed] {\small\ttfamily " + escape(c.statement, True) + "}")
+    parts.append(rf"\item[Verdict] {_verdict(v.verdict)}" + (rf" \quad(scheme {_tt(c.scheme)})" if c.scheme else ""))
+    proof = prose_tex(v.reason)
+    wit = _witness_tex(c, v, arity)
+    parts.append(r"\item[" + ("Proof" if v.verdict != "undetermined" else "Why") + "] " + proof
+                 + (". " if not proof.endswith(".") else " ") + wit)
     if v.correction is not None:
-        parts.append(rf"\item[Corrected] {_correction_tex(v.correction)}")
-    parts.append(rf"\item[Verdict] {_verdict(v.verdict)}")
-    parts.append(rf"\item[Reason] {escape(v.reason, True)}")
+        if err is not None and err.corrected and err.change != v.correction:
+            parts.append(r"\item[Correction] " + prose_tex(err.change) + "\n" + _formula_block(err.corrected))
+        else:
+            parts.append(rf"\item[Correction] {_correction_tex(v.correction)}")
     if c.note:
-        parts.append(rf"\item[Note] {escape(c.note, True)}")
+        parts.append(rf"\item[Note] {prose_tex(c.note)}")
     if cert:
         if cert.startswith("no certificate"):
-            parts.append(rf"\item[Certificate] none yet ({escape(cert[len('no certificate: '):], True)})")
+            parts.append(rf"\item[Certificate] none ({prose_tex(cert[len('no certificate: '):])})")
         else:
             parts.append(rf"\item[Certificate] {_tt(cert_folder.rstrip('/') + '/' + cert)}")
     parts.append("\\end{description}")
-    if v.evidence:
-        parts.append("\\paragraph{Evidence (exact).}" + evidence_tex(v.evidence))
     parts.append("}")
-    for f in figs:
-        parts.append(_figure_tex(f, tex_dir))
+    if figs:
+        parts.append(_figure_group_tex(figs, tex_dir, c.id))
     return "\n".join(parts) + "\n"
+
+
+def _correction_tex(corr: str) -> str:
+    """The audit's correction: a formula displayed (typeset), else prose with its formulas typeset."""
+    disp = math_display(corr)
+    if disp is None and ": " in corr:
+        head, _, tail = corr.rpartition(": ")
+        d2 = math_display(tail)
+        if d2 is not None:
+            return prose_tex(head) + ":\n" + d2
+    return disp if disp is not None else prose_tex(corr)
+
+
+def _figure_group_tex(figs: Sequence[Figure], tex_dir: str | None, cid: str) -> str:
+    """The figures of one claim side by side, in place (float H), each with its own caption line."""
+    cells = []
+    for k, fig in enumerate(figs):
+        path = _figure_path(fig, tex_dir)
+        label = f"({chr(ord('a') + k)}) " if len(figs) > 1 else ""
+        cells.append("\\begin{minipage}[t]{0.42\\linewidth}\\centering\n"
+                     f"\\includegraphics[width=\\linewidth]{{{path}}}\\par\n"
+                     f"{{\\footnotesize {label}{prose_tex(fig.caption)}\\par}}\n\\end{{minipage}}")
+    body = ""
+    for k, cell in enumerate(cells):
+        body += cell + ("\\hfill\n" if k % 2 == 0 and k + 1 < len(cells) else "\n\\par\\medskip\n")
+    caption = f"Figures of {escape(cid)}" if len(figs) > 1 else f"Figure of {escape(cid)}"
+    return "\\begin{figure}[H]\n\\centering\n" + body + f"\\caption{{{caption}}}\n\\end{{figure}}\n"
 
 
 def _recheck(cert_path: str, certificates: dict[str, str] | None = None, n_claims: int = 0) -> str:
     if certificates is None:
-        stored = "The results of the exact arithmetic are stored as re-checkable certificates. "
+        stored = "The results of the exact arithmetic can be stored as re-checkable certificates. "
     else:
         n = sum(1 for v in certificates.values() if v and not v.startswith("no certificate"))
         stored = (f"{n} of the {n_claims} verdicts above are stored as re-checkable certificates (each claim's "
@@ -716,9 +1088,11 @@ def _recheck(cert_path: str, certificates: dict[str, str] | None = None, n_claim
             "\\begin{quote}\\ttfamily\n"
             + f"subcert check {escape(cert_path.rstrip('/') + '/*.cert.json')}\n" +
             "\\end{quote}\n"
-            "To re-run the whole audit and every analysis from the scheme and claims files (the reports are "
-            "byte-identical across runs on the same inputs):\n"
-            "\\begin{quote}\\ttfamily\nmake verify\n\\end{quote}\n")
+            "The full exact evidence of every verdict (isolating intervals, minimal polynomials, certified "
+            "areas, residue classes) is in the audit's JSON (\\texttt{subcert audit CLAIMS --json FILE}); the "
+            "whole audit is re-run from the scheme and claims files with \\texttt{subcert audit} or, for the "
+            "papers of the repository, \\texttt{make verify} (the reports are byte-identical across runs on "
+            "the same inputs).\n")
 
 
 def _paper_id(report: AuditReport) -> str:
@@ -729,13 +1103,17 @@ def _paper_id(report: AuditReport) -> str:
 def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_dir: str | None = None,
                        certificates: dict[str, str] | None = None, folder: str | None = None,
                        cert_folder: str | None = None) -> str:
-    """The certificate report of ``report`` as a complete LaTeX document (a str).
+    """The referee report of ``report`` as a complete LaTeX document (a str).
 
     Guarantees: a deterministic function of ``report`` and ``figures`` (no dates, no environment); every
-    string of the report is escaped or typeset from the safe parser's tree; it needs only packages of
-    Debian's texlive-latex-base/-recommended/-extra. Contents: title with the paper's citation, summary
-    table (id, location, printed statement, verdict), the schemes, one section per claim (printed and
-    corrected statement, verdict, reason, exact evidence, its figures), remaining figures, "How to re-check".
+    string of the report is escaped, typeset from the safe parser's tree, or typeset by :func:`prose_tex`
+    (which lets no LaTeX syntax of its input through); it needs only packages of Debian's
+    texlive-latex-base/-recommended/-extra. Contents: title block with the paper's citation, summary table
+    (id, location, typeset statement, verdict), Errata (every refuted or corrected statement: printed, the
+    least change, corrected; :mod:`subcert.claims.corrections`), the schemes (symbol typeset, mask), one
+    section per claim (printed statement typeset from the claim's fields with the transcription verbatim,
+    verdict, proof with the deciding numbers, correction, its figures in place, its certificate), remaining
+    figures, "How to re-check". The raw evidence is not typeset: it stays in the audit's JSON.
     ``tex_dir``: folder the .tex will be written to (absolute figure paths are made relative to it).
     ``certificates``: claim id -> certificate file name, or "no certificate: reason" (each claim's section
     says which); ``folder``: the certificates folder named in "How to re-check" (default
@@ -743,40 +1121,51 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
     relative to the report (default "certificates").
     Raises ValueError for a figure whose path LaTeX cannot take safely.
     """
+    from ..claims.corrections import errata
+
     paper = report.paper or {}
     title = escape(paper.get("title", "untitled"), True)
     source = escape(paper.get("source", ""), True)
     by_claim: dict[str, list[Figure]] = {}
     loose: list[Figure] = []
-    ids = {r.claim.id for r in report.results}
+    ids = {r.claim.id: i for i, r in enumerate(report.results)}
     for f in figures:
         (by_claim.setdefault(f.claim, []) if f.claim in ids else loose).append(f)
+    for f in figures:  # every path is checked, also of figures that are not shown
+        _figure_path(f, tex_dir)
+    counts = report.counts()
+    tally = ", ".join(f"{n} {v}" for v, n in counts.items() if n)
+    ctx = report.context
+    errs = {e.claim_id: e for e in errata(report.results)}
     body = [PREAMBLE,
-            "\\hypersetup{pdftitle={Audit of " + escape(paper.get("title", "")) + "}}",
-            "\\title{Certificate report\\\\[0.4ex]\\large Audit of ``" + title + "''}",
+            "\\hypersetup{pdftitle={Referee report: " + escape(pdf_plain(paper.get("title", ""), 200)) + "}}",
+            "\\title{Referee report\\\\[0.4ex]\\large on the claims of ``" + title + "''}",
             "\\author{\\parbox{0.9\\linewidth}{\\centering " + (source + "\\\\[0.6ex]" if source else "")
-            + "\\normalsize checked by \\texttt{subcert} with exact arithmetic}}",
+            + "\\normalsize every statement checked by \\texttt{subcert} with exact arithmetic}}",
             "\\date{}",
             "\\begin{document}",
             "\\maketitle",
             "\\begin{abstract}\n"
-            "Each printed statement of the paper is decided by exact arithmetic (rational functions over "
-            "\\(\\mathbb{Q}\\), real algebraic numbers, rigorous ball enclosures). Verdicts: "
-            "\\emph{confirmed} (proved), \\emph{refuted} (an exact witness is given), \\emph{corrected} "
-            "(refuted, and the stated correction is proved instead), \\emph{undetermined} (the reason says why). "
-            "Conventions: \\(m\\)-ary mask \\(a=(a_i)\\), symbol \\(a(z)=\\sum_i a_i z^i\\), "
-            "\\(\\sigma_m(z)=1+z+\\dots+z^{m-1}\\), difference schemes \\(S_n\\) with "
-            "\\(\\|(\\tfrac1m S_{n+1})^L\\|_\\infty<1\\Rightarrow C^n\\).\n\\end{abstract}",
-            "\\tableofcontents",
+            f"The paper's {len(report.results)} checkable statements were transcribed and each was decided by "
+            f"exact arithmetic (rational functions over \\(\\mathbb{{Q}}\\), real algebraic numbers, rigorous ball "
+            f"enclosures): {escape(tally)}. \\emph{{Confirmed}}: proved; \\emph{{refuted}}: false, with an exact "
+            "witness; \\emph{corrected}: false as printed, and the least change that makes it true is proved "
+            "instead; \\emph{undetermined}: not decided, for the reason given. The Errata list every false "
+            "statement in the paper's notation, ready to send to the authors; each claim's section gives the "
+            "proof and, where one exists, the certificate an independent checker re-checks.\n\\end{abstract}",
+            "{\\small\\begin{multicols}{2}\\tableofcontents\\end{multicols}}",
             _summary(report),
+            _errata(report, ids),
             _schemes(report)]
     for i, r in enumerate(report.results):
+        s = getattr(ctx, "schemes", {}).get(r.claim.scheme) if ctx is not None and r.claim.scheme else None
         body.append(_claim_section(i, r, by_claim.get(r.claim.id, []), tex_dir,
                                    None if certificates is None else certificates.get(r.claim.id, ""),
-                                   cert_folder or "certificates"))
+                                   cert_folder or "certificates", arity=getattr(s, "arity", None),
+                                   err=errs.get(r.claim.id)))
     if loose:
-        body.append("\\section*{Figures}\n\\addcontentsline{toc}{section}{Figures}\n")
-        body += [_figure_tex(f, tex_dir) for f in loose]
+        body.append("\\section*{Further figures}\n\\addcontentsline{toc}{section}{Further figures}\n")
+        body += [_figure_group_tex([f], tex_dir, f.caption[:40]) for f in loose]
     body.append(_recheck(folder or f"reports/{_paper_id(report)}/certificates", certificates, len(report.results)))
     body.append("\\end{document}\n")
     return "\n".join(body)
@@ -795,10 +1184,12 @@ def write_certificate(report: AuditReport, reports_dir: str = "reports", figures
     return path
 
 
-def report_from_dict(d: dict) -> AuditReport:
+def report_from_dict(d: dict, claims_path: str | None = None) -> AuditReport:
     """An AuditReport from its ``as_dict()`` (e.g. a saved audit.json): ``report_from_dict(r.as_dict())``
     has the same ``as_dict()`` as ``r``. Claim fields (the claims file's check parameters) are not part of the
-    JSON and come back empty. Raises InputError on a malformed dictionary."""
+    JSON: they come back empty, or, with ``claims_path``, are read from that claims file (matched by claim id;
+    its schemes are loaded so that the report can typeset them). Raises InputError on a malformed dictionary
+    or claims file."""
     try:
         results = []
         for c in d["claims"]:
@@ -807,9 +1198,20 @@ def report_from_dict(d: dict) -> AuditReport:
             claim = Claim(c["id"], c["location"], c["statement"], c["kind"], c.get("scheme"), {})
             results.append(ClaimResult(claim, Verdict(c["verdict"], c["reason"], dict(c.get("evidence") or {}),
                                                       c.get("correction"))))
-        return AuditReport(dict(d["paper"]), dict(d.get("schemes") or {}), results, dict(d.get("derived") or {}))
+        rep = AuditReport(dict(d["paper"]), dict(d.get("schemes") or {}), results, dict(d.get("derived") or {}))
     except (KeyError, TypeError) as e:
         raise InputError(f"not an audit report dictionary: missing or bad {e}") from None
+    if claims_path is not None:
+        from types import SimpleNamespace
+
+        from ..claims.checks import KINDS
+        from ..claims.io import load_claims
+
+        cf = load_claims(claims_path, KINDS)
+        by_id = {c.id: c for c in cf.claims}
+        rep.results = [ClaimResult(by_id.get(r.claim.id, r.claim), r.verdict) for r in rep.results]
+        rep.context = SimpleNamespace(schemes=cf.schemes)
+    return rep
 
 
 # ---------------------------------------------------------------------------------------------------------
