@@ -266,9 +266,25 @@ def cmd_regularity(args) -> int:
     return EXIT_OK
 
 
+def _parse_L(items: list[str] | None, file: str) -> list[int] | None:
+    """``--L 1,2,4`` (repeatable) as sorted distinct powers from 1 to 8; None when not given."""
+    if not items:
+        return None
+    out = set()
+    for item in items:
+        for part in item.split(","):
+            part = part.strip()
+            if not part.isdigit() or not 1 <= int(part) <= 8:
+                raise InputError(f"expected powers L from 1 to 8 separated by commas, got {item!r}", file=file,
+                                 key="--L")
+            out.add(int(part))
+    return sorted(out)
+
+
 def cmd_report(args) -> int:
     """Appendix tables (and figures) for any scheme file: \\input-able booktabs fragments."""
     from .analysis.regularity import holder_exponent
+    from .atomic import safe_filename
     from .report.figures import make_figures
     from .report.tables import write_tables
     from .scheme import load_scheme
@@ -277,9 +293,15 @@ def cmd_report(args) -> int:
     point = _parse_at(args.at or [], scheme.params, args.file)
     if not args.tables and not args.figures:
         raise InputError("say what to write: --tables DIR and/or --figures DIR", file=args.file, key="--tables")
-    if args.max_L < 1 or args.max_L > 3:
-        raise InputError("--max-L must be 1, 2 or 3", file=args.file, key="--max-L")
+    L_values = _parse_L(args.L, args.file)
+    if L_values is None and (args.max_L < 1 or args.max_L > 8):
+        raise InputError("--max-L must be from 1 to 8", file=args.file, key="--max-L")
     full = set(point) == set(scheme.params)
+    if args.figures and not full:  # before anything is written
+        unset = [p for p in scheme.params if p not in point]
+        raise InputError(f"figures are drawn for one member of the family: fix {', '.join(unset)} with --at "
+                         f"(e.g. --at {unset[0]}=1/16)", file=args.file, key="--at")
+    name = safe_filename(os.path.splitext(os.path.basename(args.file))[0])
     try:
         member = scheme.at(point) if point else scheme
         written = []
@@ -288,15 +310,16 @@ def cmd_report(args) -> int:
             if full:
                 h = holder_exponent(member)
                 label = ", ".join(f"{k} = {v}" for k, v in point.items()) or scheme.name
-                rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf")]
+                rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf",
+                         h.exact)]
             written += write_tables(scheme, args.tables, max_L=args.max_L, points=[point] if point and full else (),
-                                    holder=rows)
+                                    holder=rows, L_values=L_values)
         if args.figures:
-            if not full:
-                raise InputError("figures need every parameter fixed with --at", file=args.file, key="--at")
-            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps)
+            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps, name=name)
     except DomainError as e:
         raise InputError(str(e), file=args.file, key="--at") from None
+    except ResourceError as e:
+        raise InputError(str(e), file=args.file, key="--L" if L_values else "--max-L") from None
     for w in written:
         print(w)
     return EXIT_OK
@@ -385,7 +408,9 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--tables", metavar="DIR", help="write mask.tex, norms.tex, region.tex, holder.tex into DIR")
     rp.add_argument("--figures", metavar="DIR", help="write limit curves and the basic limit function into DIR")
     rp.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
-    rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="largest L in the norm table (default 2)")
+    rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="norm table for L = 1..MAX_L (default 2)")
+    rp.add_argument("--L", action="append", metavar="L,...",
+                    help="the powers L of the norm and region tables, e.g. --L 1,2,4 (from 1 to 8; repeatable)")
     rp.add_argument("--steps", type=int, default=3, help="subdivision steps for the limit curves (default 3)")
     rp.set_defaults(func=cmd_report)
 

@@ -163,7 +163,8 @@ def _regularity_certificate(scheme, path: str, rows: list):
     from .certify import producers
 
     h = holder_exponent(scheme)
-    rows.append((scheme.name, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf"))
+    rows.append((scheme.name, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf",
+                 h.exact))
     return producers.regularity_certificate(scheme, h, path)
 
 

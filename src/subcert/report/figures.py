@@ -113,9 +113,18 @@ def _f(q) -> float:
     return q.numerator / q.denominator
 
 
-def _slug(label: str | None, params: Mapping[str, Any]) -> str:
-    text = label if label else "-".join(f"{k}{v}" for k, v in sorted(params.items())) or "scheme"
-    text = str(text).replace(".", "p").replace("/", "_").replace("-", "m") if not label else str(text)
+def _slug(label: str | None, params: Mapping[str, Any], name: str | None = None) -> str:
+    """The file stem of a figure: ``label`` if given; else ``name`` (the scheme's) followed by the parameter
+    values (``w=1/16`` -> ``w1_16``, ``0.003`` -> ``0p003``, a minus sign -> ``m``), so that figures of different
+    schemes and parameters never share a file name."""
+    values = "-".join(f"{k}{str(v).replace('.', 'p').replace('/', '_').replace('-', 'm')}"
+                      for k, v in sorted(params.items()))
+    if label:
+        text = str(label)
+    elif name:
+        text = name + ("-" + values if values else "")
+    else:
+        text = values or "scheme"
     return re.sub(r"[^A-Za-z0-9_-]", "_", text)
 
 
@@ -160,11 +169,12 @@ def _normalise(params_list) -> list[tuple[str | None, dict[str, Any]]]:
 
 def make_figures(scheme: Scheme, out_dir: str, params_list: Sequence = ({},), steps: int = 3,
                  polygon: Sequence[Sequence[Any]] = DEFAULT_POLYGON, phi_steps: int | None = None,
-                 derivatives: int = 2) -> list[str]:
+                 derivatives: int = 2, name: str | None = None) -> list[str]:
     """Write the figures for each entry of ``params_list`` into ``out_dir``; return the paths (PDF, PNG pairs).
 
     ``params_list``: dicts {parameter: exact value (str such as "0.003", int, Fraction)} or (label, dict)
-    pairs; the label names the files (else a slug of the values). For a scheme without parameters pass
+    pairs; the label names the files (else ``name``, e.g. the scheme file's stem, and the parameter values:
+    ``limit-dyn-levin-gregory-4point-family-w1_16.pdf``). For a scheme without parameters pass
     ``[{}]``. ``steps``: subdivision rounds of the control polygon; ``phi_steps``: rounds for φ (default: the
     least k with m^k ≥ 1000). Every point must fix every parameter (the scheme's ``at`` raises otherwise, and
     DomainError at a pole). Derivative figures are drawn only up to the smoothness the norm criterion
@@ -178,7 +188,7 @@ def make_figures(scheme: Scheme, out_dir: str, params_list: Sequence = ({},), st
     for label, params in _normalise(params_list):
         exact = {k: _q(v) for k, v in params.items()}
         s = scheme.at(exact) if exact or scheme.is_parametric else scheme
-        slug = _slug(label, params)
+        slug = _slug(label, params, name)
         title = _param_math(params)
 
         # (a) the control polygon and the polygon after `steps` rounds

@@ -24,7 +24,7 @@ from ..analysis import analyze
 from ..errors import SubcertError
 from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction, to_sympy_poly
 from ..scheme.model import Scheme
-from .latex import escape, formula_tokens, math_inline
+from .latex import ascii_math, escape, formula_tokens, math_inline
 
 Point = Mapping[str, Any]
 
@@ -121,12 +121,12 @@ def fact_points(scheme: Scheme) -> list[dict[str, Fraction]]:
     return out
 
 
-def _norm_rows(scheme: Scheme, max_L: int, footnotes: list[str]) -> tuple[list[str], int]:
-    an = analyze(scheme, max_L=max_L)
+def _norm_rows(scheme: Scheme, Ls: Sequence[int], footnotes: list[str]) -> tuple[list[str], int]:
+    an = analyze(scheme, max_L=max(Ls))
     rows = []
     for n in range(1, an.sigma_multiplicity + 1):
         cells = []
-        for L in range(1, max_L + 1):
+        for L in Ls:
             v = to_fraction(an.norm(n, L).value())
             t = _q_tex(v)
             mark = r"^{\ast}" if v < 1 else ""
@@ -140,15 +140,20 @@ def _norm_rows(scheme: Scheme, max_L: int, footnotes: list[str]) -> tuple[list[s
     return rows, an.sigma_multiplicity
 
 
-def norms_table(scheme: Scheme, max_L: int = 2, points: Iterable[Point] = ()) -> str:
-    """‖(1/m S_n)^L‖∞ exactly (a * marks a norm < 1, which proves C^(n−1) by Dyn's criterion). For a family:
-    one block per point (the file's [[fact]] points, then ``points``); without points a note."""
-    head = rf"\(n\) & criterion for & " + " & ".join(rf"\(L = {L}\)" for L in range(1, max_L + 1)) + r" \\"
+def norms_table(scheme: Scheme, max_L: int = 2, points: Iterable[Point] = (),
+                L_values: Sequence[int] | None = None) -> str:
+    """‖(1/m S_n)^L‖∞ exactly (a * marks a norm < 1, which proves C^(n−1) by Dyn's criterion), one column per L
+    (``L_values``, default 1..max_L; an exact fraction too long for a cell is a footnote, its decimal in the
+    cell). For a family: one block per point (the file's [[fact]] points, then ``points``); without points a
+    note."""
+    Ls = sorted(set(L_values)) if L_values else list(range(1, max_L + 1))
+    max_L = len(Ls)  # the number of columns
+    head = rf"\(n\) & criterion for & " + " & ".join(rf"\(L = {L}\)" for L in Ls) + r" \\"
     cols = "@{}ll" + "l" * max_L + "@{}"
     footnotes: list[str] = []
     blocks = []
     if not scheme.is_parametric:
-        rows, _ = _norm_rows(scheme, max_L, footnotes)
+        rows, _ = _norm_rows(scheme, Ls, footnotes)
         blocks.append("\n".join(rows))
     else:
         pts = fact_points(scheme)
@@ -163,7 +168,7 @@ def norms_table(scheme: Scheme, max_L: int = 2, points: Iterable[Point] = ()) ->
                     "to evaluate them.}\\end{center}\n")
         for p in pts:
             try:
-                rows, _ = _norm_rows(scheme.at(p), max_L, footnotes)
+                rows, _ = _norm_rows(scheme.at(p), Ls, footnotes)
             except SubcertError as e:  # a pole of the family
                 rows = [rf"\multicolumn{{{2 + max_L}}}{{@{{}}l@{{}}}}{{\small {escape(str(e), True)}}} \\"]
             blocks.append(rf"\multicolumn{{{2 + max_L}}}{{@{{}}l@{{}}}}{{{_point_tex(p)}}} \\" + "\n" + "\n".join(rows))
@@ -280,28 +285,42 @@ def holder_table(rows: Sequence | None = None) -> str:
                 "not computed.}\\end{center}\n")
     lines = []
     for r in rows:
+        closed = None
         if isinstance(r, (tuple, list)):
-            label, lo, hi = r
+            label, lo, hi, *rest = r
+            closed = rest[0] if rest else None
         else:
             label, lo, hi = getattr(r, "label", ""), getattr(r, "lower", None), getattr(r, "upper", None)
-        lines.append(rf"{escape(label, True)} & {_bound_tex(lo)} & {_bound_tex(hi)} \\")
-    return ("% Hölder exponents\n\\begin{tabular}{@{}lll@{}}\n\\toprule\n"
-            "parameters & lower bound of \\(\\alpha\\) & upper bound of \\(\\alpha\\) \\\\\n\\midrule\n"
-            + "\n".join(lines) + "\n\\bottomrule\n\\end{tabular}\n")
+            closed = getattr(r, "exact", None)
+        lines.append(rf"{escape(label, True)} & {_bound_tex(lo)} & {_bound_tex(hi)} & {_closed_tex(closed)} \\")
+    return ("% Hölder exponents\n\\begin{tabular}{@{}llll@{}}\n\\toprule\n"
+            "parameters & lower bound of \\(\\alpha\\) & upper bound of \\(\\alpha\\) & closed form \\\\\n"
+            "\\midrule\n" + "\n".join(lines) + "\n\\bottomrule\n\\end{tabular}\n")
+
+
+def _closed_tex(closed) -> str:
+    """A closed form of alpha such as ``log_6(64/9)`` or ``3 - log_2(3)``, typeset (else --)."""
+    if not closed:
+        return "--"
+    m = ascii_math(str(closed))
+    return r"\(" + m + r"\)" if m is not None else r"\texttt{" + escape(str(closed), True) + "}"
 
 
 # -------------------------------------------------------------------------------------------- all
 
 def write_tables(scheme: Scheme, out_dir: str, *, max_L: int = 2, points: Iterable[Point] = (),
-                 holder: Sequence | None = None, region_L: Sequence[int] = (1, 2), region_window=(None, None)
-                 ) -> list[str]:
+                 holder: Sequence | None = None, region_L: Sequence[int] = (1, 2), region_window=(None, None),
+                 L_values: Sequence[int] | None = None) -> list[str]:
     """Write mask.tex, norms.tex, region.tex and holder.tex into ``out_dir``; return their paths (in that order).
+
+    ``L_values``: the powers L of the norm and region tables (default: 1..max_L for the norms, ``region_L`` for
+    the regions). Holder rows: (label, lower, upper) or (label, lower, upper, closed form).
 
     Deterministic (same scheme and arguments, same bytes). Guarantees of the contents: see the module
     docstring; each fragment compiles inside a document loading amsmath, booktabs, longtable and array."""
     return [
         _write(os.path.join(out_dir, "mask.tex"), mask_table(scheme)),
-        _write(os.path.join(out_dir, "norms.tex"), norms_table(scheme, max_L, points)),
-        _write(os.path.join(out_dir, "region.tex"), region_table(scheme, region_L, region_window)),
+        _write(os.path.join(out_dir, "norms.tex"), norms_table(scheme, max_L, points, L_values)),
+        _write(os.path.join(out_dir, "region.tex"), region_table(scheme, L_values or region_L, region_window)),
         _write(os.path.join(out_dir, "holder.tex"), holder_table(holder)),
     ]
