@@ -1,6 +1,6 @@
 """Values of the basic limit function on the lattice (1/T)Z, exactly, and the interpolation property.
 
-Convention (DESIGN.md): φ(x) = Σ_k a_k φ(m x − k + τ), τ = a'(1)/m, T the denominator of τ. For x = j/T,
+Convention (docs/conventions.md): φ(x) = Σ_k a_k φ(m x − k + τ), τ = a'(1)/m, T the denominator of τ. For x = j/T,
 m x − k + τ = (m j + τT − kT)/T, so v_j = φ(j/T) satisfies v = M v with M[j, i] = a_k for
 i = m j + τT − kT. φ is supported in [(f − τ)/(m − 1), (l − τ)/(m − 1)] (f, l the ends of the mask), and a
 continuous φ vanishes at the ends, so the unknowns are the j strictly inside. The partition of unity
