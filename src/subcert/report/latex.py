@@ -495,6 +495,8 @@ def _split_word(w: str) -> tuple[str, str, str]:
 
 
 def _is_math_word(w: str) -> bool:
+    if w.startswith("(") and w.endswith(")") and w.count("(") == 1:
+        w = w[1:-1]  # "(symmetry)" is a word in brackets, "(3.1)" a number in brackets
     if not w or w in _PROSE_WORDS:
         return False
     if w in _OPS:
@@ -504,7 +506,7 @@ def _is_math_word(w: str) -> bool:
     if re.fullmatch(r"[A-Za-z]{2,}[-']?[A-Za-z]*", w) and w not in _GREEK and not re.fullmatch(
             r"(?:%s)\d*" % "|".join(_GREEK), w):
         return False  # an English word
-    if re.fullmatch(r"[A-Za-z]{2,}-\w+|[A-Za-z]+-[A-Za-z]+", w):
+    if re.fullmatch(r"[A-Za-z]{2,}-\w+|[A-Za-z]+-[A-Za-z]+|\d+-[A-Za-z]{2,}", w):
         return False  # hyphenated words: "one-parameter", "degree-4"
     return bool(_MATHY.search(w)) or any(ch in w for ch in "()")
 
@@ -842,23 +844,24 @@ def _summary(report: AuditReport) -> str:
 
 
 def _has_words(text: str) -> bool:
-    """True when ``text`` has two English words in a row (prose, not a formula)."""
+    """True when ``text`` has an English word (prose, not a formula; the connectives are split off before)."""
     words = re.findall(r"(?<![\\\w])[A-Za-z]{2,}(?![\w(])", text)
-    return sum(1 for w in words if w not in _GREEK and w not in ("sqrt", "max", "inf", "log")) >= 2
+    return sum(1 for w in words if w not in _GREEK and w not in ("sqrt", "max", "inf", "log")) >= 1
 
 
 def printed_form(text: str) -> str:
     """A formula in its printed form (terms, factors and their order as written, :func:`ascii_math`), set as
-    its own paragraph of inline math that breaks at operators; prose (escaped) where it is not a formula."""
-    parts = re.split(r" (and|or|for) ", " ".join(str(text).split()))
-    body = []
-    for k, part in enumerate(parts):
-        if k % 2:
-            body.append(r"\quad " + part + r"\quad ")  # the connective stays a word
-            continue
-        m = None if _has_words(part) else ascii_math(part)
-        body.append(r"\(" + m + r"\)" if m is not None else prose_tex(part))
-    return "\\begin{quote}\\raggedright\n" + "".join(body) + "\n\\end{quote}"
+    its own paragraph of inline math that breaks at operators; formulas joined by "and", "or", "for" keep the
+    words; anything else is prose (:func:`prose_tex`)."""
+    text = " ".join(str(text).split())
+    parts = re.split(r" (and|or|for) ", text)
+    maths = [None if _has_words(p) else ascii_math(p) for p in parts[::2]]
+    if all(m is not None for m in maths):
+        body = "".join(r"\(" + maths[k // 2] + r"\)" if k % 2 == 0 else r"\quad " + parts[k] + r"\quad "
+                       for k in range(len(parts)))
+    else:
+        body = prose_tex(text)
+    return "\\begin{quote}\\raggedright\n" + body + "\n\\end{quote}"
 
 
 def _formula_block(text: str | None) -> str:
@@ -904,10 +907,9 @@ def _scheme_tex(sid: str, path: str, report: AuditReport) -> str:
                  rf"\([{first}, {last}]\)" + (rf", parameters \({params}\)" if params else "") + ". Symbol:")
     sym = math_display("a(z) = " + str(s.symbol.to_ratfunc()))
     lines.append(sym if sym is not None else _tt(str(s.symbol.to_ratfunc())))
-    if not s.is_parametric:
-        coeffs = [math_inline(str(c), 20) for c in s.mask()]
-        if len(coeffs) <= 40 and all(coeffs):
-            lines.append(rf"Mask \((a_{{{first}}}, \dots, a_{{{last}}})\) = (" + ", ".join(coeffs) + ").")
+    coeffs = [math_inline(str(c), 30) for c in s.mask()]
+    if len(coeffs) <= 40 and all(coeffs):
+        lines.append(rf"Mask \((a_{{{first}}}, \dots, a_{{{last}}})\) = (" + ", ".join(coeffs) + ").")
     else:
         lines.append(r"The mask \(a_i\) is the list of coefficients of \(z^i\) in \(a(z)\).")
     d = report.derived.get(sid) if isinstance(report.derived, dict) else None
@@ -1124,7 +1126,7 @@ def render_certificate(report: AuditReport, figures: Sequence[Figure] = (), tex_
     from ..claims.corrections import errata
 
     paper = report.paper or {}
-    title = escape(paper.get("title", "untitled"), True)
+    title = prose_tex(paper.get("title", "untitled"))
     source = escape(paper.get("source", ""), True)
     by_claim: dict[str, list[Figure]] = {}
     loose: list[Figure] = []

@@ -1,0 +1,94 @@
+"""The referee report as a document: prose and formulas typeset safely, the Errata of a paper outside proofs/,
+the figures in place, and a PDF a person can read (where TeX is installed)."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from subcert.cli import main
+from subcert.report import latex as R
+
+from .conftest import ROOT
+
+HIDS = os.path.join(ROOT, "tests", "data", "hids2002", "claims.toml")
+HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
+
+
+@pytest.mark.parametrize("ascii_, tex", [
+    ("C^1", r"\(C^{1}\)"),
+    ("||(1/6) S_2||_inf", r"\(\|(1/6) S_{2}\|_\infty\)"),
+    ("sqrt(72756769) omega", r"\(\sqrt{72756769} \omega \)"),
+    ("a^(k)(1) = m prod_{l=0}^{k-1} (tau - l)", r"\(a^{(k)}(1) = m \prod_{l=0}^{k-1} (\tau  - l)\)"),
+    ("Section 2 (symmetry)", r"Section \(2\) (symmetry)"),
+    ("the one-parameter family", "the one-parameter family"),
+])
+def test_prose_formulas_are_typeset(ascii_, tex):
+    assert R.prose_tex(ascii_) == tex
+
+
+def test_what_cannot_be_typeset_safely_stays_escaped_text():
+    for bad in (r"x^2 \input{/etc/passwd}", "a_ + 1", "x^2^3", "{a} }", "$x$ & y", "phi' (x)^2'"):
+        assert R.ascii_math(bad) is None, bad
+    t = R.prose_tex(r"see \input{/etc/passwd} and $x$ with C^1")
+    assert r"\input{" not in t and "$x$" not in t and r"\(C^{1}\)" in t
+
+
+_ALPHABET = st.sampled_from(list("az019 +-*/^_()[]{}|<>=.,;:'\"\\$&%#~") + ["omega", "mu3", "sqrt(", "||", "_inf"])
+
+
+@given(st.lists(_ALPHABET, max_size=30).map("".join))
+def test_prose_never_lets_latex_through(text):
+    """Whatever the input, the output has no backslash command, brace or special character of the input's own:
+    every '\\' of the output starts one of the commands the typesetter writes."""
+    out = R.prose_tex(text)
+    assert "$" not in out.replace(r"\$", "")
+    assert "#" not in out.replace(r"\#", "") and "%" not in out.replace(r"\%", "") and "&" not in out.replace(r"\&", "")
+    depth = 0
+    plain = out.replace(r"\{", "").replace(r"\}", "")
+    for ch in plain:
+        depth += {"{": 1, "}": -1}.get(ch, 0)
+        assert depth >= 0
+    assert depth == 0
+    assert out.count(r"\(") == out.count(r"\)")
+
+
+def test_headings_carry_a_plain_form_for_the_bookmarks():
+    h = R.heading_tex("Proof of Theorem 3.1, ||(1/6) S_1||_inf")
+    assert h.startswith(r"\texorpdfstring{") and r"\|(1/6) S_{1}\|_\infty" in h
+    assert h.endswith("{Proof of Theorem 3.1, norm (1/6) S 1}")
+
+
+def test_report_of_a_paper_outside_proofs_lists_its_errata(tmp_path, capsys):
+    tex = tmp_path / "review.tex"
+    assert main(["audit", HIDS, "--quiet", "--tex", str(tex), "--certificates", str(tmp_path / "certs")]) == 0
+    text = tex.read_text()
+    errata = text[text.index(r"\section*{Errata}"):text.index(r"\section*{Schemes}")]
+    assert errata.count(r"\subsection*{") == 2  # the two planted falsehoods, nothing else
+    flat = errata.replace(r"\allowbreak{}", "")
+    assert "planted-C2-wider" in flat and "planted-sigma4" in flat and "thm-C2" not in flat
+    assert r"\(1/16 < \mu  < 1/9\)" in errata  # as printed, typeset
+    assert r"Witness: \(\mu = \frac{2}{31}\)" in text  # the deciding point, exact
+    assert r"C^{2}\) ternary" in text.split(r"\begin{document}")[0] + text  # the title typeset
+    assert r"Mask \((a_{-5}, \dots, a_{5})\)" in text  # the family's mask, typeset
+    assert "certs/thm-C2.cert.json" in text.replace(r"\allowbreak{}", "")
+
+
+@pytest.mark.skipif(not HAVE_TEX or not shutil.which("pdftotext"), reason="TeX or pdftotext not installed")
+def test_report_pdf_reads_as_a_report(tmp_path, capsys):
+    pdf = tmp_path / "review.pdf"
+    assert main(["audit", HIDS, "--quiet", "--pdf", str(pdf)]) == 0
+    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True,
+                          check=True).stdout
+    for s in ("Referee report", "Errata", "Printed", "Transcribed", "Verdict", "Proof", "How to re-check",
+              "planted-C2-wider", "Witness"):
+        assert s in text, s
+    summary = text[text.index("7 claims:"):]
+    summary = summary[:summary.index("Errata")]
+    assert "||" not in summary and "_inf" not in summary and "C^2" not in summary  # typeset, not ASCII
+    assert "||(1/3) S 3|| inf" in text  # only the verbatim transcriptions keep the ASCII (pdftotext drops _)
