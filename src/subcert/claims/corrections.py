@@ -229,14 +229,14 @@ def _families_erratum(r: ClaimResult) -> Erratum | None:
         if m:
             parts.append(f"solution {f['family']}): {m.group(1)} = {m.group(3)} should read "
                          f"{m.group(1)} = {m.group(2)}")
-            printed.append(f"{m.group(1)} = {m.group(3)}")
-            corrected.append(f"{m.group(1)} = {m.group(2)}")
+            printed.append(f"solution {f['family']}): {m.group(1)} = {m.group(3)}")
+            corrected.append(f"solution {f['family']}): {m.group(1)} = {m.group(2)}")
         else:
             parts.append(f"solution {f['family']}): {corr}")
     if not parts:
         return None
     return Erratum(c.id, c.location, r.verdict.verdict, "; ".join(parts),
-                   ", ".join(printed) or None, ", ".join(corrected) or None)
+                   "; ".join(printed) or None, "; ".join(corrected) or None)
 
 
 def _skeleton(text: str) -> tuple[str, list[str]]:

@@ -1,4 +1,4 @@
-"""Views of the audit and of a scheme for papers: the LaTeX certificate report, table fragments, figures.
+"""Views of the audit and of a scheme for papers: the LaTeX referee report, table fragments, figures.
 
 - :mod:`.latex`: ``render_certificate(report)``, ``write_certificate(report, reports_dir)``, ``compile_pdf``;
 - :mod:`.tables`: ``write_tables(scheme, out_dir)`` — booktabs fragments to ``\\input``;

@@ -1,23 +1,25 @@
-"""The LaTeX certificate report of an audit: one view of the AuditReport, like its JSON and its text.
+"""The LaTeX referee report of an audit: one view of the AuditReport, like its JSON and its text.
 
 Nothing is recomputed here: every number and formula comes from the AuditReport (verdicts, reasons, exact
-evidence, corrections). Strings in the report come from claims files and papers, i.e. from strangers: every one
-of them is escaped for LaTeX (:func:`escape`) or, where it is an expression, read by the safe parser
-(:mod:`subcert.exact.expr`, never ``eval``/``sympify``) and printed by SymPy's LaTeX printer; what does not
-parse is typeset verbatim (escaped). The output is deterministic: no dates, stable ordering.
+evidence, corrections; the least changes of :mod:`subcert.claims.corrections`). Strings in the report come from
+claims files and papers, i.e. from strangers: every one of them is escaped for LaTeX (:func:`escape`), typeset
+as prose with formulas by :func:`prose_tex` / :func:`ascii_math` (which let no LaTeX syntax of the input
+through), or, where it is an expression to be normalised, read by the safe parser (:mod:`subcert.exact.expr`,
+never ``eval``/``sympify``) and printed by SymPy's LaTeX printer; what does not parse is typeset verbatim
+(escaped). The output is deterministic: no dates, stable ordering.
 
 API::
 
     render_certificate(report, figures=()) -> str          # the whole .tex document
     write_certificate(report, reports_dir="reports", figures=()) -> str   # reports/<paper>/certificate.tex
     compile_pdf(tex_path, timeout=300) -> (ok, message)    # latexmk -pdf, deterministic where possible
-    report_from_dict(d) -> AuditReport                     # from audit.json (AuditReport.as_dict())
-    escape(text) -> str;  math_display(text) -> str | None
+    report_from_dict(d, claims_path=None) -> AuditReport   # from audit.json (AuditReport.as_dict())
+    escape(text) -> str;  prose_tex(text) -> str;  ascii_math(text) -> str | None;  printed_form(text) -> str
+    math_display(text) -> str | None;  heading_tex(text) -> str
 """
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import shutil
@@ -665,36 +667,7 @@ def heading_tex(text: Any) -> str:
 
 
 # ---------------------------------------------------------------------------------------------------------
-# evidence: nested dicts and lists of exact strings
-
-_MAX_DEPTH = 4  # LaTeX nests itemize at most 4 deep; the evidence list starts at level 1
-
-
-def _scalar_tex(v: Any, block: bool = True, depth: int = 0) -> str:
-    """A scalar of the evidence: numbers and parsed formulas as math, anything else verbatim (escaped)."""
-    if v is None:
-        return r"\textit{none}"
-    if isinstance(v, bool):
-        return r"\textit{" + ("true" if v else "false") + "}"
-    if isinstance(v, int):
-        s = str(v)
-        return r"\(" + s + r"\)" if len(s) <= 60 else _tt(s)
-    if isinstance(v, float):
-        return r"\(" + repr(v) + r"\)"
-    s = str(v)
-    inline = math_inline(s)
-    if inline is not None:
-        return inline
-    if block:
-        disp = math_display(s, width=WIDTH - 7 * depth)
-        if disp is not None:
-            return "\n" + disp + "\n"
-    return _tt(s)
-
-
-def _is_scalar(v) -> bool:
-    return v is None or isinstance(v, (bool, int, float, str))
-
+# small dictionaries of exact values (witness points)
 
 def _key_tex(k: str) -> str | None:
     if re.fullmatch(r"[A-Za-z]+\d*", k) and _math_name_ok(k):
@@ -718,33 +691,6 @@ def _inline_dict(d: dict) -> str | None:
             return None
         parts.append(r"\(" + kt + " = " + vt[2:-2] + r"\)")
     return ", ".join(parts)
-
-
-def evidence_tex(value: Any, depth: int = 0) -> str:
-    """The evidence (a JSON-like value) as nested lists; formulas typeset, other strings escaped."""
-    if _is_scalar(value):
-        return _scalar_tex(value, depth=depth)
-    if depth >= _MAX_DEPTH:
-        return _tt(json.dumps(value, sort_keys=True, ensure_ascii=False))
-    if isinstance(value, dict):
-        if not value:
-            return r"\textit{(empty)}"
-        inline = _inline_dict(value)
-        if inline is not None:
-            return inline
-        items = [r"\item " + _tt(k) + ": " + evidence_tex(v, depth + 1) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))]
-    elif isinstance(value, (list, tuple)):
-        if not value:
-            return r"\textit{(empty)}"
-        if all(_is_scalar(v) for v in value):
-            short = [math_inline(str(v), 20) if isinstance(v, str) else None for v in value]
-            if len(value) <= 12 and all(isinstance(v, (int, float, bool)) or v is None or s is not None
-                                        for v, s in zip(value, short)):
-                return ", ".join(s if s is not None else _scalar_tex(v) for v, s in zip(value, short))
-        items = [r"\item " + evidence_tex(v, depth + 1) for v in value]
-    else:
-        return _tt(value)
-    return "\n\\begin{itemize}\n" + "\n".join(items) + "\n\\end{itemize}\n"
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -819,11 +765,6 @@ def _claim_label(i: int) -> str:
     return f"claim:{i}"
 
 
-def _clip(text: str, n: int = 220) -> str:
-    text = " ".join(str(text).split())
-    return text if len(text) <= n else text[: n - 1].rstrip() + "…"
-
-
 def _summary(report: AuditReport) -> str:
     rows = []
     for i, r in enumerate(report.results):
@@ -883,10 +824,10 @@ def _errata(report: AuditReport, ids: dict[str, int]) -> str:
            "that makes it true (proved in the section named), in the paper's notation.\n"]
     for e in items:
         ref = rf"\hyperref[{_claim_label(ids[e.claim_id])}]{{{_tt(e.claim_id)}}}" if e.claim_id in ids else _tt(e.claim_id)
-        block = [rf"\subsection*{{{heading_tex(e.location)}}}", r"{\sloppy\begin{description}",
+        block = [rf"\subsection*{{{heading_tex(e.location)} \normalfont\small({ref})}}", r"{\sloppy\begin{description}",
                  rf"\item[Printed] " + (_formula_block(e.printed) if e.printed else prose_tex(e.location)),
                  rf"\item[{'Change' if e.verdict == 'corrected' else 'Refuted'}] {prose_tex(e.change)}"
-                 + (" (re-checked exactly)" if e.verified else "") + f" --- see {ref}."]
+                 + (" (re-checked exactly)" if e.verified else "") + "."]
         if e.corrected:
             block.append(r"\item[Corrected] " + _formula_block(e.corrected))
         block.append(r"\end{description}}")
