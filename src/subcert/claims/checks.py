@@ -24,6 +24,7 @@ from ..scheme.model import Scheme
 from .conditions import ExactAt, Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
+from .quantities import QUANTITIES
 
 KINDS: dict[str, tuple[set, set]] = {}
 CHECKS: dict[str, Callable] = {}
@@ -208,7 +209,14 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         if not (a1 == an.scheme.arity):
             why += f"; it has a(1) = {a1}, so it violates the sum rules (a(1) must be {an.scheme.arity})"
         return Verdict("corrected", why, ev, correction=f"a(z) = {target.reduced().to_ratfunc()}")
-    raise InputError(f"unknown quantity {q!r}", key=f"{claim.id}.quantity")
+    if q in QUANTITIES:  # support, symmetry, approximation_order (claims/quantities.py)
+        return QUANTITIES[q](claim, an)
+    known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
+    raise InputError(f"unknown quantity {q!r} (known: {', '.join(known)})", key=f"{claim.id}.quantity")
+
+
+BUILTIN_QUANTITIES = ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules", "tau", "a_at_1",
+                      "derivative", "norm", "symbol")
 
 
 def _witness_point(ring, diff: RatFunc) -> dict[str, Fraction] | None:
