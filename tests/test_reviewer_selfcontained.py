@@ -72,3 +72,14 @@ def test_documentation_links_resolve_inside_the_repository(tmp_path):
     planted = tmp_path / "doc.md"
     planted.write_text("[ok](here.md) [gone](missing.md) [out](../../etc/x.md) and mask[i](p) is not a link\n")
     assert broken_links([str(planted)], str(tmp_path)) == ["doc.md: missing.md", "doc.md: ../../etc/x.md"]
+
+
+def test_no_process_notes_in_the_code_or_the_proofs():
+    """Reasons, messages and comments say what is true, not which ticket it came from."""
+    note = re.compile(r"\(issue #?\d+\)|\bissue #\d+|\bsessions?\b", re.IGNORECASE)
+    hits = []
+    for f in _files():
+        if "/src/" in f or "/proofs/" in f:
+            with open(f, encoding="utf-8") as fh:
+                hits += [f"{os.path.relpath(f, ROOT)}:{n}" for n, line in enumerate(fh, 1) if note.search(line)]
+    assert hits == []

@@ -432,8 +432,7 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
     witness = _search_witness(ctx, claim.scheme, branches, n, L)
     if witness:
         return Verdict("refuted", "an exact point of the printed set where the criterion fails", {**ev, **witness})
-    return Verdict("undetermined", "no witness found; a proof over a two-parameter set needs `subcert region` "
-                   "(issue #4)", ev)
+    return Verdict("undetermined", "no witness found; a proof over a two-parameter set needs `subcert region`", ev)
 
 
 def _window(claim, s):
@@ -701,8 +700,8 @@ def check_boundary(claim: Claim, ctx: Context) -> Verdict:
     n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
     eff = ctx.effective(claim.scheme)
     if eff.reduced is None:
-        return Verdict("undetermined", "the family is not a verified pencil; 2-D boundaries need `subcert region` "
-                       "(issue #4)", {})
+        return Verdict("undetermined", "the family is not a verified pencil; 2-D boundaries need `subcert region`",
+                       {})
     reg, _ = ctx.t_region(claim.scheme, n + 1, L)
     ends = [e for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None]
     ev: dict[str, Any] = {"certified_t_endpoints": [e.as_dict() for e in ends], "branches": []}
