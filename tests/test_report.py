@@ -72,14 +72,16 @@ def he2025_dict(request):
     """The he2025 audit as a dict: run once, cached across sessions by the digest of its inputs."""
     key = "subcert/report/he2025-audit"
     digest = _input_digest()
-    cached = request.config.cache.get(key, None)
+    cache = getattr(request.config, "cache", None)  # None under -p no:cacheprovider: then audit afresh
+    cached = cache.get(key, None) if cache is not None else None
     if cached and cached.get("digest") == digest:
         return cached["audit"]
     from subcert.claims.audit import run_audit
 
     d = run_audit(os.path.join(PROOFS, "he2025", "claims.toml")).as_dict()
     d = json.loads(json.dumps(d))  # as audit.json holds it
-    request.config.cache.set(key, {"digest": digest, "audit": d})
+    if cache is not None:
+        cache.set(key, {"digest": digest, "audit": d})
     return d
 
 
@@ -177,7 +179,7 @@ def test_he2025_renders(he2025_dict, he2025_tex):
     for c in he2025_dict["claims"]:
         assert R.escape(c["id"]) in tex
     # the printed statements typeset: no ASCII formula left in the headings, the summary or the TOC
-    for typeset in (r"\sqrt{72756769} \omega", r"\(C^{1}\)", r"\(\|(1/6) S_{2}\|_\infty\)", r"\texorpdfstring{"):
+    for typeset in (r"\sqrt{72756769}\,\omega", r"\(C^{1}\)", r"\(\|(1/6)\,S_{2}\|_\infty\)", r"\texorpdfstring{"):
         assert typeset in tex, typeset
     headings = [line for line in tex.splitlines() if line.startswith((r"\section", r"\subsection"))]
     assert headings and not any("||" in h or "\\_inf" in h or "sqrt(" in h for h in headings)

@@ -137,3 +137,18 @@ def test_pdf_report_is_written_whole_and_deterministic(tmp_path, capsys):
     assert main(["audit", LIT, "--quiet", "--pdf", str(b)]) == 0
     assert a.read_bytes().startswith(b"%PDF") and a.read_bytes() == b.read_bytes()
     assert sorted(os.listdir(tmp_path)) == ["a.pdf", "b.pdf"]  # no build folder, no temporary file left
+
+
+def test_a_bad_claim_ends_the_progress_line_before_the_error(tmp_path):
+    import shutil as sh
+
+    d = tmp_path / "p"
+    d.mkdir()
+    sh.copy(os.path.join(PROOFS, "literature", "dubuc-deslauriers-4point.toml"), d / "dd4.toml")
+    (d / "claims.toml").write_text('[paper]\ntitle = "t"\nsource = "s"\n[[scheme]]\nid = "dd4"\nfile = "dd4.toml"\n'
+                                   '[[claim]]\nid = "bad"\nlocation = "l"\nstatement = "s"\nkind = "value"\n'
+                                   'scheme = "dd4"\nquantity = "nonsense"\nexpected = 1\n')
+    tty = _Tty(True)
+    with pytest.raises(A.InputError):
+        A.run_audit(str(d / "claims.toml"), progress=A.claim_progress(tty))
+    assert tty.getvalue() == "[1/1] bad ... stopped\n"

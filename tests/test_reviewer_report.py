@@ -22,9 +22,9 @@ HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is n
 
 @pytest.mark.parametrize("ascii_, tex", [
     ("C^1", r"\(C^{1}\)"),
-    ("||(1/6) S_2||_inf", r"\(\|(1/6) S_{2}\|_\infty\)"),
-    ("sqrt(72756769) omega", r"\(\sqrt{72756769} \omega \)"),
-    ("a^(k)(1) = m prod_{l=0}^{k-1} (tau - l)", r"\(a^{(k)}(1) = m \prod_{l=0}^{k-1} (\tau  - l)\)"),
+    ("||(1/6) S_2||_inf", r"\(\|(1/6)\,S_{2}\|_\infty\)"),
+    ("sqrt(72756769) omega", r"\(\sqrt{72756769}\,\omega \)"),
+    ("a^(k)(1) = m prod_{l=0}^{k-1} (tau - l)", r"\(a^{(k)}(1) = m\,\prod_{l=0}^{k-1}\,(\tau  - l)\)"),
     ("Section 2 (symmetry)", r"Section \(2\) (symmetry)"),
     ("the one-parameter family", "the one-parameter family"),
 ])
@@ -60,7 +60,7 @@ def test_prose_never_lets_latex_through(text):
 
 def test_headings_carry_a_plain_form_for_the_bookmarks():
     h = R.heading_tex("Proof of Theorem 3.1, ||(1/6) S_1||_inf")
-    assert h.startswith(r"\texorpdfstring{") and r"\|(1/6) S_{1}\|_\infty" in h
+    assert h.startswith(r"\texorpdfstring{") and r"\|(1/6)\,S_{1}\|_\infty" in h
     assert h.endswith("{Proof of Theorem 3.1, norm (1/6) S 1}")
 
 

@@ -67,6 +67,8 @@ def run_audit(path: str, progress=None, only: Iterable[str] | None = None,
         except (Undecided, DomainError) as e:
             verdict = Verdict("undetermined", str(e))
         except InputError as e:
+            if progress and hasattr(progress, "abort"):
+                progress.abort()  # end the progress line: the error message gets a line of its own
             raise e.located(file=path, key=f"claim {claim.id}") from None
         results.append(ClaimResult(claim, verdict))
         if progress and hasattr(progress, "done"):
@@ -95,6 +97,10 @@ class ClaimProgress:
 
     def done(self, i: int, n: int, result: ClaimResult, seconds: float) -> None:
         self.stream.write(f" {result.verdict.verdict} ({seconds:.1f} s)\n")
+        self.stream.flush()
+
+    def abort(self) -> None:
+        self.stream.write(" stopped\n")
         self.stream.flush()
 
 

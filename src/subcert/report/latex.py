@@ -604,6 +604,8 @@ def ascii_math(run: str) -> str | None:
     s = s.replace("<=", r"\le ").replace(">=", r"\ge ").replace("!=", r"\ne ").replace("...", r"\dots ")
     s = s.replace("..", r",\dots,")
     s = re.sub(r"(?<=\d)\s*\*\s*(?=\d)", r"\\cdot ", s).replace("*", r"\,")
+    # a space between two factors is a product, as printed: a thin space keeps "2 (1+z)" apart from "2(1+z)"
+    s = re.sub(r"(?<=[A-Za-z0-9)}|])(?<!\\,) +(?=[A-Za-z0-9(\\|])(?!\\[a-z]*(?:le|ge|ne)\b)", r"\\,", s)
     if (not _braces_ok(s) or re.search(r"[\^_](?![{\\])", s)
             or re.search(r"\^\{[^{}]*\}\s*\^|_\{[^{}]*\}\s*_", s)):
         return None  # TeX would stop on it: leave the formula as text
