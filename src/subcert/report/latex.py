@@ -549,7 +549,7 @@ def ascii_math(run: str) -> str | None:
     can typeset safely. Guarantees: the result has no control sequence of the input's (a backslash, ``$``, ``&``,
     ``%``, ``#``, ``~`` in the input give None), balanced braces, and every ``^``/``_`` has an argument."""
     s = run.strip()
-    if not s or len(s) > 600 or re.search(r"[\\$&%#~\x00-\x1f\"`]", s):
+    if not s or len(s) > 8000 or re.search(r"[\\$&%#~\x00-\x1f\"`]", s):
         return None
     if re.sub(r"[A-Za-z]'+(?=\()", "", s).count("'"):
         return None  # a quote, not a derivative's prime (a prime after a superscript would stop TeX)
