@@ -132,11 +132,12 @@ def test_tex_report_for_a_claims_file_anywhere(tmp_path, capsys):
 
 @pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
 def test_pdf_report_is_written_whole_and_deterministic(tmp_path, capsys):
-    a, b = tmp_path / "a.pdf", tmp_path / "b.pdf"
+    a, b = tmp_path / "a.pdf", tmp_path / "new" / "b.pdf"
     assert main(["audit", LIT, "--quiet", "--pdf", str(a)]) == 0
     assert main(["audit", LIT, "--quiet", "--pdf", str(b)]) == 0
     assert a.read_bytes().startswith(b"%PDF") and a.read_bytes() == b.read_bytes()
-    assert sorted(os.listdir(tmp_path)) == ["a.pdf", "b.pdf"]  # no build folder, no temporary file left
+    assert sorted(os.listdir(tmp_path)) == ["a.pdf", "new"] and os.listdir(tmp_path / "new") == ["b.pdf"]
+    # no build folder, no temporary file left; a missing folder of the PDF is created
 
 
 def test_a_bad_claim_ends_the_progress_line_before_the_error(tmp_path):

@@ -77,7 +77,7 @@ class CertificateSink:
 def audit_command(claims: str, *, json_out: str | None = None, pdf: str | None = None, tex: str | None = None,
                   only: str | list[str] | None = None, certificates: str | None = None, quiet: bool = False,
                   stream=None):
-    """Audit ``claims`` and write what was asked for; return the AuditReport.
+    """Audit ``claims`` and write what was asked for; return (the AuditReport, None or the report's (ok, message)).
 
     Raises InputError (exit 2, nothing written) for a bad claims file, an unknown ``--only`` id, a ``--pdf``
     or ``--tex`` path with the wrong extension, or ``--pdf`` without TeX. Returns normally when TeX fails on
@@ -126,7 +126,8 @@ def write_report(report, claims_path: str, *, pdf: str | None, tex: str | None,
         stem = os.path.splitext(os.path.basename(tex))[0]
         os.makedirs(folder, exist_ok=True)
     else:
-        folder = tempfile.mkdtemp(dir=os.path.dirname(os.path.abspath(pdf)) or ".", prefix=".subcert-report-")
+        os.makedirs(os.path.dirname(os.path.abspath(pdf)), exist_ok=True)
+        folder = tempfile.mkdtemp(dir=os.path.dirname(os.path.abspath(pdf)), prefix=".subcert-report-")
         stem = "report"
     try:
         figdir = os.path.join(folder, f"{stem}-figures")
