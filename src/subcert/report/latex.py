@@ -503,6 +503,8 @@ def _is_math_word(w: str) -> bool:
         return False
     if w in _OPS:
         return True
+    if re.fullmatch(r"[A-Za-z]{2,}\(s\)", w):
+        return False  # "wedge(s)": a plural, not a function
     if re.fullmatch(r"[A-Za-z]{2,}(?:_[A-Za-z]{2,})+", w):
         return False  # an identifier of the format (snake_case): a word, not a formula
     if re.fullmatch(r"[A-Za-z]{2,}[-']?[A-Za-z]*", w) and w not in _GREEK and not re.fullmatch(
@@ -958,6 +960,47 @@ def _witness_tex(c: Claim, v: Verdict, arity: int | None) -> str:
     return s + "."
 
 
+def _interval_tex(iv: dict, var: str) -> str | None:
+    """``lo < var < hi`` for an exact interval of the evidence ({lower, upper: {exact, float}}), with decimals."""
+    lo, hi = iv.get("lower"), iv.get("upper")
+    ends = []
+    for e in (lo, hi):
+        if not isinstance(e, dict) or not isinstance(e.get("exact"), str):
+            return None
+        m = ascii_math(e["exact"])
+        if m is None:
+            return None
+        ends.append((m, e.get("float")))
+    approx = ", ".join(f"{x:.6g}" for _, x in ends if isinstance(x, float))
+    return (rf"\({ends[0][0]} < {var} < {ends[1][0]}\)"
+            + (rf" (\(\approx\) {approx})" if approx and len(ends) == 2 else ""))
+
+
+def _region_numbers(c: Claim, v: Verdict) -> str:
+    """The exact criterion region a region claim was decided against (one parameter, or t of a pencil)."""
+    ev = v.evidence or {}
+    crit = ev.get("criterion")
+    if c.kind != "region" or not isinstance(crit, str):
+        return ""
+    if isinstance(ev.get("certified_t_region"), list):
+        ivs, var = ev["certified_t_region"], "t"
+        inv = ev.get("invariant")
+        where = (r", where \(t = " + ascii_math(inv) + r"\)") if isinstance(inv, str) and ascii_math(inv) else ""
+    elif isinstance(ev.get("certified"), list):
+        ivs, var, where = ev["certified"], None, ""
+        params = [k for k in ((c.fields or {}).get("param"),) if k] or re.findall(r"[A-Za-z]\w*", " ".join(
+            str(x) for x in (c.fields or {}).get("condition", [])))[:1]
+        var = ascii_math(params[0]) if params else None
+    else:
+        return ""
+    if var is None:
+        return ""
+    parts = [t for t in (_interval_tex(iv, var) for iv in ivs if isinstance(iv, dict)) if t]
+    if not parts or len(parts) > 4:
+        return ""
+    return (" The exact region where " + prose_tex(crit) + " is " + " or ".join(parts) + where + ".")
+
+
 def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | None, cert: str | None = None,
                    cert_folder: str = "certificates", arity: int | None = None, err=None) -> str:
     c, v = r.claim, r.verdict
@@ -973,7 +1016,7 @@ def _claim_section(i: int, r: ClaimResult, figs: list[Figure], tex_dir: str | No
     proof = prose_tex(v.reason)
     wit = _witness_tex(c, v, arity)
     parts.append(r"\item[" + ("Proof" if v.verdict != "undetermined" else "Why") + "] " + proof
-                 + (". " if not proof.endswith(".") else " ") + wit)
+                 + (". " if not proof.endswith(".") else " ") + wit + _region_numbers(c, v))
     if v.correction is not None:
         if err is not None and err.corrected and err.change != v.correction:
             parts.append(r"\item[Correction] " + prose_tex(err.change) + "\n" + _formula_block(err.corrected))
