@@ -74,6 +74,8 @@ def test_report_of_a_paper_outside_proofs_lists_its_errata(tmp_path, capsys):
     assert "planted-C2-wider" in flat and "planted-sigma4" in flat and "thm-C2" not in flat
     assert r"\(1/16 < \mu  < 1/9\)" in errata  # as printed, typeset
     assert r"Witness: \(\mu = \frac{2}{31}\)" in text  # the deciding point, exact
+    # the deciding numbers of a region claim: the exact criterion region, with decimals
+    assert r"The exact region where \(\|(1/3\,S_{3})^{1}\|_\infty < 1\) is \(1/15 < \mu  < 1/9\)" in text
     assert r"C^{2}\) ternary" in text.split(r"\begin{document}")[0] + text  # the title typeset
     assert r"Mask \((a_{-5}, \dots, a_{5})\)" in text  # the family's mask, typeset
     assert "certs/thm-C2.cert.json" in text.replace(r"\allowbreak{}", "")
