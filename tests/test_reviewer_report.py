@@ -33,7 +33,8 @@ def test_prose_formulas_are_typeset(ascii_, tex):
 
 
 def test_what_cannot_be_typeset_safely_stays_escaped_text():
-    for bad in (r"x^2 \input{/etc/passwd}", "a_ + 1", "x^2^3", "{a} }", "$x$ & y", "phi' (x)^2'"):
+    for bad in (r"x^2 \input{/etc/passwd}", "a_ + 1", "x^2^3", "{a} }", "$x$ & y", "phi' (x)^2'", "C^max{}",
+                "x^-3_inf^-3", "prod_{z^x^2}", "z^a''"):
         assert R.ascii_math(bad) is None, bad
     t = R.prose_tex(r"see \input{/etc/passwd} and $x$ with C^1")
     assert r"\input{" not in t and "$x$" not in t and r"\(C^{1}\)" in t
@@ -94,3 +95,23 @@ def test_report_pdf_reads_as_a_report(tmp_path, capsys):
     summary = summary[:summary.index("Errata")]
     assert "||" not in summary and "_inf" not in summary and "C^2" not in summary  # typeset, not ASCII
     assert "||(1/3) S 3|| inf" in text  # only the verbatim transcriptions keep the ASCII (pdftotext drops _)
+
+
+@pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
+def test_random_prose_always_compiles(tmp_path):
+    """Two hundred random strings of formula and LaTeX characters, typeset as prose and as printed forms, in one
+    document: TeX accepts every one (a string the typesetter cannot set safely falls back to escaped text)."""
+    import random
+
+    rng = random.Random(20250118)
+    pieces = list("az019 +-*/^_()[]{}|<>=.,;:'\"\\$&%#~") + ["omega", "mu3", "sqrt(", "||", "_inf", "C^", "a^(k)",
+                                                             "prod_{", "max{", "...", " and ", " for "]
+    lines = []
+    for _ in range(200):
+        text = "".join(rng.choice(pieces) for _ in range(rng.randint(1, 25)))
+        lines.append(R.prose_tex(text) + r"\par")
+        lines.append(R.printed_form(text))
+    tex = tmp_path / "fuzz.tex"
+    tex.write_text(R.PREAMBLE + "\\begin{document}\n" + "\n".join(lines) + "\n\\end{document}\n")
+    ok, msg = R.compile_pdf(str(tex), timeout=120)
+    assert ok, msg

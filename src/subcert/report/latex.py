@@ -536,6 +536,23 @@ def _replace_call(s: str, name: str, build) -> str | None:
         i = j + 1
 
 
+def _double_script(s: str) -> bool:
+    """True when a base would get two superscripts or two subscripts (or a prime after a superscript), which
+    TeX refuses. Brace groups are collapsed level by level, innermost first, and every level is checked."""
+    t = s.replace(r"\{", "").replace(r"\}", "").replace(r"\infty", "#")
+    while True:
+        for chain in re.finditer(r"(?:\s*(?:[\^_]#|'))+", t):
+            sup = sub = False
+            for tok in re.findall(r"[\^_']", chain.group()):
+                if (tok in "^'" and sup) or (tok == "_" and sub):
+                    return True
+                sup, sub = sup or tok == "^", sub or tok == "_"
+        t2 = re.sub(r"\{[^{}]*\}", "#", t)
+        if t2 == t:
+            return False
+        t = t2
+
+
 def _braces_ok(s: str) -> bool:
     depth = 0
     t = s.replace(r"\{", "").replace(r"\}", "")
@@ -608,8 +625,7 @@ def ascii_math(run: str) -> str | None:
     s = re.sub(r"(?<=\d)\s*\*\s*(?=\d)", r"\\cdot ", s).replace("*", r"\,")
     # a space between two factors is a product, as printed: a thin space keeps "2 (1+z)" apart from "2(1+z)"
     s = re.sub(r"(?<=[A-Za-z0-9)}|])(?<!\\,) +(?=[A-Za-z0-9(\\|])(?!\\[a-z]*(?:le|ge|ne)\b)", r"\\,", s)
-    if (not _braces_ok(s) or re.search(r"[\^_](?![{\\])", s)
-            or re.search(r"\^\{[^{}]*\}\s*\^|_\{[^{}]*\}\s*_", s)):
+    if not _braces_ok(s) or re.search(r"[\^_](?!\{|\\infty\b)", s) or _double_script(s):
         return None  # TeX would stop on it: leave the formula as text
     return s
 
