@@ -75,27 +75,16 @@ def cmd_analyze(args) -> int:
 
 
 def cmd_audit(args) -> int:
-    from .claims.audit import progress_bar, run_audit
-    from .verify import write_json_atomic
+    from .review import audit_command
 
-    report = run_audit(args.claims, progress=None if args.quiet else progress_bar())
-    if args.json:
-        write_json_atomic(args.json, report.as_dict())
-    if args.certificates:  # before the output: a closed pipe must not lose the certificates
-        from .atomic import safe_filename
-        from .certify.producers import audit_certificates
-        from .certify.writer import write_certificate
-
-        made = audit_certificates(report, args.claims)
-        n = 0
-        for r in report.results:
-            cert = made.get(r.claim.id)
-            if isinstance(cert, dict):
-                write_certificate(os.path.join(args.certificates, f"{safe_filename(r.claim.id)}.cert.json"), cert)
-                n += 1
-        print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
-              f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)
+    report, status = audit_command(args.claims, json_out=args.json, pdf=args.pdf, tex=args.tex, only=args.only,
+                                   certificates=args.certificates, quiet=args.quiet)
     print(report.to_text())
+    if status is not None:
+        ok, msg = status
+        print(f"subcert: {msg}" if ok else f"subcert: the report did not compile: {msg}", file=sys.stderr)
+        if not ok:
+            return EXIT_FAIL
     return EXIT_OK
 
 
@@ -277,9 +266,25 @@ def cmd_regularity(args) -> int:
     return EXIT_OK
 
 
+def _parse_L(items: list[str] | None, file: str) -> list[int] | None:
+    """``--L 1,2,4`` (repeatable) as sorted distinct powers from 1 to 8; None when not given."""
+    if not items:
+        return None
+    out = set()
+    for item in items:
+        for part in item.split(","):
+            part = part.strip()
+            if not part.isdigit() or not 1 <= int(part) <= 8:
+                raise InputError(f"expected powers L from 1 to 8 separated by commas, got {item!r}", file=file,
+                                 key="--L")
+            out.add(int(part))
+    return sorted(out)
+
+
 def cmd_report(args) -> int:
     """Appendix tables (and figures) for any scheme file: \\input-able booktabs fragments."""
     from .analysis.regularity import holder_exponent
+    from .atomic import safe_filename
     from .report.figures import make_figures
     from .report.tables import write_tables
     from .scheme import load_scheme
@@ -288,9 +293,15 @@ def cmd_report(args) -> int:
     point = _parse_at(args.at or [], scheme.params, args.file)
     if not args.tables and not args.figures:
         raise InputError("say what to write: --tables DIR and/or --figures DIR", file=args.file, key="--tables")
-    if args.max_L < 1 or args.max_L > 3:
-        raise InputError("--max-L must be 1, 2 or 3", file=args.file, key="--max-L")
+    L_values = _parse_L(args.L, args.file)
+    if L_values is None and (args.max_L < 1 or args.max_L > 8):
+        raise InputError("--max-L must be from 1 to 8", file=args.file, key="--max-L")
     full = set(point) == set(scheme.params)
+    if args.figures and not full:  # before anything is written
+        unset = [p for p in scheme.params if p not in point]
+        raise InputError(f"figures are drawn for one member of the family: fix {', '.join(unset)} with --at "
+                         f"(e.g. --at {unset[0]}=1/16)", file=args.file, key="--at")
+    name = safe_filename(os.path.splitext(os.path.basename(args.file))[0])
     try:
         member = scheme.at(point) if point else scheme
         written = []
@@ -299,15 +310,16 @@ def cmd_report(args) -> int:
             if full:
                 h = holder_exponent(member)
                 label = ", ".join(f"{k} = {v}" for k, v in point.items()) or scheme.name
-                rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf")]
+                rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf",
+                         h.exact)]
             written += write_tables(scheme, args.tables, max_L=args.max_L, points=[point] if point and full else (),
-                                    holder=rows)
+                                    holder=rows, L_values=L_values)
         if args.figures:
-            if not full:
-                raise InputError("figures need every parameter fixed with --at", file=args.file, key="--at")
-            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps)
+            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps, name=name)
     except DomainError as e:
         raise InputError(str(e), file=args.file, key="--at") from None
+    except ResourceError as e:
+        raise InputError(str(e), file=args.file, key="--L" if L_values else "--max-L") from None
     for w in written:
         print(w)
     return EXIT_OK
@@ -346,8 +358,14 @@ def build_parser() -> argparse.ArgumentParser:
     au = sub.add_parser("audit", help="audit a paper's claims file: one verdict per claim")
     au.add_argument("claims", help="claims file (TOML)")
     au.add_argument("--json", metavar="OUT", help="write the audit as JSON to OUT")
-    au.add_argument("--quiet", action="store_true", help="no progress bar")
-    au.add_argument("--certificates", metavar="DIR", help="write one certificate per certifiable verdict into DIR")
+    au.add_argument("--quiet", action="store_true", help="no progress line per claim")
+    au.add_argument("--certificates", metavar="DIR",
+                    help="write one certificate per certifiable verdict into DIR, each as its verdict is reached")
+    au.add_argument("--only", metavar="ID,...", action="append",
+                    help="audit only these claims (comma-separated ids; repeatable)")
+    au.add_argument("--pdf", metavar="FILE.pdf", help="write the referee report as PDF (needs latexmk)")
+    au.add_argument("--tex", metavar="FILE.tex",
+                    help="write the referee report as LaTeX (its figures go to FILE-figures/ beside it)")
     au.set_defaults(func=cmd_audit)
 
     rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")
@@ -390,7 +408,9 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--tables", metavar="DIR", help="write mask.tex, norms.tex, region.tex, holder.tex into DIR")
     rp.add_argument("--figures", metavar="DIR", help="write limit curves and the basic limit function into DIR")
     rp.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
-    rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="largest L in the norm table (default 2)")
+    rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="norm table for L = 1..MAX_L (default 2)")
+    rp.add_argument("--L", action="append", metavar="L,...",
+                    help="the powers L of the norm and region tables, e.g. --L 1,2,4 (from 1 to 8; repeatable)")
     rp.add_argument("--steps", type=int, default=3, help="subdivision steps for the limit curves (default 3)")
     rp.set_defaults(func=cmd_report)
 
