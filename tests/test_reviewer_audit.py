@@ -140,7 +140,7 @@ def test_pdf_report_is_written_whole_and_deterministic(tmp_path, capsys):
     # no build folder, no temporary file left; a missing folder of the PDF is created
 
 
-def test_a_bad_claim_ends_the_progress_line_before_the_error(tmp_path):
+def _one_claim_paper(tmp_path, claim_fields: str) -> str:
     import shutil as sh
 
     d = tmp_path / "p"
@@ -148,8 +148,27 @@ def test_a_bad_claim_ends_the_progress_line_before_the_error(tmp_path):
     sh.copy(os.path.join(PROOFS, "literature", "dubuc-deslauriers-4point.toml"), d / "dd4.toml")
     (d / "claims.toml").write_text('[paper]\ntitle = "t"\nsource = "s"\n[[scheme]]\nid = "dd4"\nfile = "dd4.toml"\n'
                                    '[[claim]]\nid = "bad"\nlocation = "l"\nstatement = "s"\nkind = "value"\n'
-                                   'scheme = "dd4"\nquantity = "nonsense"\nexpected = 1\n')
+                                   'scheme = "dd4"\n' + claim_fields)
+    return str(d / "claims.toml")
+
+
+def test_a_bad_claim_is_refused_before_any_progress_line(tmp_path):
+    """The claims schema validates the whole file before the first claim is checked."""
+    path = _one_claim_paper(tmp_path, 'quantity = "nonsense"\nexpected = 1\n')
     tty = _Tty(True)
-    with pytest.raises(A.InputError):
-        A.run_audit(str(d / "claims.toml"), progress=A.claim_progress(tty))
+    with pytest.raises(A.InputError, match="quantity"):
+        A.run_audit(path, progress=A.claim_progress(tty))
+    assert tty.getvalue() == ""
+
+
+def test_an_error_while_checking_ends_the_progress_line_before_the_error(tmp_path, monkeypatch):
+    path = _one_claim_paper(tmp_path, 'quantity = "generation_degree"\nexpected = 3\n')
+
+    def refuse(claim, ctx):
+        raise A.InputError("an engine limit")
+
+    monkeypatch.setitem(A.CHECKS, "value", refuse)
+    tty = _Tty(True)
+    with pytest.raises(A.InputError, match="engine limit"):
+        A.run_audit(path, progress=A.claim_progress(tty))
     assert tty.getvalue() == "[1/1] bad ... stopped\n"

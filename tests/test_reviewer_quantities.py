@@ -67,12 +67,12 @@ def test_a_refuted_family_value_has_an_exact_member_witness(tmp_path):
 
 
 @pytest.mark.parametrize("quantity, expected, needle", [
-    ("approximation_order", '"4.0"', "expected an integer"),
-    ("approximation_order", "true", "expected an integer"),
+    ("approximation_order", '"4.0"', "must be an integer >= 0 (got '4.0')"),
+    ("approximation_order", "true", "must be an integer >= 0 (got true)"),
     ("support", "[3]", "[first, last]"),
-    ("support", "[3, -3]", "first <= last"),
-    ("symmetry", '"even"', "'primal', 'dual' or 'none'"),
-    ("smoothness_order", "2", "unknown quantity 'smoothness_order' (known: a_at_1, approximation_order"),
+    ("support", "[3, -3]", "the support is empty or reversed (3 > -3)"),
+    ("symmetry", '"even"', "must be one of primal, dual, none (got 'even')"),
+    ("smoothness_order", "2", "approximation_order, symbol (got 'smoothness_order')"),
 ])
 def test_bad_values_exit_2_with_the_allowed_ones(tmp_path, capsys, quantity, expected, needle):
     path = _claims(tmp_path, _claim("x", "dd4", quantity, expected))

@@ -458,6 +458,13 @@ def _support_ordered(f: dict, env: Env, prefix: str):
             _fail(env, f"{prefix}rules[{i}].residue", f"must be an integer 0..{m - 1} (got {r['residue']})")
 
 
+def _expected_support_ordered(f: dict, env: Env, prefix: str):
+    """`expected` = [first, last] with first <= last."""
+    lo, hi = f["expected"]
+    if lo > hi:
+        _fail(env, prefix + "expected", f"the support is empty or reversed ({lo} > {hi})")
+
+
 def _curves(f: dict, env: Env, prefix: str):
     """each `curve` reads `NAME = expression`, NAME a parameter, the expression in the parameters."""
     for i, br in enumerate(f["branches"]):
@@ -520,6 +527,13 @@ VALUE_QUANTITIES: dict[str, Kind] = {
     "norm": Kind("‖(1/m S_n)^L‖∞ at a point fixed by `at`",
                  required={"expected": Number(), "n": Integer(1, MAX_SMOOTHNESS + 1), "L": L_SPEC},
                  rules=(_smoothness_fits("n", offset=0, at="at"),)),
+    "support": Kind("the first and last index i with a_i ≠ 0 (of a family: generically)",
+                    required={"expected": Pair(Integer(None), Integer(None), "[first, last] (first <= last)")},
+                    rules=(_expected_support_ordered,)),
+    "symmetry": Kind("the mask's symmetry a_i = a_(f+l−i): about an integer (primal), a half-integer (dual), or none",
+                     required={"expected": Choice("primal", "dual", "none")}),
+    "approximation_order": Kind("the approximation order d + 1 of a scheme reproducing degree d (0: none)",
+                                required={"expected": Integer(0, None)}),
     "symbol": Kind("the symbol a(z), against the scheme `against` (default: the claim's)",
                    required={"expected": Expression("expression in z and the parameters", _params_z)},
                    optional={"against": SchemeRef()}),
