@@ -1,4 +1,4 @@
-"""Benchmark: certified Hölder exponents (analysis/regularity.py).
+"""Benchmark: certified Hölder exponents (analysis/regularity/).
 
 Schemes: the paper's six-ary family (proofs/he2025/scheme-normalised.toml) at omega = 3/1000,
 mu3 = 3734/10000 (the paper's C^2 point; not a pole: 48 + 99 omega + 128 mu3 != 0 and

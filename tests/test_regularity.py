@@ -1,4 +1,4 @@
-"""The certified Hölder-regularity engine (analysis/regularity.py).
+"""The certified Hölder-regularity engine (analysis/regularity/).
 
 Every certificate the engine returns is re-verified here by ``check_certificate``, written with the
 standard library only (fractions): it recomputes d from the mask by division, rebuilds T_e, re-evaluates

@@ -1,0 +1,131 @@
+"""Exact rational helpers of the Hölder engine: simplest rationals, arb endpoints, integer-power comparisons, rational n-th roots.
+
+Guarantees: every function is exact (or, for the arb helpers, returns rational endpoints that enclose the ball)."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from flint import arb, ctx, fmpq, fmpz
+
+from ...errors import InputError
+
+
+def _q(x) -> fmpq:
+    if isinstance(x, fmpq):
+        return x
+    if isinstance(x, Fraction):
+        return fmpq(x.numerator, x.denominator)
+    if isinstance(x, (int, fmpz)):
+        return fmpq(x)
+    raise InputError(f"mask coefficients must be exact rationals, got {x!r}")
+
+
+def _F(x) -> Fraction:
+    x = _q(x)
+    return Fraction(int(x.p), int(x.q))
+
+
+def _s(x) -> str:
+    """The exact rational as "p/q" (or "p")."""
+    x = _F(x)
+    return str(x)
+
+
+def _floor(x: Fraction) -> int:
+    return x.numerator // x.denominator
+
+
+def simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
+    """The rational with the least denominator in the closed interval [lo, hi] (lo ≤ hi), exactly."""
+    if lo > hi:
+        raise ValueError("empty interval")
+    if lo <= 0 <= hi:
+        return Fraction(0)
+    if hi < 0:
+        return -simplest_between(-hi, -lo)
+    f = _floor(lo)
+    if f == lo or f + 1 <= hi:
+        return Fraction(f) if f == lo else Fraction(f + 1)
+    return f + 1 / simplest_between(1 / (hi - f), 1 / (lo - f))
+
+
+def _arb_to_bounds(x: arb) -> tuple[Fraction, Fraction]:
+    """Exact rational endpoints [lo, hi] of the ball x (lo ≤ x ≤ hi for the value enclosed)."""
+    out = []
+    for e in (x.lower(), x.upper()):
+        man, exp = e.man_exp()
+        man, exp = int(man), int(exp)
+        out.append(Fraction(man) * (Fraction(2) ** exp))
+    return out[0], out[1]
+
+
+def _arb_of(q: Fraction) -> arb:
+    return arb(fmpq(q.numerator, q.denominator))
+
+
+def _pow_le(base: Fraction, n: int, m: int, t: int) -> bool:
+    """base^n ≤ m^t exactly (base > 0, n ≥ 0, t any integer), by integer arithmetic."""
+    p, q = base.numerator, base.denominator
+    if t >= 0:
+        return p**n <= q**n * m**t
+    return p**n * m ** (-t) <= q**n
+
+
+def _pow_ge(base: Fraction, n: int, m: int, t: int) -> bool:
+    """base^n ≥ m^t exactly (base > 0)."""
+    p, q = base.numerator, base.denominator
+    if t >= 0:
+        return p**n >= q**n * m**t
+    return p**n * m ** (-t) >= q**n
+
+
+def _rational_root_below(x: Fraction, n: int, rel: Fraction) -> Fraction:
+    """A simple rational r with r^n ≤ x (x > 0), r ≥ x^(1/n)(1 − rel) when possible; exact check."""
+    if n == 1:
+        r = x
+        cand = simplest_between(x * (1 - rel), x)
+        return cand if cand > 0 else x
+    # exact root when x is a perfect n-th power
+    pr, qr = _int_root(x.numerator, n), _int_root(x.denominator, n)
+    if pr is not None and qr is not None:
+        return Fraction(pr, qr)
+    old = ctx.prec
+    ctx.prec = 128
+    try:
+        lo, _ = _arb_to_bounds(_arb_of(x).root(n))
+    finally:
+        ctx.prec = old
+    cand = simplest_between(lo * (1 - rel), lo)
+    while cand <= 0 or cand**n > x:  # never expected: arb's lower endpoint is below the root
+        lo = lo * (1 - rel)
+        cand = lo
+    return cand
+
+
+def _rational_root_above(x: Fraction, n: int, rel: Fraction) -> Fraction:
+    """A simple rational r with r^n ≥ x (x > 0), r ≤ x^(1/n)(1 + rel); exact check."""
+    if n == 1:
+        return simplest_between(x, x * (1 + rel))
+    pr, qr = _int_root(x.numerator, n), _int_root(x.denominator, n)
+    if pr is not None and qr is not None:
+        return Fraction(pr, qr)
+    old = ctx.prec
+    ctx.prec = 128
+    try:
+        _, hi = _arb_to_bounds(_arb_of(x).root(n))
+    finally:
+        ctx.prec = old
+    cand = simplest_between(hi, hi * (1 + rel))
+    while cand**n < x:
+        hi = hi * (1 + rel)
+        cand = hi
+    return cand
+
+
+def _int_root(n: int, k: int) -> int | None:
+    """The exact integer k-th root of n ≥ 0, or None."""
+    if n < 0:
+        return None
+    r = int(fmpz(n).root(k))
+    return r if r**k == n else None

@@ -1,0 +1,342 @@
+"""Certified upper bounds of the joint spectral radius: invariant polytopes (Guglielmi–Protasov), every inclusion decided exactly; floats only propose vertices, bases and combinations."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Callable
+
+import numpy as np
+from flint import fmpq, fmpq_mat
+
+from .matrices import _to_float
+from .numbers import _F, _q
+
+
+MAX_VERTICES = 400  # vertex budget of one invariant-polytope attempt
+MAX_POLYGON = 16  # most starting points of one complex dominant eigenvector (a polygon of its plane)
+
+
+def _l1_basis(V: np.ndarray, x: np.ndarray, tol: float = 1e-11, max_iter: int = 2000):
+    """Float proposal for min Σ|c| s.t. V c = x (two-phase simplex, Bland's rule).
+
+    Returns (value, [column indices of V in the final basis]) or None when x is (numerically) not in the
+    column span or the iteration limit is hit. Proposal only: the caller re-solves exactly.
+    """
+    N, n = V.shape
+    sgn = np.where(x < 0, -1.0, 1.0)
+    A = np.hstack([V, -V, np.eye(N)]) * sgn[:, None]
+    A[:, 2 * n:] = np.eye(N)
+    b = x * sgn
+    ntot = 2 * n + N
+    basis = list(range(2 * n, ntot))
+
+    def run(cost, allowed):
+        for it in range(max_iter):
+            B = A[:, basis]
+            try:
+                xB = np.linalg.solve(B, b)
+                pi = np.linalg.solve(B.T, cost[basis])
+            except np.linalg.LinAlgError:
+                return False, None
+            red = cost - pi @ A
+            red[basis] = 0.0
+            cand = np.nonzero((red < -tol) & allowed)[0]
+            if cand.size == 0:
+                return True, xB
+            # Dantzig's rule (most negative reduced cost), Bland's rule after many pivots (no cycling)
+            j = int(cand[np.argmin(red[cand])]) if it < 8 * N + 50 else int(cand[0])
+            dcol = np.linalg.solve(B, A[:, j])
+            pos = dcol > tol
+            if not pos.any():
+                return False, None
+            ratios = np.full(N, np.inf)
+            ratios[pos] = xB[pos] / dcol[pos]
+            rmin = ratios.min()
+            ties = [i for i in range(N) if pos[i] and ratios[i] <= rmin + 1e-14]
+            r = min(ties, key=lambda i: basis[i])
+            basis[r] = j
+        return False, None
+
+    cost1 = np.zeros(ntot)
+    cost1[2 * n:] = 1.0
+    ok, xB = run(cost1, np.ones(ntot, dtype=bool))
+    if not ok:
+        return None
+    scale = 1.0 + float(np.abs(b).sum())
+    if sum(xB[i] for i in range(N) if basis[i] >= 2 * n) > 1e-9 * scale:
+        return None  # not in the span
+    # drive artificials out of the basis where possible
+    for i in range(N):
+        if basis[i] >= 2 * n:
+            Binv = np.linalg.inv(A[:, basis])
+            row = Binv[i] @ A[:, : 2 * n]
+            for j in np.argsort(-np.abs(row)):
+                if abs(row[j]) > 1e-9 and int(j) not in basis:
+                    basis[i] = int(j)
+                    break
+    cost2 = np.zeros(ntot)
+    cost2[: 2 * n] = 1.0
+    allowed = np.zeros(ntot, dtype=bool)
+    allowed[: 2 * n] = True
+    ok, xB = run(cost2, allowed)
+    if not ok:
+        return None
+    cols = sorted({basis[i] % n for i in range(N) if basis[i] < 2 * n})
+    val = float(sum(xB[i] for i in range(N) if basis[i] < 2 * n))
+    return val, cols
+
+
+def _exact_combination(cols: list[int], verts: list[fmpq_mat], u: fmpq_mat) -> list[tuple[int, fmpq]] | None:
+    """Exact c with Σ c_k verts[cols[k]] = u (None if inconsistent or the columns are dependent)."""
+    N = u.nrows()
+    s = len(cols)
+    if s == 0:
+        return [] if all(x == 0 for x in u.entries()) else None
+    ent = []
+    for i in range(N):
+        for k in cols:
+            ent.append(verts[k][i, 0])
+        ent.append(u[i, 0])
+    R, rank = fmpq_mat(N, s + 1, ent).rref()
+    if rank != s:
+        return None  # dependent columns, or u not in their span
+    for i in range(s):
+        if R[i, i] != 1:
+            return None
+    return [(cols[i], R[i, s]) for i in range(s) if R[i, s] != 0]
+
+
+@dataclass
+class _Polytope:
+    rho: Fraction
+    vertices: list[fmpq_mat]
+    combos: list[tuple[int, int, list[tuple[int, fmpq]]]]
+    basis: list[int]
+    beta: fmpq_mat
+    B: fmpq
+
+
+def _vkey(v: fmpq_mat) -> tuple:
+    return tuple(v.entries())
+
+
+def _polytope(T: list[fmpq_mat], rho: Fraction, starts: list[fmpq_mat], deadline: float,
+              max_vertices: int = MAX_VERTICES, progress: Callable[[], None] | None = None) -> tuple[_Polytope | None, str]:
+    """Try to build an absolutely convex polytope P with T_e P ⊂ ρ P for every e (so JSR ≤ ρ).
+
+    The vertices are exact rational vectors (the starting vectors and images T_e v / ρ that were not
+    already inside); every inclusion is decided exactly. Returns (polytope, "") or (None, why it stopped).
+    """
+    N = T[0].nrows()
+    m = len(T)
+    rq = fmpq(rho.numerator, rho.denominator)
+    Ts = [t / rq for t in T]
+    verts: list[fmpq_mat] = []
+    vf: list[np.ndarray] = []
+    index: dict[tuple, int] = {}
+
+    def add(v: fmpq_mat) -> int:
+        verts.append(v)
+        vf.append(np.array([float(_F(x)) for x in v.entries()]))
+        index[_vkey(v)] = len(verts) - 1
+        return len(verts) - 1
+
+    for v in starts:
+        if _vkey(v) not in index and _vkey(-v) not in index:
+            add(v)
+    combos: list[tuple[int, int, list[tuple[int, fmpq]]]] = []
+    queue = list(range(len(verts)))
+    pos = 0
+    quick = None  # a fixed basis of vertices: a cheap sufficient test before the LP
+    added_complement = False
+    while True:
+        while pos < len(queue):
+            if time.monotonic() > deadline:
+                return None, "time budget exhausted"
+            j = queue[pos]
+            pos += 1
+            for e in range(m):
+                u = Ts[e] * verts[j]
+                key = _vkey(u)
+                if all(x == 0 for x in key):
+                    combos.append((e, j, []))
+                    continue
+                if key in index:
+                    combos.append((e, j, [(index[key], fmpq(1))]))
+                    continue
+                nkey = _vkey(-u)
+                if nkey in index:
+                    combos.append((e, j, [(index[nkey], fmpq(-1))]))
+                    continue
+                if quick is None and len(verts) >= N:
+                    qb = _pick_basis(verts, vf, N)
+                    if qb is not None:
+                        quick = (qb, np.linalg.inv(np.column_stack([vf[i] for i in qb])))
+                c = _inside(u, verts, vf, quick)
+                if c is not None:
+                    combos.append((e, j, c))
+                    continue
+                if len(verts) >= max_vertices:
+                    return None, f"vertex budget ({max_vertices}) exhausted"
+                k = add(u)
+                queue.append(k)
+                combos.append((e, j, [(k, fmpq(1))]))
+            if progress:
+                progress()
+        # the orbit closed: P must span R^N (else add a small complement basis and go on)
+        basis = _pick_basis(verts, vf, N)
+        if basis is not None:
+            break
+        if added_complement:
+            return None, "the vertices do not span R^N (reducible family)"
+        added_complement = True
+        span = np.array(vf).T if vf else np.zeros((N, 0))
+        small = fmpq(1, 64)
+        for i in range(N):
+            ei = np.zeros(N)
+            ei[i] = 1.0
+            if span.shape[1] and np.linalg.matrix_rank(np.column_stack([span, ei]), tol=1e-9) == np.linalg.matrix_rank(span, tol=1e-9):
+                continue
+            v = fmpq_mat(N, 1, [small if t == i else fmpq(0) for t in range(N)])
+            k = add(v)
+            queue.append(k)
+            span = np.column_stack([span, ei]) if span.shape[1] else ei.reshape(N, 1)
+    Bm = fmpq_mat(N, N, [verts[basis[c]][r, 0] for r in range(N) for c in range(N)])
+    beta = Bm.inv().transpose()  # row i: e_i = Σ_k beta[i, k] v_{basis[k]}
+    Bnorm = max(sum((abs(beta[i, k]) for k in range(N)), fmpq(0)) for i in range(N))
+    # every combination found above is exact (r = 0) with Σ|c| ≤ 1; keep it
+    combos = _compact(combos, Ts, verts, Bnorm)
+    return _Polytope(rho, verts, combos, basis, beta, Bnorm), ""
+
+
+def _inside(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray], quick=None) -> list[tuple[int, fmpq]] | None:
+    """An exact combination u = Σ c_k v_k with Σ|c_k| ≤ 1, or None (float LP proposes the columns)."""
+    if not verts:
+        return None
+    V = np.column_stack(vf)
+    x = np.array([float(_F(t)) for t in u.entries()])
+    if quick is not None:
+        cols, Binv = quick
+        y = Binv @ x
+        if float(np.abs(y).sum()) < 1 - 1e-6:
+            c = _exact_combination(cols, verts, u)
+            if c is not None and sum((abs(t) for _, t in c), fmpq(0)) <= 1:
+                return c
+    res = _l1_basis(V, x)
+    if res is None:
+        return None
+    val, cols = res
+    if val > 1 + 1e-7:
+        return None
+    c = _exact_combination(cols, verts, u)
+    if c is None:
+        return None
+    if sum((abs(t) for _, t in c), fmpq(0)) <= 1:
+        return c
+    return None
+
+
+def _pick_basis(verts: list[fmpq_mat], vf: list[np.ndarray], N: int) -> list[int] | None:
+    """N vertex indices whose vectors are linearly independent (exactly), chosen for a small β (floats
+    propose by greedy column pivoting; the rank is decided exactly)."""
+    if len(verts) < N:
+        return None
+    V = np.column_stack(vf)
+    chosen: list[int] = []
+    R = V.copy()
+    for _ in range(N):
+        norms = np.linalg.norm(R, axis=0)
+        norms[chosen] = -1
+        j = int(np.argmax(norms))
+        if norms[j] <= 1e-12:
+            break
+        chosen.append(j)
+        q = R[:, j] / norms[j]
+        R = R - np.outer(q, q @ R)
+    if len(chosen) < N:
+        return None
+    Bm = fmpq_mat(N, N, [verts[chosen[c]][r, 0] for r in range(N) for c in range(N)])
+    if Bm.det() == 0:
+        return None
+    return chosen
+
+
+def _compact(combos, Ts, verts, Bnorm):
+    """Replace long exact coefficients by short rationals where the residual inequality still holds."""
+    out = []
+    for e, j, c in combos:
+        if len(c) <= 1 or all(t.q < 2**64 for _, t in c):
+            out.append((e, j, c))
+            continue
+        total = sum((abs(t) for _, t in c), fmpq(0))
+        slack = 1 - total
+        if slack <= 0:
+            out.append((e, j, c))
+            continue
+        best = c
+        for bits in (32, 64, 128):
+            cr = [(k, _q(_F(t).limit_denominator(2**bits))) for k, t in c]
+            u = Ts[e] * verts[j]
+            for k, t in cr:
+                u = u - verts[k] * t
+            r1 = sum((abs(x) for x in u.entries()), fmpq(0))
+            if sum((abs(t) for _, t in cr), fmpq(0)) + Bnorm * r1 <= 1:
+                best = cr
+                break
+        out.append((e, j, best))
+    return out
+
+
+def _eigvecs_exact(P: fmpq_mat, lam: Fraction) -> list[fmpq_mat]:
+    """A basis of the eigenspace of P for the rational eigenvalue lam, each vector scaled to
+    max |entry| = 1 (exact rref)."""
+    N = P.nrows()
+    A = P - fmpq_mat(N, N, [fmpq(lam.numerator, lam.denominator) if i == j else 0 for i in range(N) for j in range(N)])
+    R, rank = A.rref()
+    pivots = []
+    r = 0
+    for c in range(N):
+        if r < rank and R[r, c] != 0:
+            pivots.append(c)
+            r += 1
+    out = []
+    for free in (c for c in range(N) if c not in pivots):
+        v = [fmpq(0)] * N
+        v[free] = fmpq(1)
+        for i, pc in enumerate(pivots):
+            v[pc] = -R[i, free]
+        mx = max(abs(x) for x in v)
+        i0 = max(range(N), key=lambda i: abs(v[i]))
+        sgn = 1 if v[i0] > 0 else -1
+        out.append(fmpq_mat(N, 1, [x * sgn / mx for x in v]))
+    return out
+
+
+def _eigvec_float(P: fmpq_mat, n_polygon: int = 1) -> list[fmpq_mat]:
+    """Rational roundings (2^-48) of the dominant eigenvector of P (proposals). For a complex dominant
+    eigenvector v, the n_polygon points Re(e^(iπj/n) v), j < n: a polygon in the invariant plane that
+    the rotation maps into (1/cos(π/n)) times itself."""
+    N = P.nrows()
+    w, V = np.linalg.eig(_to_float(P))
+    i = int(np.argmax(np.abs(w)))
+    v = V[:, i]
+    if abs(w[i].imag) > 1e-12 * abs(w[i]):
+        parts = [(np.exp(1j * np.pi * j / n_polygon) * v).real for j in range(n_polygon)]
+    else:
+        parts = [v.real]
+    out = []
+    for x in parts:
+        mx = float(np.max(np.abs(x)))
+        if mx == 0:
+            continue
+        x = x / mx
+        out.append(fmpq_mat(N, 1, [fmpq(int(round(t * 2**48)), 2**48) for t in x]))
+    return out
+
+
+def _is_complex_dominant(P: fmpq_mat) -> bool:
+    w = np.linalg.eigvals(_to_float(P))
+    i = int(np.argmax(np.abs(w)))
+    return abs(w[i].imag) > 1e-12 * abs(w[i])

@@ -1,0 +1,74 @@
+"""Float proposals of spectrum-maximising products (exhaustive scan, then a beam). Proposals only: nothing here decides."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from .matrices import _primitive_root
+
+
+SCAN_LIMIT = 400_000  # most products of one length the float scan evaluates (times N^2 floats)
+
+
+BEAM = 600  # products kept per length beyond the exhaustive scan
+
+
+def _rates(level: np.ndarray, L: int, scale: float) -> np.ndarray:
+    try:
+        ev = np.abs(np.linalg.eigvals(level))
+    except np.linalg.LinAlgError:
+        return np.zeros(level.shape[0])
+    rad = ev.max(axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.where(rad > 0, rad ** (1.0 / L), 0.0) * scale
+    return np.nan_to_num(out)
+
+
+def _scan(Tf: list[np.ndarray], max_length: int, deadline: float,
+          beam_length: int | None = None) -> tuple[list[tuple[float, tuple]], int]:
+    """Float proposals of spectrum-maximising products: [(rate, primitive word)] best first, with
+    rate = ρ(T_w)^(1/|w|), and the exhaustively scanned length.
+
+    Every word of length ≤ the scanned length (≤ max_length, limited by SCAN_LIMIT and the deadline) is
+    evaluated; beyond it, up to ``beam_length`` (default 3·max_length), a beam search keeps the BEAM
+    products of each length with the largest spectral radius or norm and extends them. Proposals only.
+    """
+    m, N = len(Tf), Tf[0].shape[0]
+    beam_length = beam_length or 3 * max_length
+    scale = max(max(float(np.max(np.abs(np.linalg.eigvals(t)))) for t in Tf),
+                max(float(np.abs(t).sum(axis=0).max()) for t in Tf) * 1e-6, 1e-300)
+    S = np.stack(Tf) / scale
+    level = S.copy()  # products of length L, row = word
+    words = np.arange(m, dtype=np.int64).reshape(m, 1)
+    best: dict[tuple, float] = {}
+    scanned = 0
+    exhaustive = True
+    for L in range(1, beam_length + 1):
+        if L > 1:
+            if time.monotonic() > deadline:
+                break
+            if exhaustive and (L > max_length or level.shape[0] * m * max(N * N, 4) > SCAN_LIMIT * 4):
+                exhaustive = False
+            if not exhaustive and level.shape[0] > BEAM:
+                r = _rates(level, L - 1, 1.0)
+                nrm = np.abs(level).sum(axis=1).max(axis=1)
+                keep = np.union1d(np.argsort(-r)[:BEAM // 2], np.argsort(-nrm)[:BEAM // 2])
+                level, words = level[keep], words[keep]
+            level = np.einsum("aij,bjk->abik", level, S).reshape(-1, N, N)
+            words = np.hstack([np.repeat(words, m, axis=0), np.tile(np.arange(m), len(words)).reshape(-1, 1)])
+            # keep the products away from overflow and underflow (rates use the true scale)
+            mx = np.abs(level).reshape(level.shape[0], -1).max(axis=1)
+            if np.any(mx > 1e100) or np.any((mx > 0) & (mx < 1e-100)):
+                break
+        rates = _rates(level, L, scale)
+        if exhaustive:
+            scanned = L
+        for idx in np.argsort(-rates)[:12]:
+            word = _primitive_root(tuple(int(x) for x in words[idx]))
+            r = float(rates[idx])
+            if r > best.get(word, -1.0):
+                best[word] = r
+    out = sorted(((r, w) for w, r in best.items()), key=lambda t: (-t[0], len(t[1]), t[1]))
+    return out, scanned
