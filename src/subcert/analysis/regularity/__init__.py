@@ -69,6 +69,9 @@ from .numbers import (  # noqa: F401
     simplest_between,
 )
 from .matrices import (  # noqa: F401
+    compound2,
+    product,
+    to_float,
     _compound2,
     _mask_input,
     _primitive_root,
@@ -84,6 +87,7 @@ from .results import (  # noqa: F401
     _fs,
 )
 from .search import (  # noqa: F401
+    propose_products,
     BEAM,
     SCAN_LIMIT,
     _rates,
@@ -96,6 +100,11 @@ from .lower import (  # noqa: F401
     _root_bracket,
 )
 from .polytope import (  # noqa: F401
+    Polytope,
+    dominant_eigenvectors,
+    invariant_polytope,
+    is_complex_dominant,
+    l1_combination,
     MAX_POLYGON,
     MAX_VERTICES,
     _Polytope,

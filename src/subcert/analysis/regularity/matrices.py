@@ -124,3 +124,9 @@ def _primitive_root(word: tuple[int, ...]) -> tuple[int, ...]:
             u = word[:p]
             break
     return min(u[i:] + u[:i] for i in range(len(u)))
+
+
+# public names for the other analysis modules (the smoothness-region engine)
+product = _product
+compound2 = _compound2
+to_float = _to_float

@@ -340,3 +340,21 @@ def _is_complex_dominant(P: fmpq_mat) -> bool:
     w = np.linalg.eigvals(_to_float(P))
     i = int(np.argmax(np.abs(w)))
     return abs(w[i].imag) > 1e-12 * abs(w[i])
+
+
+# public names for the other analysis modules (the smoothness-region engine)
+Polytope = _Polytope
+invariant_polytope = _polytope
+dominant_eigenvectors = _eigvec_float
+is_complex_dominant = _is_complex_dominant
+
+
+def l1_combination(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray]) -> list[tuple[int, fmpq]] | None:
+    """An exact combination u = Σ c_k verts[k] (so ‖u‖_P ≤ Σ|c_k| for P = absconv{±verts}), its columns
+    proposed by a float l1-minimising LP; None when the proposal fails. Exact: Σ c_k verts[k] == u."""
+    if not verts:
+        return None
+    res = _l1_basis(np.column_stack(vf), np.array([float(_F(t)) for t in u.entries()]))
+    if res is None:
+        return None
+    return _exact_combination(res[1], verts, u)

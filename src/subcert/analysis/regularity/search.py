@@ -72,3 +72,6 @@ def _scan(Tf: list[np.ndarray], max_length: int, deadline: float,
                 best[word] = r
     out = sorted(((r, w) for w, r in best.items()), key=lambda t: (-t[0], len(t[1]), t[1]))
     return out, scanned
+
+
+propose_products = _scan  # public name: float proposals of spectrum-maximising products

@@ -1,0 +1,115 @@
+"""True smoothness regions (analysis/smoothness.py): C^n proved or refuted on whole parameter intervals.
+
+Independent checks: the literature's exact C^1 range of the four-point scheme (Hechler, Mößner, Reif 2009:
+C^1 exactly for 0 < w < w*, w* the real root of 32 w^3 + 4 w − 1), and the point engine's certified
+Hölder bounds (analysis/regularity) at rational points on both sides of every crossing.
+"""
+
+from __future__ import annotations
+
+import os
+from fractions import Fraction as F
+
+import pytest
+from flint import fmpq, fmpq_mat, fmpq_poly
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from subcert.analysis.regularity import holder_exponent, simplest_between
+from subcert.analysis.smoothness import _pdet, line_family, smoothness_region
+from subcert.errors import InputError
+from subcert.scheme import load_scheme
+
+from .conftest import LITERATURE, PROOFS
+
+DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
+SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
+
+
+def _hmr_root():
+    """w* = the real root of 32 w^3 + 4 w − 1, as an arb ball (Hechler–Mößner–Reif 2009)."""
+    roots = [r for r, _ in fmpq_poly([-1, 4, 0, 32]).complex_roots() if r.imag == 0]
+    assert len(roots) == 1
+    return roots[0].real
+
+
+@pytest.fixture(scope="module")
+def dlg_near_crossing():
+    return smoothness_region(load_scheme(DLG), 1, (F(9, 50), F(1, 5)), tol=F(1, 10**4), max_seconds=60)
+
+
+def test_dlg_c1_crossing_is_the_literature_value(dlg_near_crossing):
+    r = dlg_near_crossing
+    assert not r.partial
+    assert r.proved and r.refuted and r.proved[0][0] == F(9, 50) and r.refuted[-1][1] == F(1, 5)
+    # one crossing: proved below, refuted above, and the undecided gap between them holds w*
+    assert len(r.proved) == 1 and len(r.refuted) == 1 and len(r.undecided) == 1
+    (a, b), = r.undecided
+    assert r.proved[0][1] == a and r.refuted[0][0] == b and b - a <= r.tol
+    w = _hmr_root()
+    assert float(a) <= float(w.lower()) and float(w.upper()) <= float(b)
+    # the whole window is covered, in order, by the three lists
+    assert sum((y - x for x, y in r.proved + r.refuted + r.undecided), F(0)) == F(1, 5) - F(9, 50)
+
+
+def test_dlg_c1_independent_point_checks(dlg_near_crossing):
+    """The point engine (its own products and polytopes) agrees on both sides of the crossing."""
+    r = dlg_near_crossing
+    s = load_scheme(DLG)
+    (a, b), = r.undecided
+    below = simplest_between(a - F(3, 1000), a - F(2, 1000))
+    above = simplest_between(b + F(2, 1000), b + F(3, 1000))
+    hb = holder_exponent(s.at({"w": below}), max_seconds=10)
+    ha = holder_exponent(s.at({"w": above}), max_seconds=10)
+    assert hb.lower > 1  # C^1 proved at the point: α > 1
+    assert ha.upper is not None and ha.upper < 1  # α < 1: not C^1
+
+
+def test_pieces_are_consistent(dlg_near_crossing):
+    r = dlg_near_crossing
+    for p in r.pieces:
+        assert p.centre - p.radius <= p.lower < p.upper <= p.centre + p.radius
+        assert p.verdict in ("proved", "refuted")
+        if p.verdict == "proved":
+            assert F(p.data["bound"]) < r.threshold
+        else:
+            x0, x1 = (F(x) for x in p.data["bracket"])
+            assert (x0 > 0) == (x1 > 0) and min(abs(x0), abs(x1)) > r.threshold ** p.data["power"]
+
+
+def test_line_family_dlg_difference_mask():
+    fam = line_family(load_scheme(DLG))
+    assert fam.m == 2 and fam.k == 2 and fam.param == "w" and fam.N == 4
+    # (1/2) S_2 has mask (−2w, 4w, 1 − 4w, 4w, −2w) (the scheme file's note)
+    w = fmpq(1, 10)
+    assert [p(w) for p in fam.num] == [-2 * w, 4 * w, 1 - 4 * w, 4 * w, -2 * w]
+    assert fam.den == fmpq_poly([1])
+
+
+def test_bad_input_is_one_located_line():
+    dlg = load_scheme(DLG)
+    seed = load_scheme(SEED)
+    cases = [
+        (lambda: smoothness_region(dlg, 1, (F(1, 4), F(1, 4))), "is empty"),
+        (lambda: smoothness_region(dlg, 2, (F(0), F(1, 4))), "needs sigma_2^3"),
+        (lambda: smoothness_region(dlg, 1, (F(0), F(1, 4)), param="t"), "not a parameter"),
+        (lambda: smoothness_region(seed, 1, (F(0), F(1, 4))), "fix all but one"),
+        (lambda: smoothness_region(seed, 1, (F(-1), F(0)), at={"omega": F(3, 1000)}), "pole"),
+        (lambda: smoothness_region(dlg, 1, (F(0), F(1, 4)), at={"mu": 1}), "not a parameter"),
+    ]
+    for call, text in cases:
+        with pytest.raises(InputError) as e:
+            call()
+        msg = e.value.message()
+        assert text in msg and "\n" not in msg
+
+
+@settings(max_examples=25)
+@given(st.integers(1, 4), st.lists(st.integers(-5, 5), min_size=48, max_size=48), st.integers(-3, 3))
+def test_polynomial_determinant_matches_flint(n, ent, h):
+    """_pdet on matrices of polynomials in h, against FLINT's rational determinant at a point."""
+    M = [[fmpq_poly([ent[3 * (i * n + j)], ent[3 * (i * n + j) + 1], ent[3 * (i * n + j) + 2]])
+          for j in range(n)] for i in range(n)]
+    D = _pdet(M)
+    at = fmpq_mat(n, n, [M[i][j](fmpq(h)) for i in range(n) for j in range(n)])
+    assert D(fmpq(h)) == at.det()
