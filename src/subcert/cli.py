@@ -403,6 +403,9 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("proofs", nargs="?", default="proofs")
     v.add_argument("--out", default="reports", help="where the reports are written (default reports/)")
     v.set_defaults(func=cmd_verify)
+
+    from .commands import smoothness as smoothness_command  # `subcert smoothness` (its own module)
+    smoothness_command.add_parser(sub)
     return p
 
 

@@ -713,7 +713,12 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
                 piece = _prove(fam, c, T, cands, theta, need, deadline)
             elif cands[0][0] > float(theta):
                 piece = _refute(fam, c, T, cands, theta, need)
-        if piece is not None:
+        if piece is not None and w <= min_width and (piece.lower > a or piece.upper < b):
+            piece = None  # narrow: decided only as a whole, so the gaps at crossings stay below tol
+        if piece is None and w <= min_width:
+            undecided.append((a, b))
+            done += w
+        elif piece is not None:
             pa, pb = max(a, piece.lower), min(b, piece.upper)
             piece.lower, piece.upper = pa, pb
             pieces.append(piece)
@@ -723,9 +728,6 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
                 work.append((pb, b))
             if a < pa:
                 work.append((a, pa))
-        elif w <= min_width:
-            undecided.append((a, b))
-            done += w
         else:
             work.append((c, b))
             work.append((a, c))
@@ -740,3 +742,41 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
     pieces.sort(key=lambda p: p.lower)
     return SmoothnessRegion(fam, smoothness, (lo, hi), tol, theta, proved, refuted, undecided, pieces,
                             partial, reason, time.monotonic() - t0)
+
+
+# ------------------------------------------------------------------------------------------------
+# certificate steps (checked by subcert.certify.holder_interval, standard library only)
+# ------------------------------------------------------------------------------------------------
+def certificate_steps(region: SmoothnessRegion) -> list[dict]:
+    """One step of kind "holder_interval" per decided piece: the family as exact polynomial data, the
+    centre, radius and piece, and the polytope (verdict "below": ρ < θ, C^n) or the product with its
+    characteristic-polynomial signs (verdict "above": ρ > θ, not C^n). Strings "p/q" only, no floats."""
+    fam = region.family
+    family = {
+        "m": fam.m,
+        "k": fam.k,
+        "param": fam.param,
+        "mask_numerators": [_coeffs(p) for p in fam.mask_num],
+        "mask_denominator": _coeffs(fam.den),
+    }
+    steps = []
+    for p in region.pieces:
+        step = {
+            "kind": "holder_interval",
+            "family": family,
+            "smoothness": region.smoothness,
+            "centre": str(p.centre),
+            "radius": str(p.radius),
+            "lower": str(p.lower),
+            "upper": str(p.upper),
+        }
+        if p.verdict == "proved":
+            step["verdict"] = "below"
+            step["polytope"] = {key: p.data[key] for key in
+                                ("rho", "vertices", "basis", "beta", "combinations", "perturbation")}
+        else:
+            step["verdict"] = "above"
+            step["product"] = {"word": p.data["product"], "matrix": p.data["matrix"],
+                               "bracket": p.data["bracket"], "polynomials": p.data["polynomials"]}
+        steps.append(step)
+    return steps

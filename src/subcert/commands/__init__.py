@@ -1,0 +1,1 @@
+"""Command modules of the `subcert` command line: each has ``add_parser(sub)`` and ``run(args)``."""
