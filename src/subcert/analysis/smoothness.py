@@ -648,6 +648,39 @@ def _merge(ivs: list[tuple[Fraction, Fraction]]) -> list[tuple[Fraction, Fractio
     return out
 
 
+def _join_gaps(und: list[tuple[Fraction, Fraction]], tol: Fraction) -> list[tuple[Fraction, Fraction]]:
+    """Undecided intervals joined across the decided slivers between them while the joined span stays
+    ≤ tol (claiming less is always sound), so that each crossing leaves one gap."""
+    out: list[tuple[Fraction, Fraction]] = []
+    for a, b in und:
+        if out and b - out[-1][0] <= tol:
+            out[-1] = (out[-1][0], b)
+        else:
+            out.append((a, b))
+    return out
+
+
+def _clip(pieces: list[Piece], und: list[tuple[Fraction, Fraction]]) -> list[Piece]:
+    """The pieces with the undecided spans removed (a piece proves its statement on every sub-interval)."""
+    out = []
+    for p in pieces:
+        segs = [(p.lower, p.upper)]
+        for a, b in und:
+            nxt = []
+            for x, y in segs:
+                if b <= x or y <= a:
+                    nxt.append((x, y))
+                    continue
+                if x < a:
+                    nxt.append((x, a))
+                if b < y:
+                    nxt.append((b, y))
+            segs = nxt
+        for x, y in segs:
+            out.append(Piece(x, y, p.verdict, p.centre, p.radius, p.data, p.alpha_bound))
+    return out
+
+
 def _check_poles(fam: LineFamily, lo: Fraction, hi: Fraction) -> None:
     """InputError if the denominator may vanish in [lo, hi] (roots isolated by arb; a root is reported
     when its enclosure meets the window and the real axis)."""
@@ -733,9 +766,10 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
             work.append((a, c))
         if progress:
             progress(float(done), float(total))
+    undecided = _join_gaps(_merge(undecided), tol)
+    pieces = _clip(pieces, undecided)
     proved = _merge([(p.lower, p.upper) for p in pieces if p.verdict == "proved"])
     refuted = _merge([(p.lower, p.upper) for p in pieces if p.verdict == "refuted"])
-    undecided = _merge(undecided)
     und = sum((y - x for x, y in undecided), Fraction(0))
     if und > tol and not partial:
         partial, reason = True, f"undecided length {float(und):.3g} exceeds the tolerance {float(tol):.3g}"
