@@ -23,7 +23,8 @@ Progress = Callable[[int, int], None]
 
 
 NORM_TERMS = 300_000  # most coefficients of an iterated symbol in the norm fallback
-MARGINS = (1, 30, 1000, 30_000, 10**6)  # relative margins of ρ_hi over the s.m.p. rate, in units of the ρ budget
+MARGINS = (1, 30, 1000, 30_000, 10**6)
+SPREAD = Fraction(1, 2)  # the unit vectors' scale among the polytope's starting vertices (eigenvectors: max entry 1)  # relative margins of ρ_hi over the s.m.p. rate, in units of the ρ budget
 
 
 def holder_exponent(scheme_or_mask, *, max_length: int = 8, max_seconds: float = 10.0,
@@ -136,6 +137,10 @@ def holder_exponent(scheme_or_mask, *, max_length: int = 8, max_seconds: float =
             for P in smp_products:
                 starts += _eigvec_float(P, n_poly)
             rh = simplest_between(base * (1 + marg / 2), base * (1 + marg))
+            # with small multiples of the unit vectors among the starts P is full-dimensional from the start:
+            # images in the directions of the other large eigenvalues are absorbed instead of becoming vertices
+            # (the Dubuc-Deslauriers 16- and 20-point schemes close with tens of vertices instead of hundreds)
+            attempts.append((rh, starts + _unit_vectors(N, SPREAD), "margin"))
             attempts.append((rh, starts, "margin"))
         why = []
         reserve = t0 + max_seconds * 0.9  # leave a tenth of the budget for the norm fallback
@@ -194,6 +199,11 @@ def holder_exponent(scheme_or_mask, *, max_length: int = 8, max_seconds: float =
     return HolderResult(lower, upper, lf, uf, exact, k, m, rho_lo, rho_hi, method,
                         list(best_low.word) if best_low else [], proved, refuted, True, partial,
                         reason, label, time.monotonic() - t0, cert)
+
+
+def _unit_vectors(N: int, scale: Fraction) -> list[fmpq_mat]:
+    q = fmpq(scale.numerator, scale.denominator)
+    return [fmpq_mat(N, 1, [q if t == i else fmpq(0) for t in range(N)]) for i in range(N)]
 
 
 def _polytope_cert(p: _Polytope) -> dict:

@@ -47,7 +47,10 @@ def _l1_basis(V: np.ndarray, x: np.ndarray, tol: float = 1e-11, max_iter: int = 
                 return True, xB
             # Dantzig's rule (most negative reduced cost), Bland's rule after many pivots (no cycling)
             j = int(cand[np.argmin(red[cand])]) if it < 8 * N + 50 else int(cand[0])
-            dcol = np.linalg.solve(B, A[:, j])
+            try:
+                dcol = np.linalg.solve(B, A[:, j])
+            except np.linalg.LinAlgError:
+                return False, None
             pos = dcol > tol
             if not pos.any():
                 return False, None
@@ -70,10 +73,15 @@ def _l1_basis(V: np.ndarray, x: np.ndarray, tol: float = 1e-11, max_iter: int = 
     # drive artificials out of the basis where possible
     for i in range(N):
         if basis[i] >= 2 * n:
-            Binv = np.linalg.inv(A[:, basis])
+            try:  # a numerically singular basis: the proposal fails (never an error: floats only propose)
+                Binv = np.linalg.inv(A[:, basis])
+            except np.linalg.LinAlgError:
+                return None
             row = Binv[i] @ A[:, : 2 * n]
+            big = float(np.abs(row).max()) if row.size else 0.0
             for j in np.argsort(-np.abs(row)):
-                if abs(row[j]) > 1e-9 and int(j) not in basis:
+                # a pivot far from zero relative to the row keeps the next basis well conditioned
+                if abs(row[j]) > max(1e-9, 1e-7 * big) and int(j) not in basis:
                     basis[i] = int(j)
                     break
     cost2 = np.zeros(ntot)
@@ -173,7 +181,10 @@ def _polytope(T: list[fmpq_mat], rho: Fraction, starts: list[fmpq_mat], deadline
                 if quick is None and len(verts) >= N:
                     qb = _pick_basis(verts, vf, N)
                     if qb is not None:
-                        quick = (qb, np.linalg.inv(np.column_stack([vf[i] for i in qb])))
+                        try:
+                            quick = (qb, np.linalg.inv(np.column_stack([vf[i] for i in qb])))
+                        except np.linalg.LinAlgError:
+                            quick = None
                 c = _inside(u, verts, vf, quick)
                 if c is not None:
                     combos.append((e, j, c))
