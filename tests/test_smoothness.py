@@ -113,3 +113,31 @@ def test_polynomial_determinant_matches_flint(n, ent, h):
     D = _pdet(M)
     at = fmpq_mat(n, n, [M[i][j](fmpq(h)) for i in range(n) for j in range(n)])
     assert D(fmpq(h)) == at.det()
+
+
+DFH = os.path.join(PROOFS, "dfh2005", "scheme.toml")
+
+
+def test_dfh_mask_members():
+    """The derived DFH mask: w = 1/128 is (−5, −7, 35, 105, 105, 35, −7, −5)/128 and w = 0 is Chaikin."""
+    s = load_scheme(DFH)
+    assert [c.constant_value() for c in s.at({"w": F(1, 128)}).mask()] == [
+        fmpq(x, 128) for x in (-5, -7, 35, 105, 105, 35, -7, -5)]
+    assert [c.constant_value() for c in s.at({"w": F(0)}).mask()] == [fmpq(1, 4), fmpq(3, 4), fmpq(3, 4), fmpq(1, 4)]
+    fam = line_family(s)
+    assert fam.k == 3 and fam.N == 4
+
+
+def test_dfh_c2_crossing_with_point_checks():
+    s = load_scheme(DFH)
+    r = smoothness_region(s, 2, (F(21, 1000), F(22, 1000)), tol=F(1, 10**6), max_seconds=60)
+    assert not r.partial and len(r.undecided) == 1
+    (a, b), = r.undecided
+    assert b - a <= F(1, 10**6) and r.proved[0] == (F(21, 1000), a) and r.refuted[0] == (b, F(22, 1000))
+    # the printed end 1/48 lies below the crossing: the print is conservative there
+    assert F(1, 48) < F(21, 1000) < a
+    below = simplest_between(a - F(2, 10**4), a - F(1, 10**4))
+    above = simplest_between(b + F(1, 10**4), b + F(2, 10**4))
+    assert holder_exponent(s.at({"w": below}), max_seconds=10).lower > 2
+    ha = holder_exponent(s.at({"w": above}), max_seconds=10)
+    assert ha.upper is not None and ha.upper < 2

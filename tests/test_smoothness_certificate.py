@@ -1,0 +1,104 @@
+"""The checker's holder_interval rule (certify/holder_interval.py, standard library only) on the steps that
+`subcert smoothness --cert` writes: every genuine step is accepted, and mutated steps are rejected."""
+
+from __future__ import annotations
+
+import copy
+import os
+from fractions import Fraction as F
+
+import pytest
+
+from subcert.analysis.smoothness import certificate_steps, smoothness_region
+from subcert.certify.holder_interval import HolderIntervalError, check_holder_interval
+from subcert.scheme import load_scheme
+
+from .conftest import LITERATURE, PROOFS
+
+DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
+SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
+
+
+@pytest.fixture(scope="module")
+def dlg_steps():
+    # a window across the C^1 crossing w* ~ 0.19273: both verdicts occur
+    r = smoothness_region(load_scheme(DLG), 1, (F(19, 100), F(39, 200)), tol=F(1, 10**4), max_seconds=60)
+    return r, certificate_steps(r)
+
+
+@pytest.fixture(scope="module")
+def seed_steps():
+    # the seed's rational family (a pole at 48 + 99 omega + 128 mu3 = 0, outside the window), C^2 in mu3
+    r = smoothness_region(load_scheme(SEED), 2, (F(373, 1000), F(3735, 10000)), at={"omega": F(3, 1000)},
+                          tol=F(1, 10**5), max_seconds=60)
+    return r, certificate_steps(r)
+
+
+def rejects(step) -> bool:
+    try:
+        check_holder_interval(step)
+    except HolderIntervalError:
+        return True
+    return False
+
+
+def test_genuine_steps_accepted(dlg_steps, seed_steps):
+    for r, steps in (dlg_steps, seed_steps):
+        assert {s["verdict"] for s in steps} == {"below", "above"}
+        for s in steps:
+            check_holder_interval(s)
+
+
+def _near_crossing(steps, verdict):
+    """The step of this verdict whose piece is nearest to the undecided gap (the tightest margin)."""
+    cands = [s for s in steps if s["verdict"] == verdict]
+    return min(cands, key=lambda s: F(s["radius"]))
+
+
+@pytest.mark.parametrize("which", ["dlg", "seed"])
+def test_mutated_steps_rejected(which, dlg_steps, seed_steps):
+    r, steps = dlg_steps if which == "dlg" else seed_steps
+    below, above = _near_crossing(steps, "below"), _near_crossing(steps, "above")
+    mutants = []
+    for s in (below, above):
+        t = copy.deepcopy(s)  # a much wider interval: the perturbation bound no longer holds
+        t["radius"] = str(F(t["radius"]) * 1000)
+        t["upper"] = str(F(t["centre"]) + F(t["radius"]))
+        mutants.append(t)
+        t = copy.deepcopy(s)  # the other verdict with the other data missing
+        t["verdict"] = "above" if s["verdict"] == "below" else "below"
+        mutants.append(t)
+        t = copy.deepcopy(s)  # a piece outside [c − δ, c + δ]
+        t["upper"] = str(F(t["centre"]) + 2 * F(t["radius"]) + 1)
+        mutants.append(t)
+        t = copy.deepcopy(s)  # the mask no longer sums to m
+        t["family"] = copy.deepcopy(t["family"])
+        t["family"]["mask_numerators"][0] = [str(F(x) + 1) for x in t["family"]["mask_numerators"][0]] or ["1"]
+        mutants.append(t)
+    for s_, other in ((below, above), (above, below)):
+        # the proof data moved to an interval where the opposite is proved: accepting it would prove a
+        # false statement, so the rule must reject it
+        t = copy.deepcopy(s_)
+        for key in ("centre", "radius", "lower", "upper"):
+            t[key] = other[key]
+        mutants.append(t)
+    t = copy.deepcopy(below)  # a vertex moved: beta no longer inverts the basis
+    t["polytope"]["vertices"][t["polytope"]["basis"][0]][0] = str(F(t["polytope"]["vertices"][t["polytope"]["basis"][0]][0]) + F(1, 3))
+    mutants.append(t)
+    t = copy.deepcopy(below)  # one combination dropped
+    t["polytope"]["combinations"] = t["polytope"]["combinations"][1:]
+    mutants.append(t)
+    t = copy.deepcopy(above)  # a polynomial that is not the determinant
+    t["product"]["polynomials"][0][0] = str(F(t["product"]["polynomials"][0][0]) + 1)
+    mutants.append(t)
+    t = copy.deepcopy(above)  # a bracket below the threshold
+    t["product"]["bracket"] = [str(F(x) / 10**6) for x in t["product"]["bracket"]]
+    mutants.append(t)
+    t = copy.deepcopy(above)  # a claim for C^(n+1) ... or beyond the sigma multiplicity
+    t["smoothness"] = t["smoothness"] + 5
+    mutants.append(t)
+    t = copy.deepcopy(above)  # hostile data: an unbounded string
+    t["centre"] = "1" * 5000
+    mutants.append(t)
+    for i, t in enumerate(mutants):
+        assert rejects(t), i
