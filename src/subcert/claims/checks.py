@@ -1311,3 +1311,4 @@ def check_prescribed_values(claim: Claim, ctx: Context) -> Verdict:
     uniq = set(ratios.values())
     how = f"; prescribed = ({uniq.pop()}) * phi at every lattice point" if len(uniq) == 1 else ""
     return Verdict("refuted", f"at x = {Fraction(j, lv.T)} the prescribed value is {pv}, phi is {phi}{how}", ev)
+from . import smoothness as _smoothness  # noqa: E402,F401  (registers the claim kind `smoothness`)

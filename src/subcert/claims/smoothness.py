@@ -1,0 +1,109 @@
+"""The claim kind `smoothness`: "the scheme is C^n on the printed set", decided on whole intervals by the true
+smoothness region (analysis.smoothness), not by one norm criterion.
+
+Fields: ``smoothness`` n, ``condition`` (list) or ``any_of`` (list of lists) of constant bounds on the one
+free parameter (after ``at``); optional ``at`` (table), ``window`` (table NAME = "lo:hi": where the true region
+is searched, default the printed hull), ``tol`` and ``max_seconds``.
+
+Verdicts (each printed interval taken closed, [lo, hi]):
+* confirmed: every printed interval lies in one proved interval (C^n at every point, scheme convergence);
+* corrected: a refuted interval meets a printed one (an exact point there is in the evidence) and every
+  crossing of the window is located (undecided length ≤ tol, not partial): the correction is the true
+  region on the window, its ends as intervals;
+* refuted: as corrected, but the search was partial, so only the witness is certain;
+* undetermined: otherwise (a printed end lies in an undecided interval, or the budget ran out).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import Any
+
+from ..analysis.regularity import simplest_between
+from ..analysis.smoothness import smoothness_region, statement
+from ..errors import InputError
+from ..exact import expr as _expr
+from .checks import Context, _branches, _point, kind, printed_interval
+from .model import Claim, Verdict
+
+
+def _F(q) -> Fraction:
+    return Fraction(int(q.p), int(q.q))
+
+
+def _iv(a, b) -> list[str]:
+    return [str(a), str(b)]
+
+
+@kind("smoothness", required={"smoothness"}, optional={"condition", "any_of", "at", "window", "tol", "max_seconds"})
+def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
+    """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module."""
+    s = ctx.scheme(claim)
+    at = _point(s.ring, claim.fields["at"], claim.id) if "at" in claim.fields else {}
+    member = s.at(at) if at else s
+    if len(member.params) != 1:
+        raise InputError("a smoothness claim needs exactly one free parameter (fix the others with 'at')",
+                         key=claim.id)
+    (p,) = member.params
+    n = int(claim.fields["smoothness"])
+    printed = []
+    for conds in _branches(claim, member.params):
+        lo, hi = printed_interval(conds, p, claim.id)
+        if lo is None or hi is None or not lo < hi:
+            return Verdict("undetermined", "a printed interval is unbounded or empty", {})
+        printed.append((lo, hi))
+    win = claim.fields.get("window", {})
+    if win:
+        from ..region import parse_window
+
+        if set(win) != {p}:
+            raise InputError(f"the window must be a table {{ {p} = \"lo:hi\" }}", key=f"{claim.id}.window")
+        wlo, whi = parse_window(str(win[p]))
+        if wlo is None or whi is None:
+            raise InputError("the window needs both ends", key=f"{claim.id}.window")
+    else:
+        wlo = min(_F(lo.lo) for lo, _ in printed)
+        whi = max(_F(hi.hi) for _, hi in printed)
+    tol = _expr.constant(str(claim.fields["tol"])) if "tol" in claim.fields else None
+    secs = float(claim.fields.get("max_seconds", 120))
+    r = smoothness_region(member, n, (Fraction(wlo), Fraction(whi)), at=None, tol=tol, max_seconds=secs)
+    ev: dict[str, Any] = {
+        "param": p, "window": _iv(r.window[0], r.window[1]), "tol": str(r.tol),
+        "printed": [_iv(a, b) for a, b in printed],
+        "proved": [_iv(a, b) for a, b in r.proved], "refuted": [_iv(a, b) for a, b in r.refuted],
+        "undecided": [_iv(a, b) for a, b in r.undecided], "partial": r.partial, "seconds": round(r.seconds, 3),
+        "statement": statement(n),
+    }
+    if at:
+        ev["at"] = {k: str(v) for k, v in at.items()}
+
+    def inside(lo, hi) -> bool:  # [lo, hi] ⊂ one proved interval, exactly
+        return any(lo.cmp_rational(a) >= 0 and hi.cmp_rational(b) <= 0 for a, b in r.proved)
+
+    if all(inside(lo, hi) for lo, hi in printed):
+        return Verdict("confirmed", f"C^{n} is proved on every printed interval (true region, "
+                       f"{len(r.pieces)} certified pieces)", ev)
+    for lo, hi in printed:
+        for a, b in r.refuted:
+            # a rational strictly inside both [a, b] and (lo, hi): an exact point where C^n is refuted
+            x0 = max(a, _F(lo.hi) if lo.cmp_rational(a) > 0 else a)
+            x1 = min(b, _F(hi.lo) if hi.cmp_rational(b) < 0 else b)
+            if x0 < x1:
+                pt = simplest_between(x0 + (x1 - x0) / 4, x1 - (x1 - x0) / 4)
+                ev["counterexample"] = {p: str(pt)}
+                ev["refuted_interval"] = _iv(x0, x1)
+                und = sum((y - x for x, y in r.undecided), Fraction(0))
+                why = (f"C^{n} is refuted on [{x0}, {x1}] inside the printed interval "
+                       f"(e.g. at {p} = {pt}: rho > {r.threshold})")
+                if not r.partial and und <= r.tol * max(1, len(r.undecided)):
+                    corr = ("C^" + str(n) + " exactly on " + (", ".join(f"[{x}, {y}]" for x, y in r.proved) or "no interval")
+                            + f" of the window [{r.window[0]}, {r.window[1]}], not C^{n} on "
+                            + ", ".join(f"[{x}, {y}]" for x, y in r.refuted)
+                            + ("; the ends lie in " + ", ".join(f"[{x}, {y}]" for x, y in r.undecided)
+                               if r.undecided else ""))
+                    return Verdict("corrected", why, ev, correction=corr)
+                return Verdict("refuted", why + "; the true region is not fully located (partial)", ev)
+    found = "; ".join(f"{label} on " + ", ".join(f"[{float(x):.8g}, {float(y):.8g}]" for x, y in ivs)
+                      for label, ivs in (("C^%d proved" % n, r.proved), ("refuted", r.refuted)) if ivs)
+    return Verdict("undetermined", "a printed end lies in an undecided interval or outside the proved region"
+                   + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev)
