@@ -76,6 +76,11 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     }
     if at:
         ev["at"] = {k: str(v) for k, v in at.items()}
+    # for people (floats, display only): how much of the true region on the window the print covers
+    true_len = sum(float(y - x) for x, y in r.proved)
+    covered = sum(max(0.0, min(float(y), float(hi)) - max(float(x), float(lo))) for x, y in r.proved for lo, hi in printed)
+    ev["display"] = {"proved_length": true_len, "printed_length": sum(float(hi) - float(lo) for lo, hi in printed),
+                     "proved_outside_print": true_len - covered}
 
     def inside(lo, hi) -> bool:  # [lo, hi] ⊂ one proved interval, exactly
         return any(lo.cmp_rational(a) >= 0 and hi.cmp_rational(b) <= 0 for a, b in r.proved)
