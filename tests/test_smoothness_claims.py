@@ -82,3 +82,38 @@ def test_corrected_carries_an_exact_witness_and_the_true_region(report):
     # the true region's end: the undecided gap contains w* ~ 0.1927292 (Hechler-Moessner-Reif)
     (lo, hi), = [tuple(F(x) for x in iv) for iv in v.evidence["undecided"]]
     assert lo < F(1927292, 10**7) < hi and "C^1 exactly on" in v.correction
+
+
+SEED = os.path.join(os.path.dirname(LITERATURE), "he2025", "scheme-normalised.toml")
+
+PENCIL = '''
+[paper]
+id = "p"
+title = "the seed's pencil family in its invariant t"
+source = "test"
+
+[[scheme]]
+id = "family4"
+file = "scheme-normalised.toml"
+
+[[claim]]
+id = "thm-3.1-C2-print"
+location = "test (Theorem 3.1, C^2, the printed t-interval; window = the printed hull)"
+statement = "C^2 for t in the printed interval"
+kind = "smoothness"
+scheme = "family4"
+invariant = true
+condition = ["(-874510 + sqrt(74207136145))/1510272 <= t", "t <= (252571 - sqrt(68035735681))/20736"]
+smoothness = 2
+'''
+
+
+def test_pencil_family_in_its_invariant(tmp_path):
+    shutil.copy(SEED, tmp_path / "scheme-normalised.toml")
+    (tmp_path / "claims.toml").write_text(PENCIL)
+    (res,) = run_audit(str(tmp_path / "claims.toml")).results
+    assert res.verdict.verdict == "confirmed" and res.verdict.evidence["param"] == "t"
+    # independent point check inside: t = -0.39864 is mu3 = 75/64 + 2 t at omega = 0
+    mu3 = F(75, 64) + 2 * F(-39864, 100000)
+    h = holder_exponent(load_scheme(SEED).at({"omega": F(0), "mu3": mu3}), max_seconds=10)
+    assert h.lower > 2

@@ -3,7 +3,8 @@ smoothness region (analysis.smoothness), not by one norm criterion.
 
 Fields: ``smoothness`` n, ``condition`` (list) or ``any_of`` (list of lists) of constant bounds on the one
 free parameter (after ``at``); optional ``at`` (table), ``window`` (table NAME = "lo:hi": where the true region
-is searched, default the printed hull), ``tol`` and ``max_seconds``.
+is searched, default the printed hull), ``tol``, ``max_seconds``, and ``invariant = true`` for a pencil
+family (two parameters, one effective): the conditions are then bounds on its invariant t.
 
 Verdicts (each printed interval taken closed, [lo, hi]):
 * confirmed: every printed interval lies in one proved interval (C^n at every point, scheme convergence);
@@ -35,12 +36,20 @@ def _iv(a, b) -> list[str]:
     return [str(a), str(b)]
 
 
-@kind("smoothness", required={"smoothness"}, optional={"condition", "any_of", "at", "window", "tol", "max_seconds"})
+@kind("smoothness", required={"smoothness"},
+      optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"})
 def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module."""
     s = ctx.scheme(claim)
     at = _point(s.ring, claim.fields["at"], claim.id) if "at" in claim.fields else {}
     member = s.at(at) if at else s
+    if claim.fields.get("invariant") is True:
+        # a pencil family: the scheme depends on the two parameters only through the invariant t (exact
+        # reparametrisation, analysis.effective); the conditions are then bounds on t
+        eff = ctx.effective(claim.scheme)
+        if at or eff.reduced is None:
+            raise InputError("'invariant = true' needs a two-parameter pencil family and no 'at'", key=claim.id)
+        member = eff.reduced
     if len(member.params) != 1:
         raise InputError("a smoothness claim needs exactly one free parameter (fix the others with 'at')",
                          key=claim.id)
