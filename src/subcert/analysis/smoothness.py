@@ -770,9 +770,9 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
     pieces = _clip(pieces, undecided)
     proved = _merge([(p.lower, p.upper) for p in pieces if p.verdict == "proved"])
     refuted = _merge([(p.lower, p.upper) for p in pieces if p.verdict == "refuted"])
-    und = sum((y - x for x, y in undecided), Fraction(0))
-    if und > tol and not partial:
-        partial, reason = True, f"undecided length {float(und):.3g} exceeds the tolerance {float(tol):.3g}"
+    widest = max((y - x for x, y in undecided), default=Fraction(0))
+    if widest > tol and not partial:  # the tolerance bounds each crossing's gap
+        partial, reason = True, f"an undecided interval of length {float(widest):.3g} exceeds the tolerance {float(tol):.3g}"
     pieces.sort(key=lambda p: p.lower)
     return SmoothnessRegion(fam, smoothness, (lo, hi), tol, theta, proved, refuted, undecided, pieces,
                             partial, reason, time.monotonic() - t0)

@@ -106,10 +106,9 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
                 pt = simplest_between(x0 + (x1 - x0) / 4, x1 - (x1 - x0) / 4)
                 ev["counterexample"] = {p: str(pt)}
                 ev["refuted_interval"] = _iv(x0, x1)
-                und = sum((y - x for x, y in r.undecided), Fraction(0))
                 why = (f"C^{n} is refuted on [{x0}, {x1}] inside the printed interval "
                        f"(e.g. at {p} = {pt}: rho > {r.threshold})")
-                if not r.partial and und <= r.tol * max(1, len(r.undecided)):
+                if not r.partial:  # every undecided gap is within the tolerance
                     corr = ("C^" + str(n) + " exactly on " + (", ".join(f"[{x}, {y}]" for x, y in r.proved) or "no interval")
                             + f" of the window [{r.window[0]}, {r.window[1]}], not C^{n} on "
                             + ", ".join(f"[{x}, {y}]" for x, y in r.refuted)
