@@ -84,6 +84,11 @@ def _params_z(env: Env) -> tuple:
     return (*env.scheme.params, "z")
 
 
+def _params_t(env: Env) -> tuple:
+    """The scheme's parameters and, for a pencil family read in its invariant (`invariant = true`), t."""
+    return (*env.scheme.params, "t") if env.current.get("invariant") is True else tuple(env.scheme.params)
+
+
 def _design_names(env: Env) -> tuple:
     d = env.designs.get(env.current.get("design"), {})
     return tuple(str(x) for x in (*d.get("parameters", []), *d.get("unknowns", [])))
@@ -181,12 +186,26 @@ class Condition(Spec):
 
     text = "condition"
 
+    def __init__(self, names: Callable[[Env], tuple] | None = None):
+        self.names = names or _params
+
     def read(self, v, env, key):
         Text("condition").read(v, env, key)
         try:
-            parse_conditions(v, env.scheme.params)
+            parse_conditions(v, self.names(env))
         except InputError as e:
             raise InputError(_one_line(e.reason), file=env.file, key=key) from None
+        return v
+
+
+class Seconds(Spec):
+    """A time budget in seconds: a finite number in (0, 3600] (a float is fine here: it decides nothing)."""
+
+    text = "seconds, a number in (0, 3600]"
+
+    def read(self, v, env, key):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v <= 3600:
+            _fail(env, key, f"must be a number of seconds in (0, 3600] (got {_shown(v)})")
         return v
 
 
@@ -323,12 +342,17 @@ class Window(Spec):
 
     text = 'table NAME = "lo:hi" (lo < hi)'
 
+    def __init__(self, names: Callable[[Env], tuple] | None = None):
+        self.names = names or _params
+
     def read(self, v, env, key):
         if not isinstance(v, dict):
             _fail(env, key, f"must be a table NAME = \"lo:hi\" (got {_shown(v)})")
         for name, text in v.items():
             k = f"{key}.{safe_key(name)}"
-            Param().read(name, env, k)
+            if not isinstance(name, str) or name not in self.names(env):
+                _fail(env, k, f"must name a parameter ({', '.join(self.names(env)) or 'the scheme has none'}; "
+                              f"got {_shown(name)})")
             if not isinstance(text, str) or text.count(":") != 1:
                 _fail(env, k, f"must be a string \"lo:hi\" (got {_shown(text)})")
             lo, hi = (Number().exact(t.strip(), env, k) if t.strip() else None for t in text.split(":"))
@@ -558,6 +582,16 @@ KINDS: dict[str, Kind] = {
                               required={"factor": Expression("expression in tau and l", lambda env: ("tau", "l")),
                                         "witnesses": ListOf(SchemeRef(), unique=True)}),
     "effective_parameters": Kind("the number of independent parameters", required={"count": Integer(0, 1000)}),
+    "smoothness": Kind("C^n on the printed set, against the true C^n region (proved and refuted on whole intervals "
+                       "of the one free parameter, or of the invariant t of a pencil family)",
+                       required={"smoothness": N_SPEC},
+                       optional={"condition": ListOf(Condition(_params_t), text="list of conditions (non-empty)"),
+                                 "any_of": ListOf(ListOf(Condition(_params_t)),
+                                                  text="list of lists of conditions (non-empty)"),
+                                 "at": Point(), "window": Window(_params_t), "tol": Number(),
+                                 "max_seconds": Seconds(), "invariant": Boolean()},
+                       one_of=(("condition", "any_of"),),
+                       rules=(_smoothness_fits("smoothness", at="at"),)),
     "region": Kind("a printed smoothness region, by ‖(1/m S_(n+1))^L‖∞ < 1",
                    required={"smoothness": N_SPEC, "L": L_SPEC},
                    optional={"condition": CONDITIONS,
