@@ -50,8 +50,9 @@ def test_check_names_the_first_failing_step(capsys, tmp_path):
     code, out, _ = run(capsys, "check", str(dest))
     assert code == 1 and f"step {i} (norm)" in out
     dest.write_text("{not json")
-    code, out, _ = run(capsys, "check", str(dest))
-    assert code == 2 and "not a certificate" in out and "Traceback" not in out
+    code, out, err = run(capsys, "check", str(dest))
+    assert code == 2 and out == "" and "Traceback" not in err
+    assert err.startswith(f"subcert: error: {dest}: key '(file)': not a certificate") and err.count("\n") == 1
 
 
 def test_report_tables_and_figures(capsys, tmp_path):

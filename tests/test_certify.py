@@ -238,7 +238,8 @@ def test_command_line_reports_the_first_failing_step(tmp_path):
     W.write_certificate(str(p), c)
     r = subprocess.run([sys.executable, "-m", "subcert.certify.check", str(p)], capture_output=True, text=True,
                        env=env, cwd=ROOT)
-    assert r.returncode == 2 and "steps[0].quotient" in r.stdout and "Traceback" not in r.stderr
+    assert r.returncode == 2 and r.stdout == "" and "Traceback" not in r.stderr
+    assert r.stderr == f"subcert: error: {p}: key 'steps[0].quotient': missing\n"
 
 
 def test_inputs_are_hashed_and_rechecked(tmp_path):
@@ -255,8 +256,9 @@ def test_inputs_are_hashed_and_rechecked(tmp_path):
 def test_checker_imports_only_the_standard_library():
     src = open(CHECK_PATH).read()
     mods = set(re.findall(r"^\s*(?:from|import)\s+([A-Za-z_][\w.]*)", src, re.M))
-    assert mods <= {"__future__", "hashlib", "json", "os", "re", "sys", "fractions", "itertools", "math"}, mods
-    assert len(src.splitlines()) < 1650  # design_solution (about 80 lines) took it past 1600
+    assert mods <= {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "itertools",
+                    "math", "tomllib"}, mods
+    assert len(src.splitlines()) <= 2000  # the bound on everything the checker imports
 
 
 def test_schema_rejects_what_the_checker_rejects():

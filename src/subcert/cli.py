@@ -317,8 +317,8 @@ def cmd_check(args) -> int:
     """The independent checker (standard library only); its exit codes are the command's."""
     from .certify import check
 
-    argv = (["--inputs", args.inputs] if args.inputs else []) + list(args.certificates)
-    return check.main(argv)
+    argv = (["--root", args.root] if args.root else []) + (["--json"] if args.json else [])
+    return check.main(argv + list(args.certificates))
 
 
 def cmd_verify(args) -> int:
@@ -396,7 +396,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
     ck.add_argument("certificates", nargs="+", metavar="CERT.json")
-    ck.add_argument("--inputs", metavar="ROOT", help="also re-hash the recorded input files under ROOT")
+    ck.add_argument("--root", "--inputs", dest="root", metavar="DIR",
+                    help="the folder the certificates' input paths are relative to (claims and scheme files)")
+    ck.add_argument("--json", action="store_true", help="print one JSON object per certificate")
     ck.set_defaults(func=cmd_check)
 
     v = sub.add_parser("verify", help="re-prove every paper under a proofs directory")

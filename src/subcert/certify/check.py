@@ -16,6 +16,7 @@ import hashlib
 import json
 import os
 import re
+import stat
 import sys
 from fractions import Fraction
 from itertools import product
@@ -28,14 +29,36 @@ EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
              "no_solution", "effective_parameters", "class_sum", "design_solution")
-LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
+LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
+
+# ---- resource limits (docs/certificates.md, "Limits"). Each is checked before the arithmetic it bounds, so
+# the work is bounded by the certificate's size; exceeding one makes the file malformed (exit 2) and the
+# message names the limit. They are far above what subcert's own certificates need (see the docs).
+MAX_BYTES = 1_000_000      # a certificate file
+MAX_DEPTH = 40             # nesting of JSON arrays and objects
+MAX_DIGITS = 1000          # decimal digits of a JSON integer, of a numerator, of a denominator
+MAX_LIST = 20_000          # entries of one JSON array
+MAX_DEGREE = 2000          # degree of a mask, of sigma_m^n, of an iterated symbol, of a polynomial
+MAX_ROOT_DEGREE = 60       # degree of a polynomial whose real roots are counted (Sturm sequences)
+MAX_TERMS = 1000           # terms of one multivariate polynomial; exponents are <= MAX_ROOT_DEGREE
+MAX_DIM = 64               # dimension of the transition matrices
+MAX_PRODUCT = 64           # length of a matrix product
+MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enumerated
+MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
+MAX_WORK = 2_000_000       # estimated exact operations of one step (matrix products, divisions over Q[p])
+
+
+def limit(value: int, cap: int, name: str, key: str, what: str) -> None:
+    """Malformed unless value <= cap (the limit ``name`` of docs/certificates.md)."""
+    if value > cap:
+        raise Malformed(key, f"{what} {value} exceeds the limit {name} = {cap}")
 
 
 class Malformed(Exception):
     """The file is not a certificate: ``key`` names where (e.g. ``steps[2].mask[3]``)."""
 
     def __init__(self, key: str, why: str):
-        super().__init__(f"key {key}: {why}")
+        super().__init__(f"key '{key}': {why}")
 
 
 class Fails(Exception):
@@ -54,8 +77,12 @@ _NUM = re.compile(r"-?[0-9]+(/[0-9]+)?\Z")
 
 
 def num(x, key: str) -> Fraction:
-    if not isinstance(x, str) or len(x) > 100_000 or not _NUM.match(x) or "/" in x and not x.split("/")[1].strip("0"):
+    if isinstance(x, str) and len(x) > 2 * MAX_DIGITS + 2:
+        raise Malformed(key, f"a number of {len(x)} characters exceeds the limit MAX_DIGITS = {MAX_DIGITS}")
+    if not isinstance(x, str) or not _NUM.match(x) or "/" in x and not x.split("/")[1].strip("0"):
         raise Malformed(key, f"expected an exact rational string 'p' or 'p/q', got {x!r}")
+    for part in x.lstrip("-").split("/"):
+        limit(len(part), MAX_DIGITS, "MAX_DIGITS", key, "digits")
     return Fraction(x)
 
 
@@ -89,19 +116,23 @@ def keys(d, key: str, required: tuple, optional: tuple = ()) -> None:
 
 def upoly(x, key: str) -> list[Fraction]:
     """A univariate polynomial: coefficient strings, lowest degree first (trailing zeros are dropped)."""
-    return trim([num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key))])
+    x = lst(x, key)
+    limit(len(x) - 1, MAX_DEGREE, "MAX_DEGREE", key, "degree")
+    return trim([num(c, f"{key}[{i}]") for i, c in enumerate(x)])
 
 
 def mpoly(x, key: str, nvars: int) -> dict:
     """A multivariate polynomial: [[coeff, [e_1..e_nvars]], ...] -> {exponents: coefficient}."""
     out: dict = {}
-    for i, t in enumerate(lst(x, key)):
+    limit(len(lst(x, key)), MAX_TERMS, "MAX_TERMS", key, "number of terms")
+    for i, t in enumerate(x):
         if not isinstance(t, list) or len(t) != 2:
             raise Malformed(f"{key}[{i}]", "expected [coefficient, [exponents]]")
         e = lst(t[1], f"{key}[{i}][1]")
         if len(e) != nvars:
             raise Malformed(f"{key}[{i}][1]", f"expected {nvars} exponents")
-        e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, 10_000) for j, v in enumerate(e))
+        e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, LIMIT) for j, v in enumerate(e))
+        limit(max(e, default=0), MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", f"{key}[{i}][1]", "exponent")
         out[e] = out.get(e, 0) + num(t[0], f"{key}[{i}][0]")
     return {e: c for e, c in out.items() if c}
 
@@ -152,9 +183,10 @@ def mul(p, q):
     if not p or not q:
         return []
     out = [0] * (len(p) + len(q) - 1)
+    qs = [(j, b) for j, b in enumerate(q) if b]
     for i, a in enumerate(p):
         if a:
-            for j, b in enumerate(q):
+            for j, b in qs:
                 out[i + j] += a * b
     return trim(out)
 
@@ -246,6 +278,7 @@ _sturm_cache: dict = {}
 
 
 def sturm(p):
+    limit(len(p) - 1, MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", "(a polynomial whose roots are counted)", "degree")
     key = tuple(p)
     if key not in _sturm_cache:
         g = squarefree(p)
@@ -281,6 +314,8 @@ def positive_on(p, a: tuple, b: tuple, sample: Fraction) -> bool:
 def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
     """The quotient of Σ_i A[i] z^i by σ_m^n over a coefficient ring (sub(a, b) = a − b; a falsy coefficient
     is zero), by long division (σ_m is monic in z); Fails unless the division is exact."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    limit(n * len(A) * m, MAX_WORK // 10, "MAX_WORK", "n", "division work n * length * m")
     A = list(A)
     for _ in range(n):
         while A and not A[-1]:
@@ -298,12 +333,51 @@ def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
     return A
 
 
+def iterated_degree(d: int, m: int, L: int, key: str) -> None:
+    """The degree d (m^L - 1)/(m - 1) of Π_{l<L} a(z^(m^l)) for deg a = d is within MAX_DEGREE·(m^L)."""
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    limit(d * (m**L - 1) // (m - 1), MAX_DEGREE, "MAX_DEGREE", f"{key}.L", "degree of the iterated symbol")
+
+
+def mul_sigma(p, m: int) -> list:
+    """p · σ_m by running sums (linear time: no power of σ_m is ever formed)."""
+    out, run = [], Fraction(0)
+    for k in range(len(p) + m - 1 if p else 0):
+        run += (p[k] if k < len(p) else 0) - (p[k - m] if 0 <= k - m < len(p) else 0)
+        out.append(run)
+    return trim(out)
+
+
+def div_sigma(a, m: int):
+    """a / σ_m if σ_m divides a exactly, else None (linear time; the quotient is confirmed by mul_sigma)."""
+    n = len(a) - m + 1
+    if n <= 0:
+        return [] if not a else None
+    q, window = [Fraction(0)] * n, Fraction(0)  # window = q[i+1] + ... + q[i+m-1]
+    for i in range(n - 1, -1, -1):
+        q[i] = a[i + m - 1] - window
+        window += q[i] - (q[i + m - 1] if i + m - 1 < n else 0)
+    return q if mul_sigma(q, m) == a else None
+
+
+def sigma_power_times(q, m: int, n: int, cap: int) -> list | None:
+    """σ_m^n · q, or None as soon as its length exceeds cap (then it cannot equal a polynomial that short)."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    for _ in range(n):
+        q = mul_sigma(q, m)
+        if len(q) > cap:
+            return None
+    return q
+
+
 def divide_sigma(a, m: int, n: int, what: str = "mask"):
     """a / σ_m^n, which must be exact."""
-    q, r = divmod_poly(a, power(sigma(m), n))
-    if r:
-        raise Fails(f"sigma_{m}^{n} does not divide the {what}")
-    return q
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    for _ in range(n):
+        a = div_sigma(a, m)
+        if a is None:
+            raise Fails(f"sigma_{m}^{n} does not divide the {what}")
+    return a
 
 
 def difference_mask(a, m: int, k: int):
@@ -347,7 +421,7 @@ def check_divides(s, key):
     keys(s, key, ("kind", "m", "n", "quotient"), MASK + ("shift", "note"))
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     a, q = mask_of(s, key), upoly(s["quotient"], f"{key}.quotient")
-    if mul(power(sigma(m), n), q) != a:
+    if sigma_power_times(q, m, n, len(a)) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient")
 
 
@@ -360,7 +434,8 @@ def check_not_divides(s, key):
         raise Fails("the remainder is zero")
     if len(r) > n * (m - 1):
         raise Fails(f"the remainder has degree >= {n * (m - 1)} = deg sigma_{m}^{n}")
-    if add(mul(power(sigma(m), n), q), r) != a:
+    prod_ = sigma_power_times(q, m, n, len(a) + len(r))
+    if prod_ is None or add(prod_, r) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient + remainder")
 
 
@@ -386,7 +461,7 @@ def check_value(s, key):
         if len(want) != m or act is not None and len(act) != m:
             raise Malformed(f"{key}.value", f"expected {m} sums")
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else 0
+        k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else 0
         got = derivative(1) / m if qty == "tau" else derivative(k)
         want, act = (num(s[f], f"{key}.{f}") if f in s else None for f in ("value", "actual"))
     else:
@@ -410,8 +485,7 @@ def check_norm(s, key):
     keys(s, key, ("kind", "m", "n", "L", "value", "relation", "bound"), MASK + ("shift", "note"))
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     L = integer(s["L"], f"{key}.L", 1, 30)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     a, value, bound = mask_of(s, key), num(s["value"], f"{key}.value"), num(s["bound"], f"{key}.bound")
     rel = relation(s["relation"], f"{key}.relation")
     got = norm_value(a, m, n, L)
@@ -487,13 +561,13 @@ def criterion_terms(s, key):
     """(D, {residue: [N_e, ...]}) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m."""
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     L = integer(s["L"], f"{key}.L", 1, 30)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     A = [upoly(c, f"{key}.mask[{i}]") for i, c in enumerate(lst(s["mask"], f"{key}.mask", 1))]
     den = upoly(s["den"], f"{key}.den")
     if not den:
         raise Malformed(f"{key}.den", "the zero polynomial")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
+    iterated_degree(len(A) - 1, m, L, key)
     A = [scale(c, Fraction(m) ** n) for c in A]
     C = [[Fraction(1)]]
     for l in range(L):
@@ -531,6 +605,14 @@ def check_criterion_on_interval(s, key):
         raise Malformed(f"{key}.cells", f"expected {len(bps) + 1} cells for {len(bps)} breakpoints")
     ends = [lo] + [(x, Fraction(0), Fraction(0)) for x in bps] + [hi]
     M = len(classes)
+    tests = 0  # counted before any sign test: fixed terms once, free terms 2^free times
+    for i, cell in enumerate(cells):
+        for r, sig in enumerate(cell.get("signs", []) if isinstance(cell, dict) else []):
+            if isinstance(sig, str):
+                free = sig.count("?")
+                limit(free, 16, "MAX_SIGN_CHOICES", f"{key}.cells[{i}].signs[{r}]", "free terms (at most 16)")
+                tests += len(sig) - free + 2**free
+    limit(tests, MAX_SIGN_CHOICES, "MAX_SIGN_CHOICES", f"{key}.cells", "number of sign tests")
     for i, cell in enumerate(cells):
         k = f"{key}.cells[{i}]"
         keys(cell, k, ("sample", "signs"))
@@ -557,8 +639,6 @@ def check_criterion_on_interval(s, key):
                 if not positive_on(scale(t, sj), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
                 base = add(base, scale(t, -sj))
-            if len(free) > 16:
-                raise Malformed(f"{k}.signs[{r}]", "more than 16 free terms")
             for ts in product((1, -1), repeat=len(free)):
                 h = base
                 for t, tj in zip(free, ts):
@@ -816,7 +896,7 @@ def family_quantity(s, key, vs, nums, den) -> tuple:
             if (i + shift) % m == r:
                 top = mp_add(top, p)
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else int(qty == "tau")
+        k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
         for i, p in enumerate(nums):
             f = 1
             for t in range(k):
@@ -873,6 +953,8 @@ def gcd_poly(f, g):
 
 def divmod_sigma(A: list, m: int, n: int) -> list:
     """The remainder of Σ_i A[i] z^i (A[i] univariate polynomials) modulo the monic σ_m^n, over Q[p]."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    limit(len(A) * n * (m - 1), MAX_DEGREE**2, "MAX_DEGREE", "family", "length times degree of sigma_m^n")
     S = [int(c) for c in power(sigma(m), n)]
     A, d = [list(c) for c in A], len(S) - 1
     for i in range(len(A) - 1, d - 1, -1):
@@ -958,6 +1040,7 @@ def check_effective_parameters(s, key):
 def class_sums(a, m: int, n: int, L: int) -> list:
     """[Σ_j |c_{r+m^L j}| for r = 0..m^L − 1], c = Π_l a^(n)(z^(m^l)) / m^L (the norm is their max)."""
     an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
+    iterated_degree(len(an) - 1, m, L, "L")
     c = [Fraction(1)]
     for l in range(L):
         c = mul(c, upsample(an, m**l))
@@ -972,8 +1055,7 @@ def check_class_sum(s, key):
     vs, nums, den = family(s["family"], f"{key}.family")
     nv = len(vs)
     m, n, L = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200), integer(s["L"], f"{key}.L", 1, 3)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     terms = []
     for i, t in enumerate(lst(s["terms"], f"{key}.terms", 1)):
         k = f"{key}.terms[{i}]"
@@ -1028,7 +1110,7 @@ def check_class_sum(s, key):
 def transition_matrices(s, key):
     """(m, k, d, the rebuilt T_0..T_{m-1}) with (T_e)_{ij} = d_{m i - j + e + offset}, i, j < size."""
     m, k = integer(s["m"], f"{key}.m", 2, 64), integer(s["k"], f"{key}.k", 1, 200)
-    N = integer(s["size"], f"{key}.size", 1, 200)
+    N = integer(s["size"], f"{key}.size", 1, MAX_DIM)
     off = integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT)
     d = difference_mask(mask_of(s, key), m, k)
     at = lambda t: d[t] if 0 <= t < len(d) else Fraction(0)  # noqa: E731
@@ -1082,8 +1164,8 @@ def check_spectral_lower(s, key):
          ("alpha_upper", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
-    if len(prod_) > 64:
-        raise Malformed(f"{key}.product", "longer than 64")
+    limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
+    limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
     P = T[prod_[0]]
     for e in prod_[1:]:
         P = matmul(P, T[e])
@@ -1116,6 +1198,7 @@ def check_polytope_upper(s, key):
         raise Fails("rho must be > 0")
     V = [vector(v, f"{key}.vertices[{i}]", N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
     K = len(V)
+    limit(m * K * N * (N + K), MAX_WORK, "MAX_WORK", f"{key}.vertices", "polytope work m K N (N + K)")
     basis = [integer(b, f"{key}.basis[{i}]", 0, K - 1) for i, b in enumerate(lst(s["basis"], f"{key}.basis"))]
     beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
     if len(basis) != N or len(beta) != N:
@@ -1149,8 +1232,8 @@ def check_norms_upper(s, key):
          ("alpha_lower", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     ell = integer(s["length"], f"{key}.length", 1, 64)
-    if m**ell > LIMIT:
-        raise Malformed(f"{key}.length", f"m^length exceeds {LIMIT}")
+    limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
+    limit(m**ell * N**3, MAX_WORK, "MAX_WORK", f"{key}.length", "matrix work m^length N^3")
     rho, value = num(s["rho"], f"{key}.rho"), num(s["value"], f"{key}.value")
     best = Fraction(0)
     level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
@@ -1507,6 +1590,27 @@ def check_header(obj) -> None:
     lst(obj["steps"], "steps", 1)
 
 
+def read_input(root: str, rel, key: str) -> bytes:
+    """The bytes of the input file ``rel`` under ``root``. Malformed unless rel is a relative path whose real
+    path (symbolic links resolved) lies inside the real path of root and names a regular file of at most
+    MAX_BYTES bytes: nothing outside the root, no device, FIFO or directory is ever opened."""
+    if not isinstance(rel, str) or not rel or "\0" in rel or os.path.isabs(rel):
+        raise Malformed(key, "expected a relative path inside the root")
+    base = os.path.realpath(root)
+    real = os.path.realpath(os.path.join(base, rel))
+    if os.path.commonpath([base, real]) != base or real == base:
+        raise Malformed(key, f"{rel!r} lies outside the root {root!r}")
+    try:
+        st = os.stat(real)
+    except OSError as exc:
+        raise Malformed(key, f"{rel!r}: missing input ({exc.strerror})") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise Malformed(key, f"{rel!r} is not a regular file")
+    limit(st.st_size, MAX_BYTES, "MAX_BYTES", key, "size in bytes")
+    with open(real, "rb") as fh:
+        return fh.read(MAX_BYTES + 1)
+
+
 def verdict_problem(verdict: str, marks: list) -> str | None:
     """Why the steps' (expect, role) marks do not support the verdict, or None. confirmed/holds and
     undetermined: no step expects "fails"; refuted/fails: at least one does (and, once checked, every step
@@ -1529,12 +1633,7 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
     failures = []
     if inputs_root is not None:
         for i, inp in enumerate(obj["inputs"]):
-            p = os.path.join(inputs_root, inp["path"])
-            try:
-                with open(p, "rb") as fh:
-                    h = hashlib.sha256(fh.read()).hexdigest()
-            except OSError as exc:
-                h = f"unreadable ({exc.strerror})"
+            h = hashlib.sha256(read_input(inputs_root, inp["path"], f"inputs[{i}].path")).hexdigest()
             if h != inp["sha256"]:
                 failures.append(f"input {i} ({inp['path']}): SHA-256 {h} differs from the recorded one")
     marks = []
@@ -1576,59 +1675,107 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
     return failures
 
 
-def _no_float(x: str):
-    raise ValueError(f"a floating-point number {x} (numbers are exact strings; floats only under 'display')")
+def _no_constant(x: str):
+    raise Malformed("(number)", f"{x} is not a number (numbers are exact strings)")
 
 
-def load(path: str):
-    """Parse a certificate file; floats are refused outside keys named 'display'."""
-    with open(path, "rb") as fh:
-        text = fh.read().decode("utf-8")
-    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_constant=_no_float)
-    _reject_floats(obj, "(top)")
+def _json_int(x: str) -> int:
+    """A JSON integer, its digits counted before conversion (no int() of an unbounded string)."""
+    limit(len(x.lstrip("-")), MAX_DIGITS, "MAX_DIGITS", "(number)", "digits of an integer")
+    return int(x)
+
+
+def _unique_keys(pairs: list) -> dict:
+    out: dict = {}
+    for k, v in pairs:
+        if k in out:
+            raise Malformed(k, "duplicate key (every key must appear once per object)")
+        out[k] = v
+    return out
+
+
+def parse(text: str):
+    """The certificate in ``text``: duplicate keys, integers above MAX_DIGITS digits, NaN/Infinity refused
+    while parsing; floats, over-long arrays and nesting beyond MAX_DEPTH refused after (except under a key
+    named 'display', which is ignored)."""
+    limit(len(text.encode("utf-8")), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
+    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
+                     parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    _scan(obj, "(top)", 0)
     return obj
 
 
-def _reject_floats(x, key):
+def load(path: str):
+    """Parse a certificate file (see ``parse``); a regular file of at most MAX_BYTES bytes."""
+    if not os.path.isfile(path):  # a FIFO or device is refused before it is opened
+        raise Malformed("(file)", "not a regular file")
+    with open(path, "rb") as fh:
+        data = fh.read(MAX_BYTES + 1)
+    limit(len(data), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
+    return parse(data.decode("utf-8"))
+
+
+def _scan(x, key, depth):
+    limit(depth, MAX_DEPTH, "MAX_DEPTH", key, "nesting depth")
     if isinstance(x, tuple):
         raise Malformed(key, f"a floating-point number {x[1]} (floats only under 'display')")
     if isinstance(x, dict):
         for k, v in x.items():
             if k != "display":
-                _reject_floats(v, f"{key}.{k}" if key != "(top)" else k)
+                _scan(v, f"{key}.{k}" if key != "(top)" else k, depth + 1)
     elif isinstance(x, list):
+        limit(len(x), MAX_LIST, "MAX_LIST", key, "array length")
         for i, v in enumerate(x):
-            _reject_floats(v, f"{key}[{i}]")
+            _scan(v, f"{key}[{i}]", depth + 1)
+
+
+USAGE = "usage: python -m subcert.certify.check [--root DIR] [--json] CERT.cert.json ..."
 
 
 def main(argv=None) -> int:
+    """Check every certificate named; exit 0 all hold, 1 some step fails (the first failing certificate and
+    step are named), 2 a file is not a certificate or an input is missing (one line on stderr)."""
     argv = sys.argv[1:] if argv is None else list(argv)
-    if hasattr(sys, "set_int_max_str_digits"):
-        sys.set_int_max_str_digits(0)
-    root = None
-    if argv[:1] == ["--inputs"] and len(argv) >= 2:
-        root, argv = argv[1], argv[2:]
-    if not argv or argv[0] in ("-h", "--help"):
-        print("usage: python -m subcert.certify.check [--inputs ROOT] FILE.cert.json ...", file=sys.stderr)
+    root, as_json, files = None, False, []
+    while argv:
+        a = argv.pop(0)
+        if a in ("--root", "--inputs") and argv:
+            root = argv.pop(0)
+        elif a == "--json":
+            as_json = True
+        elif a in ("-h", "--help") or a.startswith("--"):
+            print(USAGE, file=sys.stderr)
+            return 2
+        else:
+            files.append(a)
+    if not files:
+        print(USAGE, file=sys.stderr)
         return 2
-    status = 0
-    for path in argv:
+    status, results = 0, []
+    for path in files:
         try:
             failures = check_certificate(load(path), root)
         except Malformed as exc:
-            print(f"{path}: not a certificate: {exc}")
+            print(f"subcert: error: {path}: {exc}", file=sys.stderr)
             return 2
         except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
-            print(f"{path}: not a certificate: unreadable or malformed JSON: {exc}".splitlines()[0])
+            why = f"{type(exc).__name__}: {exc}".splitlines()[0]
+            print(f"subcert: error: {path}: key '(file)': not a certificate: unreadable or not JSON ({why})",
+                  file=sys.stderr)
             return 2
         except Exception as exc:  # a checker bug must still not print a traceback
-            print(f"{path}: not checked: internal error {type(exc).__name__}: {exc}".splitlines()[0])
+            print(f"subcert: error: {path}: internal error {type(exc).__name__}: {exc}".splitlines()[0],
+                  file=sys.stderr)
             return 2
+        results.append({"certificate": path, "ok": not failures, "reason": failures[0] if failures else "holds"})
         if failures:
-            print(f"{path}: FAILS: {failures[0]}")
             status = 1
-        else:
+            if not as_json:
+                print(f"{path}: FAILS: {failures[0]}")
+        elif not as_json:
             print(f"{path}: ok")
+    if as_json:
+        print(json.dumps(results, indent=1))
     return status
 
 

@@ -1,0 +1,155 @@
+"""Attacks on the certificate checker, as named regression tests.
+
+Each test is a certificate (or a command line) an adversary wrote against an earlier checker that accepted
+false mathematics, ran without bound, or read files it had no business reading. Every test asserts the
+exact outcome: exit 2 naming the limit or key for input that is not an admissible certificate, a failing
+step (exit 1) for false mathematics; and, where it makes sense, that the genuine certificate next to the
+attack is still accepted (a checker that rejects everything fails these tests).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+from fractions import Fraction as F
+
+import pytest
+
+from subcert.certify import check as C
+from subcert.certify import writer as W
+
+DD4 = [F(-1, 16), 0, F(9, 16), 1, F(9, 16), 0, F(-1, 16)]
+DLG = [[0, -1], [], [F(1, 2), 1], [1], [F(1, 2), 1], [], [0, -1]]
+
+
+def cert(*steps, verdict="holds"):
+    return W.certificate(W.subject("fact", "test", "test statement", verdict), [], copy.deepcopy(list(steps)))
+
+
+def run_main(capsys, path, *opts):
+    code = C.main([*opts, str(path)])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def write(tmp_path, obj, name="x.cert.json") -> str:
+    p = tmp_path / name
+    p.write_text(obj if isinstance(obj, str) else json.dumps(obj))
+    return str(p)
+
+
+def assert_limit(capsys, path, name, key=None):
+    code, out, err = run_main(capsys, path)
+    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err, (code, out, err)
+    assert f"exceeds the limit {name} = " in err, err
+    if key is not None:
+        assert f"key '{key}'" in err, err
+
+
+# ---- resource bounds -----------------------------------------------------------------------------------------
+
+def test_attack_divides_sigma64_power200_is_refused_by_a_degree_limit(capsys, tmp_path):
+    # 347 bytes: the old checker formed sigma_64^200 (degree 12600) by 200 dense products.
+    step = {"kind": "divides", "m": 64, "n": 200, "mask": ["1"], "quotient": ["1"]}
+    assert_limit(capsys, write(tmp_path, cert(step)), "MAX_DEGREE")
+    ok = W.divides_step(DD4, 2, 4)
+    assert C.check_certificate(cert(ok)) == []
+
+
+def test_attack_no_solution_dense_degree_200_is_refused(capsys, tmp_path):
+    # 12 KB: a dense one-variable polynomial of degree 200 whose Sturm sequence the old checker computed.
+    dense = [[str(i + 1), [i]] for i in range(201)]
+    step = {"kind": "no_solution", "quantity": "mask_at_one", "m": 2,
+            "family": {"vars": ["w"], "numerators": [dense], "denominator": [["1", [0]]]},
+            "value": {"numerator": [["2", [0]]], "denominator": [["1", [0]]]}}
+    assert_limit(capsys, write(tmp_path, cert(step)), "MAX_ROOT_DEGREE")
+
+
+def test_attack_criterion_with_free_signs_is_refused_before_any_sign_test(capsys, tmp_path):
+    # 132 KB of cells whose every term is marked free: 2^free sign choices per residue and cell.
+    step = W.criterion_interval_step(DLG, 2, 2, 2, F(1, 100), F(1, 10), param="w")
+    assert C.check_certificate(cert(step)) == []
+    attack = copy.deepcopy(step)
+    cells, bps = [], []
+    for i in range(2000):
+        bps.append(str(F(1, 100) + F(i + 1, 40000)))
+    for i in range(2001):
+        cells.append({"sample": str(F(1, 100) + F(2 * i + 1, 80000)),
+                      "signs": ["?" * len(s) for s in step["cells"][0]["signs"]]})
+    attack["breakpoints"], attack["cells"] = bps, cells
+    assert_limit(capsys, write(tmp_path, cert(attack)), "MAX_SIGN_CHOICES")
+    one_cell = copy.deepcopy(step)
+    one_cell["cells"][0]["signs"][0] = "?" * 17
+    assert_limit(capsys, write(tmp_path, cert(one_cell)), "MAX_SIGN_CHOICES")
+
+
+def test_attack_million_digit_integer_is_refused_before_conversion(capsys, tmp_path):
+    big = '{"format": "subcert-certificate/1", "x": ' + "9" * 1_000_000 + "}"
+    assert_limit(capsys, write(tmp_path, big), "MAX_BYTES")
+    five_k = '{"format": "subcert-certificate/1", "x": ' + "9" * 5000 + "}"
+    assert_limit(capsys, write(tmp_path, five_k), "MAX_DIGITS")
+    step = W.divides_step(DD4, 2, 4)
+    step["quotient"][0] = "1/" + "3" * 5000
+    assert_limit(capsys, write(tmp_path, cert(step)), "MAX_DIGITS", "steps[0].quotient[0]")
+
+
+def test_attack_duplicate_keys_are_refused(capsys, tmp_path):
+    text = json.dumps(cert(W.divides_step(DD4, 2, 4)))
+    dup = text.replace('"verdict": "holds"', '"verdict": "fails", "verdict": "holds"', 1)
+    assert dup != text
+    code, out, err = run_main(capsys, write(tmp_path, dup))
+    assert code == 2 and "key 'verdict': duplicate key" in err and err.count("\n") == 1
+    assert run_main(capsys, write(tmp_path, text, "ok.cert.json"))[0] == 0
+
+
+def test_attack_deep_nesting_and_special_values_are_refused(capsys, tmp_path):
+    deep = '{"format": "subcert-certificate/1", "x": ' + "[" * 100 + "]" * 100 + "}"
+    assert_limit(capsys, write(tmp_path, deep), "MAX_DEPTH")
+    code, _, err = run_main(capsys, write(tmp_path, '{"x": NaN}'))
+    assert code == 2 and "NaN is not a number" in err
+
+
+# ---- inputs are confined to the root --------------------------------------------------------------------------
+
+def inputs_cert(path: str):
+    c = cert(W.divides_step(DD4, 2, 4))
+    c["inputs"] = [{"path": path, "sha256": "0" * 64}]
+    return c
+
+
+@pytest.mark.parametrize("path, why", [
+    ("/etc/hostname", "expected a relative path inside the root"),
+    ("../..", "lies outside the root"),
+    ("../../etc/hostname", "lies outside the root"),
+    ("/dev/zero", "expected a relative path inside the root"),
+    ("zero", "lies outside the root"),          # a symbolic link to /dev/zero inside the root
+    ("fifo", "is not a regular file"),          # a FIFO inside the root (opening it would block)
+    ("sub", "is not a regular file"),           # a folder
+    ("outside", "lies outside the root"),       # a symbolic link out of the root
+    ("missing.toml", "missing input"),
+])
+def test_attack_inputs_outside_the_root_or_special_files_are_refused(capsys, tmp_path, path, why):
+    root = tmp_path / "root"
+    root.mkdir()
+    os.symlink("/dev/zero", root / "zero")
+    os.symlink(str(tmp_path), root / "outside")
+    os.mkfifo(root / "fifo")
+    (root / "sub").mkdir()
+    p = write(tmp_path, inputs_cert(path))
+    code, out, err = run_main(capsys, p, "--root", str(root))
+    assert code == 2 and out == "" and why in err and "key 'inputs[0].path'" in err, err
+
+
+def test_inputs_inside_the_root_are_hashed(capsys, tmp_path):
+    root = tmp_path / "root"
+    (root / "sub").mkdir(parents=True)
+    f = root / "sub" / "scheme.toml"
+    f.write_text("arity = 2\n")
+    c = cert(W.divides_step(DD4, 2, 4))
+    c["inputs"] = [{"path": "sub/scheme.toml", "sha256": W.sha256_file(str(f))}]
+    p = write(tmp_path, c)
+    assert run_main(capsys, p, "--root", str(root))[0] == 0
+    f.write_text("arity = 3\n")
+    code, out, _ = run_main(capsys, p, "--root", str(root))
+    assert code == 1 and "differs from the recorded one" in out
