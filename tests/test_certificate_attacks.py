@@ -153,3 +153,94 @@ def test_inputs_inside_the_root_are_hashed(capsys, tmp_path):
     f.write_text("arity = 3\n")
     code, out, _ = run_main(capsys, p, "--root", str(root))
     assert code == 1 and "differs from the recorded one" in out
+
+
+# ---- Hölder and criterion steps: the theorem's hypotheses are obligations ------------------------------------
+
+def fr(x):
+    return str(x if isinstance(x, (int, F)) else F(str(x)))
+
+
+def holder(claim, bound, bounds, mask, expect="holds"):
+    s = {"kind": "holder_claim", "m": 2, "claim": claim, "bound": fr(bound), "bounds": bounds,
+         "mask": [fr(c) for c in mask]}
+    if expect == "fails":
+        s["expect"] = "fails"
+    return s
+
+
+def window_polytope(mask, k, offset, entries, rho, alpha_lower):
+    """A polytope_upper step on a 1x1 window (T_e = [entries[e]]) with the single vertex [1]."""
+    return {"kind": "polytope_upper", "m": 2, "k": k, "mask": [fr(c) for c in mask], "size": 1, "offset": offset,
+            "matrices": [[[fr(x)]] for x in entries], "rho": fr(rho), "vertices": [["1"]], "basis": [0],
+            "beta": [["1"]], "coefficients": [[[fr(F(x) / F(rho))]] for x in entries], "alpha_lower": fr(alpha_lower)}
+
+
+def failing_step(obj):
+    failures = C.check_certificate(obj)
+    assert failures, "the checker accepted false mathematics"
+    return failures[0]
+
+
+def test_attack_window_of_size_1_dd4_is_c3():
+    # d = (-1/2, 2, -1/2) for DD4 (k = 4); a window at offset 2 sees T_0 = [-1/2], T_1 = [0]: "rho = 1/2".
+    step = window_polytope(DD4, 4, 2, [F(-1, 2), 0], F(1, 2), F(7, 2))
+    why = failing_step(cert(holder("C^n", 3, [step], DD4)))
+    assert "not the canonical size 2 and offset 0" in why
+    with pytest.raises(ValueError, match="canonical"):
+        W.polytope_upper_step(DD4, 2, 4, 1, 2, F(1, 2), [[1]], alpha_lower=F(7, 2))
+    good = W.polytope_upper_step(DD4, 2, 4, 2, 0, 2, [[1, 0], [0, 1]], alpha_lower=2)
+    assert C.check_certificate(cert(holder("alpha >=", 2, [good], DD4))) == []
+    assert failing_step(cert(holder("C^n", 2, [good], DD4)))  # alpha = 2 exactly: C^2 is not proved
+
+
+def test_attack_window_alpha_at_least_999():
+    step = window_polytope(DD4, 4, 3, [0, 0], F(1, 2**1000), 999)
+    assert "canonical" in failing_step(cert(holder("alpha >=", 999, [step], DD4)))
+
+
+def dd6():
+    return [F(c, 256) for c in (3, 0, -25, 0, 150, 256, 150, 0, -25, 0, 3)]
+
+
+def test_attack_window_false_refutation_dd6_alpha_at_least_2_8():
+    a = dd6()
+    d = W.difference_mask(a, 2, 6)
+    j = max(range(len(d)), key=lambda i: abs(d[i]))
+    x = F(int(d[j].p), int(d[j].q))
+    # a 1x1 window on the largest coefficient: "rho >= |d_j|", hence "alpha <= 5 - log2 |d_j| < 2.8"
+    step = {"kind": "spectral_lower", "m": 2, "k": 6, "mask": [fr(c) for c in a], "size": 1, "offset": j,
+            "matrices": [[[fr(d[j])]], [[fr(d[j + 1]) if j + 1 < len(d) else "0"]]], "product": [0],
+            "bracket": [fr(x - F(1, 1000)), fr(x + F(1, 1000))],
+            "rho": fr(abs(x) - F(1, 1000)), "alpha_upper": "11/4"}
+    assert abs(x) > 4  # the window the attack needs: 5 - log2(4) = 3 > 2.8 would not refute
+    why = failing_step(cert(holder("alpha >=", F(14, 5), [step], a, expect="fails"), verdict="refuted"))
+    assert "canonical" in why
+
+
+def test_attack_negative_mask_is_not_c0():
+    a = [F(-1, 2), -1, F(-1, 2)]  # -(1+z)^2/2: a(1) = -2
+    step = {"kind": "polytope_upper", "m": 2, "k": 2, "mask": [fr(c) for c in a], "size": 1, "offset": 0,
+            "matrices": [[["-1"]], [["0"]]], "rho": "1", "vertices": [["1"]], "basis": [0], "beta": [["1"]],
+            "coefficients": [[["-1"]], [["0"]]], "alpha_lower": "1"}
+    assert "a(1) = -2, not m = 2" in failing_step(cert(holder("C^n", 0, [step], a)))
+    b = [F(1, 2), 1, F(1, 2)]  # (1+z)^2/2: the hat function, alpha = 1 exactly
+    good = W.polytope_upper_step(b, 2, 2, 1, 0, 1, [[1]], alpha_lower=1)
+    assert C.check_certificate(cert(holder("alpha >=", 1, [good], b))) == []
+
+
+def test_attack_negated_dlg_family_is_not_c1_by_the_criterion():
+    step = W.criterion_interval_step(DLG, 2, 2, 2, F(1, 100), F(1, 10), param="w")
+    assert C.check_certificate(cert(step)) == []
+    neg = copy.deepcopy(step)
+    neg["mask"] = [[fr(-F(c)) for c in p] for p in step["mask"]]
+    assert "sum rules fail" in failing_step(cert(neg))
+
+
+def test_refutations_from_upper_bounds_of_alpha_state_the_stability_assumption():
+    s = W.spectral_lower_step(DD4, 2, 4, 2, 0, [0], 2, alpha_upper=2)
+    c = cert(holder("alpha >", 2, [s], DD4, expect="fails"), verdict="refuted")
+    assert C.check_certificate(c) == []
+    assert "stable" in C.STABILITY
+    with pytest.raises(C.Refuted, match="assuming the integer shifts of phi are stable"):
+        C.check_holder_claim({k: v for k, v in c["steps"][0].items() if k != "expect"}, "steps[0]")

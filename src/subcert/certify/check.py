@@ -566,6 +566,12 @@ def criterion_terms(s, key):
     den = upoly(s["den"], f"{key}.den")
     if not den:
         raise Malformed(f"{key}.den", "the zero polynomial")
+    total = []
+    for c in A:
+        total = add(total, c)
+    if n < 1 or total != scale(den, Fraction(m)):  # Dyn's criterion gives C^(n-1) only for a(1) = m, n >= 1
+        raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
+                    "criterion proves no smoothness")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
     iterated_degree(len(A) - 1, m, L, key)
     A = [scale(c, Fraction(m) ** n) for c in A]
@@ -1107,14 +1113,33 @@ def check_class_sum(s, key):
         raise Fails("the weights of the printed terms are not the sums of the matched |lambda|")
 
 
+def sum_rules(a: list, m: int, key: str) -> None:
+    """The hypotheses of every convergence and Hölder theorem used here: a(1) = m and σ_m | a, i.e. every
+    residue sum Σ_j a_{mj+r} is 1 (the sum rules). Fails otherwise."""
+    if sum(a, Fraction(0)) != m:
+        raise Fails(f"a(1) = {sum(a, Fraction(0))}, not m = {m}: the scheme is not normalised (no sum rules), "
+                    "so no smoothness theorem applies")
+    if div_sigma(list(a), m) is None:
+        raise Fails(f"sigma_{m} does not divide the mask: the sum rules fail")
+
+
 def transition_matrices(s, key):
-    """(m, k, d, the rebuilt T_0..T_{m-1}) with (T_e)_{ij} = d_{m i - j + e + offset}, i, j < size."""
+    """(m, k, N, the canonical T_0..T_{m-1}), derived here from the mask alone: a from its first nonzero
+    coefficient, a(1) = m and the sum rules (``sum_rules``), k the exact multiplicity of σ_m in a,
+    d = m^(k−1) a/σ_m^k of degree s, N = max(1, ceil(s/(m−1))), (T_e)_{ij} = d_{m i − j + e} for i, j < N.
+    The step's ``size`` must be N and its ``offset`` 0 (they are not trusted: a window of another size or
+    place bounds the spectral radius of other matrices), and its ``matrices`` must be these exactly."""
     m, k = integer(s["m"], f"{key}.m", 2, 64), integer(s["k"], f"{key}.k", 1, 200)
-    N = integer(s["size"], f"{key}.size", 1, MAX_DIM)
-    off = integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT)
-    d = difference_mask(mask_of(s, key), m, k)
+    a = lstrip0(mask_of(s, key))
+    sum_rules(a, m, key)
+    d = difference_mask(a, m, k)
+    N = max(1, -(-(len(d) - 1) // (m - 1)))
+    limit(N, MAX_DIM, "MAX_DIM", f"{key}.mask", "transition-matrix dimension")
+    if integer(s["size"], f"{key}.size", 1, MAX_DIM) != N or integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT):
+        raise Fails(f"size {s['size']} and offset {s['offset']} are not the canonical size {N} and offset 0 "
+                    "of the transition matrices of this mask")
     at = lambda t: d[t] if 0 <= t < len(d) else Fraction(0)  # noqa: E731
-    T = [[[at(m * i - j + e + off) for j in range(N)] for i in range(N)] for e in range(m)]
+    T = [[[at(m * i - j + e) for j in range(N)] for i in range(N)] for e in range(m)]
     given = lst(s["matrices"], f"{key}.matrices")
     for e, g in enumerate(given):
         rows = lst(g, f"{key}.matrices[{e}]")
@@ -1250,6 +1275,12 @@ def check_norms_upper(s, key):
 
 # ---- statements about the Hölder exponent (negatable: they may be refuted by their own data) ---------------
 
+# An upper bound of the joint spectral radius bounds the Hölder exponent of phi from below unconditionally; a
+# lower bound of it bounds the exponent from above only when the integer shifts of phi are stable. Stability
+# is not tested here (the exact criterion needs more than the "no symmetric zeros" condition: the mask
+# 1 + z^3 of arity 2 has none, yet phi = chi_[0,3)/3 has unstable shifts), so every refutation that rests on
+# an upper bound of alpha says so in its verdict.
+STABILITY = "(assuming the integer shifts of phi are stable; stability is not verified)"
 ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
 HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
 
@@ -1302,7 +1333,7 @@ def check_holder_claim(s, key):
     if proved and refuted:
         raise Fails("the bounds contradict each other")
     if refuted:
-        raise Refuted(f"alpha <= {hi}, so not {f'C^{b}' if claim == 'C^n' else f'{claim} {b}'}")
+        raise Refuted(f"alpha <= {hi}, so not {f'C^{b}' if claim == 'C^n' else f'{claim} {b}'} {STABILITY}")
     if not proved:
         raise Fails(f"the certified bounds ({lo}, {hi}) of alpha decide nothing about the claim")
 
@@ -1322,7 +1353,8 @@ def check_holder_order(s, key):
     if proved and refuted:
         raise Fails("the bounds contradict each other")
     if refuted:
-        raise Refuted(f"alpha(first) <= {hi1}, {lo2} <= alpha(second): not alpha(first) {rel} alpha(second)")
+        raise Refuted(f"alpha(first) <= {hi1}, {lo2} <= alpha(second): not alpha(first) {rel} alpha(second) "
+                      f"{STABILITY}")
     if not proved:
         raise Fails("the certified bounds decide nothing about the claim")
 

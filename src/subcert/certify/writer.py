@@ -532,7 +532,22 @@ def _matrices_json(T):
     return [[[num(x) for x in row] for row in Te] for Te in T]
 
 
+def canonical_size(mask, m: int, k: int) -> int:
+    """N = max(1, ceil(s/(m − 1))), s the degree of the difference mask of the mask from its first nonzero
+    coefficient: the only size (with offset 0) the checker accepts for transition matrices."""
+    a = [fmpq(c) for c in coeffs(_mask(mask))]
+    while a and a[0] == 0:
+        a = a[1:]
+    s = len(difference_mask(a, m, k)) - 1
+    return max(1, -(-s // (m - 1)))
+
+
 def _matrix_base(kind, mask, m, k, size, offset):
+    a = list(coeffs(_mask(mask)))
+    if a and a[0] == 0 or offset != 0 or size != canonical_size(mask, m, k):
+        raise ValueError(f"transition matrices must be the canonical ones: the mask from its first nonzero "
+                         f"coefficient, offset 0, size {canonical_size(mask, m, k)} (got size {size}, "
+                         f"offset {offset})")
     T = transition_matrices(mask, m, k, size, offset)
     return T, {"kind": kind, "m": m, "k": k, "mask": poly_json(mask), "size": size, "offset": offset,
                "matrices": _matrices_json(T)}
