@@ -74,3 +74,69 @@ def test_report_tables_and_figures(capsys, tmp_path):
 def test_report_bad_input(capsys, argv, needle):
     code, out, err = run(capsys, *argv)
     assert code == 2 and needle in err and out == ""
+
+
+# ---- the checker reads the problem: claims and scheme files under --root ----------------------------------------
+
+@pytest.fixture(scope="module")
+def literature_audit(tmp_path_factory):
+    """A copy of proofs/literature under a fresh root, and the audit's certificates of it."""
+    import shutil
+
+    root = tmp_path_factory.mktemp("root")
+    shutil.copytree(LITERATURE, root / "proofs" / "literature")
+    (root / "pyproject.toml").write_text("")  # the producers record input paths relative to this root
+    certs = root / "certs"
+    assert main(["audit", str(root / "proofs" / "literature" / "claims.toml"), "--quiet",
+                 "--certificates", str(certs)]) == 0
+    return root, {os.path.basename(p)[: -len(".cert.json")]: p for p in glob.glob(str(certs / "*.cert.json"))}
+
+
+def check_json(capsys, root, *paths):
+    code, out, err = run(capsys, "check", "--root", str(root), "--json", *paths)
+    return code, (json.loads(out) if out.strip() else None), err
+
+
+def test_check_json_reports_claim_verdict_and_the_verified_statement(capsys, literature_audit):
+    root, certs = literature_audit
+    code, res, _ = check_json(capsys, root, *sorted(certs.values()))
+    assert code == 0 and len(res) == 7 and all(r["ok"] for r in res)
+    assert {r["claim"] for r in res} == {"dlg-C1-L2", "planted-C1-L2-too-wide", "dlg-tau", "dd4-C1", "dlg-interpolatory",
+                                         "planted-cubic-reproduction", "planted-C2-at-w-1/32"}
+    assert set(res[0]) == {"certificate", "claim", "verdict", "ok", "reason"}
+    by = {r["claim"]: r for r in res}
+    assert by["dd4-C1"]["verdict"] == "confirmed" and by["planted-C2-at-w-1/32"]["verdict"] == "refuted"
+
+
+def test_a_certificate_copied_to_another_claim_fails(capsys, literature_audit, tmp_path):
+    root, certs = literature_audit
+    cert = json.loads(open(certs["dd4-C1"]).read())
+    cert["subject"]["id"] = "planted-C2-at-w-1/32"  # same scheme, another point: the masks do not bind
+    p = tmp_path / "copied.cert.json"
+    p.write_text(json.dumps(cert))
+    code, res, _ = check_json(capsys, root, str(p))
+    assert code == 1 and not res[0]["ok"] and "not at the claim's at" in res[0]["reason"]
+    cert["subject"]["id"] = "no-such-claim"
+    p.write_text(json.dumps(cert))
+    code, res, _ = check_json(capsys, root, str(p))
+    assert code == 1 and "is not a claim id" in res[0]["reason"]
+
+
+@pytest.mark.parametrize("name", ["claims.toml", "dyn-levin-gregory-4point-family.toml"])
+def test_a_changed_claims_or_scheme_file_fails(capsys, literature_audit, tmp_path, name):
+    import shutil
+
+    root, certs = literature_audit
+    copy_root = tmp_path / "root"
+    shutil.copytree(root / "proofs", copy_root / "proofs")
+    f = copy_root / "proofs" / "literature" / name
+    f.write_text(f.read_text() + "\n# an edit\n")
+    code, res, _ = check_json(capsys, copy_root, certs["dlg-tau"])
+    assert code == 1 and "SHA-256 differs" in res[0]["reason"]
+    assert check_json(capsys, root, certs["dlg-tau"])[0] == 0
+
+
+def test_a_missing_input_exits_2(capsys, literature_audit, tmp_path):
+    _, certs = literature_audit
+    code, res, err = check_json(capsys, tmp_path, certs["dlg-tau"])
+    assert code == 2 and res is None and "missing input" in err and err.count("\n") == 1

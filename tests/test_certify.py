@@ -242,15 +242,25 @@ def test_command_line_reports_the_first_failing_step(tmp_path):
     assert r.stderr == f"subcert: error: {p}: key 'steps[0].quotient': missing\n"
 
 
+DD4_TOML = 'name = "x"\narity = 2\n[mask]\nfirst = -3\ncoefficients = ["-1/16", 0, "9/16", 1, "9/16", 0, "-1/16"]\n'
+
+
 def test_inputs_are_hashed_and_rechecked(tmp_path):
     f = tmp_path / "scheme.toml"
-    f.write_text("arity = 2\n")
+    f.write_text(DD4_TOML)
     c = W.certificate(W.subject("analysis", "x", "s", "holds"), W.inputs([str(f)], root=str(tmp_path)), copy.deepcopy(STEPS[:1]))
     validate(c)
     assert c["inputs"] == [{"path": "scheme.toml", "sha256": W.sha256_file(str(f))}]
     assert C.check_certificate(c, inputs_root=str(tmp_path)) == []
-    f.write_text("arity = 3\n")
-    assert C.check_certificate(c, inputs_root=str(tmp_path)) != []
+    f.write_text(DD4_TOML.replace("arity = 2", "arity = 2 "))  # the same scheme, another file: a changed hash
+    assert "SHA-256 differs" in C.check_certificate(c, inputs_root=str(tmp_path))[0]
+    f.write_text(DD4_TOML.replace("9/16", "8/16"))  # another mask, re-hashed: the step is not about it
+    c["inputs"][0]["sha256"] = W.sha256_file(str(f))
+    assert "its mask is not the problem's" in C.check_certificate(c, inputs_root=str(tmp_path))[0]
+    c["subject"]["id"] = "y"
+    f.write_text(DD4_TOML)
+    c["inputs"][0]["sha256"] = W.sha256_file(str(f))
+    assert "is not the name of the scheme" in C.check_certificate(c, inputs_root=str(tmp_path))[0]
 
 
 def test_checker_imports_only_the_standard_library():
@@ -1291,3 +1301,46 @@ def test_design_solution_tampered_rejected():
             C.check_certificate(cert(st, verdict="holds"))
     with pytest.raises(AssertionError):  # the schema sees the wrong shape of an expression, not variable names
         validate(cert(_mut(g, lambda s: s["relations"].__setitem__(0, ["b0", "-1/16"]))))
+
+
+# ---- the checker's own reader of scheme files (certify/problem.py) ----------------------------------------------
+
+def test_problem_reader_agrees_with_subcert_on_every_shipped_scheme():
+    import glob
+    import tomllib
+
+    from subcert.certify.problem import Scheme as PS
+
+    n = 0
+    for f in sorted(glob.glob(os.path.join(ROOT, "proofs", "*", "*.toml"))):
+        data = tomllib.load(open(f, "rb"))
+        if "arity" not in data:
+            continue
+        mine, theirs = PS(data, f), load_scheme(f)
+        assert mine.m == theirs.arity and mine.params == list(theirs.params) and mine.name == theirs.name
+        pt = {p: F(1, 7 + i) for i, p in enumerate(mine.params)}
+        first, coeffs = mine.at(pt)
+        want = [F(str(c)) for c in load_scheme(f).at(pt).mask()] \
+            if mine.params else [F(str(c)) for c in theirs.mask()]
+        while want and want[0] == 0:
+            want = want[1:]
+        assert coeffs == want, f
+        n += 1
+    assert n == 16
+
+
+@pytest.mark.parametrize("text, why", [
+    ("__import__('os')", "unexpected character"),
+    ("z^(1/2)", "an exponent must be an integer"),
+    ("z^100", "at most 60"),
+    ("1/(1+z)", "a denominator holds z"),
+    ("q + z", "unknown name 'q'"),
+    ("(1 + z", "ends too early"),
+    ("(1 + z w)", "expected ')'"),
+    ("1/0", "division by zero"),
+])
+def test_problem_parser_refuses_what_is_not_a_laurent_polynomial(text, why):
+    from subcert.certify.problem import Unreadable, parse_expr
+
+    with pytest.raises(Unreadable, match=re.escape(why)):
+        parse_expr(text, ["z", "w"], "symbol")

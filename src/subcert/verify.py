@@ -23,6 +23,7 @@ import time
 from collections import Counter
 
 from .analysis import analyze
+from .certify.producers import repo_root
 from .atomic import safe_filename as _safe
 from .atomic import write_text_atomic
 from .claims.audit import run_audit
@@ -56,6 +57,7 @@ class _Run:
         self.audits: list[str] = []
         self.tex: list[str] = []
         self.n_schemes = 0
+        self.roots: dict[str, str] = {}  # certificates folder -> the root its input paths are relative to
 
     def say(self, line: str) -> None:
         print(line, file=self.stream)
@@ -71,7 +73,7 @@ def _clear_certificates(folder: str) -> None:
     """Certificates of an earlier run must not be re-checked as if this run had written them."""
     if os.path.isdir(folder):
         for f in os.listdir(folder):
-            if f.endswith(".cert.json") or f == "index.json":
+            if f.endswith(".cert.json") or f in ("index.json", "checked.json"):
                 os.unlink(os.path.join(folder, f))
 
 
@@ -87,6 +89,7 @@ def verify(proofs: str, out: str, stream=sys.stdout, tex: bool = True) -> int:
         pdir = os.path.join(proofs, paper)
         cert_dir = os.path.join(out, paper, "certificates")
         _clear_certificates(cert_dir)
+        run.roots[os.path.normpath(cert_dir)] = repo_root(os.path.join(pdir, "x"))  # as the producers record
         index: dict[str, str] = {}
         for fname in sorted(f for f in os.listdir(pdir) if f.endswith(".toml")):
             path = os.path.join(pdir, fname)
@@ -292,17 +295,34 @@ def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certifi
 
 
 def _check_all(run: _Run) -> int:
-    """Re-check every certificate this run wrote with the independent checker; count those that hold."""
-    from .certify import check
+    """Re-check every certificate this run wrote with ``python -m subcert.certify.check --root ROOT --json``
+    (the independent checker, in its own process, reading the claims and scheme files itself); write what
+    it verified beside the certificates (``certificates/checked.json``: one object per certificate with
+    ``certificate``, ``claim``, ``verdict``, ``ok`` and ``reason``, the statement verified); count those
+    that hold."""
+    import subprocess
 
-    ok = 0
+    import subcert
+
+    env = dict(os.environ)
+    src = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
+    env["PYTHONPATH"] = src + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    ok, folders = 0, {}
     for path in run.certificates:
-        try:
-            failures = check.check_certificate(check.load(path))
-        except check.Malformed as e:
-            failures = [f"not a certificate: {e}"]
-        if failures:
-            run.failures.append(f"{path}: certificate does not check: {failures[0]}")
-        else:
-            ok += 1
+        folders.setdefault(os.path.dirname(path), []).append(path)
+    for folder, paths in sorted(folders.items()):
+        root = run.roots.get(os.path.normpath(folder), ".")
+        r = subprocess.run([sys.executable, "-m", "subcert.certify.check", "--root", root, "--json", *paths],
+                           capture_output=True, text=True, env=env)
+        if r.returncode == 2 or not r.stdout.strip():
+            run.failures.append(f"{folder}: certificates not checked: {r.stderr.strip() or 'no output'}")
+            continue
+        results = json.loads(r.stdout)
+        for res in results:
+            if res["ok"]:
+                ok += 1
+            else:
+                run.failures.append(f"{res['certificate']}: certificate does not check: {res['reason']}")
+            res["certificate"] = os.path.basename(res["certificate"])
+        write_json_atomic(os.path.join(folder, "checked.json"), sorted(results, key=lambda x: x["certificate"]))
     return ok

@@ -18,8 +18,11 @@ import os
 import re
 import stat
 import sys
+import tomllib
 from fractions import Fraction
 from itertools import product
+
+from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
 SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "fact")
@@ -1643,6 +1646,147 @@ def read_input(root: str, rel, key: str) -> bytes:
         return fh.read(MAX_BYTES + 1)
 
 
+# ---- the problem: the claims and scheme files the certificate names, read and parsed here ---------------------
+
+SHIFTED = ("value", "family_value", "limit_values", "refinement_rules", "no_solution")  # the shift matters
+
+
+class Problem:
+    """What a certificate is about, read from its inputs under the root: ``label`` (the claim id, or the
+    scheme's name for analysis/region/regularity results), ``claim`` (the claim's table, or None),
+    ``schemes`` (the Scheme objects the claim names: scheme, against, witnesses; or the one scheme file),
+    ``at`` ({param: Fraction} from the claim's ``at``, or None), and ``changed`` (inputs whose SHA-256
+    differs: a failure)."""
+
+    def __init__(self, obj, root: str):
+        sub, self.claim, self.schemes, self.at, self.changed = obj["subject"], None, [], None, []
+        self.label, files = sub["id"], {}
+        for i, inp in enumerate(obj["inputs"]):
+            data = read_input(root, inp["path"], f"inputs[{i}].path")
+            if hashlib.sha256(data).hexdigest() != inp["sha256"]:
+                self.changed.append(f"input {i} ({inp['path']}): SHA-256 differs from the recorded one")
+            try:
+                files[os.path.normpath(inp["path"])] = tomllib.loads(data.decode("utf-8"))
+            except (UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+                raise Malformed(f"inputs[{i}].path", f"{inp['path']}: not TOML ({exc})") from None
+        claims = [(p, d) for p, d in files.items() if isinstance(d.get("claim"), list)]
+        if sub["kind"] == "audit-claim":
+            if len(claims) != 1:
+                raise Malformed("inputs", "an audit-claim certificate names exactly one claims file")
+            path, data = claims[0]
+            found = [c for c in data["claim"] if isinstance(c, dict) and c.get("id") == sub["id"]]
+            if len(found) != 1:
+                raise Fails(f"subject.id {sub['id']!r} is not a claim id of {path}")
+            self.claim = found[0]
+            tables = {t.get("id"): t for t in data.get("scheme", []) if isinstance(t, dict)}
+            c = self.claim
+            names = [c[k] for k in ("scheme", "against") if isinstance(c.get(k), str)]
+            names += [w for w in c.get("witnesses", []) if isinstance(w, str)]
+            for name in names:
+                t = tables.get(name)
+                if not t or not isinstance(t.get("file"), str):
+                    raise Malformed("inputs", f"the claim names scheme {name!r}, which the claims file lacks")
+                sp = os.path.normpath(os.path.join(os.path.dirname(path), t["file"]))
+                if sp in files:  # a witness the certificate does not use need not be an input
+                    self.schemes.append(self.scheme(files[sp], sp))
+                elif name == c.get("scheme"):
+                    raise Malformed("inputs", f"the claim's scheme {name!r} ({sp}) is not among the inputs")
+            if isinstance(c.get("at"), dict):
+                self.at = {k: self.const(v, f"claim {sub['id']}: at.{k}") for k, v in c["at"].items()}
+        elif sub["kind"] in ("analysis", "region", "regularity"):
+            if len(files) != 1 or claims:
+                raise Malformed("inputs", f"a {sub['kind']} certificate names exactly one scheme file")
+            (path, data), = files.items()
+            self.schemes.append(self.scheme(data, path))
+            name = self.schemes[0].name  # a region result's id also names its smoothness and L
+            if sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
+                raise Fails(f"subject.id {sub['id']!r} is not the name of the scheme in {path}")
+
+    @staticmethod
+    def scheme(data, path):
+        try:
+            return Scheme(data, path)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+
+    @staticmethod
+    def const(v, key):
+        try:
+            return constant(v, key)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+
+
+def step_family(s, key, kind):
+    """(vars, numerators, denominator, shift) of the mask a step is about, or None for a step without one.
+    A numeric mask is the family without variables; a criterion step's mask is a family in its param."""
+    shift = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT) if "shift" in s else (0 if kind in SHIFTED else None)
+    if kind == "criterion_on_interval":
+        p = s.get("param", "p")
+        return [p], [{(i,): c for i, c in enumerate(upoly(q, f"{key}.mask[{j}]")) if c}
+                     for j, q in enumerate(lst(s["mask"], f"{key}.mask"))], \
+            {(i,): c for i, c in enumerate(upoly(s["den"], f"{key}.den")) if c}, None
+    if "family" in s:
+        vs, nums, den = family(s["family"], f"{key}.family")
+        return vs, nums, den, shift
+    if "mask" in s:
+        return [], [{(): c} if c else {} for c in upoly(s["mask"], f"{key}.mask")], {(): Fraction(1)}, shift
+    return None
+
+
+def bind(obj, prob: Problem) -> list:
+    """The failures of binding every step's mask to the problem: a mask (or a family at a point) must be
+    the mask derived from a scheme file the claim names, at the claim's ``at`` point when there is one; a
+    criterion step's one-parameter family must be a scheme's family or the reduced family of one of the
+    certificate's reparametrisation steps (whose family is, in turn, a scheme's)."""
+    out, reduced = [], []
+    for i, s in enumerate(obj["steps"]):
+        if s.get("kind") == "reparametrisation":
+            reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
+    for i, s in enumerate(obj["steps"]):
+        kind, key = s.get("kind"), f"steps[{i}]"
+        fam = step_family(s, key, kind)
+        if fam is None:
+            continue
+        vs, nums, den, shift = fam
+        why = mask_mismatch(prob, vs, nums, den, shift, s.get("point"), key)
+        if why:  # a family in one combination t of the parameters: a reparametrisation step's reduced family
+            for rv, rn, rd in reduced:
+                if Scheme.of_family(rv, rn, rd).same_family(vs, nums, den, None) is None:
+                    why = None
+        if why:
+            out.append(f"step {i} ({kind}): its mask is not the problem's: {why}")
+    return out
+
+
+def mask_mismatch(prob: Problem, vs, nums, den, shift, point, key) -> str | None:
+    """None when the family (vs, nums, den) is one of the problem's schemes, evaluated at the claim's ``at``
+    where there is one (a family step's ``point`` must then be that point); else why not."""
+    whys = []
+    for S in prob.schemes:
+        if prob.at is not None and vs and set(prob.at) < set(S.params) and sorted(vs) != sorted(S.params):
+            try:  # the claim fixes some parameters (e.g. an example interval along one of them)
+                S = S.restrict(prob.at)
+            except Unreadable as exc:
+                whys.append(exc.why)
+                continue
+        if vs or not S.params:
+            why = S.same_family(vs, nums, den, shift)
+            if why is None and point is not None and prob.at is not None:
+                pt = {v: num(point[v], f"{key}.point.{v}") for v in prob.at}
+                why = None if pt == prob.at else f"the point {point} is not at the claim's at"
+        elif prob.at is None or set(prob.at) != set(S.params) or point is not None:
+            why = "a numeric mask of a parametric scheme needs the claim's at point"
+        else:
+            at = S.at(prob.at)
+            why = S.of_family([], [{(): c} for c in at[1]], {(): Fraction(1)}).same_family(
+                vs, nums, den, None if shift is None else shift - at[0]) if at else "a pole at the claim's point"
+        if why is None:
+            return None
+        whys.append(why)
+    return "; ".join(whys) or "the claim names no scheme"
+
+
 def verdict_problem(verdict: str, marks: list) -> str | None:
     """Why the steps' (expect, role) marks do not support the verdict, or None. confirmed/holds and
     undetermined: no step expects "fails"; refuted/fails: at least one does (and, once checked, every step
@@ -1661,13 +1805,24 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
     """The failures of a parsed certificate, each 'step I (KIND): reason' (empty list: it holds).
     Raises Malformed when the object is not a certificate. With ``inputs_root``, every input file
     (path relative to it) must exist and have the recorded SHA-256."""
+    return verify(obj, inputs_root, first_only)[0]
+
+
+def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
+    """(failures, label, statement): the failures of a parsed certificate as in ``check_certificate``, the
+    claim id (or the scheme's name) it is about, and the statement verified. Without ``root`` nothing is
+    read: the steps are checked as stated and the statement says the obligation is not bound."""
     check_header(obj)
-    failures = []
-    if inputs_root is not None:
-        for i, inp in enumerate(obj["inputs"]):
-            h = hashlib.sha256(read_input(inputs_root, inp["path"], f"inputs[{i}].path")).hexdigest()
-            if h != inp["sha256"]:
-                failures.append(f"input {i} ({inp['path']}): SHA-256 {h} differs from the recorded one")
+    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    if root is not None:
+        try:
+            prob = Problem(obj, root)
+            failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
+        except Fails as exc:
+            failures.append(f"subject: {exc}")
+        else:
+            label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
+            statement = obligation_statement(obj, prob)
     marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
@@ -1704,7 +1859,20 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
             failures.append(f"step {i} ({step['kind']}): {exc}")
         except (ArithmeticError, RecursionError, MemoryError) as exc:
             failures.append(f"step {i} ({step['kind']}): arithmetic error {type(exc).__name__}: {exc}")
-    return failures
+    return failures, label, statement
+
+
+def obligation_statement(obj, prob: Problem) -> str:
+    """What a holding certificate proves about its problem (the obligation layer)."""
+    sub = obj["subject"]
+    if prob.claim is None and sub["kind"] == "fact":
+        return "steps checked as stated; not bound to a claim"
+    if prob.claim is None:
+        return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
+                "each states (docs/certificates.md)")
+    return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "
+            f"files; the obligation of this kind is not bound yet: the verdict {sub['verdict']} rests on the "
+            "steps' expect/role marks")
 
 
 def _no_constant(x: str):
@@ -1786,7 +1954,8 @@ def main(argv=None) -> int:
     status, results = 0, []
     for path in files:
         try:
-            failures = check_certificate(load(path), root)
+            obj = load(path)
+            failures, label, statement = verify(obj, "." if root is None else root)
         except Malformed as exc:
             print(f"subcert: error: {path}: {exc}", file=sys.stderr)
             return 2
@@ -1799,7 +1968,8 @@ def main(argv=None) -> int:
             print(f"subcert: error: {path}: internal error {type(exc).__name__}: {exc}".splitlines()[0],
                   file=sys.stderr)
             return 2
-        results.append({"certificate": path, "ok": not failures, "reason": failures[0] if failures else "holds"})
+        results.append({"certificate": path, "claim": label, "verdict": obj["subject"]["verdict"], "ok": not failures,
+                        "reason": failures[0] if failures else statement})
         if failures:
             status = 1
             if not as_json:

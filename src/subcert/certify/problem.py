@@ -1,0 +1,308 @@
+"""The problem a certificate is about, read by the checker itself: the claims file and the scheme files.
+
+Standard library only (``tomllib`` and a small recursive-descent parser of its own), and nothing shared with
+subcert's readers. Guarantees: a file is read only through ``check.read_input`` (confined to the root, hashed);
+an expression is parsed, never evaluated as Python: integers, decimals (exact), names from an allowed list,
+``+ - * / ^ ** ( )``; a symbol must be a Laurent polynomial in z whose coefficients are rational functions of
+the parameters (a denominator may hold z only as a monomial factor). The mask derived here is exact.
+"""
+
+from __future__ import annotations
+
+import re
+from fractions import Fraction
+
+MAX_EXPR = 20_000   # characters of one expression
+MAX_POWER = 60      # an exponent in an expression
+MAX_POLY = 5_000    # terms of a polynomial built while parsing
+
+_TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|[-+*/^()]))")
+
+
+class Unreadable(Exception):
+    """An input the checker cannot read as a claims or scheme file: ``key`` says where."""
+
+    def __init__(self, key: str, why: str):
+        self.key, self.why = key, why
+        super().__init__(f"key '{key}': {why}")
+
+
+# ---- polynomials: {exponent tuple: Fraction}, the first exponent that of z (it may be negative) ------------
+
+def p_add(p: dict, q: dict, c=1) -> dict:
+    out = dict(p)
+    for e, a in q.items():
+        v = out.get(e, 0) + c * a
+        if v:
+            out[e] = v
+        else:
+            out.pop(e, None)
+    return out
+
+
+def p_mul(p: dict, q: dict) -> dict:
+    out: dict = {}
+    for e, a in p.items():
+        for f, b in q.items():
+            g = tuple(x + y for x, y in zip(e, f))
+            out[g] = out.get(g, 0) + a * b
+    out = {e: c for e, c in out.items() if c}
+    if len(out) > MAX_POLY:
+        raise ValueError(f"a polynomial of more than {MAX_POLY} terms (limit MAX_POLY)")
+    return out
+
+
+def const(c, n: int) -> dict:
+    return {(0,) * n: Fraction(c)} if c else {}
+
+
+class _Parser:
+    """expr := term (('+'|'-') term)*;  term := unary (('*'|'/') unary)*;  unary := ('-'|'+') unary | power;
+    power := atom (('^'|'**') unary)?;  atom := number | name | '(' expr ')'.  Values are (N, D) with D free
+    of z: a division by z^k P(params) multiplies N by z^-k."""
+
+    def __init__(self, text: str, names: list, key: str):
+        if not isinstance(text, str) or len(text) > MAX_EXPR:
+            raise Unreadable(key, f"expected an expression of at most {MAX_EXPR} characters")
+        self.names, self.key, self.n = names, key, len(names)
+        self.toks, pos = [], 0
+        while pos < len(text):
+            if not text[pos:].strip():
+                break
+            mt = _TOKEN.match(text, pos)
+            if not mt:
+                raise Unreadable(key, f"unexpected character {text[pos:].strip()[0]!r} in an expression")
+            self.toks.append(mt.group(1) or mt.group(2) or mt.group(3))
+            pos = mt.end()
+        self.i = 0
+
+    def parse(self):
+        v = self.expr()
+        if self.i != len(self.toks):
+            raise Unreadable(self.key, f"unexpected {self.toks[self.i]!r} in an expression")
+        return v
+
+    def peek(self):
+        return self.toks[self.i] if self.i < len(self.toks) else None
+
+    def take(self):
+        t = self.peek()
+        if t is None:
+            raise Unreadable(self.key, "the expression ends too early")
+        self.i += 1
+        return t
+
+    def expr(self):
+        v = self.term()
+        while self.peek() in ("+", "-"):
+            c = 1 if self.take() == "+" else -1
+            w = self.term()
+            v = (p_add(v[0], w[0], c), v[1]) if v[1] == w[1] else \
+                (p_add(p_mul(v[0], w[1]), p_mul(w[0], v[1]), c), p_mul(v[1], w[1]))
+        return v
+
+    def term(self):
+        v = self.unary()
+        while self.peek() in ("*", "/"):
+            op, w = self.take(), self.unary()
+            v = (p_mul(v[0], w[0]), p_mul(v[1], w[1])) if op == "*" else self.mul_inverse(v, w)
+        return v
+
+    def mul_inverse(self, v, w):
+        """v / w: w's numerator must be z^k times a polynomial free of z."""
+        num, den = w
+        if not num:
+            raise Unreadable(self.key, "division by zero in an expression")
+        k = min(e[0] for e in num)
+        if any(e[0] != k for e in num):
+            raise Unreadable(self.key, "a denominator holds z other than as a monomial factor "
+                                       "(the symbol must be a Laurent polynomial in z)")
+        zk = {(-k,) + (0,) * (self.n - 1): Fraction(1)}
+        rest = {(0,) + e[1:]: c for e, c in num.items()}
+        return p_mul(p_mul(v[0], den), zk), p_mul(v[1], rest)
+
+    def unary(self):
+        if self.peek() in ("-", "+"):
+            c = -1 if self.take() == "-" else 1
+            v = self.unary()
+            return ({e: c * a for e, a in v[0].items()}, v[1])
+        return self.power()
+
+    def power(self):
+        v = self.atom()
+        if self.peek() in ("^", "**"):
+            self.take()
+            e = self.unary()
+            num, den = e
+            if set(num) - {(0,) * self.n} or set(den) != {(0,) * self.n}:
+                raise Unreadable(self.key, "an exponent must be an integer constant")
+            x = num.get((0,) * self.n, Fraction(0)) / den[(0,) * self.n]
+            if x.denominator != 1 or abs(x) > MAX_POWER:
+                raise Unreadable(self.key, f"an exponent must be an integer of at most {MAX_POWER} in size")
+            one = (const(1, self.n), const(1, self.n))
+            out = one
+            for _ in range(abs(int(x))):
+                out = (p_mul(out[0], v[0]), p_mul(out[1], v[1]))
+            return self.mul_inverse(one, out) if x < 0 else out
+        return v
+
+    def atom(self):
+        t = self.take()
+        if t == "(":
+            v = self.expr()
+            if self.take() != ")":
+                raise Unreadable(self.key, "expected ')' in an expression")
+            return v
+        if t[0].isdigit():
+            whole, _, frac = t.partition(".")
+            if len(t) > 1000:
+                raise Unreadable(self.key, "a number of more than 1000 digits")
+            return const(Fraction(int(whole + frac), 10 ** len(frac)), self.n), const(1, self.n)
+        if t in self.names:
+            e = [0] * self.n
+            e[self.names.index(t)] = 1
+            return {tuple(e): Fraction(1)}, const(1, self.n)
+        raise Unreadable(self.key, f"unknown name {t!r} in an expression (allowed: {', '.join(self.names)})")
+
+
+def parse_expr(text, names: list, key: str) -> tuple:
+    """(N, D): the expression as a quotient of polynomials over ``names`` (N may have negative powers of
+    names[0] when that is z; D never holds names[0])."""
+    if isinstance(text, int) and not isinstance(text, bool):
+        text = str(text)
+    try:
+        return _Parser(text, names, key).parse()
+    except ValueError as exc:
+        raise Unreadable(key, str(exc)) from None
+
+
+def constant(text, key: str) -> Fraction:
+    """A rational constant written as an expression (e.g. "1/16", "0.1", "-3")."""
+    num, den = parse_expr(text, ["z"], key)
+    if set(num) - {(0,)}:
+        raise Unreadable(key, "expected a constant")
+    return num.get((0,), Fraction(0)) / den[(0,)]
+
+
+# ---- schemes -------------------------------------------------------------------------------------------------
+
+class Scheme:
+    """A scheme file read exactly: ``name``, arity ``m``, ``params``, and the mask as ``first`` (the exponent
+    of the first coefficient) and ``coeffs`` = [(N_j, D_j)] over the params (no leading or trailing zero)."""
+
+    def __init__(self, data: dict, key: str):
+        if not isinstance(data, dict) or not isinstance(data.get("arity"), int) or data["arity"] < 2:
+            raise Unreadable(f"{key}: arity", "expected an integer >= 2")
+        self.name, self.m = str(data.get("name", "")), data["arity"]
+        self.params = list(data.get("parameters", []))
+        if not all(isinstance(p, str) and re.fullmatch(r"[A-Za-z_]\w*", p) and p != "z" for p in self.params):
+            raise Unreadable(f"{key}: parameters", "expected a list of names other than z")
+        n = len(self.params)
+        if "symbol" in data:
+            num, den = parse_expr(data["symbol"], ["z"] + self.params, f"{key}: symbol")
+            den = {e[1:]: c for e, c in den.items()}
+            if not num:
+                raise Unreadable(f"{key}: symbol", "the zero symbol")
+            lo, hi = min(e[0] for e in num), max(e[0] for e in num)
+            coeffs = [({e[1:]: c for e, c in num.items() if e[0] == j}, den) for j in range(lo, hi + 1)]
+        elif isinstance(data.get("mask"), dict) and isinstance(data["mask"].get("coefficients"), list):
+            lo = data["mask"].get("first", 0)
+            if not isinstance(lo, int):
+                raise Unreadable(f"{key}: mask.first", "expected an integer")
+            coeffs = []
+            for i, c in enumerate(data["mask"]["coefficients"]):
+                nm, dn = parse_expr(c, ["z"] + self.params, f"{key}: mask.coefficients[{i}]")
+                if any(e[0] for e in list(nm) + list(dn)):
+                    raise Unreadable(f"{key}: mask.coefficients[{i}]", "z in a coefficient")
+                coeffs.append(({e[1:]: v for e, v in nm.items()}, {e[1:]: v for e, v in dn.items()}))
+        else:
+            raise Unreadable(key, "expected a symbol or a [mask] table")
+        while coeffs and not coeffs[0][0]:
+            coeffs, lo = coeffs[1:], lo + 1
+        while coeffs and not coeffs[-1][0]:
+            coeffs = coeffs[:-1]
+        if not coeffs:
+            raise Unreadable(key, "the zero mask")
+        self.first, self.coeffs, self.n = lo, coeffs, n
+
+    @classmethod
+    def of_family(cls, vs: list, nums: list, den: dict) -> "Scheme":
+        """The mask N_i/D over vs (a_i at exponent i), as a Scheme of no name and arity 0 (for comparisons)."""
+        self = cls.__new__(cls)
+        self.name, self.m, self.params, self.n = "", 0, list(vs), len(vs)
+        coeffs, first = [(p, den) for p in nums], 0
+        while coeffs and not coeffs[0][0]:
+            coeffs, first = coeffs[1:], first + 1
+        while coeffs and not coeffs[-1][0]:
+            coeffs = coeffs[:-1]
+        self.first, self.coeffs = first, coeffs
+        return self
+
+    def restrict(self, point: dict) -> "Scheme":
+        """The scheme with the parameters of ``point`` (a part of them) replaced by their exact values."""
+        keep = [i for i, p in enumerate(self.params) if p not in point]
+        xs = [point.get(p) for p in self.params]
+
+        def sub(p):
+            out: dict = {}
+            for e, c in p.items():
+                for i, x in enumerate(xs):
+                    c = c * x ** e[i] if x is not None else c
+                f = tuple(e[i] for i in keep)
+                out = p_add(out, {f: c})
+            return out
+        nums = [sub(nm) for nm, _ in self.coeffs]
+        dens = [sub(dn) for _, dn in self.coeffs]
+        if any(not d for d in dens):
+            raise Unreadable("at", "a denominator of the scheme vanishes at the claim's point")
+        out = Scheme.of_family([self.params[i] for i in keep], [], {})
+        out.first, out.coeffs = self.first, list(zip(nums, dens))
+        return out
+
+    def at(self, point: dict) -> tuple:
+        """(first, [a_j]) exact at ``point`` {param: Fraction}; None where a denominator vanishes."""
+        def ev(p):
+            tot = Fraction(0)
+            for e, c in p.items():
+                for x, k in zip(xs, e):
+                    c *= x**k
+                tot += c
+            return tot
+        xs = [point[p] for p in self.params]
+        out = []
+        for nm, dn in self.coeffs:
+            d = ev(dn)
+            if not d:
+                return None
+            out.append(ev(nm) / d)
+        first = self.first
+        while out and out[0] == 0:
+            out, first = out[1:], first + 1
+        while out and out[-1] == 0:
+            out.pop()
+        return first, out
+
+    def same_family(self, vs: list, nums: list, den: dict, shift: int | None) -> str | None:
+        """Why the family N_i/D over ``vs`` (a_i at exponent i + shift; shift None: up to a power of z) is
+        not this scheme's mask, or None when every coefficient agrees identically as a rational function."""
+        if sorted(vs) != sorted(self.params):
+            return f"its variables {vs} are not the scheme's parameters {self.params}"
+        perm = [vs.index(p) for p in self.params]
+
+        def re_order(p):
+            return {tuple(e[j] for j in perm): c for e, c in p.items()}
+        nums, den = [re_order(p) for p in nums], re_order(den)
+        lead = 0
+        while lead < len(nums) and not nums[lead]:
+            lead += 1
+        nums = nums[lead:]
+        while nums and not nums[-1]:
+            nums = nums[:-1]
+        if shift is not None and shift + lead != self.first:
+            return f"its first coefficient has exponent {shift + lead}, the scheme's {self.first}"
+        if len(nums) != len(self.coeffs):
+            return f"it has {len(nums)} coefficients, the scheme {len(self.coeffs)}"
+        for i, (p, (q, d)) in enumerate(zip(nums, self.coeffs)):
+            if p_add(p_mul(p, d), p_mul(q, den), -1):
+                return f"its coefficient {i} differs from the scheme's"
+        return None
