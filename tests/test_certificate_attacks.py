@@ -244,3 +244,125 @@ def test_refutations_from_upper_bounds_of_alpha_state_the_stability_assumption()
     assert "stable" in C.STABILITY
     with pytest.raises(C.Refuted, match="assuming the integer shifts of phi are stable"):
         C.check_holder_claim({k: v for k, v in c["steps"][0].items() if k != "expect"}, "steps[0]")
+
+
+# ---- the subject is bound to the claim: obligations derived from the claim's fields ---------------------------
+
+LIT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "proofs", "literature")
+
+
+@pytest.fixture(scope="module")
+def lit(tmp_path_factory):
+    """A root holding a copy of proofs/literature and the audit's certificates of it: (root, {claim: cert})."""
+    import glob
+    import shutil
+
+    from subcert.cli import main
+
+    root = tmp_path_factory.mktemp("root")
+    shutil.copytree(LIT, root / "proofs" / "literature")
+    (root / "pyproject.toml").write_text("")
+    assert main(["audit", str(root / "proofs" / "literature" / "claims.toml"), "--quiet",
+                 "--certificates", str(root / "certs")]) == 0
+    certs = {}
+    for p in glob.glob(str(root / "certs" / "*.cert.json")):
+        c = json.load(open(p))
+        certs[c["subject"]["id"]] = c
+    return str(root), certs
+
+
+def verdict_of(root, c):
+    failures, _, statement = C.verify(copy.deepcopy(c), root)
+    return failures, statement
+
+
+def test_genuine_audit_certificates_discharge_their_claims(lit):
+    root, certs = lit
+    for cid, c in certs.items():
+        failures, statement = verdict_of(root, c)
+        assert failures == [], (cid, failures)
+        if cid != "dlg-interpolatory" and cid != "planted-cubic-reproduction":  # kinds not bound yet
+            assert statement.startswith(c["subject"]["verdict"] + ": "), (cid, statement)
+        else:
+            assert "not bound yet" in statement
+
+
+def test_attack_one_trivial_step_confirms_nothing(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["dd4-C1"])
+    c["steps"] = [W.divides_step(DD4, 2, 4)]  # true, and about the right mask (w = 1/16), but not the claim
+    failures, _ = verdict_of(root, c)
+    assert failures and "the steps prove 'undetermined'" in failures[0]
+
+
+def test_attack_a_weaker_statement_does_not_confirm_the_printed_one(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["dd4-C1"])
+    c["steps"][0]["bound"] = "0"  # C^0 holds too; the claim is C^1
+    failures, _ = verdict_of(root, c)
+    assert failures and "obligation" in failures[0]
+
+
+def test_attack_refutation_at_a_point_outside_the_printed_set(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["planted-C1-L2-too-wide"])
+    assert verdict_of(root, c)[0] == []
+    w = F(3, 10)  # the criterion fails there too, but 3/10 is not in the printed 0 < w < 1/4
+    pis, norm = c["steps"]
+    pis["point"], pis["conditions"] = [str(w)], [{"relation": ">", "u": [["1", [1]]]}]  # a condition it chose
+    norm["point"] = {"w": str(w)}
+    a = [-w, 0, F(1, 2) + w, 1, F(1, 2) + w, 0, -w]
+    norm["value"] = str(C.norm_value(a, 2, 2, 2))
+    assert C.check_certificate(c) == []  # every step holds as stated ...
+    failures, _ = verdict_of(root, c)
+    assert failures and "a point of the printed set" in failures[0]  # ... but refutes nothing printed
+
+
+def test_attack_refuting_another_value_than_the_printed_one(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["dlg-tau"])
+    c["subject"]["verdict"] = "refuted"
+    c["steps"][0]["value"] = {"numerator": [["1", [0]]], "denominator": [["2", [0]]]}  # tau != 1/2: true
+    c["steps"][0]["expect"] = "fails"
+    assert C.check_certificate(c) == []
+    failures, _ = verdict_of(root, c)
+    assert failures and "no family_value step states the printed tau" in failures[0]
+
+
+def test_attack_region_confirmed_by_a_criterion_on_a_smaller_interval(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["dlg-C1-L2"])
+    c["steps"] = [W.criterion_interval_step(DLG, 2, 2, 2, F(1, 100), F(1, 10), param="w")]
+    assert C.check_certificate(c) == []
+    failures, _ = verdict_of(root, c)
+    assert failures and "on an interval containing the printed set" in failures[0]
+
+
+def divides_problem(tmp_path, factor):
+    root = tmp_path / "r"
+    (root / "p").mkdir(parents=True)
+    (root / "p" / "dd4.toml").write_text(
+        'name = "dd4"\narity = 2\n[mask]\nfirst = -3\ncoefficients = ["-1/16", 0, "9/16", 1, "9/16", 0, "-1/16"]\n')
+    (root / "p" / "claims.toml").write_text(
+        f'[[scheme]]\nid = "dd4"\nfile = "dd4.toml"\n[[claim]]\nid = "c"\nkind = "divides"\nscheme = "dd4"\n'
+        f'factor = "{factor}"\n')
+    files = [str(root / "p" / "claims.toml"), str(root / "p" / "dd4.toml")]
+    return str(root), W.inputs(files, root=str(root))
+
+
+@pytest.mark.parametrize("factor, truth", [("(1+z)^4", "confirmed"), ("(1+z)^5", "refuted"),
+                                           ("z^2*(1+z)^2", "confirmed"), ("1 - 4*z + z^2", "confirmed"),
+                                           ("1 + 4*z + z^2", "refuted")])
+def test_divides_is_decided_by_the_checker_both_ways(tmp_path, factor, truth):
+    root, inputs = divides_problem(tmp_path, factor)
+    for printed in ("confirmed", "refuted"):
+        steps = [W.divides_step(DD4, 2, 4)]
+        if printed == "refuted":  # a step that fails as it expects (a(1) is 2, not 3): refutes nothing printed
+            steps = [W.value_step("mask_at_one", DD4, 2, shift=-3)]
+            steps[0]["value"], steps[0]["expect"] = "3", "fails"
+        c = W.certificate(W.subject("audit-claim", "c", "s", printed), inputs, steps)
+        failures, _, statement = C.verify(c, root)
+        if printed == truth:
+            assert failures == [] and statement.startswith(truth), (factor, printed, failures)
+        else:
+            assert failures and "obligation" in failures[0], (factor, printed, failures)

@@ -22,6 +22,7 @@ import tomllib
 from fractions import Fraction
 from itertools import product
 
+from .obligations import NotDischarged, derive
 from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
@@ -1822,7 +1823,12 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
             failures.append(f"subject: {exc}")
         else:
             label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
-            statement = obligation_statement(obj, prob)
+            try:
+                statement = obligation_statement(obj, prob)
+            except Unreadable as exc:
+                raise Malformed(exc.key, exc.why) from None
+            except NotDischarged as exc:
+                failures.append(f"obligation: {exc}")
     marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
@@ -1870,9 +1876,15 @@ def obligation_statement(obj, prob: Problem) -> str:
     if prob.claim is None:
         return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
                 "each states (docs/certificates.md)")
-    return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "
-            f"files; the obligation of this kind is not bound yet: the verdict {sub['verdict']} rests on the "
-            "steps' expect/role marks")
+    got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) if prob.schemes else None
+    if got is None:
+        return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "
+                f"files; the obligation of this kind is not bound yet: the verdict {sub['verdict']} rests on the "
+                "steps' expect/role marks")
+    if got[0] != sub["verdict"]:
+        raise NotDischarged(f"the steps prove '{got[0]}' about the printed claim ({got[1]}), not the printed "
+                            f"verdict '{sub['verdict']}'")
+    return f"{got[0]}: {got[1]}"
 
 
 def _no_constant(x: str):

@@ -306,3 +306,151 @@ class Scheme:
             if p_add(p_mul(p, d), p_mul(q, den), -1):
                 return f"its coefficient {i} differs from the scheme's"
         return None
+
+
+# ---- numbers of Q(sqrt r) and printed conditions -------------------------------------------------------------
+
+def qsign(u: Fraction, v: Fraction, r: Fraction) -> int:
+    """The sign of u + v·sqrt(r), r >= 0, exactly (by squaring)."""
+    su, sv = (u > 0) - (u < 0), ((v > 0) - (v < 0)) if r else 0
+    if sv == 0 or su == sv or su == 0:
+        return su or sv
+    d = u * u - v * v * r
+    return su if d > 0 else (sv if d < 0 else 0)
+
+
+class _QParser(_Parser):
+    """The grammar of ``_Parser`` plus sqrt(constant), evaluated at a rational point: values (u, v) meaning
+    u + v·sqrt(r) with one radicand r per expression (``self.r``)."""
+
+    def __init__(self, text, point: dict, key: str):
+        super().__init__(text, list(point) + ["sqrt"], key)
+        self.point, self.r = point, Fraction(0)
+
+    def expr(self):
+        v = self.term()
+        while self.peek() in ("+", "-"):
+            c = 1 if self.take() == "+" else -1
+            w = self.term()
+            v = (v[0] + c * w[0], v[1] + c * w[1])
+        return v
+
+    def term(self):
+        v = self.unary()
+        while self.peek() in ("*", "/"):
+            op, w = self.take(), self.unary()
+            if op == "/":
+                d = w[0] * w[0] - w[1] * w[1] * self.r
+                if not d:
+                    raise Unreadable(self.key, "division by zero in an expression")
+                w = (w[0] / d, -w[1] / d)
+            v = (v[0] * w[0] + v[1] * w[1] * self.r, v[0] * w[1] + v[1] * w[0])
+        return v
+
+    def unary(self):
+        if self.peek() in ("-", "+"):
+            c = -1 if self.take() == "-" else 1
+            v = self.unary()
+            return (c * v[0], c * v[1])
+        return self.power()
+
+    def power(self):
+        v = self.atom()
+        if self.peek() in ("^", "**"):
+            self.take()
+            e = self.unary()
+            if e[1] or e[0].denominator != 1 or not 0 <= e[0] <= MAX_POWER:
+                raise Unreadable(self.key, f"an exponent must be an integer in 0..{MAX_POWER}")
+            out = (Fraction(1), Fraction(0))
+            for _ in range(int(e[0])):
+                out = (out[0] * v[0] + out[1] * v[1] * self.r, out[0] * v[1] + out[1] * v[0])
+            return out
+        return v
+
+    def atom(self):
+        t = self.peek()
+        if t == "sqrt":
+            self.take()
+            if self.take() != "(":
+                raise Unreadable(self.key, "expected sqrt(...)")
+            x = self.expr()
+            if self.take() != ")" or x[1] or x[0] < 0:
+                raise Unreadable(self.key, "sqrt of a nonnegative rational constant only")
+            a, b = x[0].numerator, x[0].denominator
+            ra, rb = _isqrt(a), _isqrt(b)
+            if ra is not None and rb is not None:
+                return (Fraction(ra, rb), Fraction(0))
+            if self.r and self.r != x[0]:
+                raise Unreadable(self.key, "at most one radicand per expression")
+            self.r = x[0]
+            return (Fraction(0), Fraction(1))
+        if t in self.point:
+            self.take()
+            return (Fraction(self.point[t]), Fraction(0))
+        if t == "(":
+            self.take()
+            v = self.expr()
+            if self.take() != ")":
+                raise Unreadable(self.key, "expected ')' in an expression")
+            return v
+        num, den = super().atom()
+        if set(num) - {(0,) * self.n}:
+            raise Unreadable(self.key, "unexpected name in an expression")
+        return (num.get((0,) * self.n, Fraction(0)) / den[(0,) * self.n], Fraction(0))
+
+
+def _isqrt(a: int):
+    import math
+    r = math.isqrt(a)
+    return r if r * r == a else None
+
+
+def qvalue(text, point: dict, key: str) -> tuple:
+    """(u, v, r): the expression's exact value u + v·sqrt(r) at the rational ``point``."""
+    p = _QParser(str(text), point, key)
+    u, v = p.parse()
+    return u, v, p.r
+
+
+RELS = ("<=", ">=", "!=", "<", ">", "=")
+_REL = re.compile(r"(<=|>=|!=|<|>|=)")
+
+
+def condition_holds(text, point: dict, key: str) -> bool:
+    """Whether the printed condition (a chain "a < w < b" is two conditions) holds at ``point``, exactly."""
+    parts = _REL.split(str(text))
+    if len(parts) < 3 or len(parts) % 2 == 0:
+        raise Unreadable(key, f"expected a condition 'lhs REL rhs', got {text!r}")
+    for i in range(0, len(parts) - 2, 2):
+        a, rel, b = parts[i], parts[i + 1], parts[i + 2]
+        x, y = qvalue(a, point, key), qvalue(b, point, key)
+        if x[1] and y[1] and x[2] != y[2]:
+            raise Unreadable(key, "two radicands in one condition")
+        s = qsign(x[0] - y[0], x[1] - y[1], x[2] or y[2])
+        if not {"<": s < 0, "<=": s <= 0, "=": s == 0, "!=": s != 0, ">=": s >= 0, ">": s > 0}[rel]:
+            return False
+    return True
+
+
+def interval_of(conditions: list, param: str, key: str) -> tuple | None:
+    """(lo, hi) as (u, v, r) triples when the conditions are exactly bounds lo < param < hi (strict, ends
+    free of the parameter); None otherwise (then the printed set is not read as an interval)."""
+    lo = hi = None
+    for c in conditions:
+        parts = [p.strip() for p in _REL.split(str(c))]
+        for i in range(0, len(parts) - 2, 2):
+            a, rel, b = parts[i], parts[i + 1], parts[i + 2]
+            if rel not in ("<", ">"):
+                return None
+            if rel == ">":
+                a, b = b, a
+            try:  # an end with the parameter in it is not an end: qvalue refuses the name
+                if a == param and hi is None:
+                    hi = qvalue(b, {}, key)
+                elif b == param and lo is None:
+                    lo = qvalue(a, {}, key)
+                else:
+                    return None
+            except Unreadable:
+                return None
+    return (lo, hi) if lo is not None and hi is not None else None

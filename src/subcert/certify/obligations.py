@@ -1,0 +1,219 @@
+"""The obligation layer: from a claim's machine-readable fields, what a certificate must prove for each verdict.
+
+Standard library only. ``derive`` reads the claim (kind, smoothness, L, condition, at, interval, expected,
+factor, nearer/farther) and the certificate's steps, and returns the verdict the steps prove *about the
+printed claim* with the statement verified; the steps themselves are checked by check.py (each must hold, or
+fail, as it expects), so here a step counts only for what its data say. Guarantees: a refutation counts only
+when it is a canonical instance of the printed claim (the printed point set evaluated here at the witness,
+the printed value, the printed smoothness and L); `confirmed` only when the whole printed statement is
+discharged; a kind not listed in BOUND returns None (the caller says the obligation is not bound).
+docs/certificates.md states each obligation and the theorem it rests on.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .problem import Unreadable, condition_holds, interval_of, p_add, p_mul, parse_expr, qsign
+
+BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval")
+
+
+class NotDischarged(Exception):
+    """The certificate's steps do not prove the verdict it prints for this claim."""
+
+
+def _int(x, key):
+    if isinstance(x, int) and not isinstance(x, bool):
+        return x
+    if isinstance(x, str) and x.strip().lstrip("-").isdigit() and len(x) < 20:
+        return int(x)
+    raise Unreadable(key, f"expected an integer, got {x!r}")
+
+
+def _point(d, key) -> dict:
+    from .problem import constant
+    if not isinstance(d, dict):
+        raise Unreadable(key, "expected a table {param = value}")
+    return {k: constant(v, f"{key}.{k}") for k, v in d.items()}
+
+
+def _step_point(s) -> dict | None:
+    p = s.get("point")
+    return {k: Fraction(v) for k, v in p.items()} if isinstance(p, dict) else None
+
+
+def _steps(steps, kind, **want):
+    return [(i, s) for i, s in enumerate(steps) if s.get("kind") == kind
+            and all(s.get(k) == v for k, v in want.items())]
+
+
+def _fails(s) -> bool:
+    return s.get("expect") == "fails"
+
+
+def qle(a, b) -> bool:
+    """a <= b for (u, v, r) triples with one radicand between them."""
+    r = a[2] if a[1] else b[2]
+    return qsign(a[0] - b[0], (a[1] if a[2] else 0) - (b[1] if b[2] else 0), r) <= 0
+
+
+def _quad(x):
+    return (Fraction(x), Fraction(0), Fraction(0)) if isinstance(x, str) else \
+        (Fraction(x["u"]), Fraction(x["v"]), Fraction(x["r"]))
+
+
+def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
+    """(verdict, statement) proved about ``claim`` by ``steps`` (assumed checked), or None for a kind whose
+    obligation is not bound here. Raises NotDischarged when the claim's fields admit no verified verdict
+    from these steps where one is printed (the caller compares the verdict with the printed one)."""
+    kind, cid = claim.get("kind"), claim.get("id")
+    if kind not in BOUND:
+        return None
+    if kind == "regularity":
+        if "smoothness" in claim:
+            want, b = "C^n", Fraction(_int(claim["smoothness"], f"claim {cid}: smoothness"))
+        else:
+            from .problem import constant
+            want, b = "alpha >=", constant(claim.get("holder_at_least"), f"claim {cid}: holder_at_least")
+        what = f"C^{b}" if want == "C^n" else f"alpha >= {b}"
+        for _, s in _steps(steps, "holder_claim", claim=want):
+            if Fraction(s["bound"]) == b and (at is None or _step_point(s) in (None, at)):
+                if _fails(s):
+                    return "refuted", (f"phi at {claim.get('at')} is not {what}: a certified upper bound of alpha "
+                                       "below it (assuming the integer shifts of phi are stable; not verified)")
+                return "confirmed", f"phi at {claim.get('at')} is {what}: a certified lower bound of alpha"
+        return "undetermined", f"no holder_claim step for {what} at {claim.get('at')}: nothing is decided"
+    if kind == "holder_order":
+        near, far = _point(claim.get("nearer"), f"claim {cid}: nearer"), _point(claim.get("farther"), f"claim {cid}: farther")
+        for _, s in _steps(steps, "holder_order", relation=">="):
+            if _step_point(s["first"]) == near and _step_point(s["second"]) == far:
+                if _fails(s):
+                    return "refuted", (f"alpha(nearer {claim['nearer']}) < alpha(farther {claim['farther']}): "
+                                       "certified bounds (assuming stable integer shifts of phi; not verified)")
+                return "confirmed", f"alpha(nearer) >= alpha(farther): certified bounds"
+        raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
+    if kind == "divides":
+        return _divides(claim, schemes)
+    if kind == "value":
+        return _value(claim, at, schemes, steps)
+    return _region(claim, at, schemes, steps, printed)
+
+
+def _divides(claim, schemes):
+    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params])."""
+    S = schemes[0]
+    num, den = parse_expr(claim.get("factor"), ["z"], f"claim {claim.get('id')}: factor")
+    if set(den) != {(0,)}:
+        raise Unreadable(f"claim {claim.get('id')}: factor", "expected a polynomial in z")
+    lo = min(e[0] for e in num)
+    f = [num.get((lo + i,), Fraction(0)) for i in range(max(e[0] for e in num) - lo + 1)]
+    zero = (0,) * len(S.params)
+    if all(set(d) == {zero} for _, d in S.coeffs):  # constant denominators: divide them out
+        A = [{e: c / d[zero] for e, c in nm.items()} for nm, d in S.coeffs]
+    elif len({tuple(sorted(d.items())) for _, d in S.coeffs}) == 1:
+        A = [dict(nm) for nm, _ in S.coeffs]  # a(z) · D, D common and free of z
+    else:
+        return None
+    # A is a(z) without its power of z (a unit of the Laurent ring, as is the factor's z^lo)
+    for i in range(len(A) - len(f), -1, -1):
+        c = {e: x / f[-1] for e, x in A[i + len(f) - 1].items()}
+        for j, fj in enumerate(f):
+            if fj:
+                A[i + j] = p_add(A[i + j], c, -fj)
+    rem = [p for p in A[: len(f) - 1] if p]
+    if rem:
+        return "refuted", f"{claim['factor']} does not divide a(z): a nonzero remainder (exact division by the checker)"
+    return "confirmed", f"{claim['factor']} divides a(z) identically in the parameters (exact division by the checker)"
+
+
+def _value(claim, at, schemes, steps):
+    qty, cid = claim.get("quantity"), claim.get("id")
+    S = schemes[0]
+    if qty == "tau":
+        kind_, k = "tau", None
+    elif qty == "derivative":
+        kind_, k = "derivative_at_one", _int(claim.get("order"), f"claim {cid}: order")
+    else:
+        return None
+    names = ["z"] + S.params
+    en, ed = parse_expr(claim.get("expected"), names, f"claim {cid}: expected")
+    if any(e[0] for e in list(en) + list(ed)):
+        raise Unreadable(f"claim {cid}: expected", "z in a value")
+    en, ed = ({e[1:]: c for e, c in en.items()}, {e[1:]: c for e, c in ed.items()})
+    if qty == "derivative":  # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
+        en = {e: c * S.m for e, c in en.items()}
+    for _, s in _steps(steps, "family_value", quantity=kind_):
+        if k is not None and s.get("k") != k:
+            continue
+        vs = s["family"]["vars"]
+        if sorted(vs) != sorted(S.params):
+            continue
+        perm = [vs.index(p) for p in S.params]
+
+        def poly(x):
+            out = {}
+            for c, e in x:
+                out = p_add(out, {tuple(e[j] for j in perm): Fraction(c)})
+            return out
+        vn, vd = poly(s["value"]["numerator"]), poly(s["value"]["denominator"])
+        if p_add(p_mul(vn, ed), p_mul(en, vd), -1):
+            continue  # a step about another value
+        if _fails(s):
+            return "refuted", f"{qty} differs from the printed {claim['expected']} as a rational function of the parameters"
+        return "confirmed", f"{qty} = {claim['expected']} identically in the parameters"
+    raise NotDischarged(f"no family_value step states the printed {qty}")
+
+
+def _region(claim, at, schemes, steps, printed):
+    """region (one parameter: confirmed by a criterion step covering the printed interval; refuted by a norm
+    step failing at a point of the printed set) and example_interval (the same along ``param`` at ``at``)."""
+    cid = claim.get("id")
+    n = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1
+    L = _int(claim.get("L"), f"claim {cid}: L")
+    if claim["kind"] == "example_interval":
+        param = claim.get("param")
+        lo_, hi_ = claim.get("interval", [None, None])
+        branches = [[f"{lo_} < {param}", f"{param} < {hi_}"]]
+    else:
+        branches = claim.get("any_of") or [claim.get("condition", [])]
+        params = schemes[0].params
+        param = params[0] if len(params) == 1 else None
+    witness = None
+    for i, s in _steps(steps, "norm", n=n, L=L, relation="<", bound="1"):
+        pt = _step_point(s)
+        if _fails(s) and pt is not None and (at is None or all(pt.get(k) == v for k, v in at.items())) and \
+                any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches):
+            witness = (i, s["point"])
+            break
+    covered = correction = None
+    if param is not None and len(branches) == 1:
+        iv = interval_of(branches[0], param, f"claim {cid}: condition")
+        for i, s in _steps(steps, "criterion_on_interval", n=n, L=L):
+            if s.get("param", "p") != param or iv is None:
+                continue
+            lo, hi = _quad(s["interval"][0]), _quad(s["interval"][1])
+            if qle(lo, iv[0]) and qle(iv[1], hi):
+                covered = i
+            elif s.get("role") == "correction":
+                correction = (i, s["interval"])
+    if witness and correction:
+        return "corrected", (f"the printed set contains {witness[1]} where the L = {L} criterion for C^{n - 1} "
+                             f"fails (step {witness[0]}); the criterion holds on the interval {correction[1]} "
+                             f"(step {correction[0]}), the correction")
+    if witness and any(s.get("role") == "correction" for s in steps):
+        return "corrected", (f"the printed set contains {witness[1]} where ||(1/m S_{n})^{L}|| >= 1 "
+                             f"(step {witness[0]}), verified; the correction's steps hold as stated, but the "
+                             "correction's obligation is not bound yet")
+    if witness:
+        return "refuted", (f"the printed set contains {witness[1]} where ||(1/m S_{n})^{L}|| >= 1 "
+                           f"(step {witness[0]}): the L = {L} criterion does not give C^{n - 1} there")
+    if covered is not None:
+        return "confirmed", (f"||(1/m S_{n})^{L}|| < 1 on an interval containing the printed set (step {covered}): "
+                             f"C^{n - 1} by Dyn's criterion")
+    if printed in ("refuted", "corrected"):
+        raise NotDischarged(f"no norm step (n = {n}, L = {L}, relation '<', bound 1, expected to fail) at a point "
+                            "of the printed set: a refutation must be an instance of the printed claim")
+    if param is not None and len(branches) == 1:
+        raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
+    return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
