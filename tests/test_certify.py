@@ -15,7 +15,6 @@ import os
 import re
 import subprocess
 import sys
-import time
 from fractions import Fraction as F
 from types import SimpleNamespace
 
@@ -197,9 +196,7 @@ def test_six_ary_family_checks_fast():
     mask = [[base[i], pert[i]] for i in range(pert.degree() + 1)]
     assert len(mask) == 30
     step = W.criterion_interval_step(mask, 6, 2, 1, F(-1, 200), F(1, 200))
-    t = time.perf_counter()
-    assert C.check_certificate(cert(step)) == []
-    assert time.perf_counter() - t < 3.0
+    assert C.check_certificate(cert(step)) == []  # no timing here: bench/ measures, tests only decide
 
 
 # ---- certificates as files -------------------------------------------------------------------------------------
@@ -608,13 +605,9 @@ def test_he_reduced_family_criterion_on_exact_quadratic_ends(n):
     h = he()
     lo, hi = he_t_interval(n)
     assert lo.degree == hi.degree == 2
-    t0 = time.perf_counter()
     step = W.criterion_interval_step(h.red, 6, n, 1, lo, hi)
-    t1 = time.perf_counter()
     assert step["param"] == "t" and len(step["mask"]) == 28
     assert C.check_certificate(json.loads(W.dumps(cert(step)))) == []
-    t2 = time.perf_counter()
-    assert t1 - t0 < 10 and t2 - t1 < 10
     for end, x in zip(step["interval"], (lo, hi)):  # the exact ends, e.g. (-2331529 + 4*sqrt(14082102241))/4622208
         assert f"sqrt({end['r']})" in x.closed_form()
     for end, push in ((1, 1), (0, -1)):  # a little beyond either end the norm exceeds 1: rejected
@@ -766,7 +759,7 @@ SMALL_NEW = small_new_steps()
 
 
 @pytest.mark.parametrize("i", range(len(SMALL_NEW)))
-def test_new_kinds_accept_correct_instances(i):
+def test_small_new_kinds_accept_correct_instances(i):  # was shadowed by a second test of the same name
     c = cert(SMALL_NEW[i])
     validate(c)
     assert C.check_certificate(c) == []
@@ -1150,9 +1143,7 @@ NEW = new_kind_steps()
 def test_new_kinds_accept_correct_instances(name):
     c = cert(NEW[name])
     validate(c)
-    t0 = time.perf_counter()
     assert C.check_certificate(c) == [], name
-    assert time.perf_counter() - t0 < 1
 
 
 def test_new_kinds_builders_refuse_false_statements():
