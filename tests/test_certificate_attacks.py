@@ -366,3 +366,68 @@ def test_divides_is_decided_by_the_checker_both_ways(tmp_path, factor, truth):
             assert failures == [] and statement.startswith(truth), (factor, printed, failures)
         else:
             assert failures and "obligation" in failures[0], (factor, printed, failures)
+
+
+# ---- linked steps: a wedge is where the criterion step proved smoothness ------------------------------------------
+
+PENCIL = ('name = "pencil"\narity = 2\nparameters = ["x", "y"]\n'
+          'symbol = "-((y-1)/(x+2))*z^(-3) + (1/2 + (y-1)/(x+2))*z^(-1) + 1 + (1/2 + (y-1)/(x+2))*z'
+          ' - ((y-1)/(x+2))*z^3"\n')
+SQRT5_END = (F(-1, 8), F(1, 8), 5)
+
+
+def pencil_problem(tmp_path):
+    from flint import fmpq
+
+    root = tmp_path / "r"
+    (root / "p").mkdir(parents=True)
+    (root / "p" / "pencil.toml").write_text(PENCIL)
+    (root / "p" / "claims.toml").write_text(
+        '[[scheme]]\nid = "p"\nfile = "pencil.toml"\n[[claim]]\nid = "c2"\nkind = "region"\nscheme = "p"\n'
+        'smoothness = 1\nL = 2\nany_of = [["x > -2", "y > 1", "y < 1 + (x + 2)*(sqrt(5) - 1)/8"]]\n')
+    ctx = W.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    x, y = ctx.gens()
+    P, Q = y - 1, x + 2
+    nums = [sum((fmpq(F(c).numerator, F(c).denominator) * P**e * Q ** (1 - e) for e, c in enumerate(p)), ctx.constant(0))
+            for p in DLG]
+    fam2 = W.Family(["x", "y"], nums, Q)
+    dlg = W.Family(["w"], [{(e,): c for e, c in enumerate(p)} for p in DLG], 1)
+    steps = [W.reparametrisation_step(fam2, dlg, (P, Q)),
+             W.criterion_interval_step(DLG, 2, 2, 2, 0, SQRT5_END, param="w"),
+             W.wedge_step(["x", "y"], [-2, 1], 1, [0, SQRT5_END])]
+    files = [str(root / "p" / "claims.toml"), str(root / "p" / "pencil.toml")]
+    return str(root), W.certificate(W.subject("audit-claim", "c2", "s", "confirmed"), W.inputs(files, root=str(root)),
+                                    steps)
+
+
+def test_wedges_are_linked_to_the_criterion_and_the_reparametrisation(tmp_path):
+    root, c = pencil_problem(tmp_path)
+    failures, _, statement = C.verify(copy.deepcopy(c), root)
+    assert failures == [] and "not bound yet" in statement  # two-parameter confirmed: said, not claimed
+
+
+def test_attack_widened_wedge_is_not_covered_by_the_criterion(tmp_path):
+    root, c = pencil_problem(tmp_path)
+    wide = copy.deepcopy(c)
+    wide["steps"][2] = W.wedge_step(["x", "y"], [-2, 1], 1, [0, F(1, 4)])  # a true set identity, but wider
+    assert C.check_certificate(wide) == []
+    failures, _, _ = C.verify(wide, root)
+    assert failures and "step 2 (wedge): its t-interval is not inside" in failures[0]
+
+
+def test_attack_wedge_at_another_apex_is_not_the_reparametrisation(tmp_path):
+    root, c = pencil_problem(tmp_path)
+    moved = copy.deepcopy(c)
+    moved["steps"][2] = W.wedge_step(["x", "y"], [-2, 0], 1, [0, SQRT5_END])
+    assert C.check_certificate(moved) == []
+    failures, _, _ = C.verify(moved, root)
+    assert failures and "t = (y - y*)/(x - x*)" in failures[0]
+
+
+def test_a_reduced_family_not_of_the_reparametrisation_is_not_bound(tmp_path):
+    root, c = pencil_problem(tmp_path)
+    other = copy.deepcopy(c)
+    other["steps"][1] = W.criterion_interval_step([[F(1, 2)], [1], [F(1, 2)]], 2, 1, 1, 0, 1, param="w")  # the hat
+    assert C.check_certificate(other) == []
+    failures, _, _ = C.verify(other, root)
+    assert failures and "step 1 (criterion_on_interval): its mask is not the problem's" in failures[0]

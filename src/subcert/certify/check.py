@@ -1757,6 +1757,46 @@ def bind(obj, prob: Problem) -> list:
                     why = None
         if why:
             out.append(f"step {i} ({kind}): its mask is not the problem's: {why}")
+    return out + wedge_links(obj["steps"])
+
+
+def wedge_links(steps) -> list:
+    """The failures of linking every wedge to what proves smoothness on it: a criterion step j whose interval
+    contains the wedge's t-interval, whose family is the reduced family of a reparametrisation step r with
+    t = (y − y*)/(x − x*) for the wedge's apex (P (x − x*) = Q (y − y*) as polynomials). A wedge's optional
+    "criterion": j and "reparametrisation": r are hints; without them every such pair is tried."""
+    out = []
+    for i, w in enumerate(steps):
+        if w.get("kind") != "wedge":
+            continue
+        key = f"steps[{i}]"
+        (x0, y0), (lo, hi) = [num(a, f"{key}.apex") for a in w["apex"]], [quad(e, f"{key}.t_interval") for e in w["t_interval"]]
+        vs, ok = list(w["vars"]), False
+        for j, c in enumerate(steps):
+            if c.get("kind") != "criterion_on_interval" or w.get("criterion", j) != j:
+                continue
+            clo, chi = (quad(e, f"steps[{j}].interval") for e in c["interval"])
+            if not (qcmp(clo, lo) <= 0 and qcmp(hi, chi) <= 0):
+                continue
+            cv, cn, cd, _ = step_family(c, f"steps[{j}]", "criterion_on_interval")
+            for r, rp in enumerate(steps):
+                if rp.get("kind") != "reparametrisation" or w.get("reparametrisation", r) != r:
+                    continue
+                fv = variables(rp["family"], f"steps[{r}].family")
+                if sorted(fv) != sorted(vs):
+                    continue
+                P, Q = ratfunc(rp["t"], f"steps[{r}].t", len(fv))
+                ix, iy = fv.index(vs[0]), fv.index(vs[1])
+                unit = lambda k, c0: mp_add({tuple(int(t == k) for t in range(len(fv))): Fraction(1)},  # noqa: E731
+                                             {(0,) * len(fv): Fraction(c0)}, -1)
+                if mp_add(mp_mul(P, unit(ix, x0)), mp_mul(Q, unit(iy, y0)), -1):
+                    continue
+                rv, rn, rd = family(rp["reduced"], f"steps[{r}].reduced")
+                if Scheme.of_family(rv, rn, rd).same_family(cv, cn, cd, None) is None:
+                    ok = True
+        if not ok:
+            out.append(f"step {i} (wedge): its t-interval is not inside the interval of a criterion step on the "
+                       "reduced family of a reparametrisation with t = (y - y*)/(x - x*) at its apex")
     return out
 
 
