@@ -1610,8 +1610,9 @@ def check_header(obj) -> None:
     keys(sub, "subject", ("kind", "id", "statement", "verdict"))
     if sub["kind"] not in SUBJECT_KINDS:
         raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
-    if sub["verdict"] not in VERDICTS:
-        raise Malformed("subject.verdict", f"expected one of {VERDICTS}")
+    allowed = {"audit-claim": VERDICTS[:4], "fact": VERDICTS}.get(sub["kind"], ("holds",))
+    if sub["verdict"] not in allowed:  # a claim's verdict, or "holds" for a result about a scheme
+        raise Malformed("subject.verdict", f"expected one of {allowed} for a {sub['kind']} certificate")
     for k in ("id", "statement"):
         if not isinstance(sub[k], str):
             raise Malformed(f"subject.{k}", "expected a string")
@@ -1741,9 +1742,14 @@ def bind(obj, prob: Problem) -> list:
     criterion step's one-parameter family must be a scheme's family or the reduced family of one of the
     certificate's reparametrisation steps (whose family is, in turn, a scheme's)."""
     out, reduced = [], []
+    arities = {S.m for S in prob.schemes}
     for i, s in enumerate(obj["steps"]):
         if s.get("kind") == "reparametrisation":
             reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
+        nested = [s] + [b for b in s.get("bounds", []) if isinstance(b, dict)] + \
+            [b for side in ("first", "second") if isinstance(s.get(side), dict) for b in [s[side]] + s[side].get("bounds", [])]
+        if arities and any("m" in x and x["m"] not in arities for x in nested):
+            out.append(f"step {i} ({s.get('kind')}): its arity m is not the scheme's ({sorted(arities)})")
     for i, s in enumerate(obj["steps"]):
         kind, key = s.get("kind"), f"steps[{i}]"
         fam = step_family(s, key, kind)
@@ -1857,18 +1863,33 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
     if root is not None:
         try:
-            prob = Problem(obj, root)
-            failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
-        except Fails as exc:
-            failures.append(f"subject: {exc}")
-        else:
-            label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
-            try:
-                statement = obligation_statement(obj, prob)
-            except Unreadable as exc:
-                raise Malformed(exc.key, exc.why) from None
-            except NotDischarged as exc:
-                failures.append(f"obligation: {exc}")
+            return _verify_bound(obj, root, first_only)
+        except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
+            raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
+    return _verify_steps(obj, failures, first_only, label, statement)
+
+
+def _verify_bound(obj, root, first_only):
+    """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
+    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    try:
+        prob = Problem(obj, root)
+        failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
+    except Fails as exc:
+        failures.append(f"subject: {exc}")
+    else:
+        label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
+        try:
+            statement = obligation_statement(obj, prob)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+        except NotDischarged as exc:
+            failures.append(f"obligation: {exc}")
+    return _verify_steps(obj, failures, first_only, label, statement)
+
+
+def _verify_steps(obj, failures, first_only, label, statement):
+    """Check every step (after the subject's failures so far): (failures, label, statement)."""
     marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
@@ -1914,8 +1935,10 @@ def obligation_statement(obj, prob: Problem) -> str:
     if prob.claim is None and sub["kind"] == "fact":
         return "steps checked as stated; not bound to a claim"
     if prob.claim is None:
+        bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} {b.get('alpha_upper', b.get('alpha_lower'))}"
+                         for b in obj["steps"] if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
         return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
-                "each states (docs/certificates.md)")
+                "each states (docs/certificates.md)" + (f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip() if bounds else ""))
     got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) if prob.schemes else None
     if got is None:
         return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .problem import Unreadable, condition_holds, interval_of, p_add, p_mul, parse_expr, qsign
+from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign
 
 BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval")
 
@@ -32,7 +32,6 @@ def _int(x, key):
 
 
 def _point(d, key) -> dict:
-    from .problem import constant
     if not isinstance(d, dict):
         raise Unreadable(key, "expected a table {param = value}")
     return {k: constant(v, f"{key}.{k}") for k, v in d.items()}
@@ -66,7 +65,7 @@ def _quad(x):
 def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
     """(verdict, statement) proved about ``claim`` by ``steps`` (assumed checked), or None for a kind whose
     obligation is not bound here. Raises NotDischarged when the claim's fields admit no verified verdict
-    from these steps where one is printed (the caller compares the verdict with the printed one)."""
+    by these steps where one is printed (the caller compares the verdict with the printed one)."""
     kind, cid = claim.get("kind"), claim.get("id")
     if kind not in BOUND:
         return None
@@ -74,8 +73,7 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
         if "smoothness" in claim:
             want, b = "C^n", Fraction(_int(claim["smoothness"], f"claim {cid}: smoothness"))
         else:
-            from .problem import constant
-            want, b = "alpha >=", constant(claim.get("holder_at_least"), f"claim {cid}: holder_at_least")
+                    want, b = "alpha >=", constant(claim.get("holder_at_least"), f"claim {cid}: holder_at_least")
         what = f"C^{b}" if want == "C^n" else f"alpha >= {b}"
         for _, s in _steps(steps, "holder_claim", claim=want):
             if Fraction(s["bound"]) == b and (at is None or _step_point(s) in (None, at)):

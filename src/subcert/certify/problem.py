@@ -9,6 +9,7 @@ the parameters (a denominator may hold z only as a monomial factor). The mask de
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 
@@ -400,7 +401,6 @@ class _QParser(_Parser):
 
 
 def _isqrt(a: int):
-    import math
     r = math.isqrt(a)
     return r if r * r == a else None
 
