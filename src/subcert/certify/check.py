@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
 import stat
@@ -49,6 +50,7 @@ MAX_DIM = 64               # dimension of the transition matrices
 MAX_PRODUCT = 64           # length of a matrix product
 MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enumerated
 MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
+MAX_ROOT_WORK = 4 * 10**9   # Sturm sequences of one certificate: the sum of deg^3 * digits^2 (integer form)
 MAX_WORK = 2_000_000       # estimated exact operations of one step (matrix products, divisions over Q[p])
 
 
@@ -271,26 +273,68 @@ def qcmp(a: tuple, b: tuple) -> int:
     return qsign(u - w, v - x, r if v else s)
 
 
+def primitive(p: list) -> list:
+    """p over Z divided by the gcd of its coefficients (a positive number: signs are kept)."""
+    g = 0
+    for c in p:
+        g = math.gcd(g, c)
+    return [c // g for c in p] if g > 1 else p
+
+
+def integral(p: list) -> list:
+    """A positive multiple of p with integer coefficients (the same roots and signs)."""
+    den = 1
+    for c in p:
+        den = den * c.denominator // math.gcd(den, c.denominator)
+    return primitive([int(c * den) for c in p])
+
+
+def prem(a: list, b: list) -> list:
+    """A positive multiple of the remainder of a by b over Z (pseudo-division by |lc b|: positive factors
+    only, so the signs a Sturm sequence counts are those of the true remainders)."""
+    a, lb = list(a), b[-1]
+    sb = 1 if lb > 0 else -1
+    while a and len(a) >= len(b):
+        c, shift = a[-1], len(a) - len(b)
+        a = [x * abs(lb) for x in a]
+        for j, bj in enumerate(b):
+            a[shift + j] -= c * sb * bj
+        while a and not a[-1]:
+            a.pop()
+    return a
+
+
 def squarefree(p):
-    g, h = p, deriv(p)
+    """p / gcd(p, p′) (the same real roots, each simple); the gcd by a primitive remainder sequence over Z,
+    whose coefficients stay small where Q's Euclid with Fraction arithmetic grows without bound."""
+    g, h = integral(p), integral(deriv(p)) if len(p) > 1 else []
     while h:
-        g, h = h, divmod_poly(g, h)[1]
-    return divmod_poly(p, g)[0]
+        g, h = h, primitive(prem(g, h))
+    return divmod_poly(p, [Fraction(c) for c in g])[0]
 
 
 _sturm_cache: dict = {}
+_root_work = [0]  # reset for every certificate (verify)
 
 
 def sturm(p):
+    """The Sturm sequence of the squarefree part of p, each term a positive multiple of the classical one
+    (integer coefficients, primitive): sign variations are unchanged."""
     limit(len(p) - 1, MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", "(a polynomial whose roots are counted)", "degree")
     key = tuple(p)
     if key not in _sturm_cache:
-        g = squarefree(p)
-        seq = [scale(g, 1 / abs(g[-1])), deriv(g)]
-        while seq[-1]:
-            r = divmod_poly(seq[-2], seq[-1])[1]
-            seq.append(scale(r, -1 / abs(r[-1])) if r else [])
-        _sturm_cache[key] = seq[:-1]
+        digits = max(abs(c).bit_length() for c in integral(p)) * 0.302 + 1
+        _root_work[0] += (len(p) - 1) ** 3 * digits**2  # the measured cost of the sequence (bench_checker)
+        limit(int(_root_work[0]), MAX_ROOT_WORK, "MAX_ROOT_WORK", "(the certificate's root counting)",
+              "work deg^3 * digits^2 summed over its Sturm sequences")
+        g = integral(squarefree(p))
+        seq = [g, integral(deriv(g))] if len(g) > 1 else [g]
+        while len(seq) > 1 and len(seq[-1]) > 1:
+            r = prem(seq[-2], seq[-1])
+            if not r:
+                break
+            seq.append(primitive([-c for c in r]))
+        _sturm_cache[key] = [[Fraction(c) for c in f] for f in seq]
     return _sturm_cache[key]
 
 
@@ -1701,7 +1745,12 @@ class Problem:
             (path, data), = files.items()
             self.schemes.append(self.scheme(data, path))
             name = self.schemes[0].name  # a region result's id also names its smoothness and L
-            if sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
+            at = re.fullmatch(re.escape(name) + r" at ((?:\w+=-?[0-9]+(?:/[0-9]+)?(?:, )?)+)", sub["id"])
+            if at and sub["kind"] != "region":  # a result at a point: "NAME at p=v, q=v"
+                self.at = {k: num(v, "subject.id") for k, v in (x.split("=") for x in at.group(1).split(", "))}
+                if set(self.at) != set(self.schemes[0].params):
+                    raise Fails("subject.id: the point must fix every parameter of the scheme")
+            elif sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
                 raise Fails(f"subject.id {sub['id']!r} is not the name of the scheme in {path}")
 
     @staticmethod
@@ -1860,6 +1909,8 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     claim id (or the scheme's name) it is about, and the statement verified. Without ``root`` nothing is
     read: the steps are checked as stated and the statement says the obligation is not bound."""
     check_header(obj)
+    _root_work[0] = 0
+    _sturm_cache.clear()
     failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
     if root is not None:
         try:

@@ -265,6 +265,9 @@ def regularity_certificate(scheme, result, path: str | None = None) -> dict | No
     value a(1) ≠ m."""
     path = path or getattr(scheme, "path", None)
     name = getattr(scheme, "name", None) or result.label or "the scheme"
+    point = getattr(scheme, "point", None) or {}
+    if point:  # the checker reads the point from the id: "NAME at p=v, q=v" (exact values)
+        name = f"{name} at " + ", ".join(f"{k}={W.num(_F(v))}" for k, v in sorted(point.items()))
     cert = result.certificate
     m, k = cert["m"], cert["k"]
     mask = [_F(c) for c in cert["mask"]]
