@@ -100,9 +100,18 @@ def adversarial():
     step["breakpoints"] = [s(x) for x in bps]
     step["cells"] = [{"sample": s((ends[i] + ends[i + 1]) / 2), "signs": signs} for i in range(k)]
     out.append((f"criterion, {k} cells, every term free ({k * per} sign tests)", json.dumps(cert(step))))
-    # spectral_lower: the canonical matrices of a long B-spline-like mask, a product of length 64
+    for reps, length in ((8, 20), (3, 64)):
+        out.append(spectral_case(reps, length))
+    # JSON alone: 1 MB of 999-digit integers in arrays of 1,000
+    big = json.dumps({"format": C.FORMAT, "x": [[int("9" * 999)] * 10 for _ in range(99)]})  # parse only
+    out.append(("JSON only: 990 integers of 999 digits", big))
+    return out
+
+
+def spectral_case(reps, length):
+    """spectral_lower on the canonical matrices of a mask of about 4*reps coefficients, a product of ``length``."""
     m, kk = 2, 2
-    base = [F(1, 2), F(1, 3), F(-1, 5), F(1, 7)] * 8
+    base = [F(1, 2), F(1, 3), F(-1, 5), F(1, 7)] * reps
     tot = sum(base)
     base = [b * F(1) / tot for b in base]  # d(1) = 1
     a = base
@@ -113,14 +122,10 @@ def adversarial():
     N = max(1, -(-(len(d) - 1) // (m - 1)))
     T = [[[s(d[m * i - j + e]) if 0 <= m * i - j + e < len(d) else "0" for j in range(N)] for i in range(N)]
          for e in range(m)]
-    out.append((f"spectral_lower, N = {N}, product of length 20",
-                json.dumps(cert({"kind": "spectral_lower", "m": m, "k": kk, "mask": [s(x) for x in a], "size": N,
-                                 "offset": 0, "matrices": T, "product": [0, 1] * 10, "bracket": ["1", "2"],
-                                 "rho": "1/1000000"}))))
-    # JSON alone: 1 MB of 999-digit integers in arrays of 1,000
-    big = json.dumps({"format": C.FORMAT, "x": [[int("9" * 999)] * 10 for _ in range(99)]})
-    out.append(("JSON only: 990 integers of 999 digits", big))
-    return out
+    return (f"spectral_lower, N = {N}, product of length {length}",
+            json.dumps(cert({"kind": "spectral_lower", "m": m, "k": kk, "mask": [s(x) for x in a], "size": N,
+                             "offset": 0, "matrices": T, "product": [0, 1] * (length // 2), "bracket": ["1", "2"],
+                             "rho": "1/1000000"})))
 
 
 def main() -> int:

@@ -51,7 +51,7 @@ MAX_PRODUCT = 64           # length of a matrix product
 MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enumerated
 MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
 MAX_ROOT_WORK = 4 * 10**9   # Sturm sequences of one certificate: the sum of deg^3 * digits^2 (integer form)
-MAX_WORK = 2_000_000       # estimated exact operations of one step (matrix products, divisions over Q[p])
+MAX_WORK = 200_000         # estimated exact operations of one step (matrix products, divisions over Q[p])
 
 
 def limit(value: int, cap: int, name: str, key: str, what: str) -> None:
