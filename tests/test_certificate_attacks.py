@@ -431,3 +431,22 @@ def test_a_reduced_family_not_of_the_reparametrisation_is_not_bound(tmp_path):
     assert C.check_certificate(other) == []
     failures, _, _ = C.verify(other, root)
     assert failures and "step 1 (criterion_on_interval): its mask is not the problem's" in failures[0]
+
+
+def test_attack_flipped_nearer_smoother_by_a_window():
+    """The shape of the flipped `example-3.3-nearer-smoother`: alpha(first) >= alpha(second) 'proved' from a 1x1
+    window on the first mask. Here first = DD4 (alpha = 2), second = the cubic B-spline (alpha = 3): false."""
+    cubic = [F(1, 8), F(1, 2), F(3, 4), F(1, 2), F(1, 8)]
+    window = window_polytope(DD4, 4, 2, [F(-1, 2), 0], F(1, 2), F(7, 2))
+    upper = W.spectral_lower_step(cubic, 2, 4, 1, 0, [0], 1, alpha_upper=3)
+    step = {"kind": "holder_order", "m": 2, "relation": ">=",
+            "first": {"mask": [fr(c) for c in DD4], "bounds": [window]},
+            "second": {"mask": [fr(c) for c in cubic], "bounds": [upper]}}
+    assert "canonical" in failing_step(cert(step))
+    genuine = copy.deepcopy(step)  # the canonical bounds refute it: alpha(DD4) <= 2 < 3 <= alpha(cubic)
+    genuine["first"]["bounds"] = [W.spectral_lower_step(DD4, 2, 4, 2, 0, [0], 2, alpha_upper=2)]
+    genuine["second"]["bounds"] = [W.polytope_upper_step(cubic, 2, 4, 1, 0, 1, [[1]], alpha_lower=3)]
+    genuine["expect"] = "fails"
+    assert C.check_certificate(cert(genuine, verdict="refuted")) == []
+    genuine.pop("expect")
+    assert failing_step(cert(genuine))
