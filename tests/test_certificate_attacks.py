@@ -281,7 +281,7 @@ def test_genuine_audit_certificates_discharge_their_claims(lit):
     for cid, c in certs.items():
         failures, statement = verdict_of(root, c)
         assert failures == [], (cid, failures)
-        if cid != "dlg-interpolatory" and cid != "planted-cubic-reproduction":  # kinds not bound yet
+        if cid != "planted-cubic-reproduction":  # value/reproduction_degree: not bound yet
             assert statement.startswith(c["subject"]["verdict"] + ": "), (cid, statement)
         else:
             assert "not bound yet" in statement
@@ -450,3 +450,13 @@ def test_attack_flipped_nearer_smoother_by_a_window():
     assert C.check_certificate(cert(genuine, verdict="refuted")) == []
     genuine.pop("expect")
     assert failing_step(cert(genuine))
+
+
+def test_interpolatory_needs_the_printed_kind_of_interpolation(lit):
+    root, certs = lit
+    c = copy.deepcopy(certs["dlg-interpolatory"])
+    assert "assuming the scheme converges" in verdict_of(root, c)[1]
+    c["steps"][0].pop("interpolatory")  # phi's lattice values still hold; interpolation is no longer stated
+    assert C.check_certificate(c) == []
+    failures, _ = verdict_of(root, c)
+    assert failures and "no limit_values step proves the scheme primal interpolatory" in failures[0]

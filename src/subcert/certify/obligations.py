@@ -16,7 +16,7 @@ from fractions import Fraction
 
 from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign
 
-BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval")
+BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval", "interpolatory")
 
 
 class NotDischarged(Exception):
@@ -93,6 +93,16 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
         raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
     if kind == "divides":
         return _divides(claim, schemes)
+    if kind == "interpolatory":
+        want = claim.get("expected")
+        if printed != "confirmed" or want not in ("primal", "dual"):
+            return None  # a refutation of interpolation has no step form yet
+        if any(s.get("interpolatory") == want for _, s in _steps(steps, "limit_values")):
+            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
+                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}), the simple eigenvector of the lattice "
+                                 "map with partition of unity, identically in the parameters; assuming the scheme "
+                                 "converges (phi continuous), which is not verified here")
+        raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
     if kind == "value":
         return _value(claim, at, schemes, steps)
     return _region(claim, at, schemes, steps, printed)
