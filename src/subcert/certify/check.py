@@ -14,11 +14,17 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
+import stat
 import sys
+import tomllib
 from fractions import Fraction
 from itertools import product
+
+from .obligations import NotDischarged, derive
+from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
 SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "fact")
@@ -28,14 +34,37 @@ EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
              "no_solution", "effective_parameters", "class_sum", "design_solution")
-LIMIT = 100_000  # bound on sizes built from small integers in a step (m^L, m^len, exponents)
+LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
+
+# ---- resource limits (docs/certificates.md, "Limits"). Each is checked before the arithmetic it bounds, so
+# the work is bounded by the certificate's size; exceeding one makes the file malformed (exit 2) and the
+# message names the limit. They are far above what subcert's own certificates need (see the docs).
+MAX_BYTES = 1_000_000      # a certificate file
+MAX_DEPTH = 40             # nesting of JSON arrays and objects
+MAX_DIGITS = 1000          # decimal digits of a JSON integer, of a numerator, of a denominator
+MAX_LIST = 20_000          # entries of one JSON array
+MAX_DEGREE = 2000          # degree of a mask, of sigma_m^n, of an iterated symbol, of a polynomial
+MAX_ROOT_DEGREE = 60       # degree of a polynomial whose real roots are counted (Sturm sequences)
+MAX_TERMS = 1000           # terms of one multivariate polynomial; exponents are <= MAX_ROOT_DEGREE
+MAX_DIM = 64               # dimension of the transition matrices
+MAX_PRODUCT = 64           # length of a matrix product
+MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enumerated
+MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
+MAX_ROOT_WORK = 4 * 10**9   # Sturm sequences of one certificate: the sum of deg^3 * digits^2 (integer form)
+MAX_WORK = 200_000         # estimated exact operations of one step (matrix products, divisions over Q[p])
+
+
+def limit(value: int, cap: int, name: str, key: str, what: str) -> None:
+    """Malformed unless value <= cap (the limit ``name`` of docs/certificates.md)."""
+    if value > cap:
+        raise Malformed(key, f"{what} {value} exceeds the limit {name} = {cap}")
 
 
 class Malformed(Exception):
     """The file is not a certificate: ``key`` names where (e.g. ``steps[2].mask[3]``)."""
 
     def __init__(self, key: str, why: str):
-        super().__init__(f"key {key}: {why}")
+        super().__init__(f"key '{key}': {why}")
 
 
 class Fails(Exception):
@@ -54,8 +83,12 @@ _NUM = re.compile(r"-?[0-9]+(/[0-9]+)?\Z")
 
 
 def num(x, key: str) -> Fraction:
-    if not isinstance(x, str) or len(x) > 100_000 or not _NUM.match(x) or "/" in x and not x.split("/")[1].strip("0"):
+    if isinstance(x, str) and len(x) > 2 * MAX_DIGITS + 2:
+        raise Malformed(key, f"a number of {len(x)} characters exceeds the limit MAX_DIGITS = {MAX_DIGITS}")
+    if not isinstance(x, str) or not _NUM.match(x) or "/" in x and not x.split("/")[1].strip("0"):
         raise Malformed(key, f"expected an exact rational string 'p' or 'p/q', got {x!r}")
+    for part in x.lstrip("-").split("/"):
+        limit(len(part), MAX_DIGITS, "MAX_DIGITS", key, "digits")
     return Fraction(x)
 
 
@@ -89,19 +122,23 @@ def keys(d, key: str, required: tuple, optional: tuple = ()) -> None:
 
 def upoly(x, key: str) -> list[Fraction]:
     """A univariate polynomial: coefficient strings, lowest degree first (trailing zeros are dropped)."""
-    return trim([num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key))])
+    x = lst(x, key)
+    limit(len(x) - 1, MAX_DEGREE, "MAX_DEGREE", key, "degree")
+    return trim([num(c, f"{key}[{i}]") for i, c in enumerate(x)])
 
 
 def mpoly(x, key: str, nvars: int) -> dict:
     """A multivariate polynomial: [[coeff, [e_1..e_nvars]], ...] -> {exponents: coefficient}."""
     out: dict = {}
-    for i, t in enumerate(lst(x, key)):
+    limit(len(lst(x, key)), MAX_TERMS, "MAX_TERMS", key, "number of terms")
+    for i, t in enumerate(x):
         if not isinstance(t, list) or len(t) != 2:
             raise Malformed(f"{key}[{i}]", "expected [coefficient, [exponents]]")
         e = lst(t[1], f"{key}[{i}][1]")
         if len(e) != nvars:
             raise Malformed(f"{key}[{i}][1]", f"expected {nvars} exponents")
-        e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, 10_000) for j, v in enumerate(e))
+        e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, LIMIT) for j, v in enumerate(e))
+        limit(max(e, default=0), MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", f"{key}[{i}][1]", "exponent")
         out[e] = out.get(e, 0) + num(t[0], f"{key}[{i}][0]")
     return {e: c for e, c in out.items() if c}
 
@@ -152,9 +189,10 @@ def mul(p, q):
     if not p or not q:
         return []
     out = [0] * (len(p) + len(q) - 1)
+    qs = [(j, b) for j, b in enumerate(q) if b]
     for i, a in enumerate(p):
         if a:
-            for j, b in enumerate(q):
+            for j, b in qs:
                 out[i + j] += a * b
     return trim(out)
 
@@ -235,25 +273,68 @@ def qcmp(a: tuple, b: tuple) -> int:
     return qsign(u - w, v - x, r if v else s)
 
 
+def primitive(p: list) -> list:
+    """p over Z divided by the gcd of its coefficients (a positive number: signs are kept)."""
+    g = 0
+    for c in p:
+        g = math.gcd(g, c)
+    return [c // g for c in p] if g > 1 else p
+
+
+def integral(p: list) -> list:
+    """A positive multiple of p with integer coefficients (the same roots and signs)."""
+    den = 1
+    for c in p:
+        den = den * c.denominator // math.gcd(den, c.denominator)
+    return primitive([int(c * den) for c in p])
+
+
+def prem(a: list, b: list) -> list:
+    """A positive multiple of the remainder of a by b over Z (pseudo-division by |lc b|: positive factors
+    only, so the signs a Sturm sequence counts are those of the true remainders)."""
+    a, lb = list(a), b[-1]
+    sb = 1 if lb > 0 else -1
+    while a and len(a) >= len(b):
+        c, shift = a[-1], len(a) - len(b)
+        a = [x * abs(lb) for x in a]
+        for j, bj in enumerate(b):
+            a[shift + j] -= c * sb * bj
+        while a and not a[-1]:
+            a.pop()
+    return a
+
+
 def squarefree(p):
-    g, h = p, deriv(p)
+    """p / gcd(p, p′) (the same real roots, each simple); the gcd by a primitive remainder sequence over Z,
+    whose coefficients stay small where Q's Euclid with Fraction arithmetic grows without bound."""
+    g, h = integral(p), integral(deriv(p)) if len(p) > 1 else []
     while h:
-        g, h = h, divmod_poly(g, h)[1]
-    return divmod_poly(p, g)[0]
+        g, h = h, primitive(prem(g, h))
+    return divmod_poly(p, [Fraction(c) for c in g])[0]
 
 
 _sturm_cache: dict = {}
+_root_work = [0]  # reset for every certificate (verify)
 
 
 def sturm(p):
+    """The Sturm sequence of the squarefree part of p, each term a positive multiple of the classical one
+    (integer coefficients, primitive): sign variations are unchanged."""
+    limit(len(p) - 1, MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", "(a polynomial whose roots are counted)", "degree")
     key = tuple(p)
     if key not in _sturm_cache:
-        g = squarefree(p)
-        seq = [scale(g, 1 / abs(g[-1])), deriv(g)]
-        while seq[-1]:
-            r = divmod_poly(seq[-2], seq[-1])[1]
-            seq.append(scale(r, -1 / abs(r[-1])) if r else [])
-        _sturm_cache[key] = seq[:-1]
+        digits = max(abs(c).bit_length() for c in integral(p)) * 0.302 + 1
+        _root_work[0] += (len(p) - 1) ** 3 * digits**2  # the measured cost of the sequence (bench_checker)
+        limit(int(_root_work[0]), MAX_ROOT_WORK, "MAX_ROOT_WORK", "(the certificate's root counting)",
+              "work deg^3 * digits^2 summed over its Sturm sequences")
+        g = integral(squarefree(p))
+        seq = [g, integral(deriv(g))] if len(g) > 1 else [g]
+        while len(seq) > 1 and len(seq[-1]) > 1:
+            r = prem(seq[-2], seq[-1])
+            if not r:
+                break
+            seq.append(primitive([-c for c in r]))
+        _sturm_cache[key] = [[Fraction(c) for c in f] for f in seq]
     return _sturm_cache[key]
 
 
@@ -281,6 +362,8 @@ def positive_on(p, a: tuple, b: tuple, sample: Fraction) -> bool:
 def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
     """The quotient of Σ_i A[i] z^i by σ_m^n over a coefficient ring (sub(a, b) = a − b; a falsy coefficient
     is zero), by long division (σ_m is monic in z); Fails unless the division is exact."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    limit(n * len(A) * m, MAX_WORK // 10, "MAX_WORK", "n", "division work n * length * m")
     A = list(A)
     for _ in range(n):
         while A and not A[-1]:
@@ -298,12 +381,51 @@ def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
     return A
 
 
+def iterated_degree(d: int, m: int, L: int, key: str) -> None:
+    """The degree d (m^L - 1)/(m - 1) of Π_{l<L} a(z^(m^l)) for deg a = d is within MAX_DEGREE·(m^L)."""
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    limit(d * (m**L - 1) // (m - 1), MAX_DEGREE, "MAX_DEGREE", f"{key}.L", "degree of the iterated symbol")
+
+
+def mul_sigma(p, m: int) -> list:
+    """p · σ_m by running sums (linear time: no power of σ_m is ever formed)."""
+    out, run = [], Fraction(0)
+    for k in range(len(p) + m - 1 if p else 0):
+        run += (p[k] if k < len(p) else 0) - (p[k - m] if 0 <= k - m < len(p) else 0)
+        out.append(run)
+    return trim(out)
+
+
+def div_sigma(a, m: int):
+    """a / σ_m if σ_m divides a exactly, else None (linear time; the quotient is confirmed by mul_sigma)."""
+    n = len(a) - m + 1
+    if n <= 0:
+        return [] if not a else None
+    q, window = [Fraction(0)] * n, Fraction(0)  # window = q[i+1] + ... + q[i+m-1]
+    for i in range(n - 1, -1, -1):
+        q[i] = a[i + m - 1] - window
+        window += q[i] - (q[i + m - 1] if i + m - 1 < n else 0)
+    return q if mul_sigma(q, m) == a else None
+
+
+def sigma_power_times(q, m: int, n: int, cap: int) -> list | None:
+    """σ_m^n · q, or None as soon as its length exceeds cap (then it cannot equal a polynomial that short)."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    for _ in range(n):
+        q = mul_sigma(q, m)
+        if len(q) > cap:
+            return None
+    return q
+
+
 def divide_sigma(a, m: int, n: int, what: str = "mask"):
     """a / σ_m^n, which must be exact."""
-    q, r = divmod_poly(a, power(sigma(m), n))
-    if r:
-        raise Fails(f"sigma_{m}^{n} does not divide the {what}")
-    return q
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    for _ in range(n):
+        a = div_sigma(a, m)
+        if a is None:
+            raise Fails(f"sigma_{m}^{n} does not divide the {what}")
+    return a
 
 
 def difference_mask(a, m: int, k: int):
@@ -347,7 +469,7 @@ def check_divides(s, key):
     keys(s, key, ("kind", "m", "n", "quotient"), MASK + ("shift", "note"))
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     a, q = mask_of(s, key), upoly(s["quotient"], f"{key}.quotient")
-    if mul(power(sigma(m), n), q) != a:
+    if sigma_power_times(q, m, n, len(a)) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient")
 
 
@@ -360,7 +482,8 @@ def check_not_divides(s, key):
         raise Fails("the remainder is zero")
     if len(r) > n * (m - 1):
         raise Fails(f"the remainder has degree >= {n * (m - 1)} = deg sigma_{m}^{n}")
-    if add(mul(power(sigma(m), n), q), r) != a:
+    prod_ = sigma_power_times(q, m, n, len(a) + len(r))
+    if prod_ is None or add(prod_, r) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient + remainder")
 
 
@@ -386,7 +509,7 @@ def check_value(s, key):
         if len(want) != m or act is not None and len(act) != m:
             raise Malformed(f"{key}.value", f"expected {m} sums")
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else 0
+        k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else 0
         got = derivative(1) / m if qty == "tau" else derivative(k)
         want, act = (num(s[f], f"{key}.{f}") if f in s else None for f in ("value", "actual"))
     else:
@@ -410,8 +533,7 @@ def check_norm(s, key):
     keys(s, key, ("kind", "m", "n", "L", "value", "relation", "bound"), MASK + ("shift", "note"))
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     L = integer(s["L"], f"{key}.L", 1, 30)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     a, value, bound = mask_of(s, key), num(s["value"], f"{key}.value"), num(s["bound"], f"{key}.bound")
     rel = relation(s["relation"], f"{key}.relation")
     got = norm_value(a, m, n, L)
@@ -487,13 +609,19 @@ def criterion_terms(s, key):
     """(D, {residue: [N_e, ...]}) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m."""
     m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
     L = integer(s["L"], f"{key}.L", 1, 30)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     A = [upoly(c, f"{key}.mask[{i}]") for i, c in enumerate(lst(s["mask"], f"{key}.mask", 1))]
     den = upoly(s["den"], f"{key}.den")
     if not den:
         raise Malformed(f"{key}.den", "the zero polynomial")
+    total = []
+    for c in A:
+        total = add(total, c)
+    if n < 1 or total != scale(den, Fraction(m)):  # Dyn's criterion gives C^(n-1) only for a(1) = m, n >= 1
+        raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
+                    "criterion proves no smoothness")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
+    iterated_degree(len(A) - 1, m, L, key)
     A = [scale(c, Fraction(m) ** n) for c in A]
     C = [[Fraction(1)]]
     for l in range(L):
@@ -531,6 +659,14 @@ def check_criterion_on_interval(s, key):
         raise Malformed(f"{key}.cells", f"expected {len(bps) + 1} cells for {len(bps)} breakpoints")
     ends = [lo] + [(x, Fraction(0), Fraction(0)) for x in bps] + [hi]
     M = len(classes)
+    tests = 0  # counted before any sign test: fixed terms once, free terms 2^free times
+    for i, cell in enumerate(cells):
+        for r, sig in enumerate(cell.get("signs", []) if isinstance(cell, dict) else []):
+            if isinstance(sig, str):
+                free = sig.count("?")
+                limit(free, 16, "MAX_SIGN_CHOICES", f"{key}.cells[{i}].signs[{r}]", "free terms (at most 16)")
+                tests += len(sig) - free + 2**free
+    limit(tests, MAX_SIGN_CHOICES, "MAX_SIGN_CHOICES", f"{key}.cells", "number of sign tests")
     for i, cell in enumerate(cells):
         k = f"{key}.cells[{i}]"
         keys(cell, k, ("sample", "signs"))
@@ -557,8 +693,6 @@ def check_criterion_on_interval(s, key):
                 if not positive_on(scale(t, sj), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
                 base = add(base, scale(t, -sj))
-            if len(free) > 16:
-                raise Malformed(f"{k}.signs[{r}]", "more than 16 free terms")
             for ts in product((1, -1), repeat=len(free)):
                 h = base
                 for t, tj in zip(free, ts):
@@ -816,7 +950,7 @@ def family_quantity(s, key, vs, nums, den) -> tuple:
             if (i + shift) % m == r:
                 top = mp_add(top, p)
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, 1000) if qty == "derivative_at_one" else int(qty == "tau")
+        k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
         for i, p in enumerate(nums):
             f = 1
             for t in range(k):
@@ -873,6 +1007,8 @@ def gcd_poly(f, g):
 
 def divmod_sigma(A: list, m: int, n: int) -> list:
     """The remainder of Σ_i A[i] z^i (A[i] univariate polynomials) modulo the monic σ_m^n, over Q[p]."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    limit(len(A) * n * (m - 1), MAX_DEGREE**2, "MAX_DEGREE", "family", "length times degree of sigma_m^n")
     S = [int(c) for c in power(sigma(m), n)]
     A, d = [list(c) for c in A], len(S) - 1
     for i in range(len(A) - 1, d - 1, -1):
@@ -958,6 +1094,7 @@ def check_effective_parameters(s, key):
 def class_sums(a, m: int, n: int, L: int) -> list:
     """[Σ_j |c_{r+m^L j}| for r = 0..m^L − 1], c = Π_l a^(n)(z^(m^l)) / m^L (the norm is their max)."""
     an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
+    iterated_degree(len(an) - 1, m, L, "L")
     c = [Fraction(1)]
     for l in range(L):
         c = mul(c, upsample(an, m**l))
@@ -972,8 +1109,7 @@ def check_class_sum(s, key):
     vs, nums, den = family(s["family"], f"{key}.family")
     nv = len(vs)
     m, n, L = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200), integer(s["L"], f"{key}.L", 1, 3)
-    if m**L > LIMIT:
-        raise Malformed(f"{key}.L", f"m^L exceeds {LIMIT}")
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
     terms = []
     for i, t in enumerate(lst(s["terms"], f"{key}.terms", 1)):
         k = f"{key}.terms[{i}]"
@@ -1025,14 +1161,33 @@ def check_class_sum(s, key):
         raise Fails("the weights of the printed terms are not the sums of the matched |lambda|")
 
 
+def sum_rules(a: list, m: int, key: str) -> None:
+    """The hypotheses of every convergence and Hölder theorem used here: a(1) = m and σ_m | a, i.e. every
+    residue sum Σ_j a_{mj+r} is 1 (the sum rules). Fails otherwise."""
+    if sum(a, Fraction(0)) != m:
+        raise Fails(f"a(1) = {sum(a, Fraction(0))}, not m = {m}: the scheme is not normalised (no sum rules), "
+                    "so no smoothness theorem applies")
+    if div_sigma(list(a), m) is None:
+        raise Fails(f"sigma_{m} does not divide the mask: the sum rules fail")
+
+
 def transition_matrices(s, key):
-    """(m, k, d, the rebuilt T_0..T_{m-1}) with (T_e)_{ij} = d_{m i - j + e + offset}, i, j < size."""
+    """(m, k, N, the canonical T_0..T_{m-1}), derived here from the mask alone: a from its first nonzero
+    coefficient, a(1) = m and the sum rules (``sum_rules``), k the exact multiplicity of σ_m in a,
+    d = m^(k−1) a/σ_m^k of degree s, N = max(1, ceil(s/(m−1))), (T_e)_{ij} = d_{m i − j + e} for i, j < N.
+    The step's ``size`` must be N and its ``offset`` 0 (they are not trusted: a window of another size or
+    place bounds the spectral radius of other matrices), and its ``matrices`` must be these exactly."""
     m, k = integer(s["m"], f"{key}.m", 2, 64), integer(s["k"], f"{key}.k", 1, 200)
-    N = integer(s["size"], f"{key}.size", 1, 200)
-    off = integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT)
-    d = difference_mask(mask_of(s, key), m, k)
+    a = lstrip0(mask_of(s, key))
+    sum_rules(a, m, key)
+    d = difference_mask(a, m, k)
+    N = max(1, -(-(len(d) - 1) // (m - 1)))
+    limit(N, MAX_DIM, "MAX_DIM", f"{key}.mask", "transition-matrix dimension")
+    if integer(s["size"], f"{key}.size", 1, MAX_DIM) != N or integer(s["offset"], f"{key}.offset", -LIMIT, LIMIT):
+        raise Fails(f"size {s['size']} and offset {s['offset']} are not the canonical size {N} and offset 0 "
+                    "of the transition matrices of this mask")
     at = lambda t: d[t] if 0 <= t < len(d) else Fraction(0)  # noqa: E731
-    T = [[[at(m * i - j + e + off) for j in range(N)] for i in range(N)] for e in range(m)]
+    T = [[[at(m * i - j + e) for j in range(N)] for i in range(N)] for e in range(m)]
     given = lst(s["matrices"], f"{key}.matrices")
     for e, g in enumerate(given):
         rows = lst(g, f"{key}.matrices[{e}]")
@@ -1082,8 +1237,8 @@ def check_spectral_lower(s, key):
          ("alpha_upper", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
-    if len(prod_) > 64:
-        raise Malformed(f"{key}.product", "longer than 64")
+    limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
+    limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
     P = T[prod_[0]]
     for e in prod_[1:]:
         P = matmul(P, T[e])
@@ -1116,6 +1271,7 @@ def check_polytope_upper(s, key):
         raise Fails("rho must be > 0")
     V = [vector(v, f"{key}.vertices[{i}]", N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
     K = len(V)
+    limit(m * K * N * (N + K), MAX_WORK, "MAX_WORK", f"{key}.vertices", "polytope work m K N (N + K)")
     basis = [integer(b, f"{key}.basis[{i}]", 0, K - 1) for i, b in enumerate(lst(s["basis"], f"{key}.basis"))]
     beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
     if len(basis) != N or len(beta) != N:
@@ -1149,8 +1305,8 @@ def check_norms_upper(s, key):
          ("alpha_lower", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     ell = integer(s["length"], f"{key}.length", 1, 64)
-    if m**ell > LIMIT:
-        raise Malformed(f"{key}.length", f"m^length exceeds {LIMIT}")
+    limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
+    limit(m**ell * N**3, MAX_WORK, "MAX_WORK", f"{key}.length", "matrix work m^length N^3")
     rho, value = num(s["rho"], f"{key}.rho"), num(s["value"], f"{key}.value")
     best = Fraction(0)
     level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
@@ -1167,6 +1323,12 @@ def check_norms_upper(s, key):
 
 # ---- statements about the Hölder exponent (negatable: they may be refuted by their own data) ---------------
 
+# An upper bound of the joint spectral radius bounds the Hölder exponent of phi from below unconditionally; a
+# lower bound of it bounds the exponent from above only when the integer shifts of phi are stable. Stability
+# is not tested here (the exact criterion needs more than the "no symmetric zeros" condition: the mask
+# 1 + z^3 of arity 2 has none, yet phi = chi_[0,3)/3 has unstable shifts), so every refutation that rests on
+# an upper bound of alpha says so in its verdict.
+STABILITY = "(assuming the integer shifts of phi are stable; stability is not verified)"
 ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
 HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
 
@@ -1219,7 +1381,7 @@ def check_holder_claim(s, key):
     if proved and refuted:
         raise Fails("the bounds contradict each other")
     if refuted:
-        raise Refuted(f"alpha <= {hi}, so not {f'C^{b}' if claim == 'C^n' else f'{claim} {b}'}")
+        raise Refuted(f"alpha <= {hi}, so not {f'C^{b}' if claim == 'C^n' else f'{claim} {b}'} {STABILITY}")
     if not proved:
         raise Fails(f"the certified bounds ({lo}, {hi}) of alpha decide nothing about the claim")
 
@@ -1239,7 +1401,8 @@ def check_holder_order(s, key):
     if proved and refuted:
         raise Fails("the bounds contradict each other")
     if refuted:
-        raise Refuted(f"alpha(first) <= {hi1}, {lo2} <= alpha(second): not alpha(first) {rel} alpha(second)")
+        raise Refuted(f"alpha(first) <= {hi1}, {lo2} <= alpha(second): not alpha(first) {rel} alpha(second) "
+                      f"{STABILITY}")
     if not proved:
         raise Fails("the certified bounds decide nothing about the claim")
 
@@ -1491,8 +1654,9 @@ def check_header(obj) -> None:
     keys(sub, "subject", ("kind", "id", "statement", "verdict"))
     if sub["kind"] not in SUBJECT_KINDS:
         raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
-    if sub["verdict"] not in VERDICTS:
-        raise Malformed("subject.verdict", f"expected one of {VERDICTS}")
+    allowed = {"audit-claim": VERDICTS[:4], "fact": VERDICTS}.get(sub["kind"], ("holds",))
+    if sub["verdict"] not in allowed:  # a claim's verdict, or "holds" for a result about a scheme
+        raise Malformed("subject.verdict", f"expected one of {allowed} for a {sub['kind']} certificate")
     for k in ("id", "statement"):
         if not isinstance(sub[k], str):
             raise Malformed(f"subject.{k}", "expected a string")
@@ -1505,6 +1669,218 @@ def check_header(obj) -> None:
     if not all(isinstance(v, str) for v in tool.values()):
         raise Malformed("tool", "expected version strings")
     lst(obj["steps"], "steps", 1)
+
+
+def read_input(root: str, rel, key: str) -> bytes:
+    """The bytes of the input file ``rel`` under ``root``. Malformed unless rel is a relative path whose real
+    path (symbolic links resolved) lies inside the real path of root and names a regular file of at most
+    MAX_BYTES bytes: nothing outside the root, no device, FIFO or directory is ever opened."""
+    if not isinstance(rel, str) or not rel or "\0" in rel or os.path.isabs(rel):
+        raise Malformed(key, "expected a relative path inside the root")
+    base = os.path.realpath(root)
+    real = os.path.realpath(os.path.join(base, rel))
+    if os.path.commonpath([base, real]) != base or real == base:
+        raise Malformed(key, f"{rel!r} lies outside the root {root!r}")
+    try:
+        st = os.stat(real)
+    except OSError as exc:
+        raise Malformed(key, f"{rel!r}: missing input ({exc.strerror})") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise Malformed(key, f"{rel!r} is not a regular file")
+    limit(st.st_size, MAX_BYTES, "MAX_BYTES", key, "size in bytes")
+    with open(real, "rb") as fh:
+        return fh.read(MAX_BYTES + 1)
+
+
+# ---- the problem: the claims and scheme files the certificate names, read and parsed here ---------------------
+
+SHIFTED = ("value", "family_value", "limit_values", "refinement_rules", "no_solution")  # the shift matters
+
+
+class Problem:
+    """What a certificate is about, read from its inputs under the root: ``label`` (the claim id, or the
+    scheme's name for analysis/region/regularity results), ``claim`` (the claim's table, or None),
+    ``schemes`` (the Scheme objects the claim names: scheme, against, witnesses; or the one scheme file),
+    ``at`` ({param: Fraction} from the claim's ``at``, or None), and ``changed`` (inputs whose SHA-256
+    differs: a failure)."""
+
+    def __init__(self, obj, root: str):
+        sub, self.claim, self.schemes, self.at, self.changed = obj["subject"], None, [], None, []
+        self.label, files = sub["id"], {}
+        for i, inp in enumerate(obj["inputs"]):
+            data = read_input(root, inp["path"], f"inputs[{i}].path")
+            if hashlib.sha256(data).hexdigest() != inp["sha256"]:
+                self.changed.append(f"input {i} ({inp['path']}): SHA-256 differs from the recorded one")
+            try:
+                files[os.path.normpath(inp["path"])] = tomllib.loads(data.decode("utf-8"))
+            except (UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+                raise Malformed(f"inputs[{i}].path", f"{inp['path']}: not TOML ({exc})") from None
+        claims = [(p, d) for p, d in files.items() if isinstance(d.get("claim"), list)]
+        if sub["kind"] == "audit-claim":
+            if len(claims) != 1:
+                raise Malformed("inputs", "an audit-claim certificate names exactly one claims file")
+            path, data = claims[0]
+            found = [c for c in data["claim"] if isinstance(c, dict) and c.get("id") == sub["id"]]
+            if len(found) != 1:
+                raise Fails(f"subject.id {sub['id']!r} is not a claim id of {path}")
+            self.claim = found[0]
+            tables = {t.get("id"): t for t in data.get("scheme", []) if isinstance(t, dict)}
+            c = self.claim
+            names = [c[k] for k in ("scheme", "against") if isinstance(c.get(k), str)]
+            names += [w for w in c.get("witnesses", []) if isinstance(w, str)]
+            for name in names:
+                t = tables.get(name)
+                if not t or not isinstance(t.get("file"), str):
+                    raise Malformed("inputs", f"the claim names scheme {name!r}, which the claims file lacks")
+                sp = os.path.normpath(os.path.join(os.path.dirname(path), t["file"]))
+                if sp in files:  # a witness the certificate does not use need not be an input
+                    self.schemes.append(self.scheme(files[sp], sp))
+                elif name == c.get("scheme"):
+                    raise Malformed("inputs", f"the claim's scheme {name!r} ({sp}) is not among the inputs")
+            if isinstance(c.get("at"), dict):
+                self.at = {k: self.const(v, f"claim {sub['id']}: at.{k}") for k, v in c["at"].items()}
+        elif sub["kind"] in ("analysis", "region", "regularity"):
+            if len(files) != 1 or claims:
+                raise Malformed("inputs", f"a {sub['kind']} certificate names exactly one scheme file")
+            (path, data), = files.items()
+            self.schemes.append(self.scheme(data, path))
+            name = self.schemes[0].name  # a region result's id also names its smoothness and L
+            at = re.fullmatch(re.escape(name) + r" at ((?:\w+=-?[0-9]+(?:/[0-9]+)?(?:, )?)+)", sub["id"])
+            if at and sub["kind"] != "region":  # a result at a point: "NAME at p=v, q=v"
+                self.at = {k: num(v, "subject.id") for k, v in (x.split("=") for x in at.group(1).split(", "))}
+                if set(self.at) != set(self.schemes[0].params):
+                    raise Fails("subject.id: the point must fix every parameter of the scheme")
+            elif sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
+                raise Fails(f"subject.id {sub['id']!r} is not the name of the scheme in {path}")
+
+    @staticmethod
+    def scheme(data, path):
+        try:
+            return Scheme(data, path)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+
+    @staticmethod
+    def const(v, key):
+        try:
+            return constant(v, key)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+
+
+def step_family(s, key, kind):
+    """(vars, numerators, denominator, shift) of the mask a step is about, or None for a step without one.
+    A numeric mask is the family without variables; a criterion step's mask is a family in its param."""
+    shift = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT) if "shift" in s else (0 if kind in SHIFTED else None)
+    if kind == "criterion_on_interval":
+        p = s.get("param", "p")
+        return [p], [{(i,): c for i, c in enumerate(upoly(q, f"{key}.mask[{j}]")) if c}
+                     for j, q in enumerate(lst(s["mask"], f"{key}.mask"))], \
+            {(i,): c for i, c in enumerate(upoly(s["den"], f"{key}.den")) if c}, None
+    if "family" in s:
+        vs, nums, den = family(s["family"], f"{key}.family")
+        return vs, nums, den, shift
+    if "mask" in s:
+        return [], [{(): c} if c else {} for c in upoly(s["mask"], f"{key}.mask")], {(): Fraction(1)}, shift
+    return None
+
+
+def bind(obj, prob: Problem) -> list:
+    """The failures of binding every step's mask to the problem: a mask (or a family at a point) must be
+    the mask derived from a scheme file the claim names, at the claim's ``at`` point when there is one; a
+    criterion step's one-parameter family must be a scheme's family or the reduced family of one of the
+    certificate's reparametrisation steps (whose family is, in turn, a scheme's)."""
+    out, reduced = [], []
+    arities = {S.m for S in prob.schemes}
+    for i, s in enumerate(obj["steps"]):
+        if s.get("kind") == "reparametrisation":
+            reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
+        nested = [s] + [b for b in s.get("bounds", []) if isinstance(b, dict)] + \
+            [b for side in ("first", "second") if isinstance(s.get(side), dict) for b in [s[side]] + s[side].get("bounds", [])]
+        if arities and any("m" in x and x["m"] not in arities for x in nested):
+            out.append(f"step {i} ({s.get('kind')}): its arity m is not the scheme's ({sorted(arities)})")
+    for i, s in enumerate(obj["steps"]):
+        kind, key = s.get("kind"), f"steps[{i}]"
+        fam = step_family(s, key, kind)
+        if fam is None:
+            continue
+        vs, nums, den, shift = fam
+        why = mask_mismatch(prob, vs, nums, den, shift, s.get("point"), key)
+        if why:  # a family in one combination t of the parameters: a reparametrisation step's reduced family
+            for rv, rn, rd in reduced:
+                if Scheme.of_family(rv, rn, rd).same_family(vs, nums, den, None) is None:
+                    why = None
+        if why:
+            out.append(f"step {i} ({kind}): its mask is not the problem's: {why}")
+    return out + wedge_links(obj["steps"])
+
+
+def wedge_links(steps) -> list:
+    """The failures of linking every wedge to what proves smoothness on it: a criterion step j whose interval
+    contains the wedge's t-interval, whose family is the reduced family of a reparametrisation step r with
+    t = (y − y*)/(x − x*) for the wedge's apex (P (x − x*) = Q (y − y*) as polynomials). A wedge's optional
+    "criterion": j and "reparametrisation": r are hints; without them every such pair is tried."""
+    out = []
+    for i, w in enumerate(steps):
+        if w.get("kind") != "wedge":
+            continue
+        key = f"steps[{i}]"
+        (x0, y0), (lo, hi) = [num(a, f"{key}.apex") for a in w["apex"]], [quad(e, f"{key}.t_interval") for e in w["t_interval"]]
+        vs, ok = list(w["vars"]), False
+        for j, c in enumerate(steps):
+            if c.get("kind") != "criterion_on_interval" or w.get("criterion", j) != j:
+                continue
+            clo, chi = (quad(e, f"steps[{j}].interval") for e in c["interval"])
+            if not (qcmp(clo, lo) <= 0 and qcmp(hi, chi) <= 0):
+                continue
+            cv, cn, cd, _ = step_family(c, f"steps[{j}]", "criterion_on_interval")
+            for r, rp in enumerate(steps):
+                if rp.get("kind") != "reparametrisation" or w.get("reparametrisation", r) != r:
+                    continue
+                fv = variables(rp["family"], f"steps[{r}].family")
+                if sorted(fv) != sorted(vs):
+                    continue
+                P, Q = ratfunc(rp["t"], f"steps[{r}].t", len(fv))
+                ix, iy = fv.index(vs[0]), fv.index(vs[1])
+                unit = lambda k, c0: mp_add({tuple(int(t == k) for t in range(len(fv))): Fraction(1)},  # noqa: E731
+                                             {(0,) * len(fv): Fraction(c0)}, -1)
+                if mp_add(mp_mul(P, unit(ix, x0)), mp_mul(Q, unit(iy, y0)), -1):
+                    continue
+                rv, rn, rd = family(rp["reduced"], f"steps[{r}].reduced")
+                if Scheme.of_family(rv, rn, rd).same_family(cv, cn, cd, None) is None:
+                    ok = True
+        if not ok:
+            out.append(f"step {i} (wedge): its t-interval is not inside the interval of a criterion step on the "
+                       "reduced family of a reparametrisation with t = (y - y*)/(x - x*) at its apex")
+    return out
+
+
+def mask_mismatch(prob: Problem, vs, nums, den, shift, point, key) -> str | None:
+    """None when the family (vs, nums, den) is one of the problem's schemes, evaluated at the claim's ``at``
+    where there is one (a family step's ``point`` must then be that point); else why not."""
+    whys = []
+    for S in prob.schemes:
+        if prob.at is not None and vs and set(prob.at) < set(S.params) and sorted(vs) != sorted(S.params):
+            try:  # the claim fixes some parameters (e.g. an example interval along one of them)
+                S = S.restrict(prob.at)
+            except Unreadable as exc:
+                whys.append(exc.why)
+                continue
+        if vs or not S.params:
+            why = S.same_family(vs, nums, den, shift)
+            if why is None and point is not None and prob.at is not None:
+                pt = {v: num(point[v], f"{key}.point.{v}") for v in prob.at}
+                why = None if pt == prob.at else f"the point {point} is not at the claim's at"
+        elif prob.at is None or set(prob.at) != set(S.params) or point is not None:
+            why = "a numeric mask of a parametric scheme needs the claim's at point"
+        else:
+            at = S.at(prob.at)
+            why = S.of_family([], [{(): c} for c in at[1]], {(): Fraction(1)}).same_family(
+                vs, nums, den, None if shift is None else shift - at[0]) if at else "a pole at the claim's point"
+        if why is None:
+            return None
+        whys.append(why)
+    return "; ".join(whys) or "the claim names no scheme"
 
 
 def verdict_problem(verdict: str, marks: list) -> str | None:
@@ -1525,18 +1901,46 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
     """The failures of a parsed certificate, each 'step I (KIND): reason' (empty list: it holds).
     Raises Malformed when the object is not a certificate. With ``inputs_root``, every input file
     (path relative to it) must exist and have the recorded SHA-256."""
+    return verify(obj, inputs_root, first_only)[0]
+
+
+def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
+    """(failures, label, statement): the failures of a parsed certificate as in ``check_certificate``, the
+    claim id (or the scheme's name) it is about, and the statement verified. Without ``root`` nothing is
+    read: the steps are checked as stated and the statement says the obligation is not bound."""
     check_header(obj)
-    failures = []
-    if inputs_root is not None:
-        for i, inp in enumerate(obj["inputs"]):
-            p = os.path.join(inputs_root, inp["path"])
-            try:
-                with open(p, "rb") as fh:
-                    h = hashlib.sha256(fh.read()).hexdigest()
-            except OSError as exc:
-                h = f"unreadable ({exc.strerror})"
-            if h != inp["sha256"]:
-                failures.append(f"input {i} ({inp['path']}): SHA-256 {h} differs from the recorded one")
+    _root_work[0] = 0
+    _sturm_cache.clear()
+    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    if root is not None:
+        try:
+            return _verify_bound(obj, root, first_only)
+        except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
+            raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
+    return _verify_steps(obj, failures, first_only, label, statement)
+
+
+def _verify_bound(obj, root, first_only):
+    """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
+    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    try:
+        prob = Problem(obj, root)
+        failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
+    except Fails as exc:
+        failures.append(f"subject: {exc}")
+    else:
+        label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
+        try:
+            statement = obligation_statement(obj, prob)
+        except Unreadable as exc:
+            raise Malformed(exc.key, exc.why) from None
+        except NotDischarged as exc:
+            failures.append(f"obligation: {exc}")
+    return _verify_steps(obj, failures, first_only, label, statement)
+
+
+def _verify_steps(obj, failures, first_only, label, statement):
+    """Check every step (after the subject's failures so far): (failures, label, statement)."""
     marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
@@ -1573,62 +1977,133 @@ def check_certificate(obj, inputs_root: str | None = None, first_only: bool = Tr
             failures.append(f"step {i} ({step['kind']}): {exc}")
         except (ArithmeticError, RecursionError, MemoryError) as exc:
             failures.append(f"step {i} ({step['kind']}): arithmetic error {type(exc).__name__}: {exc}")
-    return failures
+    return failures, label, statement
 
 
-def _no_float(x: str):
-    raise ValueError(f"a floating-point number {x} (numbers are exact strings; floats only under 'display')")
+def obligation_statement(obj, prob: Problem) -> str:
+    """What a holding certificate proves about its problem (the obligation layer)."""
+    sub = obj["subject"]
+    if prob.claim is None and sub["kind"] == "fact":
+        return "steps checked as stated; not bound to a claim"
+    if prob.claim is None:
+        bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} {b.get('alpha_upper', b.get('alpha_lower'))}"
+                         for b in obj["steps"] if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
+        return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
+                "each states (docs/certificates.md)" + (f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip() if bounds else ""))
+    got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) if prob.schemes else None
+    if got is None:
+        return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "
+                f"files; the obligation of this kind is not bound yet: the verdict {sub['verdict']} rests on the "
+                "steps' expect/role marks")
+    if got[0] != sub["verdict"]:
+        raise NotDischarged(f"the steps prove '{got[0]}' about the printed claim ({got[1]}), not the printed "
+                            f"verdict '{sub['verdict']}'")
+    return f"{got[0]}: {got[1]}"
 
 
-def load(path: str):
-    """Parse a certificate file; floats are refused outside keys named 'display'."""
-    with open(path, "rb") as fh:
-        text = fh.read().decode("utf-8")
-    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_constant=_no_float)
-    _reject_floats(obj, "(top)")
+def _no_constant(x: str):
+    raise Malformed("(number)", f"{x} is not a number (numbers are exact strings)")
+
+
+def _json_int(x: str) -> int:
+    """A JSON integer, its digits counted before conversion (no int() of an unbounded string)."""
+    limit(len(x.lstrip("-")), MAX_DIGITS, "MAX_DIGITS", "(number)", "digits of an integer")
+    return int(x)
+
+
+def _unique_keys(pairs: list) -> dict:
+    out: dict = {}
+    for k, v in pairs:
+        if k in out:
+            raise Malformed(k, "duplicate key (every key must appear once per object)")
+        out[k] = v
+    return out
+
+
+def parse(text: str):
+    """The certificate in ``text``: duplicate keys, integers above MAX_DIGITS digits, NaN/Infinity refused
+    while parsing; floats, over-long arrays and nesting beyond MAX_DEPTH refused after (except under a key
+    named 'display', which is ignored)."""
+    limit(len(text.encode("utf-8")), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
+    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
+                     parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    _scan(obj, "(top)", 0)
     return obj
 
 
-def _reject_floats(x, key):
+def load(path: str):
+    """Parse a certificate file (see ``parse``); a regular file of at most MAX_BYTES bytes."""
+    if not os.path.isfile(path):  # a FIFO or device is refused before it is opened
+        raise Malformed("(file)", "not a regular file")
+    with open(path, "rb") as fh:
+        data = fh.read(MAX_BYTES + 1)
+    limit(len(data), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
+    return parse(data.decode("utf-8"))
+
+
+def _scan(x, key, depth):
+    limit(depth, MAX_DEPTH, "MAX_DEPTH", key, "nesting depth")
     if isinstance(x, tuple):
         raise Malformed(key, f"a floating-point number {x[1]} (floats only under 'display')")
     if isinstance(x, dict):
         for k, v in x.items():
             if k != "display":
-                _reject_floats(v, f"{key}.{k}" if key != "(top)" else k)
+                _scan(v, f"{key}.{k}" if key != "(top)" else k, depth + 1)
     elif isinstance(x, list):
+        limit(len(x), MAX_LIST, "MAX_LIST", key, "array length")
         for i, v in enumerate(x):
-            _reject_floats(v, f"{key}[{i}]")
+            _scan(v, f"{key}[{i}]", depth + 1)
+
+
+USAGE = "usage: python -m subcert.certify.check [--root DIR] [--json] CERT.cert.json ..."
 
 
 def main(argv=None) -> int:
+    """Check every certificate named; exit 0 all hold, 1 some step fails (the first failing certificate and
+    step are named), 2 a file is not a certificate or an input is missing (one line on stderr)."""
     argv = sys.argv[1:] if argv is None else list(argv)
-    if hasattr(sys, "set_int_max_str_digits"):
-        sys.set_int_max_str_digits(0)
-    root = None
-    if argv[:1] == ["--inputs"] and len(argv) >= 2:
-        root, argv = argv[1], argv[2:]
-    if not argv or argv[0] in ("-h", "--help"):
-        print("usage: python -m subcert.certify.check [--inputs ROOT] FILE.cert.json ...", file=sys.stderr)
+    root, as_json, files = None, False, []
+    while argv:
+        a = argv.pop(0)
+        if a in ("--root", "--inputs") and argv:
+            root = argv.pop(0)
+        elif a == "--json":
+            as_json = True
+        elif a in ("-h", "--help") or a.startswith("--"):
+            print(USAGE, file=sys.stderr)
+            return 2
+        else:
+            files.append(a)
+    if not files:
+        print(USAGE, file=sys.stderr)
         return 2
-    status = 0
-    for path in argv:
+    status, results = 0, []
+    for path in files:
         try:
-            failures = check_certificate(load(path), root)
+            obj = load(path)
+            failures, label, statement = verify(obj, "." if root is None else root)
         except Malformed as exc:
-            print(f"{path}: not a certificate: {exc}")
+            print(f"subcert: error: {path}: {exc}", file=sys.stderr)
             return 2
         except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
-            print(f"{path}: not a certificate: unreadable or malformed JSON: {exc}".splitlines()[0])
+            why = f"{type(exc).__name__}: {exc}".splitlines()[0]
+            print(f"subcert: error: {path}: key '(file)': not a certificate: unreadable or not JSON ({why})",
+                  file=sys.stderr)
             return 2
         except Exception as exc:  # a checker bug must still not print a traceback
-            print(f"{path}: not checked: internal error {type(exc).__name__}: {exc}".splitlines()[0])
+            print(f"subcert: error: {path}: internal error {type(exc).__name__}: {exc}".splitlines()[0],
+                  file=sys.stderr)
             return 2
+        results.append({"certificate": path, "claim": label, "verdict": obj["subject"]["verdict"], "ok": not failures,
+                        "reason": failures[0] if failures else statement})
         if failures:
-            print(f"{path}: FAILS: {failures[0]}")
             status = 1
-        else:
+            if not as_json:
+                print(f"{path}: FAILS: {failures[0]}")
+        elif not as_json:
             print(f"{path}: ok")
+    if as_json:
+        print(json.dumps(results, indent=1))
     return status
 
 
