@@ -102,3 +102,66 @@ def test_mutated_steps_rejected(which, dlg_steps, seed_steps):
     mutants.append(t)
     for i, t in enumerate(mutants):
         assert rejects(t), i
+
+
+# ---- the whole certificate, bound to its scheme file by the checker (subcert check --root) -----------------------
+
+def _certificate(tmp_path, which, dlg_steps, seed_steps):
+    """A copy of the scheme file under a fresh root and the certificate `subcert smoothness --cert` writes."""
+    import shutil
+
+    from subcert.commands.smoothness import _certificate as write
+
+    r, _ = dlg_steps if which == "dlg" else seed_steps
+    src = DLG if which == "dlg" else SEED
+    shutil.copy(src, tmp_path / "scheme.toml")
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        cert = write(r, "scheme.toml")
+    finally:
+        os.chdir(cwd)
+    return cert
+
+
+def _verify(cert, root):
+    from subcert.certify.check import verify
+
+    return verify(copy.deepcopy(cert), str(root))
+
+
+@pytest.mark.parametrize("which", ["dlg", "seed"])
+def test_a_genuine_smoothness_certificate_is_bound_and_states_the_intervals(which, tmp_path, dlg_steps, seed_steps):
+    cert = _certificate(tmp_path, which, dlg_steps, seed_steps)
+    failures, label, statement = _verify(cert, tmp_path)
+    assert failures == [] and "C^" in statement and "not C^" in statement
+    if which == "seed":
+        assert cert["subject"]["id"].endswith(" at omega=3/1000") and "omega = 3/1000" in statement
+
+
+@pytest.mark.parametrize("which", ["dlg", "seed"])
+def test_a_smoothness_certificate_of_another_family_or_point_is_rejected(which, tmp_path, dlg_steps, seed_steps):
+    cert = _certificate(tmp_path, which, dlg_steps, seed_steps)
+    # the same steps under another scheme file (its sha256 recorded, so only the binding can fail)
+    import hashlib
+
+    other = os.path.join(LITERATURE, "dubuc-deslauriers-4point.toml" if which == "dlg" else "chaikin.toml")
+    data = open(other, "rb").read()
+    (tmp_path / "scheme.toml").write_bytes(data)
+    moved = copy.deepcopy(cert)
+    moved["inputs"][0]["sha256"] = hashlib.sha256(data).hexdigest()
+    assert _verify(moved, tmp_path)[0]
+    if which == "seed":  # the right file, the family claimed at another omega
+        cert2 = _certificate(tmp_path, which, dlg_steps, seed_steps)
+        cert2["subject"]["id"] = cert2["subject"]["id"].replace("omega=3/1000", "omega=1/1000")
+        assert _verify(cert2, tmp_path)[0]
+        cert3 = copy.deepcopy(cert2)
+        cert3["subject"]["id"] = cert3["subject"]["id"].split(" at ")[0]  # no point: two free parameters
+        assert _verify(cert3, tmp_path)[0]
+
+
+def test_a_smoothness_certificate_with_another_step_kind_is_not_a_smoothness_result(tmp_path, dlg_steps, seed_steps):
+    cert = _certificate(tmp_path, "dlg", dlg_steps, seed_steps)
+    assert _verify(cert, tmp_path)[0] == []
+    cert["steps"].append({"kind": "divides", "m": 2, "n": 1, "mask": ["1", "2", "1"]})
+    assert any("holder_interval steps only" in f for f in _verify(cert, tmp_path)[0])

@@ -23,11 +23,12 @@ import tomllib
 from fractions import Fraction
 from itertools import product
 
+from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged, derive
 from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
-SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "fact")
+SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "smoothness", "fact")
 VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails")
 RELATIONS = ("<", "<=", "=", ">=", ">")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
@@ -1628,7 +1629,17 @@ def check_design_solution(s, key):
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
 
 
+def check_holder_step(s, key) -> None:
+    """A "holder_interval" step: C^n proved (ρ < θ) or refuted (ρ > θ) on a whole parameter interval; the
+    rule and its soundness argument are in holder_interval.py (standard library only, like this module)."""
+    try:
+        check_holder_interval(s)
+    except HolderIntervalError as exc:
+        raise Fails(str(exc)) from None
+
+
 STEPS = {
+    "holder_interval": check_holder_step,
     "divides": check_divides, "not_divides": check_not_divides, "value": check_value, "norm": check_norm,
     "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
     "criterion_on_interval": check_criterion_on_interval, "spectral_lower": check_spectral_lower,
@@ -1739,7 +1750,7 @@ class Problem:
                     raise Malformed("inputs", f"the claim's scheme {name!r} ({sp}) is not among the inputs")
             if isinstance(c.get("at"), dict):
                 self.at = {k: self.const(v, f"claim {sub['id']}: at.{k}") for k, v in c["at"].items()}
-        elif sub["kind"] in ("analysis", "region", "regularity"):
+        elif sub["kind"] in ("analysis", "region", "regularity", "smoothness"):
             if len(files) != 1 or claims:
                 raise Malformed("inputs", f"a {sub['kind']} certificate names exactly one scheme file")
             (path, data), = files.items()
@@ -1748,8 +1759,10 @@ class Problem:
             at = re.fullmatch(re.escape(name) + r" at ((?:\w+=-?[0-9]+(?:/[0-9]+)?(?:, )?)+)", sub["id"])
             if at and sub["kind"] != "region":  # a result at a point: "NAME at p=v, q=v"
                 self.at = {k: num(v, "subject.id") for k, v in (x.split("=") for x in at.group(1).split(", "))}
-                if set(self.at) != set(self.schemes[0].params):
-                    raise Fails("subject.id: the point must fix every parameter of the scheme")
+                free = set(self.schemes[0].params) - set(self.at)
+                if not set(self.at) <= set(self.schemes[0].params) or len(free) != (sub["kind"] == "smoothness"):
+                    raise Fails("subject.id: the point must fix every parameter of the scheme"
+                                + (" but one" if sub["kind"] == "smoothness" else ""))
             elif sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
                 raise Fails(f"subject.id {sub['id']!r} is not the name of the scheme in {path}")
 
@@ -1772,6 +1785,11 @@ def step_family(s, key, kind):
     """(vars, numerators, denominator, shift) of the mask a step is about, or None for a step without one.
     A numeric mask is the family without variables; a criterion step's mask is a family in its param."""
     shift = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT) if "shift" in s else (0 if kind in SHIFTED else None)
+    if kind == "holder_interval":  # a family in its one free parameter, coefficient lists in it
+        fam = s["family"] if isinstance(s.get("family"), dict) else {}
+        return [fam.get("param", "p")], [{(i,): c for i, c in enumerate(upoly(q, f"{key}.family.mask_numerators[{j}]")) if c}
+                                         for j, q in enumerate(lst(fam.get("mask_numerators"), f"{key}.family.mask_numerators"))], \
+            {(i,): c for i, c in enumerate(upoly(fam.get("mask_denominator"), f"{key}.family.mask_denominator")) if c}, None
     if kind == "criterion_on_interval":
         p = s.get("param", "p")
         return [p], [{(i,): c for i, c in enumerate(upoly(q, f"{key}.mask[{j}]")) if c}
@@ -1795,7 +1813,8 @@ def bind(obj, prob: Problem) -> list:
     for i, s in enumerate(obj["steps"]):
         if s.get("kind") == "reparametrisation":
             reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
-        nested = [s] + [b for b in s.get("bounds", []) if isinstance(b, dict)] + \
+        nested = [s] + [s["family"] for _ in (0,) if s.get("kind") == "holder_interval" and isinstance(s.get("family"), dict)] + \
+            [b for b in s.get("bounds", []) if isinstance(b, dict)] + \
             [b for side in ("first", "second") if isinstance(s.get(side), dict) for b in [s[side]] + s[side].get("bounds", [])]
         if arities and any("m" in x and x["m"] not in arities for x in nested):
             out.append(f"step {i} ({s.get('kind')}): its arity m is not the scheme's ({sorted(arities)})")
@@ -1980,11 +1999,44 @@ def _verify_steps(obj, failures, first_only, label, statement):
     return failures, label, statement
 
 
+def smoothness_statement(obj, prob: Problem) -> str:
+    """What the holder_interval steps of a smoothness result prove, interval by interval."""
+    steps = [st for st in obj["steps"] if st.get("kind") == "holder_interval"]
+    if len(steps) != len(obj["steps"]) or not steps:
+        raise NotDischarged("a smoothness result consists of holder_interval steps only")
+    n = {st.get("smoothness") for st in steps}
+    if len(n) != 1:
+        raise NotDischarged("the steps are about different orders of smoothness")
+    (n,) = n
+    param = steps[0]["family"].get("param", "p")
+    fixed = "".join(f", {k} = {v}" for k, v in sorted((prob.at or {}).items()))
+    pieces = {"below": [], "above": []}
+    for st in steps:
+        pieces.get(st.get("verdict"), []).append([num(st["lower"], "lower"), num(st["upper"], "upper")])
+    parts = {}
+    for side, ivs in pieces.items():  # adjacent pieces of one side joined: the statement reads as intervals
+        joined: list = []
+        for lo, hi in sorted(ivs):
+            if joined and lo <= joined[-1][1]:
+                joined[-1][1] = max(joined[-1][1], hi)
+            else:
+                joined.append([lo, hi])
+        parts[side] = [f"[{lo}, {hi}]" for lo, hi in joined]
+    said = []
+    if parts["below"]:
+        said.append(f"C^{n} (the scheme converges to C^{n} limits) for {param} in " + " u ".join(parts["below"]))
+    if parts["above"]:
+        said.append(f"not C^{n} for {param} in " + " u ".join(parts["above"]))
+    return f"{prob.schemes[0].name}{fixed}: " + "; ".join(said) + " (every step's family is the scheme file's)"
+
+
 def obligation_statement(obj, prob: Problem) -> str:
     """What a holding certificate proves about its problem (the obligation layer)."""
     sub = obj["subject"]
     if prob.claim is None and sub["kind"] == "fact":
         return "steps checked as stated; not bound to a claim"
+    if prob.claim is None and sub["kind"] == "smoothness":
+        return smoothness_statement(obj, prob)
     if prob.claim is None:
         bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} {b.get('alpha_upper', b.get('alpha_lower'))}"
                          for b in obj["steps"] if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})

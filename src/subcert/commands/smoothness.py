@@ -107,10 +107,12 @@ def _certificate(region, file: str) -> dict:
 
     fam = region.family
     fixed = ", ".join(f"{k} = {v}" for k, v in fam.fixed.items())
+    # the checker reads the scheme file and binds the family to it at this point: "NAME at p=v, q=v"
+    subject_id = fam.name + (" at " + ", ".join(f"{k}={v}" for k, v in fam.fixed.items()) if fam.fixed else "")
     st = (f"C^{region.smoothness} of {fam.name} for {fam.param} in the proved intervals, not C^{region.smoothness} "
           f"in the refuted ones" + (f" ({fixed})" if fixed else "") + "; " + statement(region.smoothness))
     return {"format": FORMAT,
-            "subject": {"kind": "smoothness", "id": os.path.basename(file), "statement": st, "verdict": "holds"},
+            "subject": {"kind": "smoothness", "id": subject_id, "statement": st, "verdict": "holds"},
             "inputs": inputs([file]), "tool": tool_versions(), "steps": certificate_steps(region)}
 
 
