@@ -13,6 +13,7 @@ from flint import arb, fmpq
 
 from ..analysis import analyze
 from ..analysis.effective import effective_parameters
+from ..analysis.printed_sets import affine_printed_areas
 from ..analysis.region1d import criterion_region
 from ..analysis.reproduction import falling
 from ..errors import DomainError, InputError
@@ -467,10 +468,15 @@ def _areas(claim, s, eff, reg, wedges, spans) -> dict:
 
 def _box_areas(claim, s, eff, reg, branches) -> dict:
     """Areas of the printed set (any shape) against the certified double wedge on the window, with
-    rigorous bounds (wedges.printed_areas)."""
+    rigorous bounds: by 1-D integration when every printed condition is affine in the two parameters
+    (printed_sets.affine_printed_areas, exact up to the arb radius), else by a quadtree (wedges.printed_areas)."""
     from ..analysis.wedges import printed_areas
 
     x, y = s.params
+    apex, spans, w = (eff.apex[x], eff.apex[y]), [(iv.lower, iv.upper) for iv in reg.intervals], _window(claim, s)
+    exact = affine_printed_areas([[(c.lhs, c.op, c.rhs) for c in conds] for conds in branches], x, y, apex, spans, w)
+    if exact is not None:
+        return exact
 
     def in_printed(xb, yb):
         balls = {x: xb, y: yb}
@@ -481,8 +487,7 @@ def _box_areas(claim, s, eff, reg, branches) -> dict:
             return False
         return None
 
-    return printed_areas(in_printed, (eff.apex[x], eff.apex[y]), [(iv.lower, iv.upper) for iv in reg.intervals],
-                         _window(claim, s))
+    return printed_areas(in_printed, apex, spans, w)
 
 
 def printed_interval(conds, p: str, cid: str):
