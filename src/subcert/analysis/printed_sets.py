@@ -133,12 +133,20 @@ class Piece:
                      self.upper + other.upper, self.null or other.null)
 
 
+def affine_form(tree: tuple, x: str, y: str) -> tuple:
+    """(c, a, b): balls containing the coefficients of the expression as c + a·x + b·y (a or b None where
+    the coordinate does not occur), at the current working precision. Raises NotAffine or Undecided."""
+    return _expr.evaluate(tree, _AffineAlgebra(x, y))
+
+
 def _relation(lhs, op: str, rhs, x: str, y: str, piece: Piece) -> bool:
     """Add the condition lhs OP rhs to piece; False if it is a constant proved false (the piece is empty).
 
     Raises NotAffine or Undecided."""
     alg = _AffineAlgebra(x, y)
     c, a, b = alg.sub(_expr.evaluate(lhs, alg), _expr.evaluate(rhs, alg))  # the condition is c + a x + b y OP 0
+    # a ball of radius 0 at 0 is the exact coefficient 0 (e.g. "0*y", or "y - y")
+    a, b = (None if v is None or v.is_zero() else v for v in (a, b))
     if a is None and b is None:  # a constant condition: decide it
         if c.contains(0):
             raise Undecided("a constant condition whose sign is not decided")
@@ -238,7 +246,8 @@ def piece_area(piece: Piece, w: Window) -> arb:
         balls.append((k2 - k1) / dm)
     # Breakpoint balls, widened by a margin so that every gap end lies strictly outside them, clipped to
     # the window and merged where they overlap; the order is decided on exact rational ends.
-    pad = fmpq(1, 2 ** (ctx.prec // 2))
+    # (the margin dominates the rounding of a gap end to a ball at the working precision: 2^-prec relative)
+    pad = max(fmpq(1), abs(X0), abs(X1)) / 2 ** (ctx.prec - 24)
     spans = []
     for b in balls:
         if not b.is_finite():
