@@ -1,0 +1,130 @@
+"""Benchmark: the paper's audit (`subcert audit proofs/he2025/claims.toml`), old code against new, side by side.
+
+Two measurements, each a median over --repeat runs, the old and new runs interleaved so that a change in the
+machine's load hits both alike:
+
+* audit: the wall time of the whole command in a fresh interpreter (imports included);
+* areas: in one process per code version, the time of the `area_on_window` measurement of the two printed
+  regions that are not unions of wedges through the apex (thm-3.1-C1, thm-3.1-C2), after the exact t-regions
+  they need are computed and cached (so only the area step is timed).
+
+"Old" is any source tree given by --old (e.g. the main worktree's src); without it only the new code runs.
+The JSON outputs of the two codes are compared claim by claim (every verdict and every evidence key except
+area_on_window must be identical; the areas are printed for both).
+
+    .venv/bin/python bench/bench_audit.py --old /work/main/src [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from fractions import Fraction
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+NEW_SRC = os.path.join(ROOT, "src")
+CLAIMS = os.path.join(ROOT, "proofs", "he2025", "claims.toml")
+AREA_CLAIMS = ("thm-3.1-C1", "thm-3.1-C2")
+
+# Run under each source tree: times the area step only (the t-regions are computed first, then cached).
+AREA_SNIPPET = r"""
+import sys, time
+from subcert.claims.checks import CHECKS, KINDS, Context, _box_areas, _branches
+from subcert.claims.io import load_claims
+cf = load_claims(sys.argv[1], KINDS)
+ctx = Context(cf.schemes, cf.designs)
+jobs = []
+for c in cf.claims:
+    if c.id in sys.argv[3:]:
+        s = ctx.scheme(c)
+        eff = ctx.effective(c.scheme)
+        reg, _ = ctx.t_region(c.scheme, int(c.fields["smoothness"]) + 1, int(c.fields["L"]))
+        jobs.append((c, s, eff, reg, _branches(c, s.params)))
+times = []
+for _ in range(int(sys.argv[2])):
+    t = time.perf_counter()
+    for job in jobs:
+        _box_areas(*job)
+    times.append(time.perf_counter() - t)
+print(" ".join(repr(t) for t in times))
+"""
+
+
+def _env(src: str) -> dict:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = src
+    return env
+
+
+def _audit(src: str, out: str) -> float:
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "subcert", "audit", CLAIMS, "--json", out], env=_env(src), check=True,
+                   stdout=subprocess.DEVNULL, cwd=ROOT)
+    return time.perf_counter() - t
+
+
+def _areas(src: str, repeat: int) -> list[float]:
+    r = subprocess.run([sys.executable, "-c", AREA_SNIPPET, CLAIMS, str(repeat), *AREA_CLAIMS], env=_env(src),
+                       check=True, capture_output=True, text=True, cwd=ROOT)
+    return [float(t) for t in r.stdout.split()]
+
+
+def _commit(src: str) -> str:
+    r = subprocess.run(["git", "-C", src, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(["git", "-C", src, "status", "--porcelain", "--", "."], capture_output=True, text=True)
+    return (r.stdout.strip() or "?") + (" (with uncommitted changes)" if dirty.stdout.strip() else "")
+
+
+def _compare(old_json: str, new_json: str) -> None:
+    old, new = (json.load(open(p)) for p in (old_json, new_json))
+    differ = []
+    for a, b in zip(old["claims"], new["claims"]):
+        ea, eb = dict(a.get("evidence", {})), dict(b.get("evidence", {}))
+        aa, ab = ea.pop("area_on_window", None), eb.pop("area_on_window", None)
+        if {**a, "evidence": ea} != {**b, "evidence": eb}:
+            differ.append(a["id"])
+        if aa != ab and aa and ab:
+            for key in ("printed", "certified", "certified_not_printed", "printed_not_certified"):
+                print(f"  {a['id']:<12} {key:<22} old [{float(Fraction(aa[key]['lower'])):.9f},"
+                      f" {float(Fraction(aa[key]['upper'])):.9f}]  new [{float(Fraction(ab[key]['lower'])):.9f},"
+                      f" {float(Fraction(ab[key]['upper'])):.9f}]")
+    print("every verdict and every other evidence identical" if not differ else f"DIFFERENT: {differ}")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--old", help="a source tree with the old code (its src directory)")
+    ap.add_argument("--repeat", type=int, default=5)
+    args = ap.parse_args(argv)
+    versions = {"new": NEW_SRC} | ({"old": args.old} if args.old else {})
+    for name, src in versions.items():
+        print(f"{name}: {src} at {_commit(src)}")
+    with open("/proc/loadavg") as f:
+        print(f"load average at start: {f.read().split()[0]} on {os.cpu_count()} cores")
+    tmp = tempfile.mkdtemp(prefix="bench_audit_")
+    audit = {name: [] for name in versions}
+    for _ in range(args.repeat):
+        for name, src in versions.items():
+            audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json")))
+    areas = {name: _areas(src, args.repeat) for name, src in versions.items()}
+    print(f"{'':<8} {'audit [s] median':>17} {'min':>7} {'max':>7} | {'areas [s] median':>17} {'min':>8} {'max':>8}")
+    for name in versions:
+        a, r = audit[name], areas[name]
+        print(f"{name:<8} {statistics.median(a):>17.2f} {min(a):>7.2f} {max(a):>7.2f} |"
+              f" {statistics.median(r):>17.4f} {min(r):>8.4f} {max(r):>8.4f}")
+    if args.old:
+        print(f"speed-up: audit x{statistics.median(audit['old']) / statistics.median(audit['new']):.2f},"
+              f" areas x{statistics.median(areas['old']) / statistics.median(areas['new']):.0f}")
+        _compare(os.path.join(tmp, "old.json"), os.path.join(tmp, "new.json"))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
