@@ -206,3 +206,39 @@ def test_the_papers_printed_c1_set_against_its_closed_form():
     assert sympy.Rational(lo.numerator, lo.denominator) <= exact <= sympy.Rational(hi.numerator, hi.denominator)
     assert hi - lo <= F(2, 10**12)
     assert F(res["certified"]["upper"]) == 0  # no certified span given: nothing certified
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.fractions(-4, 4, max_denominator=9), st.fractions(-4, 4, max_denominator=9),
+       st.fractions(0, 2, max_denominator=9), st.sampled_from([53, 128]))
+def test_compiled_sides_are_the_tree_walk_ball_for_ball(x, y, r, prec):
+    """Condition.on_box evaluates compiled sides (constants enclosed once per precision): the same balls as
+    walking the tree with fresh constants, and an enclosure of the exact values at the box's rational points."""
+    from subcert.claims.conditions import _BallBox
+
+    texts = ["(3 - sqrt(7)*x)/(5 + y^2) < x*y - 2/3", "sqrt(2)*x^3 - (1 + sqrt(3))*y/7 >= (x - y)^2",
+             "x*(y + 1/2)^-1 != 1", "(x + 2*y)/3 - 1 = 0"]
+    old = ctx.prec
+    ctx.prec = prec
+    try:
+        box = {"x": arb(fmpq(x.numerator, x.denominator), fmpq(r.numerator, r.denominator)),
+               "y": arb(fmpq(y.numerator, y.denominator), fmpq(r.numerator, r.denominator))}
+        for t in texts:
+            for c in parse_conditions(t, NAMES):
+                lhs, rhs = c._compiled
+                for side, f in ((c.lhs, lhs), (c.rhs, rhs)):
+                    try:
+                        walked = evaluate(side, _BallBox(box))
+                    except Exception as e:  # the compiled form fails alike
+                        with pytest.raises(type(e)):
+                            f(_BallBox(box))
+                        continue
+                    compiled = f(_BallBox(box))
+                    if walked.is_nan():  # e.g. a square of a ball meeting a pole: undecided alike
+                        assert compiled.is_nan()
+                        continue
+                    assert compiled.mid() == walked.mid() and compiled.rad() == walked.rad()
+                    if "sqrt" not in str(side):  # the exact value at the box's centre lies in the ball
+                        assert encloses(compiled, evaluate(side, ExactAt({"x": x, "y": y})))
+    finally:
+        ctx.prec = old

@@ -215,6 +215,7 @@ def printed_areas(in_printed, apex, spans: Sequence[Span], w: Window, *, max_dep
     more than wide ones; then |C ∖ P| = |C| − |P ∩ C| and |P ∖ C| = |P| − |P ∩ C|."""
     ax, ay = apex
     Y0, Y1 = _arb(w.y0), _arb(w.y1)
+    X, Y = _arb(ax), _arb(ay)
     area = lambda b: (b[1] - b[0]) * (b[3] - b[2])  # noqa: E731
     p_lo, p_hi = quadtree_measure(lambda b: in_printed(_ball(b[0], b[1]), _ball(b[2], b[3])),
                                   (w.x0, w.x1, w.y0, w.y1), area, max_depth=max_depth)
@@ -225,12 +226,13 @@ def printed_areas(in_printed, apex, spans: Sequence[Span], w: Window, *, max_dep
         for sp in spans:
             c += wedge_area(apex, side, sp, w)
             t0, t1 = _outer(sp[0], -1, w, apex), _outer(sp[1], 1, w, apex)
+            ends = tuple(None if e is None else e.enclosure(160) for e in sp)  # enclosed once per span
 
-            def decide(b, side=side):
+            def decide(b, side=side, ends=ends):
                 u, t = _ball(b[0], b[1]), _ball(b[2], b[3])
-                x = _arb(ax) + side * u
-                y = _arb(ay) + side * t * u
-                return _and(in_printed(x, y), _tri(y >= Y0, y < Y0), _tri(y <= Y1, y > Y1), *_span_test(sp, b))
+                x = X + side * u
+                y = Y + side * t * u
+                return _and(in_printed(x, y), _tri(y >= Y0, y < Y0), _tri(y <= Y1, y > Y1), *_span_test(ends, t))
 
             lo, hi = quadtree_measure(decide, (Fraction(0), U, t0, t1),
                                       lambda b: (b[1] ** 2 - b[0] ** 2) / 2 * (b[3] - b[2]), max_depth=max_depth)
@@ -261,12 +263,12 @@ def _outer(e: End, direction: int, w: Window, apex) -> Fraction:
     return Fraction(int(q.p), int(q.q))
 
 
-def _span_test(sp: Span, b: Box):
-    """t in the open span, decided on the t-range of a box (ends enclosed; ±∞ always satisfied)."""
-    t = _ball(b[2], b[3])
-    lo, hi = sp
-    return (True if lo is None else _tri(t > lo.enclosure(160), t < lo.enclosure(160)),
-            True if hi is None else _tri(t < hi.enclosure(160), t > hi.enclosure(160)))
+def _span_test(ends: tuple[arb | None, arb | None], t: arb):
+    """t in the open span, decided on the ball t of a box's t-range (ends: enclosures, None for ±∞, which
+    is always satisfied)."""
+    lo, hi = ends
+    return (True if lo is None else _tri(t > lo, t < lo),
+            True if hi is None else _tri(t < hi, t > hi))
 
 
 def _bounds(a: Fraction, b: Fraction) -> dict:

@@ -6,8 +6,9 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from functools import cached_property
 from fractions import Fraction
-from typing import Mapping
+from typing import Callable, Mapping
 
 from flint import arb, ctx, fmpq
 
@@ -53,11 +54,21 @@ class Condition:
             prec *= 4
         raise Undecided(f"cannot decide {self.text!r} at {dict(point)} (the two sides agree to {MAX_PREC} bits)")
 
+    @cached_property
+    def _compiled(self):
+        return _compile(self.lhs)[0], _compile(self.rhs)[0]
+
     def on_box(self, balls: Mapping[str, arb]) -> bool | None:
         """True if the condition holds at every point of the box (names bound to balls covering it),
-        False if at none, None if not decided by interval evaluation. Rigorous in both answers."""
+        False if at none, None if not decided by interval evaluation. Rigorous in both answers.
+
+        The sides are compiled once (constants and constant subtrees enclosed once per precision), and
+        evaluated with the same ball operations in the same order as an expression-tree walk, so the
+        answers are those of interval evaluation of the tree."""
+        lhs, rhs = self._compiled
+        alg = _BallBox(balls)
         try:
-            d = _expr.evaluate(self.lhs, _BallBox(balls)) - _expr.evaluate(self.rhs, _BallBox(balls))
+            d = lhs(alg) - rhs(alg)
         except Undecided:
             return None
         if d > 0:
@@ -68,6 +79,59 @@ class Condition:
 
     def sides_sympy(self):
         return _expr.to_sympy(self.lhs), _expr.to_sympy(self.rhs)
+
+
+def _compile(tree: tuple) -> tuple[Callable, bool]:
+    """(f, constant): f(algebra) is _expr.evaluate(tree, algebra), the same operations in the same order;
+    for a subtree without names the value is computed once per algebra class and working precision
+    (ctx.prec) and reused, which is sound for algebras whose constants do not depend on the point (the
+    ball algebras here: the same ball as a fresh evaluation, since arb operations are deterministic)."""
+    op = tree[0]
+    if op == "num":
+        q = tree[1]
+        f, const = (lambda alg: alg.num(q)), True
+    elif op == "name":
+        n = tree[1]
+        return (lambda alg: alg.name(n)), False
+    elif op in ("neg", "sqrt", "pow"):
+        g, const = _compile(tree[1])
+        if op == "neg":
+            f = lambda alg: alg.neg(g(alg))  # noqa: E731
+        elif op == "sqrt":
+            f = lambda alg: alg.sqrt(g(alg))  # noqa: E731
+        else:
+            e = tree[2]
+            f = lambda alg: alg.pow(g(alg), e)  # noqa: E731
+    else:
+        parts = [(sym, *_compile(sub)) for sym, sub in tree[1]]
+        const = all(c for _, _, c in parts)
+        first_sign, first, _ = parts[0]
+        rest = [(sym, g) for sym, g, _ in parts[1:]]
+        if op == "sum":
+            def f(alg):
+                acc = first(alg)
+                if first_sign == "-":
+                    acc = alg.neg(acc)
+                for sym, g in rest:
+                    acc = alg.add(acc, g(alg)) if sym == "+" else alg.sub(acc, g(alg))
+                return acc
+        else:
+            def f(alg):
+                acc = first(alg)
+                for sym, g in rest:
+                    acc = alg.mul(acc, g(alg)) if sym == "*" else alg.div(acc, g(alg))
+                return acc
+    if not const:
+        return f, False
+    cache: dict = {}
+
+    def once(alg):
+        key = (type(alg), ctx.prec)
+        v = cache.get(key)
+        if v is None:  # a failure (Undecided, InputError) is not cached: it is raised again each time
+            v = cache[key] = f(alg)
+        return v
+    return once, True
 
 
 def parse_conditions(text: str, names) -> list[Condition]:
