@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -63,11 +64,14 @@ def _env(src: str) -> dict:
     return env
 
 
-def _audit(src: str, out: str) -> float:
-    t = time.perf_counter()
+def _audit(src: str, out: str) -> tuple[float, float]:
+    """(wall, cpu) seconds of one audit; the CPU time (user + system of the child) is less sensitive to
+    other jobs on a shared machine than the wall time."""
+    t, r = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([sys.executable, "-m", "subcert", "audit", CLAIMS, "--json", out], env=_env(src), check=True,
                    stdout=subprocess.DEVNULL, cwd=ROOT)
-    return time.perf_counter() - t
+    r2 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.perf_counter() - t, (r2.ru_utime - r.ru_utime) + (r2.ru_stime - r.ru_stime)
 
 
 def _areas(src: str, repeat: int) -> list[float]:
@@ -114,14 +118,17 @@ def main(argv=None) -> int:
         for name, src in versions.items():
             audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json")))
     areas = {name: _areas(src, args.repeat) for name, src in versions.items()}
-    print(f"{'':<8} {'audit [s] median':>17} {'min':>7} {'max':>7} | {'areas [s] median':>17} {'min':>8} {'max':>8}")
+    print(f"{'':<6} {'audit wall [s]':>15} {'min':>7} {'max':>7} | {'audit cpu [s]':>14} {'min':>7} {'max':>7} |"
+          f" {'areas [s]':>10} {'min':>8} {'max':>8}   (medians)")
+    med = {}
     for name in versions:
-        a, r = audit[name], areas[name]
-        print(f"{name:<8} {statistics.median(a):>17.2f} {min(a):>7.2f} {max(a):>7.2f} |"
-              f" {statistics.median(r):>17.4f} {min(r):>8.4f} {max(r):>8.4f}")
+        wall, cpu, r = [t[0] for t in audit[name]], [t[1] for t in audit[name]], areas[name]
+        med[name] = (statistics.median(wall), statistics.median(cpu), statistics.median(r))
+        print(f"{name:<6} {med[name][0]:>15.2f} {min(wall):>7.2f} {max(wall):>7.2f} | {med[name][1]:>14.2f}"
+              f" {min(cpu):>7.2f} {max(cpu):>7.2f} | {med[name][2]:>10.4f} {min(r):>8.4f} {max(r):>8.4f}")
     if args.old:
-        print(f"speed-up: audit x{statistics.median(audit['old']) / statistics.median(audit['new']):.2f},"
-              f" areas x{statistics.median(areas['old']) / statistics.median(areas['new']):.0f}")
+        o, n = med["old"], med["new"]
+        print(f"speed-up: audit wall x{o[0] / n[0]:.2f}, audit cpu x{o[1] / n[1]:.2f}, areas x{o[2] / n[2]:.0f}")
         _compare(os.path.join(tmp, "old.json"), os.path.join(tmp, "new.json"))
     return 0
 
