@@ -15,6 +15,7 @@ across runs on the same inputs (sorted keys, no timestamps).
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 import time
