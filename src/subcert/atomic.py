@@ -1,29 +1,190 @@
-"""Writing files atomically: a temporary file in the same folder, then a rename. Readers (and a crash) see
-either the old file or the complete new one, never a half-written report."""
+"""Reading and writing the files a user names, safely: the one writer and the one reader of the project.
+
+Writing: a regular file (or a path that does not exist yet) is replaced atomically: a temporary file in the
+same folder, then a rename, so readers (and a crash) see either the old file or the complete new one, never
+a half-written report. A device, a FIFO or ``-`` (standard output) is written to directly: renaming over
+``/dev/null`` would replace the device with a regular file. A directory is refused. Missing parent folders
+are created. Every OSError becomes an :class:`~subcert.errors.OutputError` naming the path and the reason.
+
+Reading: :func:`read_input` refuses special files (devices, FIFOs, sockets: reading them hangs or never
+ends), null bytes and empty paths, and reads at most ``cap + 1`` bytes, so the size limit holds whatever the
+file system reports (``/dev/zero`` and ``/proc`` files report a size of 0).
+"""
 
 from __future__ import annotations
 
+import errno
 import os
 import re
+import stat
+import sys
 import tempfile
 
+from .errors import InputError, OutputError
 
-def safe_filename(name: str) -> str:
-    """``name`` (a claim id, a scheme stem: data from a file) as a file name: ASCII letters, digits, '.', '_'
-    and '-' only, every other character replaced by '_' (so no path separators, no leading '/')."""
-    return re.sub(r"[^A-Za-z0-9._-]", "_", name) or "_"
+
+def safe_filename(name: str, *, dots: bool = True) -> str:
+    """``name`` (a claim id, a scheme stem: data from a file) as a file name: ASCII letters, digits, '_'
+    and '-' (and '.', unless ``dots`` is False: a stem that must not look like it has an extension) only,
+    every other character replaced by '_' (so no path separators, no leading '/'); never empty."""
+    return re.sub(r"[^A-Za-z0-9._-]" if dots else r"[^A-Za-z0-9_-]", "_", name) or "_"
+
+
+def check_path(path, *, key: str | None = None, file: str | None = None) -> str:
+    """``path`` as a str after checking it can name a file: a non-empty string without null bytes.
+    Raises InputError (located at ``file``/``key``) otherwise."""
+    if not isinstance(path, str):
+        raise InputError(f"expected a path, got {type(path).__name__}", file=file, key=key)
+    if not path:
+        raise InputError("empty path", file=file, key=key)
+    if "\0" in path:
+        raise InputError("a path cannot contain a null byte", file=file, key=key)
+    return path
+
+
+def _why(e: OSError) -> str:
+    return e.strerror or type(e).__name__
+
+
+def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
+    """Write ``data`` to ``path`` (see the module docstring: atomic for regular files, direct for devices,
+    FIFOs and ``-``); return ``path``. Raises OutputError naming ``path`` (and ``key``, the option or key
+    that named it, when given) for any failure; on failure nothing is left behind but the old file."""
+    check_path(path, key=key)
+    if path == "-":
+        try:
+            sys.stdout.flush()
+            sys.stdout.buffer.write(data) if hasattr(sys.stdout, "buffer") else sys.stdout.write(data.decode())
+            sys.stdout.flush()
+        except BrokenPipeError:
+            raise
+        except OSError as e:
+            raise OutputError(f"cannot write to standard output: {_why(e)}", file=path, key=key) from None
+        return path
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        st = None
+    except OSError as e:
+        raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        raise OutputError("cannot write: is a directory", file=path, key=key)
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        _write_direct(path, data, key)
+        return path
+    folder = os.path.dirname(path) or "."
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot create the folder {folder!r}: {_why(e)}", file=path, key=key) from None
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".", suffix=".tmp")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+        tmp = None
+    except OSError as e:
+        raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
+    finally:
+        if tmp is not None and os.path.lexists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def _write_direct(path: str, data: bytes, key: str | None) -> None:
+    """A device or FIFO: open without creating, never replace. O_NONBLOCK so that a FIFO without a reader is
+    an error (ENXIO) instead of a hang; blocking again once open, so a slow reader gets every byte."""
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+    except OSError as e:
+        why = "a FIFO without a reader" if e.errno == errno.ENXIO else _why(e)
+        raise OutputError(f"cannot write: {why}", file=path, key=key) from None
+    try:
+        os.set_blocking(fd, True)
+        view = memoryview(data)
+        while view:
+            n = os.write(fd, view)
+            view = view[n:]
+    except BrokenPipeError:
+        raise OutputError("cannot write: the reader closed the FIFO", file=path, key=key) from None
+    except OSError as e:
+        raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
+    finally:
+        os.close(fd)
+
+
+def write_text(path: str, text: str, *, key: str | None = None) -> str:
+    """:func:`write_bytes` of ``text`` encoded as UTF-8; returns ``path``."""
+    return write_bytes(path, text.encode("utf-8"), key=key)
 
 
 def write_text_atomic(path: str, text: str) -> None:
-    """Write ``text`` (UTF-8) to ``path``, creating its folder; atomic on POSIX file systems."""
-    folder = os.path.dirname(path) or "."
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".", suffix=".tmp")
+    """The name the project's writers have used since the start: :func:`write_text`."""
+    write_text(path, text)
+
+
+def write_figure(fig, path: str, *, key: str | None = None, **savefig) -> str:
+    """Render the matplotlib figure ``fig`` in memory (the format from ``path``'s extension) and write it with
+    :func:`write_bytes`: a figure is never half-written, and a bad path is an OutputError, not an OSError
+    from deep inside matplotlib. Returns ``path``."""
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format=os.path.splitext(path)[1][1:] or "png", **savefig)
+    return write_bytes(path, buf.getvalue(), key=key)
+
+
+def make_folder(path: str, *, key: str | None = None) -> str:
+    """Create the folder ``path`` (and its parents) if missing; OutputError naming it when impossible (a file
+    is in the way, no permission)."""
+    check_path(path, key=key)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        os.makedirs(path, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"cannot create the folder: {_why(e)}", file=path, key=key) from None
+    if not os.path.isdir(path):
+        raise OutputError("cannot create the folder: not a directory", file=path, key=key)
+    return path
+
+
+def read_input(path, *, cap: int, root: str | None = None, key: str | None = None,
+               file: str | None = None) -> bytes:
+    """The bytes of the regular file ``path``, at most ``cap`` of them.
+
+    Guarantees: never blocks on a FIFO, never reads more than ``cap + 1`` bytes, never follows ``path`` out
+    of ``root`` (when given: the real path, symbolic links resolved, must lie inside the real path of
+    ``root``). Raises InputError, located at ``file``/``key`` if given (else at ``path``), for an empty path,
+    a null byte, a missing or unreadable file, a directory or special file, a file larger than ``cap``
+    bytes, or a path outside ``root``.
+    """
+    check_path(path, key=key, file=file)
+    where = {"file": file or path, "key": key}
+    if root is not None:
+        real, base = os.path.realpath(path), os.path.realpath(root)
+        if os.path.commonpath([real, base]) != base:
+            raise InputError(f"{path!r} lies outside {root!r} (symbolic links resolved)", **where)
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+    except OSError as e:
+        raise InputError(f"cannot read file: {_why(e)}", **where) from None
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise InputError("cannot read file: is a directory", **where)
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError("cannot read file: not a regular file (a device, FIFO or socket)", **where)
+        chunks, n = [], 0
+        while n <= cap:
+            chunk = os.read(fd, min(1 << 20, cap + 1 - n))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            n += len(chunk)
+    except OSError as e:
+        raise InputError(f"cannot read file: {_why(e)}", **where) from None
+    finally:
+        os.close(fd)
+    if n > cap:
+        raise InputError(f"file larger than {cap} bytes", **where)
+    return b"".join(chunks)

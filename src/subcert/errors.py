@@ -29,7 +29,12 @@ class InputError(SubcertError):
 
     def located(self, *, file: str | None = None, key: str | None = None) -> "InputError":
         """The same error with the file and key filled in where they were unknown."""
-        return InputError(self.reason, file=self.file or file, key=self.key or key)
+        return type(self)(self.reason, file=self.file or file, key=self.key or key)
+
+
+class OutputError(InputError):
+    """A file that cannot be written where the user asked (a missing or read-only folder, a directory in the
+    way, a FIFO without a reader). ``file`` is the path; ``key`` the option or key that named it."""
 
 
 class DomainError(SubcertError):

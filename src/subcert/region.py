@@ -13,6 +13,7 @@ from .analysis import analyze
 from .analysis import differences as D
 from .analysis.region1d import Region1D, criterion_region
 from .analysis.region2d import branch_and_bound
+from .atomic import check_path, write_figure
 from .errors import InputError
 from .exact import expr as _expr
 from .scheme.model import Scheme
@@ -227,14 +228,13 @@ def _save_box_figure(fig, ax, box, params, path: str) -> list[str]:
 def _save(fig, path: str) -> list[str]:
     import matplotlib.pyplot as plt
 
-    stem = os.path.splitext(path)[0]
-    if os.path.dirname(stem):
-        os.makedirs(os.path.dirname(stem), exist_ok=True)
+    stem = os.path.splitext(check_path(path))[0]
     out = []
-    for ext in (".pdf", ".png"):
-        # deterministic files: no creation dates in the metadata
-        meta = {"CreationDate": None} if ext == ".pdf" else {"Software": None}
-        fig.savefig(stem + ext, dpi=200, metadata=meta)
-        out.append(stem + ext)
-    plt.close(fig)
+    try:
+        for ext in (".pdf", ".png"):
+            # deterministic files: no creation dates in the metadata
+            meta = {"CreationDate": None} if ext == ".pdf" else {"Software": None}
+            out.append(write_figure(fig, stem + ext, dpi=200, metadata=meta))
+    finally:
+        plt.close(fig)
     return out

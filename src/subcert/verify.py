@@ -17,14 +17,13 @@ from __future__ import annotations
 
 import json
 import os
-import re
 import sys
 import time
 from collections import Counter
 
 from .analysis import analyze
 from .atomic import safe_filename as _safe
-from .atomic import write_text_atomic
+from .atomic import write_text
 from .claims.audit import run_audit
 from .errors import InputError, SubcertError
 from .facts import check_facts
@@ -32,9 +31,10 @@ from .scheme import scheme_from_dict
 from .scheme.io import read_toml
 
 
-def write_json_atomic(path: str, data) -> None:
-    """Write JSON to ``path`` via a temporary file and a rename: never a half-written report."""
-    write_text_atomic(path, json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
+def write_json_atomic(path: str, data, *, key: str | None = None) -> None:
+    """Write JSON to ``path`` with :func:`subcert.atomic.write_text` (atomic for a regular file, direct for a
+    device or FIFO): never a half-written report; OutputError naming ``path`` (and ``key``) on failure."""
+    write_text(path, json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n", key=key)
 
 
 def _paper_dirs(proofs: str) -> list[str]:
@@ -61,9 +61,9 @@ class _Run:
         print(line, file=self.stream)
 
     def write_certificate(self, path: str, cert: dict) -> None:
-        from .certify.writer import write_certificate
+        from .certify.writer import dumps
 
-        write_certificate(path, cert)
+        write_text(path, dumps(cert))  # the project's one atomic writer, the writer's canonical bytes
         self.certificates.append(path)
 
 
@@ -261,7 +261,7 @@ def _region_figures(report, figdir: str, paper_out: str) -> list:
         n, L = int(r.claim.fields["smoothness"]), int(r.claim.fields["L"])
         reg, _ = ctx.t_region(r.claim.scheme, n + 1, L)
         x, y = s.params
-        stem = re.sub(r"[^A-Za-z0-9_-]", "_", r.claim.id)  # no dots: the stem must not look like an extension
+        stem = _safe(r.claim.id, dots=False)  # no dots: the stem must not look like an extension
         paths = pencil_region_figure(os.path.join(figdir, f"region-{stem}"), s.params,
                                      (eff.apex[x], eff.apex[y]), _branches(r.claim, s.params),
                                      [(iv.lower, iv.upper) for iv in reg.intervals], eff.invariant_str(),
@@ -277,7 +277,7 @@ def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certifi
 
     folder = os.path.join(run.out, paper)  # beside audit.json, whatever the paper's id says
     path = os.path.join(folder, "certificate.tex")
-    write_text_atomic(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
+    write_text(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
                                                 certificates=certificates, folder="."))
     if not tex:
         run.tex.append(f"{path} written (PDF not requested)")

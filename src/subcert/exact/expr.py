@@ -9,14 +9,26 @@ The grammar is small and closed::
     power  := atom (("^" | "**") unary)?          # right-associative; exponents are integer constants
     atom   := NUMBER | NAME | "sqrt" "(" expr ")" | "(" expr ")"
 
-NUMBER is an integer or a decimal, read exactly ("0.3734" is 3734/10000; "1e-3" is 1/1000). NAME must be
-``z`` or a declared parameter. The parser builds a tree of tuples; :func:`evaluate` folds it into any
-algebra (exact rational functions, SymPy expressions, constants), so the same tree serves every view.
+NUMBER is an integer or a decimal of ASCII digits, read exactly ("0.3734" is 3734/10000; "1e-3" is 1/1000).
+NAME is an ASCII identifier and must be ``z`` or a declared parameter. The parser builds a tree of tuples;
+:func:`evaluate` folds it into any algebra (exact rational functions, SymPy expressions, constants), so the
+same tree serves every view.
+
+Limits (docs/scheme-format.md states them): an expression has at most MAX_LENGTH characters, nesting at
+most MAX_DEPTH, every literal at most MAX_DIGITS digits, every exponent |e| <= MAX_EXPONENT. They bound the
+text; the VALUES are bounded too, before FLINT computes them: every value :func:`evaluate` forms (each
+sub-expression, each partial sum and product) has degree at most MAX_DEGREE in each variable, at most
+MAX_TERMS terms, and coefficients whose numerators and denominators have at most MAX_BITS bits. An
+operation whose result could exceed four times these limits (a bound from the operands' sizes) is refused
+without being computed; a result over the limits is refused. So ``((2^1000)^1000)^1000`` is an InputError,
+never a GMP abort, and evaluation takes time about linear in the length of the text times the limits.
 """
 
 from __future__ import annotations
 
+import math
 import re
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Iterable
 
@@ -25,15 +37,20 @@ from ..errors import InputError
 MAX_LENGTH = 200_000  # characters in one expression
 MAX_DEPTH = 100  # nesting of parentheses, unary operators and powers (keeps recursion shallow)
 MAX_EXPONENT = 1_000  # |e| in a^e: a larger power is not a mask, and could exhaust memory
+MAX_DIGITS = 1_000  # digits of one number literal (Python refuses int/str conversions past 4,300)
+MAX_DEGREE = 2_000  # degree of any value in each variable
+MAX_TERMS = 100_000  # terms of any value (numerator and denominator together)
+MAX_BITS = 4_000  # bits of the numerator and of the denominator of any coefficient of any value
+_SLACK = 4  # an operation is attempted when the bound on its result is within _SLACK times the limits
 
 _TOKEN = re.compile(
     r"""
     (?P<ws>\s+)
-  | (?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
-  | (?P<name>[^\W\d]\w*)
+  | (?P<num>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)
+  | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
   | (?P<op>\*\*|[-+*/^(),])
     """,
-    re.VERBOSE | re.UNICODE,
+    re.VERBOSE | re.ASCII,  # ASCII only: "１" (fullwidth) is not a digit here, "ǅ" not a name
 )
 
 
@@ -62,14 +79,25 @@ def _clip(text: str, n: int = 60) -> str:
 
 
 def parse_number(lexeme: str) -> Fraction:
-    """The exact rational a decimal lexeme denotes (no binary floating point is involved)."""
+    """The exact rational a decimal lexeme denotes (no binary floating point is involved).
+
+    Raises InputError for a literal with more than MAX_DIGITS digits, a decimal exponent beyond
+    MAX_EXPONENT, or a value whose numerator or denominator has more than MAX_BITS bits."""
     mant, _, exp = lexeme.lower().partition("e")
-    value = Fraction(mant)  # Fraction("0.3734") == 3734/10000 exactly
+    digits = len(mant) - ("." in mant)
+    if digits > MAX_DIGITS:
+        raise InputError(f"a number with {digits} digits (at most {MAX_DIGITS})")
     if exp:
+        if len(exp.lstrip("+-").lstrip("0")) > 6:  # int() of a huge exponent is itself the danger
+            raise InputError(f"exponent of {_clip(lexeme)!r} is out of range")
         e = int(exp)
         if abs(e) > MAX_EXPONENT:
-            raise InputError(f"exponent of {lexeme!r} is out of range")
+            raise InputError(f"exponent of {_clip(lexeme)!r} is out of range")
+    value = Fraction(mant)  # Fraction("0.3734") == 3734/10000 exactly
+    if exp:
         value *= Fraction(10) ** e
+    if max(abs(value.numerator).bit_length(), value.denominator.bit_length()) > MAX_BITS:
+        raise InputError(f"the number {_clip(lexeme)!r} has more than {MAX_BITS} bits")
     return value
 
 
@@ -143,11 +171,14 @@ class _Parser:
             self.enter()
             exp_tree = self.unary()
             self.depth -= 1
-            e = evaluate(exp_tree, CONSTANTS)
+            try:
+                e = evaluate(exp_tree, CONSTANTS)
+            except InputError as err:
+                raise self.error(f"bad exponent ({err.reason})") from None
             if e.denominator != 1:
-                raise self.error(f"exponent {e} is not an integer")
+                raise self.error(f"exponent {_clip(str(e))} is not an integer")
             if abs(e) > MAX_EXPONENT:
-                raise self.error(f"exponent {e} exceeds {MAX_EXPONENT} in absolute value")
+                raise self.error(f"exponent {_clip(str(e))} exceeds {MAX_EXPONENT} in absolute value")
             return ("pow", base, int(e))
         return base
 
@@ -213,8 +244,73 @@ def has_sqrt(tree: tuple) -> bool:
     return tree[0] == "sqrt" or any(has_sqrt(t) for t in _children(tree))
 
 
+@dataclass(frozen=True)
+class Size:
+    """An upper bound on the size of a value: degree in each variable (``degs``, name -> degree, absent means
+    0), bits of the largest coefficient numerator or denominator, number of terms (numerator and denominator
+    together), and whether the value is a polynomial (a constant denominator)."""
+
+    degs: tuple[tuple[str, int], ...] = ()
+    bits: int = 1
+    terms: int = 1
+    poly: bool = True
+
+    def over(self, factor: int = 1) -> str | None:
+        """What exceeds ``factor`` times the limits (a phrase for the error message), or None."""
+        for name, d in self.degs:
+            if d > factor * MAX_DEGREE:
+                return f"degree above {MAX_DEGREE} in {name}"
+        if self.terms > factor * MAX_TERMS:
+            return f"more than {MAX_TERMS} terms"
+        if self.bits > factor * MAX_BITS:
+            return f"coefficients of more than {MAX_BITS} bits"
+        return None
+
+
+def _merge(a: Size, b: Size, f) -> tuple[tuple[str, int], ...]:
+    da, db = dict(a.degs), dict(b.degs)
+    return tuple(sorted((k, f(da.get(k, 0), db.get(k, 0))) for k in set(da) | set(db)))
+
+
+def _dense(degs) -> int:
+    """The number of monomials with these degrees, the most terms a polynomial can have (capped)."""
+    n = 1
+    for _, d in degs:
+        n *= d + 1
+        if n > 10 * _SLACK * MAX_TERMS:
+            break
+    return n
+
+
+def _mul_bound(a: Size, b: Size) -> Size:
+    degs = _merge(a, b, lambda x, y: x + y)
+    bits = a.bits + b.bits + max(1, min(a.terms, b.terms)).bit_length() + 1
+    return Size(degs, bits, min(a.terms * b.terms, 2 * _dense(degs)), a.poly and b.poly)
+
+
+def _add_bound(a: Size, b: Size) -> Size:
+    if a.poly and b.poly:
+        return Size(_merge(a, b, max), a.bits + b.bits + 1, a.terms + b.terms, True)
+    m = _mul_bound(a, b)  # a/b + c/d = (ad + bc)/bd
+    return Size(m.degs, m.bits + 1, 2 * m.terms, False)
+
+
+def _pow_bound(a: Size, e: int) -> Size:
+    e = abs(e)
+    degs = tuple((k, d * e) for k, d in a.degs)
+    bits = a.bits * e + e * max(1, a.terms).bit_length()
+    if a.terms <= 1 or e <= 1:
+        terms = a.terms
+    elif e * math.log2(a.terms) > math.log2(10 * _SLACK * MAX_TERMS):
+        terms = 2 * _dense(degs)
+    else:
+        terms = min(a.terms**e, 2 * _dense(degs))
+    return Size(degs, bits, terms, a.poly or e == 0)
+
+
 class Algebra:
-    """What :func:`evaluate` needs of a target: constants, names and the field operations."""
+    """What :func:`evaluate` needs of a target: constants, names and the field operations; and, to bound the
+    sizes of values, :meth:`size` (None: the algebra's values are bounded by :data:`SIZES`, a dry run)."""
 
     def num(self, q: Fraction) -> Any: ...
     def name(self, n: str) -> Any: ...
@@ -225,6 +321,11 @@ class Algebra:
     def neg(self, a): return -a
     def pow(self, a, e: int): return a**e
     def sqrt(self, a): raise InputError("sqrt is not allowed here")
+    def size(self, a) -> Size | None: return None
+
+
+def _fraction_bits(q: Fraction) -> int:
+    return max(abs(q.numerator).bit_length(), q.denominator.bit_length(), 1)
 
 
 class _Constants(Algebra):
@@ -244,33 +345,123 @@ class _Constants(Algebra):
             raise InputError("division by zero in a constant expression")
         return a**e
 
+    def size(self, a):
+        return Size((), _fraction_bits(a), 1, True)
+
+
+class _Sizes(Algebra):
+    """The sizes only (an upper bound, never a value): a dry run for algebras that cannot measure their own
+    values (SymPy). sqrt(a) is bounded by a."""
+
+    def num(self, q):
+        return Size((), _fraction_bits(q), 1, True)
+
+    def name(self, n):
+        return Size(((n, 1),), 1, 1, True)
+
+    def add(self, a, b): return _add_bound(a, b)
+    def sub(self, a, b): return _add_bound(a, b)
+    def mul(self, a, b): return _mul_bound(a, b)
+    def div(self, a, b): return _mul_bound(a, Size(b.degs, b.bits, b.terms, False))
+    def neg(self, a): return a
+    def pow(self, a, e): return _pow_bound(a, e) if e >= 0 else _pow_bound(Size(a.degs, a.bits, a.terms, False), e)
+    def sqrt(self, a): return Size(a.degs, a.bits, a.terms, a.poly)
+    def size(self, a): return a
+
 
 CONSTANTS = _Constants()
+SIZES = _Sizes()
+
+
+class _Sized:
+    """:func:`evaluate`'s guard: refuses an operation whose bounded result exceeds _SLACK times the limits
+    before it is computed, and a computed value over the limits."""
+
+    def __init__(self, algebra: Algebra):
+        self.a = algebra
+
+    def size(self, v) -> Size:
+        return self.a.size(v)
+
+    def check(self, v, what: str):
+        size = self.a.size(v)
+        if size is not None:
+            why = size.over()
+            if why:
+                raise InputError(f"the value of {what} is too large ({why})")
+        return v
+
+    def before(self, bound: Size, what: str) -> None:
+        why = bound.over(_SLACK)
+        if why:
+            raise InputError(f"the value of {what} would be too large ({why})")
+
+    def binary(self, op: str, x, y, what: str):
+        sx, sy = self.a.size(x), self.a.size(y)
+        if sx is not None and sy is not None:
+            if op in ("add", "sub"):
+                self.before(_add_bound(sx, sy), what)
+            else:
+                self.before(_mul_bound(sx, sy if op == "mul" else Size(sy.degs, sy.bits, sy.terms, False)), what)
+        return self.check(getattr(self.a, op)(x, y), what)
+
+    def pow(self, x, e: int, what: str):
+        sx = self.a.size(x)
+        if sx is not None:
+            self.before(_pow_bound(sx if e >= 0 else Size(sx.degs, sx.bits, sx.terms, False), e), what)
+        return self.check(self.a.pow(x, e), what)
+
+
+def _balanced(values: list, combine):
+    """values[0] ∘ values[1] ∘ ... combined as a balanced tree: n values of size s cost about n·s·log n, where
+    a left fold costs n²·s (a long sum or product stays about linear in its length)."""
+    while len(values) > 1:
+        values = [combine(values[i], values[i + 1]) if i + 1 < len(values) else values[i]
+                  for i in range(0, len(values), 2)]
+    return values[0]
+
 
 def evaluate(tree: tuple, algebra: Algebra):
-    """Fold an expression tree into ``algebra`` (exact: the algebra's operations are the only arithmetic)."""
+    """Fold an expression tree into ``algebra`` (exact: the algebra's operations are the only arithmetic).
+
+    Guarantees: every value formed, each sub-expression and each partial sum or product, is within the
+    limits of the module docstring (measured by ``algebra.size``; for an algebra without one, bounded
+    beforehand by a dry run in :data:`SIZES`), else InputError before the offending operation is computed.
+    Sums and products are folded as balanced trees (equal values: the operations are those of a field)."""
+    if algebra.size(algebra.num(Fraction(0))) is None:
+        _fold(tree, _Sized(SIZES))
+    return _fold(tree, _Sized(algebra))
+
+
+def _what(tree: tuple) -> str:
+    return {"pow": "a power", "sum": "a sum", "prod": "a product"}.get(tree[0], "an expression")
+
+
+def _fold(tree: tuple, g: _Sized):
+    algebra = g.a
     op = tree[0]
     if op == "num":
-        return algebra.num(tree[1])
+        return g.check(algebra.num(tree[1]), "a number")
     if op == "name":
         return algebra.name(tree[1])
     if op == "neg":
-        return algebra.neg(evaluate(tree[1], algebra))
+        return algebra.neg(_fold(tree[1], g))
     if op == "sqrt":
-        return algebra.sqrt(evaluate(tree[1], algebra))
+        return g.check(algebra.sqrt(_fold(tree[1], g)), "a square root")
     if op == "pow":
-        return algebra.pow(evaluate(tree[1], algebra), tree[2])
+        return g.pow(_fold(tree[1], g), tree[2], f"a power ^{tree[2]}")
     items = tree[1]
-    acc = evaluate(items[0][1], algebra)
-    if op == "sum" and items[0][0] == "-":
-        acc = algebra.neg(acc)
-    for sym, sub in items[1:]:
-        val = evaluate(sub, algebra)
-        if op == "sum":
-            acc = algebra.add(acc, val) if sym == "+" else algebra.sub(acc, val)
-        else:
-            acc = algebra.mul(acc, val) if sym == "*" else algebra.div(acc, val)
-    return acc
+    what = _what(tree)
+    if op == "sum":
+        vals = [algebra.neg(v) if sym == "-" else v for sym, v in ((sym, _fold(sub, g)) for sym, sub in items)]
+        return _balanced(vals, lambda x, y: g.binary("add", x, y, what))
+    # a product: a*b/c*d = (a*b*d)/c in a field; division by zero is division by the product of the divisors
+    vals = [(sym, _fold(sub, g)) for sym, sub in items]
+    top = _balanced([v for sym, v in vals if sym == "*"], lambda x, y: g.binary("mul", x, y, what))
+    under = [v for sym, v in vals if sym == "/"]
+    if not under:
+        return top
+    return g.binary("div", top, _balanced(under, lambda x, y: g.binary("mul", x, y, what)), what)
 
 
 def constant(text: str) -> Fraction:

@@ -399,3 +399,14 @@ class RatFuncAlgebra(_expr.Algebra):
 
     def sqrt(self, a):
         raise InputError("sqrt is not allowed in a mask or symbol (coefficients must be rational)")
+
+    def size(self, a: RatFunc) -> _expr.Size:
+        """The exact size of ``a`` (degrees, coefficient bits, terms), for the parser's value limits."""
+        names = (Z,) + self.ring.params
+        degs = [max(x, y, 0) for x, y in zip(a.num.degrees(), a.den.degrees())]
+        bits = 1
+        for poly in (a.num, a.den):
+            for c in poly.coeffs():
+                bits = max(bits, c.p.bit_length(), c.q.bit_length())
+        return _expr.Size(tuple((n, d) for n, d in zip(names, degs) if d), bits, len(a.num) + len(a.den),
+                          a.den.is_constant())

@@ -19,6 +19,7 @@ from typing import Any, Mapping, Sequence
 from flint import fmpq
 
 from ..analysis import analyze
+from ..atomic import make_folder, write_figure
 from ..exact import expr as _expr
 from ..exact.ratfunc import to_fraction
 from ..scheme.model import Scheme
@@ -142,8 +143,7 @@ def _save(fig, stem: str) -> list[str]:
     out = []
     for ext, meta in ((".pdf", {"CreationDate": None, "Creator": None, "Producer": None}),
                       (".png", {"Software": None})):
-        fig.savefig(stem + ext, dpi=DPI, metadata=meta)
-        out.append(stem + ext)
+        out.append(write_figure(fig, stem + ext, dpi=DPI, metadata=meta))
     plt.close(fig)
     return out
 
@@ -171,7 +171,7 @@ def make_figures(scheme: Scheme, out_dir: str, params_list: Sequence = ({},), st
     proves at that point, so that no figure suggests a derivative that is not known to exist.
     """
     plt = _plt()
-    os.makedirs(out_dir, exist_ok=True)
+    make_folder(out_dir)
     m = scheme.arity
     k_phi = phi_steps if phi_steps is not None else max(1, math.ceil(math.log(1000) / math.log(m) - 1e-9))
     written: list[str] = []

@@ -8,7 +8,6 @@ the verdicts are in the audit, exactly.
 
 from __future__ import annotations
 
-import os
 from typing import Sequence
 
 import numpy as np
@@ -93,8 +92,7 @@ def pencil_region_figure(path: str, params: Sequence[str], apex, branches, certi
     uniq = dict(zip(labels, handles))
     ax.legend(uniq.values(), uniq.keys(), fontsize=6, loc="upper right")
     fig.tight_layout()
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    return _save(fig, path)
+    return _save(fig, path)  # creates the folder, or names it in an OutputError
 
 
 def holder_curve_figure(best, name: str, path: str) -> list[str]:
@@ -122,5 +120,4 @@ def holder_curve_figure(best, name: str, path: str) -> list[str]:
     ax.set_ylabel(r"Hölder exponent $\alpha$")
     ax.legend(fontsize=6)
     fig.tight_layout()
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    return _save(fig, path)
+    return _save(fig, path)  # creates the folder, or names it in an OutputError

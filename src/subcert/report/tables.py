@@ -21,6 +21,7 @@ from fractions import Fraction
 from typing import Any, Iterable, Mapping, Sequence
 
 from ..analysis import analyze
+from ..atomic import write_text
 from ..errors import SubcertError
 from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction, to_sympy_poly
 from ..scheme.model import Scheme
@@ -56,10 +57,7 @@ def _point_tex(point: Point) -> str:
 
 
 def _write(path: str, text: str) -> str:
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    return path
+    return write_text(path, text)
 
 
 def _poly_inline(ring, poly) -> str:

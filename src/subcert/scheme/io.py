@@ -5,11 +5,12 @@ See docs/scheme-format.md for the format. Every error is an InputError naming th
 
 from __future__ import annotations
 
-import os
+import re
 import tomllib
 from fractions import Fraction
 from typing import Any, Mapping
 
+from ..atomic import read_input
 from ..errors import DomainError, InputError
 from ..exact import expr as _expr
 from ..exact.laurent import Laurent
@@ -17,8 +18,12 @@ from ..exact.ratfunc import RatFunc, Ring
 from .model import Fact, Scheme
 
 MAX_FILE_BYTES = 5_000_000
-MAX_ARITY = 1_000
-MAX_MASK_LENGTH = 100_000
+MAX_ARITY = 64
+MAX_SUPPORT = 256  # coefficients from the first to the last nonzero one: analysis time grows like its cube
+MAX_MASK_LENGTH = MAX_SUPPORT
+MAX_PARAMETERS = 16
+MAX_NAME_LENGTH = 64
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*", re.ASCII)
 
 TOP_KEYS = {"name", "arity", "parameters", "symbol", "mask", "description", "source", "fact"}
 MASK_KEYS = {"first", "coefficients"}
@@ -41,23 +46,21 @@ FACT_COMMON = {"quantity", "value", "source", "at", "note"}
 CHOICES = {"interpolatory": {"primal", "dual", "no"}, "symmetry": {"primal", "dual", "none"}}
 
 
-def read_toml(path: str) -> dict:
-    """The parsed TOML document at ``path``; InputError for a missing, huge or malformed file."""
+def read_toml(path: str, *, root: str | None = None) -> dict:
+    """The parsed TOML document at ``path``; InputError for a missing, special (device, FIFO, socket), huge
+    (more than MAX_FILE_BYTES, counted while reading) or malformed file, or, given ``root``, one whose real
+    path lies outside ``root``."""
+    raw = read_input(path, cap=MAX_FILE_BYTES, root=root)
     try:
-        size = os.path.getsize(path)
-    except OSError as e:
-        raise InputError(f"cannot read file: {e.strerror}", file=path) from None
-    if size > MAX_FILE_BYTES:
-        raise InputError(f"file larger than {MAX_FILE_BYTES} bytes", file=path)
-    try:
-        with open(path, "rb") as fh:
-            return tomllib.load(fh)
-    except tomllib.TOMLDecodeError as e:
-        raise InputError(f"not valid TOML: {e}", file=path) from None
+        text = raw.decode("utf-8")
     except UnicodeDecodeError:
         raise InputError("not valid UTF-8", file=path) from None
-    except OSError as e:
-        raise InputError(f"cannot read file: {e.strerror}", file=path) from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"not valid TOML: {e}", file=path) from None
+    except RecursionError:  # tomllib recurses into nested arrays and inline tables
+        raise InputError("not valid TOML: nested too deeply", file=path) from None
 
 
 def load_scheme(path: str) -> Scheme:
@@ -105,12 +108,15 @@ def _expression(ring: Ring, value, file, key, *, allow_z: bool) -> RatFunc:
 def parse_parameters(data: Mapping, file) -> tuple[str, ...]:
     params = data.get("parameters", [])
     _check_type(params, list, file, "parameters")
+    if len(params) > MAX_PARAMETERS:
+        raise InputError(f"more than {MAX_PARAMETERS} parameters", file=file, key="parameters")
     for i, p in enumerate(params):
         key = f"parameters[{i}]"
         _check_type(p, str, file, key)
-        if not p.isidentifier() or p in ("z", "sqrt"):
-            raise InputError(f"{p!r} is not a valid parameter name (an identifier other than z and sqrt)",
-                             file=file, key=key)
+        # ASCII only: str.isidentifier() admits names such as "ǅ" that FLINT's variable names cannot hold
+        if not _IDENTIFIER.fullmatch(p) or len(p) > MAX_NAME_LENGTH or p in ("z", "sqrt"):
+            raise InputError(f"{p[:MAX_NAME_LENGTH]!r} is not a valid parameter name (an ASCII identifier of at "
+                             f"most {MAX_NAME_LENGTH} characters, other than z and sqrt)", file=file, key=key)
     if len(set(params)) != len(params):
         raise InputError("a parameter is named twice", file=file, key="parameters")
     return tuple(params)
@@ -146,10 +152,17 @@ def scheme_from_dict(data: Mapping, file: str | None = None) -> Scheme:
             symbol = Laurent.from_ratfunc(rf)
         except InputError as e:
             raise e.located(file=file, key="symbol") from None
+        first, last = symbol.support()
+        if last - first + 1 > MAX_SUPPORT:
+            raise InputError(f"the mask has {last - first + 1} coefficients from the first to the last nonzero "
+                             f"one (at most {MAX_SUPPORT})", file=file, key="symbol")
     else:
         mask = _check_type(data["mask"], dict, file, "mask")
         _unknown(mask, MASK_KEYS, file, "mask.")
         first = _require(mask, "first", int, file, "mask.")
+        if abs(first) > _expr.MAX_DEGREE:
+            raise InputError(f"the first index must be from -{_expr.MAX_DEGREE} to {_expr.MAX_DEGREE}", file=file,
+                             key="mask.first")
         coeffs = _require(mask, "coefficients", list, file, "mask.")
         if not coeffs:
             raise InputError("empty mask: no coefficients", file=file, key="mask.coefficients")
