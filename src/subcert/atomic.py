@@ -43,6 +43,8 @@ def check_path(path, *, key: str | None = None, file: str | None = None) -> str:
 
 
 def _why(e: OSError) -> str:
+    if isinstance(e, (FileExistsError, NotADirectoryError)):
+        return "a file is in the way"
     return e.strerror or type(e).__name__
 
 

@@ -3,46 +3,40 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
 from fractions import Fraction
 
-from . import __version__
-from .errors import DomainError, InputError, ResourceError, SubcertError
+from . import __version__, options
+from .atomic import make_folder, write_text
+from .errors import DomainError, InputError, OutputError, ResourceError, SubcertError
 
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+MAX_WORKERS = 256  # processes for the box search
+MAX_STEPS = 6  # subdivision rounds for report figures, as in claims files
 
 
 def _parse_at(items: list[str], params: tuple[str, ...], file: str) -> dict[str, Fraction]:
-    from .exact import expr
+    return options.parse_at(items, params, file=file)
 
-    point: dict[str, Fraction] = {}
-    for item in items:
-        name, sep, value = item.partition("=")
-        name = name.strip()
-        if not sep or not name:
-            raise InputError(f"expected NAME=VALUE, got {item!r}", file=file, key="--at")
-        if name not in params:
-            known = ", ".join(params) if params else "the scheme has none"
-            raise InputError(f"unknown parameter {name!r} (parameters: {known})", file=file, key="--at")
-        if name in point:
-            raise InputError(f"parameter {name!r} given twice", file=file, key="--at")
-        try:
-            point[name] = expr.constant(value)
-        except InputError as e:
-            raise e.located(file=file, key=f"--at {name}") from None
-    return point
+
+def _outputs(args, *names: str) -> None:
+    """Check every output path the user gave before any work is done (an empty path, a null byte): an error
+    found after the computation would leave some outputs written and others not."""
+    for name in names:
+        options.path_value(getattr(args, name.lstrip("-").replace("-", "_"), None), key=name)
 
 
 def _write_cert(made, dest: str | None, what: str) -> None:
     """Write the certificate a producer made to ``dest`` (if asked for); say plainly when there is none."""
-    if not dest:
+    if dest is None:
         return
-    from .certify.writer import write_certificate
+    from .certify.writer import dumps
 
     if isinstance(made, dict):
-        write_certificate(dest, made)
+        write_text(dest, dumps(made), key="--cert")  # the writer's canonical bytes, the project's one writer
         print(f"subcert: certificate written to {dest} (re-check: subcert check {dest})", file=sys.stderr)
     else:
         print(f"subcert: no certificate for this {what}: {getattr(made, 'reason', 'nothing to certify')}",
@@ -53,17 +47,19 @@ def cmd_analyze(args) -> int:
     from .analysis import analyze
     from .scheme import load_scheme
 
-    scheme = load_scheme(args.file)
-    point = _parse_at(args.at or [], scheme.params, args.file)
+    _outputs(args, "--cert")
     if args.max_L < 1:
         raise InputError("--max-L must be at least 1", file=args.file, key="--max-L")
+    options.int_in_range(args.max_n, 0, None, key="--max-n", file=args.file)
+    scheme = load_scheme(args.file)
+    point = _parse_at(args.at or [], scheme.params, args.file)
     try:
         if point:
             scheme = scheme.at(point)
         an = analyze(scheme, max_L=args.max_L, max_n=args.max_n)
     except (DomainError, ResourceError) as e:
         raise InputError(str(e), file=args.file, key="--at" if isinstance(e, DomainError) else "--max-L") from None
-    if args.cert:  # before the output: a closed pipe must not lose the certificate
+    if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
         from .certify.producers import analysis_certificate
 
         _write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
@@ -78,20 +74,23 @@ def cmd_audit(args) -> int:
     from .claims.audit import progress_bar, run_audit
     from .verify import write_json_atomic
 
+    _outputs(args, "--json", "--certificates")
     report = run_audit(args.claims, progress=None if args.quiet else progress_bar())
-    if args.json:
-        write_json_atomic(args.json, report.as_dict())
-    if args.certificates:  # before the output: a closed pipe must not lose the certificates
+    if args.json is not None:
+        write_json_atomic(args.json, report.as_dict(), key="--json")
+    if args.certificates is not None:  # before the output: a closed pipe must not lose the certificates
         from .atomic import safe_filename
         from .certify.producers import audit_certificates
-        from .certify.writer import write_certificate
+        from .certify.writer import dumps
 
         made = audit_certificates(report, args.claims)
+        make_folder(args.certificates, key="--certificates")
         n = 0
         for r in report.results:
             cert = made.get(r.claim.id)
             if isinstance(cert, dict):
-                write_certificate(os.path.join(args.certificates, f"{safe_filename(r.claim.id)}.cert.json"), cert)
+                write_text(os.path.join(args.certificates, f"{safe_filename(r.claim.id)}.cert.json"), dumps(cert),
+                           key="--certificates")
                 n += 1
         print(f"subcert: {n} of {len(report.results)} verdicts written as certificates to {args.certificates} "
               f"(re-check: subcert check {os.path.join(args.certificates, '*.cert.json')})", file=sys.stderr)
@@ -99,89 +98,119 @@ def cmd_audit(args) -> int:
     return EXIT_OK
 
 
-def cmd_region(args) -> int:
-    from fractions import Fraction
+def _suffixed(path: str | None, n: int, several: bool, ext: str = "") -> str | None:
+    """With several orders, one output per order: FILE becomes FILE-C<n> (before ``ext`` if FILE ends so)."""
+    if path is None or not several:
+        return path
+    if ext and path.endswith(ext):
+        return f"{path[: -len(ext)]}-C{n}{ext}"
+    return f"{path}-C{n}"
 
-    from .claims.audit import progress_bar
-    from .region import (parse_window, plot_1d, plot_2d, region_1d, region_1d_dict, region_2d, text_1d,
-                         text_2d)
+
+def cmd_region(args) -> int:
+    from .region import plot_1d, region_1d, region_1d_dict, text_1d
     from .scheme import load_scheme
 
+    _outputs(args, "--plot", "--cert")
+    orders = options.parse_orders(args.smoothness, file=args.file)
+    options.int_in_range(args.L, 1, None, key="--L", file=args.file)
+    options.int_in_range(args.workers, 1, MAX_WORKERS, key="--workers", file=args.file)
+    options.seconds(args.max_seconds, file=args.file)
+    several = len(orders) > 1
     scheme = load_scheme(args.file)
     point = _parse_at(args.at or [], scheme.params, args.file)
+    results, code = [], EXIT_OK
     try:
         if point:
             scheme = scheme.at(point)
         free = list(scheme.params)
         if args.box:
-            box = {}
-            for item in args.box:
-                name, sep, rng = item.partition("=")
-                if not sep or name not in free:
-                    raise InputError(f"expected NAME=LO:HI with NAME a free parameter ({', '.join(free)}), "
-                                     f"got {item!r}", file=args.file, key="--box")
-                lo, hi = parse_window(rng)
-                if lo is None or hi is None:
-                    raise InputError("a box needs both ends", file=args.file, key="--box")
-                box[name] = (Fraction(lo), Fraction(hi))
+            box = options.parse_box(args.box, free, file=args.file)
             if len(box) != 2 or len(free) != 2:
                 raise InputError("a two-parameter region needs exactly two free parameters, each with a --box",
                                  file=args.file, key="--box")
-            if args.method in ("exact", "both"):
-                from .region import agreement, plot_2d_exact, region_2d_exact, text_2d_exact
+            b2 = (box[free[0]], box[free[1]])
+            for n in orders:
+                out, text, ok = _region_2d_one(args, scheme, n, b2, _suffixed(args.plot, n, several))
+                results.append((out, text))
+                code = code if ok else EXIT_FAIL
+        else:
+            if args.param:
+                if args.param not in free:
+                    raise InputError(f"unknown or fixed parameter {args.param!r} (free: {', '.join(free) or 'none'})",
+                                     file=args.file, key="--param")
+                if free != [args.param]:
+                    raise InputError(f"fix the other parameters with --at "
+                                     f"({', '.join(p for p in free if p != args.param)})", file=args.file, key="--param")
+            if len(free) != 1:
+                raise InputError(f"a one-parameter region needs exactly one free parameter (free: "
+                                 f"{', '.join(free) or 'none'}); fix the others with --at, or give two --box ranges",
+                                 file=args.file, key="--param")
+            window = options.parse_window(args.window, file=args.file)
+            for n in orders:
+                reg, formula = region_1d(scheme, n, args.L, window)
+                out = region_1d_dict(reg)
+                plot = _suffixed(args.plot, n, several)
+                if plot is not None:
+                    with _naming("--plot"):
+                        out["plot"] = plot_1d(reg, formula, plot, window)
+                if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
+                    from .certify.producers import region_certificate
 
-                ex, _ = region_2d_exact(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]))
-                out = ex.as_dict()
-                out.pop("seconds", None)
-                text = text_2d_exact(ex)
-                if args.method == "both":
-                    bar = None if args.json else progress_bar()
-                    res, _ = region_2d(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]),
-                                       workers=args.workers, max_seconds=args.max_seconds,
-                                       progress=(lambda x: bar(int(1000 * x), 1001, "decided area")) if bar else None)
-                    out = {"exact": out, "boxes": res.as_dict(boxes=bool(args.json_boxes)),
-                           "agreement": agreement(ex, res)}
-                    text += "\n" + text_2d(res) + f"\nthe two methods agree: {out['agreement']['agree']}"
-                if args.plot:
-                    out["plot"] = plot_2d_exact(ex, args.plot)
-                print(json.dumps(out, indent=2) if args.json else text)
-                if args.method == "both" and not out["agreement"]["agree"]:
-                    return EXIT_FAIL
-                return EXIT_OK
-            bar = None if args.json else progress_bar()
-            res, _ = region_2d(scheme, args.smoothness, args.L, (box[free[0]], box[free[1]]),
-                               workers=args.workers, max_seconds=args.max_seconds,
-                               progress=(lambda x: bar(int(1000 * x), 1001, "decided area")) if bar else None)
-            out = res.as_dict(boxes=bool(args.json_boxes))
-            if args.plot:
-                out["plot"] = plot_2d(res, args.plot)
-            print(json.dumps(out, indent=2) if args.json else text_2d(res))
-            return EXIT_OK
-        if args.param:
-            if args.param not in free:
-                raise InputError(f"unknown or fixed parameter {args.param!r} (free: {', '.join(free) or 'none'})",
-                                 file=args.file, key="--param")
-            if free != [args.param]:
-                raise InputError(f"fix the other parameters with --at ({', '.join(p for p in free if p != args.param)})",
-                                 file=args.file, key="--param")
-        if len(free) != 1:
-            raise InputError(f"a one-parameter region needs exactly one free parameter (free: {', '.join(free) or 'none'}); "
-                             "fix the others with --at, or give two --box ranges", file=args.file, key="--param")
-        window = parse_window(args.window)
-        reg, formula = region_1d(scheme, args.smoothness, args.L, window)
+                    _write_cert(region_certificate(scheme, reg, args.file, n, args.L),
+                                _suffixed(args.cert, n, several, ".cert.json"), "region")
+                results.append((out, text_1d(reg)))
     except (DomainError, ResourceError) as e:
         raise InputError(str(e), file=args.file) from None
     except InputError as e:
         raise e.located(file=args.file) from None
-    out = region_1d_dict(reg)
-    if args.plot:
-        out["plot"] = plot_1d(reg, formula, args.plot, window)
-    if args.cert:  # before the output: a closed pipe must not lose the certificate
-        from .certify.producers import region_certificate
+    if args.json:
+        print(json.dumps(results[0][0] if not several else [o for o, _ in results], indent=2))
+    else:
+        print("\n\n".join(t for _, t in results))
+    return code
 
-        _write_cert(region_certificate(scheme, reg, args.file, args.smoothness, args.L), args.cert, "region")
-    print(json.dumps(out, indent=2) if args.json else text_1d(reg))
-    return EXIT_OK
+
+def _region_2d_one(args, scheme, n: int, box, plot: str | None) -> tuple[dict, str, bool]:
+    """One order of a two-parameter region: (JSON object, text, whether the methods agree)."""
+    from .claims.audit import progress_bar
+    from .region import plot_2d, region_2d, text_2d
+
+    def boxes():
+        bar = None if args.json else progress_bar()
+        return region_2d(scheme, n, args.L, box, workers=args.workers, max_seconds=args.max_seconds,
+                         progress=(lambda x: bar(int(1000 * x), 1001, "decided area")) if bar else None)[0]
+
+    if args.method in ("exact", "both"):
+        from .region import agreement, plot_2d_exact, region_2d_exact, text_2d_exact
+
+        ex, _ = region_2d_exact(scheme, n, args.L, box)
+        out = ex.as_dict()
+        out.pop("seconds", None)
+        text = text_2d_exact(ex)
+        if args.method == "both":
+            res = boxes()
+            out = {"exact": out, "boxes": res.as_dict(boxes=bool(args.json_boxes)), "agreement": agreement(ex, res)}
+            text += "\n" + text_2d(res) + f"\nthe two methods agree: {out['agreement']['agree']}"
+        if plot is not None:
+            with _naming("--plot"):
+                out["plot"] = plot_2d_exact(ex, plot)
+        return out, text, args.method != "both" or out["agreement"]["agree"]
+    res = boxes()
+    out = res.as_dict(boxes=bool(args.json_boxes))
+    if plot is not None:
+        with _naming("--plot"):
+            out["plot"] = plot_2d(res, plot)
+    return out, text_2d(res), True
+
+
+@contextlib.contextmanager
+def _naming(key: str):
+    """An OutputError from a writer deep in the report code names the option that gave its path."""
+    try:
+        yield
+    except OutputError as e:
+        raise e.located(key=key) from None
 
 
 def _holder_json(h) -> dict:
@@ -215,13 +244,14 @@ def _holder_text(h) -> str:
 def cmd_regularity(args) -> int:
     from .analysis.regularity import holder_exponent, refined_curve
     from .claims.audit import progress_bar
-    from .region import parse_window
     from .scheme import load_scheme
 
-    scheme = load_scheme(args.file)
-    point = _parse_at(args.at or [], scheme.params, args.file)
+    _outputs(args, "--plot", "--cert")
+    options.seconds(args.max_seconds, file=args.file)
     if args.max_length < 1 or args.max_length > 30:
         raise InputError("--max-length must be from 1 to 30", file=args.file, key="--max-length")
+    scheme = load_scheme(args.file)
+    point = _parse_at(args.at or [], scheme.params, args.file)
     kw = {"max_length": args.max_length, "max_seconds": args.max_seconds}
     try:
         if args.curve:
@@ -229,9 +259,7 @@ def cmd_regularity(args) -> int:
             if not sep or name not in scheme.params or name in point:
                 raise InputError(f"expected NAME=LO:HI with NAME a free parameter, got {args.curve!r}",
                                  file=args.file, key="--curve")
-            lo, hi = parse_window(rng)
-            if lo is None or hi is None:
-                raise InputError("the curve needs both ends", file=args.file, key="--curve")
+            lo, hi = options.parse_window(rng, key="--curve", file=args.file, bounded=True)
             unset = [p for p in scheme.params if p != name and p not in point]
             if unset:
                 raise InputError(f"fix the other parameters with --at (unset: {', '.join(unset)})", file=args.file,
@@ -250,10 +278,11 @@ def cmd_regularity(args) -> int:
                    "best": {"value": None if best.value is None else str(best.value),
                             "certified_best_of_grid": best.is_certified_best,
                             "not_excluded": [str(v) for v in best.not_excluded], "statement": best.statement}}
-            if args.plot:
+            if args.plot is not None:
                 from .report.region_figures import holder_curve_figure
 
-                out["plot"] = holder_curve_figure(best, name, args.plot)
+                with _naming("--plot"):
+                    out["plot"] = holder_curve_figure(best, name, args.plot)
             if args.json:
                 print(json.dumps(out, indent=2))
             else:
@@ -269,7 +298,7 @@ def cmd_regularity(args) -> int:
         raise InputError(str(e), file=args.file, key="--at") from None
     except InputError as e:
         raise e.located(file=args.file) from None
-    if args.cert:  # before the output: a closed pipe must not lose the certificate
+    if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
         from .certify.producers import regularity_certificate
 
         _write_cert(regularity_certificate(scheme, h, args.file), args.cert, "result")
@@ -284,28 +313,34 @@ def cmd_report(args) -> int:
     from .report.tables import write_tables
     from .scheme import load_scheme
 
-    scheme = load_scheme(args.file)
-    point = _parse_at(args.at or [], scheme.params, args.file)
-    if not args.tables and not args.figures:
+    _outputs(args, "--tables", "--figures")
+    if args.tables is None and args.figures is None:
         raise InputError("say what to write: --tables DIR and/or --figures DIR", file=args.file, key="--tables")
     if args.max_L < 1 or args.max_L > 3:
         raise InputError("--max-L must be 1, 2 or 3", file=args.file, key="--max-L")
+    options.int_in_range(args.steps, 1, MAX_STEPS, key="--steps", file=args.file)
+    scheme = load_scheme(args.file)
+    point = _parse_at(args.at or [], scheme.params, args.file)
     full = set(point) == set(scheme.params)
     try:
         member = scheme.at(point) if point else scheme
         written = []
-        if args.tables:
+        if args.tables is not None:
             rows = None
             if full:
                 h = holder_exponent(member)
                 label = ", ".join(f"{k} = {v}" for k, v in point.items()) or scheme.name
                 rows = [(label, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf")]
-            written += write_tables(scheme, args.tables, max_L=args.max_L, points=[point] if point and full else (),
-                                    holder=rows)
-        if args.figures:
+            make_folder(args.tables, key="--tables")
+            with _naming("--tables"):
+                written += write_tables(scheme, args.tables, max_L=args.max_L,
+                                        points=[point] if point and full else (), holder=rows)
+        if args.figures is not None:
             if not full:
                 raise InputError("figures need every parameter fixed with --at", file=args.file, key="--at")
-            written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps)
+            make_folder(args.figures, key="--figures")
+            with _naming("--figures"):
+                written += make_figures(scheme, args.figures, [dict(point)], steps=args.steps)
     except DomainError as e:
         raise InputError(str(e), file=args.file, key="--at") from None
     for w in written:
@@ -324,11 +359,23 @@ def cmd_check(args) -> int:
 def cmd_verify(args) -> int:
     from .verify import verify
 
-    return verify(args.proofs, args.out)
+    options.path_value(args.proofs, key="proofs")
+    options.path_value(args.out, key="--out")
+    with _naming("--out"):
+        return verify(args.proofs, args.out)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr (``subcert: error: COMMAND: reason``) and exit 2,
+    like every other input error: the usage block is for --help."""
+
+    def error(self, message: str):
+        where = self.prog.removeprefix("subcert").strip()
+        self.exit(EXIT_INPUT, f"subcert: error: {where + ': ' if where else ''}{message}\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="subcert", description="Exact verification of subdivision schemes.")
+    p = _Parser(prog="subcert", description="Exact verification of subdivision schemes.")
     p.add_argument("--version", action="version", version=f"subcert {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
@@ -352,7 +399,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")
     rg.add_argument("file", help="scheme file (TOML)")
-    rg.add_argument("--smoothness", type=int, required=True, metavar="N", help="C^N: uses ||(1/m S_(N+1))^L|| < 1")
+    rg.add_argument("--smoothness", required=True, metavar="N[,N...]",
+                    help="C^N: uses ||(1/m S_(N+1))^L|| < 1; several orders (0,1,2) in one call give one result each")
     rg.add_argument("--L", type=int, default=1, help="the power L (default 1)")
     rg.add_argument("--param", help="the free parameter (the others fixed with --at)")
     rg.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
@@ -391,7 +439,8 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--figures", metavar="DIR", help="write limit curves and the basic limit function into DIR")
     rp.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
     rp.add_argument("--max-L", dest="max_L", type=int, default=2, help="largest L in the norm table (default 2)")
-    rp.add_argument("--steps", type=int, default=3, help="subdivision steps for the limit curves (default 3)")
+    rp.add_argument("--steps", type=int, default=3,
+                    help=f"subdivision steps for the limit curves, 1 to {MAX_STEPS} (default 3)")
     rp.set_defaults(func=cmd_report)
 
     ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
@@ -408,7 +457,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = options.join_dash_values(sys.argv[1:] if argv is None else argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help, --version, or a usage error already printed on one line
+        return e.code if isinstance(e.code, int) else EXIT_INPUT
     try:
         return args.func(args)
     except SubcertError as e:

@@ -15,7 +15,7 @@ from .analysis.region1d import Region1D, criterion_region
 from .analysis.region2d import branch_and_bound
 from .atomic import check_path, write_figure
 from .errors import InputError
-from .exact import expr as _expr
+from .options import parse_window  # noqa: F401  (the claims readers import it from here)
 from .scheme.model import Scheme
 
 
@@ -29,7 +29,9 @@ def _end(e, edge=None) -> dict | None:
 
 
 def _formula(scheme: Scheme, n: int, L: int):
-    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists."""
+    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1."""
+    if isinstance(L, bool) or not isinstance(L, int) or L < 1:
+        raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
     _check_smoothness(scheme, n)
     return analyze(scheme, max_L=L, max_n=n + 1).norm(n + 1, L)
 
@@ -113,30 +115,12 @@ def plot_2d_exact(r, path: str) -> list[str]:
 
 
 def _check_smoothness(scheme: Scheme, n: int) -> None:
-    k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
     if n < 0:
-        raise InputError("--smoothness must be at least 0")
+        raise InputError("--smoothness must be at least 0", key="--smoothness")
+    k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
     if k < n + 1:
         raise InputError(f"C^{n} needs sigma_{scheme.arity}(z)^{n + 1} | a(z), but sigma_{scheme.arity}^{k} is the "
                          f"highest power dividing a(z) (generically); use --smoothness {max(k - 1, 0)} or less")
-
-
-def parse_window(text: str | None) -> tuple[Fraction | None, Fraction | None]:
-    """LO:HI with exact ends; an empty end is unbounded."""
-    if text is None:
-        return None, None
-    lo, sep, hi = text.partition(":")
-    if not sep:
-        raise InputError(f"expected LO:HI, got {text!r}", key="--window")
-    out = []
-    for part in (lo, hi):
-        try:
-            out.append(None if not part.strip() else _expr.constant(part))
-        except InputError as e:
-            raise e.located(key="--window") from None
-    if out[0] is not None and out[1] is not None and not out[0] < out[1]:
-        raise InputError(f"empty window [{out[0]}, {out[1]}]", key="--window")
-    return out[0], out[1]
 
 
 def text_1d(reg: Region1D) -> str:

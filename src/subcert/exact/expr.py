@@ -73,9 +73,14 @@ def tokenize(text: str) -> list[tuple[str, str, int]]:
     return tokens
 
 
-def _clip(text: str, n: int = 60) -> str:
+def clip(text: str, n: int = 60) -> str:
+    """``text`` with its whitespace collapsed, cut to ``n`` characters (for error messages: a stranger's
+    100,000-character expression is not repeated back in full)."""
     text = " ".join(text.split())
     return text if len(text) <= n else text[: n - 1] + "…"
+
+
+_clip = clip
 
 
 def parse_number(lexeme: str) -> Fraction:
@@ -492,6 +497,8 @@ class SympyAlgebra(Algebra):
         return a / b
 
     def sqrt(self, a):
+        if a.is_number and a.is_negative:  # a real expression only: no complex value may reach a comparison
+            raise InputError("sqrt of a negative number")
         return self.sp.sqrt(a)
 
 
