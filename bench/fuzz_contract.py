@@ -111,22 +111,30 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=30.0)
     ap.add_argument("--show", type=int, default=3, help="print this many argv of each bad outcome")
+    ap.add_argument("--log", help="write one JSON line per input (index, outcome, argv) to LOG, to compare runs")
     args = ap.parse_args()
     r = random.Random(args.seed)
     counts: Counter = Counter()
     examples: dict[str, list] = {}
     t0 = time.perf_counter()
+    log = open(args.log, "w", encoding="utf-8") if args.log else None
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.n):
             argv = one_input(r, tmp, i)
             kind = classify(argv, args.timeout)
             counts[kind] += 1
+            if log:
+                text = open(argv[1], encoding="utf-8").read() if argv[1].startswith(tmp) else ""
+                log.write(json.dumps({"i": i, "kind": kind, "argv": [a[:80] for a in argv[2:]],
+                                      "file": text[:300]}, ensure_ascii=False) + "\n")
             if kind not in ("ok", "exit2") and len(examples.setdefault(kind, [])) < args.show:
                 shown = [a if len(a) < 80 else a[:77] + "..." for a in argv]
                 if argv[0] == "analyze" and len(argv) == 2 and argv[1].endswith(".toml"):
                     with open(argv[1], encoding="utf-8") as fh:
                         shown.append(fh.read()[:200])
                 examples[kind].append(shown)
+    if log:
+        log.close()
     order = ["ok", "exit2", "ugly2", "internal", "signal", "hang"]
     row = {k: counts.get(k, 0) for k in order} | {k: v for k, v in counts.items() if k not in order}
     print(json.dumps({"n": args.n, "seed": args.seed, "seconds": round(time.perf_counter() - t0, 1), **row}))

@@ -68,6 +68,8 @@ BAD = {
     "/dev/zero": ({}, ["analyze", "/dev/zero"], "not a regular file"),
     "a directory": ({"d/x": "x"}, ["analyze", "{tmp}/d"], "is a directory"),
     "nested TOML": ({"s.toml": "a = " + "[" * 5000 + "]" * 5000 + "\n"}, ["analyze", "{tmp}/s.toml"], "not valid TOML"),
+    "beyond float range": ({"s.toml": scheme("(1+z)^2/2 * (1 + (2^1000)^3*3^600/7^700 * (z-1)^3)", ())},
+                           ["regularity", "{tmp}/s.toml"], "beyond the floating-point range"),
     # ranges
     "--L 0": ({}, ["region", DLG, "--smoothness", "1", "--L", "0"], "key '--L'"),
     "--smoothness -1": ({}, ["region", DLG, "--smoothness", "-1"], "key '--smoothness'"),

@@ -37,8 +37,9 @@ def check_path(path, *, key: str | None = None, file: str | None = None) -> str:
         raise InputError(f"expected a path, got {type(path).__name__}", file=file, key=key)
     if not path:
         raise InputError("empty path", file=file, key=key)
-    if "\0" in path:
-        raise InputError("a path cannot contain a null byte", file=file, key=key)
+    if "\0" in path:  # shown as a repr: a null byte must not reach the terminal
+        shown = repr(path if len(path) <= 60 else path[:59] + "…")
+        raise InputError(f"the path {shown} contains a null byte", file=file, key=key)
     return path
 
 
@@ -84,6 +85,8 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".", suffix=".tmp")
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())  # on disk before the rename makes it visible: a crash leaves old or new
         os.replace(tmp, path)
         tmp = None
     except OSError as e:

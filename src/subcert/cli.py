@@ -455,6 +455,11 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _where(args) -> str:
+    f = getattr(args, "file", None) or getattr(args, "claims", None)
+    return f"{f}: " if f else ""
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = options.join_dash_values(sys.argv[1:] if argv is None else argv)
@@ -477,7 +482,11 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return EXIT_OK
     except RecursionError:
-        print("subcert: error: input nested too deeply", file=sys.stderr)
+        print(f"subcert: error: {_where(args)}input nested too deeply", file=sys.stderr)
+        return EXIT_INPUT
+    except OverflowError:  # floats propose and draw: an exact value past 1.8e308 cannot be shown as one
+        print(f"subcert: error: {_where(args)}a value of the scheme is beyond the floating-point range "
+              "(about 1.8e308) of the numeric proposals and views; rescale the mask", file=sys.stderr)
         return EXIT_INPUT
     except Exception as e:  # an internal error is a bug: say so plainly, no traceback unless asked
         if os.environ.get("SUBCERT_DEBUG"):
