@@ -247,3 +247,19 @@ def test_option_readers():
             parse_orders(bad)
     assert join_dash_values(["--window", "-1:1", "--box", "w=-1:0", "--at", "--json"]) == \
         ["--window=-1:1", "--box", "w=-1:0", "--at", "--json"]
+
+
+def test_a_symbolic_link_keeps_pointing_at_the_new_file(tmp_path):
+    target, link = tmp_path / "t.json", tmp_path / "l.json"
+    target.write_text("old")
+    os.symlink(target, link)
+    write_text(str(link), "new")
+    assert os.path.islink(link) and target.read_text() == "new" and sorted(os.listdir(tmp_path)) == ["l.json", "t.json"]
+
+
+@pytest.mark.parametrize("dest", ["-", "/dev/stdout"])
+def test_standard_output_is_written_in_order_not_replaced(dest, capsys):
+    code = main(["analyze", CHAIKIN, "--cert", dest])
+    out, err = capsys.readouterr()
+    assert code == 0 and out.startswith('{\n "format"') and "scheme" in out.split("\n}\n", 1)[1]
+    assert os.path.islink("/dev/stdout")

@@ -2,9 +2,10 @@
 
 Writing: a regular file (or a path that does not exist yet) is replaced atomically: a temporary file in the
 same folder, then a rename, so readers (and a crash) see either the old file or the complete new one, never
-a half-written report. A device, a FIFO or ``-`` (standard output) is written to directly: renaming over
-``/dev/null`` would replace the device with a regular file. A directory is refused. Missing parent folders
-are created. Every OSError becomes an :class:`~subcert.errors.OutputError` naming the path and the reason.
+a half-written report; through a symbolic link the target is replaced, not the link. A device, a FIFO, a
+file under /dev, /proc or /sys is written to directly (renaming over ``/dev/null`` would replace the device
+with a regular file); ``-``, ``/dev/stdout`` and ``/dev/stderr`` go through Python's own streams, in order
+with the rest of the output. A directory is refused. Missing parent folders are created. Every OSError becomes an :class:`~subcert.errors.OutputError` naming the path and the reason.
 
 Reading: :func:`read_input` refuses special files (devices, FIFOs, sockets: reading them hangs or never
 ends), null bytes and empty paths, and reads at most ``cap + 1`` bytes, so the size limit holds whatever the
@@ -54,28 +55,24 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
     FIFOs and ``-``); return ``path``. Raises OutputError naming ``path`` (and ``key``, the option or key
     that named it, when given) for any failure; on failure nothing is left behind but the old file."""
     check_path(path, key=key)
-    if path == "-":
-        try:
-            sys.stdout.flush()
-            sys.stdout.buffer.write(data) if hasattr(sys.stdout, "buffer") else sys.stdout.write(data.decode())
-            sys.stdout.flush()
-        except BrokenPipeError:
-            raise
-        except OSError as e:
-            raise OutputError(f"cannot write to standard output: {_why(e)}", file=path, key=key) from None
+    stream = _STREAMS.get(path)
+    if stream is not None:
+        _write_stream(getattr(sys, stream), data, path, key)
         return path
+    # a symbolic link: replace its target, never the link (nor /dev/stdout, a link into /proc)
+    real = os.path.realpath(path)
     try:
-        st = os.stat(path)
+        st = os.stat(real)
     except FileNotFoundError:
         st = None
     except OSError as e:
         raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
     if st is not None and stat.S_ISDIR(st.st_mode):
         raise OutputError("cannot write: is a directory", file=path, key=key)
-    if st is not None and not stat.S_ISREG(st.st_mode):
-        _write_direct(path, data, key)
+    if (st is not None and not stat.S_ISREG(st.st_mode)) or real.startswith(("/dev/", "/proc/", "/sys/")):
+        _write_direct(real, data, key, shown=path)
         return path
-    folder = os.path.dirname(path) or "."
+    folder = os.path.dirname(real) or "."
     try:
         os.makedirs(folder, exist_ok=True)
     except OSError as e:
@@ -87,7 +84,7 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
             fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())  # on disk before the rename makes it visible: a crash leaves old or new
-        os.replace(tmp, path)
+        os.replace(tmp, real)
         tmp = None
     except OSError as e:
         raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
@@ -97,14 +94,35 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
     return path
 
 
-def _write_direct(path: str, data: bytes, key: str | None) -> None:
-    """A device or FIFO: open without creating, never replace. O_NONBLOCK so that a FIFO without a reader is
-    an error (ENXIO) instead of a hang; blocking again once open, so a slow reader gets every byte."""
+_STREAMS = {"-": "stdout", "/dev/stdout": "stdout", "/dev/fd/1": "stdout", "/proc/self/fd/1": "stdout",
+            "/dev/stderr": "stderr", "/dev/fd/2": "stderr", "/proc/self/fd/2": "stderr"}
+
+
+def _write_stream(stream, data: bytes, path: str, key: str | None) -> None:
+    """Through Python's own stream, so the bytes and the rest of the output keep their order."""
+    try:
+        stream.flush()
+        if hasattr(stream, "buffer"):
+            stream.buffer.write(data)
+        else:
+            stream.write(data.decode("utf-8"))
+        stream.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as e:
+        raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
+
+
+def _write_direct(path: str, data: bytes, key: str | None, shown: str | None = None) -> None:
+    """A device or FIFO (or a file under /dev, /proc, /sys): open without creating, never replace.
+    O_NONBLOCK so that a FIFO without a reader is an error (ENXIO) instead of a hang; blocking again once
+    open, so a slow reader gets every byte."""
+    shown = shown or path
     try:
         fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
     except OSError as e:
         why = "a FIFO without a reader" if e.errno == errno.ENXIO else _why(e)
-        raise OutputError(f"cannot write: {why}", file=path, key=key) from None
+        raise OutputError(f"cannot write: {why}", file=shown, key=key) from None
     try:
         os.set_blocking(fd, True)
         view = memoryview(data)
@@ -112,9 +130,9 @@ def _write_direct(path: str, data: bytes, key: str | None) -> None:
             n = os.write(fd, view)
             view = view[n:]
     except BrokenPipeError:
-        raise OutputError("cannot write: the reader closed the FIFO", file=path, key=key) from None
+        raise OutputError("cannot write: the reader closed the FIFO", file=shown, key=key) from None
     except OSError as e:
-        raise OutputError(f"cannot write: {_why(e)}", file=path, key=key) from None
+        raise OutputError(f"cannot write: {_why(e)}", file=shown, key=key) from None
     finally:
         os.close(fd)
 
