@@ -3,12 +3,12 @@
 from fractions import Fraction
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from subcert.errors import InputError
 from subcert.exact import expr
-from subcert.exact.ratfunc import RatFunc, Ring
+from subcert.exact.ratfunc import RatFunc, RatFuncAlgebra, Ring
 
 
 @pytest.mark.parametrize("text,value", [
@@ -103,3 +103,78 @@ def test_printing_round_trips(nums, dens):
         d = RatFunc.const(ring, 1)
     f = n / d
     assert RatFunc.parse(ring, str(f)) == f
+
+
+# ---- the value limits: exactly at a limit is accepted, one past it refused (both ways) -----------------
+
+W = Ring(("w",))
+
+
+@pytest.mark.parametrize("ok,bad", [
+    ("(z^2)^1000", "(z^2)^1000*z"),                          # MAX_DEGREE, through a power
+    ("(z^500*z^500)^2", "(z^500*z^500*z)^2"),
+    ("z^1000*z^1000", "z^1000*z^1000*z"),                  # through a product
+    ("1" * 1000, "1" * 1001),                               # MAX_DIGITS
+    ("2^1000*2^1000*2^1000*2^999", "2^1000*2^1000*2^1000*2^1000"),  # MAX_BITS: 4000 bits, then 4001
+    ("1/(2^1000*2^1000*2^1000*2^999)", "1/(2^1000*2^1000*2^1000*2^1000)"),
+    ("(w*z)^1000*(w*z)^1000", "(w*z)^1000*(w*z)^1000*w"),
+])
+def test_value_limits_both_ways(ok, bad):
+    RatFunc.parse(W, ok)
+    with pytest.raises(InputError, match="too large|digits"):
+        RatFunc.parse(W, bad)
+
+
+def test_terms_limit_both_ways():
+    # (1+z)^a (1+w)^b has (a+1)(b+1) terms
+    RatFunc.parse(W, "(1+z)^315*(1+w)^315")  # 316^2 = 99,856 terms
+    with pytest.raises(InputError, match="more than 100000 terms"):
+        RatFunc.parse(W, "(1+z)^316*(1+w)^316")  # 317^2 = 100,489
+
+
+def test_the_limits_of_constants_and_of_sympy_are_the_same():
+    assert expr.constant("2^1000*2^1000*2^1000*2^999") == 2**3999
+    for f in (expr.constant, expr.to_sympy):
+        with pytest.raises(InputError, match="too large"):
+            f("((2^1000)^1000)^1000")
+    with pytest.raises(InputError, match="sqrt of a negative number"):
+        expr.to_sympy("sqrt(-1)")
+
+
+@pytest.mark.parametrize("text", ["１/2", "٣", "ǅ", "x²", "1\u00a0+ 1"])
+def test_only_ascii_digits_names_and_spaces(text):
+    with pytest.raises(InputError, match="unexpected character"):
+        expr.parse(text, ["x", "ǅ"])
+
+
+_small = st.recursive(
+    st.sampled_from(["z", "w", "1", "2", "1/3", "7/2", "(1+z)", "(w-z)"]),
+    lambda inner: st.tuples(inner, st.sampled_from(["+", "-", "*", "/"]), inner).map(lambda t: f"({t[0]}{t[1]}{t[2]})")
+    | st.tuples(inner, st.integers(-3, 4)).map(lambda t: f"({t[0]})^{t[1]}"),
+    max_leaves=6)
+
+
+@settings(max_examples=300, derandomize=True)
+@given(_small, _small, st.integers(-3, 4))
+def test_size_bounds_are_upper_bounds(a_text, b_text, e):
+    """The guard refuses by bounds computed from the operands: they must bound the true results, else a
+    too-large value could slip through (and a bound that is not needed would refuse good input)."""
+    alg = RatFuncAlgebra(W)
+    try:
+        a, b = RatFunc.parse(W, a_text), RatFunc.parse(W, b_text)
+    except (InputError, Exception):
+        return  # a division by zero among the random expressions
+    sa, sb = alg.size(a), alg.size(b)
+
+    def within(actual, bound):
+        db = dict(bound.degs)
+        return (all(d <= db.get(k, 0) for k, d in actual.degs) and actual.bits <= bound.bits
+                and actual.terms <= bound.terms and (actual.poly or not bound.poly))
+
+    assert within(alg.size(a * b), expr._mul_bound(sa, sb))
+    assert within(alg.size(a + b), expr._add_bound(sa, sb))
+    assert within(alg.size(a - b), expr._add_bound(sa, sb))
+    if not (e < 0 and a.is_zero()):
+        assert within(alg.size(a**e), expr._pow_bound(sa, e))
+    if not b.is_zero():
+        assert within(alg.size(a / b), expr._mul_bound(sa, sb, divide=True))

@@ -252,8 +252,9 @@ def has_sqrt(tree: tuple) -> bool:
 @dataclass(frozen=True)
 class Size:
     """An upper bound on the size of a value: degree in each variable (``degs``, name -> degree, absent means
-    0), bits of the largest coefficient numerator or denominator, number of terms (numerator and denominator
-    together), and whether the value is a polynomial (a constant denominator)."""
+    0); ``bits``, of the largest integer when its numerator and its denominator are each written as (integer
+    polynomial)/(integer); number of terms (numerator, and denominator unless it is 1); whether the value is a
+    polynomial (a constant denominator)."""
 
     degs: tuple[tuple[str, int], ...] = ()
     bits: int = 1
@@ -287,30 +288,48 @@ def _dense(degs) -> int:
     return n
 
 
-def _mul_bound(a: Size, b: Size) -> Size:
+def _mul_bound(a: Size, b: Size, *, divide: bool = False) -> Size:
+    """Bounds a·b (or a/b): (n_a/d_a)(n_b/d_b) multiplies numerators and denominators."""
     degs = _merge(a, b, lambda x, y: x + y)
     bits = a.bits + b.bits + max(1, min(a.terms, b.terms)).bit_length() + 1
-    return Size(degs, bits, min(a.terms * b.terms, 2 * _dense(degs)), a.poly and b.poly)
+    poly = a.poly and b.poly and not divide
+    # terms count the denominator unless it is 1: count it always, +1 each, where one may appear
+    terms = a.terms * b.terms if poly else (a.terms + 1) * (b.terms + 1)
+    if not poly:
+        bits = _reduced_bits(bits, degs)
+    return Size(degs, bits, min(terms, 2 * _dense(degs) + 1), poly)
+
+
+def _reduced_bits(bits: int, degs) -> int:
+    """Bits after a fraction is reduced: the denominator made monic (its leading coefficient moves into the
+    numerator: at most doubling) and a common factor divided out (a factor's coefficients can exceed the
+    polynomial's by 2^degree, Mignotte's bound)."""
+    return 2 * bits + sum(d for _, d in degs) + 1
 
 
 def _add_bound(a: Size, b: Size) -> Size:
     if a.poly and b.poly:
         return Size(_merge(a, b, max), a.bits + b.bits + 1, a.terms + b.terms, True)
-    m = _mul_bound(a, b)  # a/b + c/d = (ad + bc)/bd
+    m = _mul_bound(a, b, divide=True)  # a/b + c/d = (ad + bc)/bd
     return Size(m.degs, m.bits + 1, 2 * m.terms, False)
 
 
 def _pow_bound(a: Size, e: int) -> Size:
-    e = abs(e)
-    degs = tuple((k, d * e) for k, d in a.degs)
-    bits = a.bits * e + e * max(1, a.terms).bit_length()
-    if a.terms <= 1 or e <= 1:
+    """Bounds a^e; e < 0 inverts (numerator and denominator swap: a denominator 1 becomes a term)."""
+    if e == 0:
+        return Size()
+    n = abs(e)
+    degs = tuple((k, d * n) for k, d in a.degs)
+    bits = a.bits * n + n * max(1, a.terms).bit_length()
+    if a.terms <= 1 or n <= 1:
         terms = a.terms
-    elif e * math.log2(a.terms) > math.log2(10 * _SLACK * MAX_TERMS):
+    elif n * math.log2(a.terms) > math.log2(10 * _SLACK * MAX_TERMS):
         terms = 2 * _dense(degs)
     else:
-        terms = min(a.terms**e, 2 * _dense(degs))
-    return Size(degs, bits, terms, a.poly or e == 0)
+        terms = min(a.terms**n, 2 * _dense(degs))
+    if e < 0:
+        return Size(degs, _reduced_bits(bits, degs), (terms + 1) * 2 if not a.poly else terms + 1, False)
+    return Size(degs, bits, terms, a.poly)
 
 
 class Algebra:
@@ -367,9 +386,9 @@ class _Sizes(Algebra):
     def add(self, a, b): return _add_bound(a, b)
     def sub(self, a, b): return _add_bound(a, b)
     def mul(self, a, b): return _mul_bound(a, b)
-    def div(self, a, b): return _mul_bound(a, Size(b.degs, b.bits, b.terms, False))
+    def div(self, a, b): return _mul_bound(a, b, divide=True)
     def neg(self, a): return a
-    def pow(self, a, e): return _pow_bound(a, e) if e >= 0 else _pow_bound(Size(a.degs, a.bits, a.terms, False), e)
+    def pow(self, a, e): return _pow_bound(a, e)
     def sqrt(self, a): return Size(a.degs, a.bits, a.terms, a.poly)
     def size(self, a): return a
 
@@ -407,13 +426,13 @@ class _Sized:
             if op in ("add", "sub"):
                 self.before(_add_bound(sx, sy), what)
             else:
-                self.before(_mul_bound(sx, sy if op == "mul" else Size(sy.degs, sy.bits, sy.terms, False)), what)
+                self.before(_mul_bound(sx, sy, divide=op == "div"), what)
         return self.check(getattr(self.a, op)(x, y), what)
 
     def pow(self, x, e: int, what: str):
         sx = self.a.size(x)
         if sx is not None:
-            self.before(_pow_bound(sx if e >= 0 else Size(sx.degs, sx.bits, sx.terms, False), e), what)
+            self.before(_pow_bound(sx, e), what)
         return self.check(self.a.pow(x, e), what)
 
 

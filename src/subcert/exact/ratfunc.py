@@ -401,12 +401,17 @@ class RatFuncAlgebra(_expr.Algebra):
         raise InputError("sqrt is not allowed in a mask or symbol (coefficients must be rational)")
 
     def size(self, a: RatFunc) -> _expr.Size:
-        """The exact size of ``a`` (degrees, coefficient bits, terms), for the parser's value limits."""
+        """The exact size of ``a`` for the parser's value limits: degrees, terms, and the bits of the largest
+        integer when the numerator and the denominator are each written as (integer polynomial)/(integer),
+        the form whose growth under + * ^ the bounds of expr.Size follow."""
         names = (Z,) + self.ring.params
         degs = [max(x, y, 0) for x, y in zip(a.num.degrees(), a.den.degrees())]
         bits = 1
         for poly in (a.num, a.den):
-            for c in poly.coeffs():
-                bits = max(bits, c.p.bit_length(), c.q.bit_length())
-        return _expr.Size(tuple((n, d) for n, d in zip(names, degs) if d), bits, len(a.num) + len(a.den),
-                          a.den.is_constant())
+            cs = [(int(c.p), int(c.q)) for c in poly.coeffs()]
+            common = 1
+            for _, q in cs:
+                common = common // gcd(common, q) * q
+            bits = max(bits, common.bit_length(), *((abs(p) * (common // q)).bit_length() for p, q in cs))
+        terms = len(a.num) + (0 if a.den.is_one() else len(a.den))  # a polynomial's denominator 1 is no term
+        return _expr.Size(tuple((n, d) for n, d in zip(names, degs) if d), bits, max(terms, 1), a.den.is_constant())
