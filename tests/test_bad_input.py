@@ -72,6 +72,7 @@ BAD = {
                            ["regularity", "{tmp}/s.toml"], "beyond the floating-point range"),
     # ranges
     "--L 0": ({}, ["region", DLG, "--smoothness", "1", "--L", "0"], "key '--L'"),
+    "--L 9": ({}, ["region", DLG, "--smoothness", "0", "--L", "9"], "key '--L': must be from 1 to 8"),
     "--smoothness -1": ({}, ["region", DLG, "--smoothness", "-1"], "key '--smoothness'"),
     "--max-n -1": ({}, ["analyze", CHAIKIN, "--max-n", "-1"], "key '--max-n'"),
     "--workers 0": ({}, ["region", DLG2, "--smoothness", "0", "--box", "w=0:1/8", "--box", "v=0:1/8", "--workers", "0"],

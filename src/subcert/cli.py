@@ -16,6 +16,7 @@ from .errors import DomainError, InputError, OutputError, ResourceError, Subcert
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 MAX_WORKERS = 256  # processes for the box search
 MAX_STEPS = 6  # subdivision rounds for report figures, as in claims files
+MAX_REGION_L = 8  # the exact norm formula grows fast with L (he2025 at L = 4: about 100 s)
 
 
 def _parse_at(items: list[str], params: tuple[str, ...], file: str) -> dict[str, Fraction]:
@@ -113,7 +114,7 @@ def cmd_region(args) -> int:
 
     _outputs(args, "--plot", "--cert")
     orders = options.parse_orders(args.smoothness, file=args.file)
-    options.int_in_range(args.L, 1, None, key="--L", file=args.file)
+    options.int_in_range(args.L, 1, MAX_REGION_L, key="--L", file=args.file)
     options.int_in_range(args.workers, 1, MAX_WORKERS, key="--workers", file=args.file)
     options.seconds(args.max_seconds, file=args.file)
     several = len(orders) > 1
@@ -160,8 +161,10 @@ def cmd_region(args) -> int:
                     _write_cert(region_certificate(scheme, reg, args.file, n, args.L),
                                 _suffixed(args.cert, n, several, ".cert.json"), "region")
                 results.append((out, text_1d(reg)))
-    except (DomainError, ResourceError) as e:
+    except DomainError as e:
         raise InputError(str(e), file=args.file) from None
+    except ResourceError as e:
+        raise InputError(str(e).replace("--max-L", "--L"), file=args.file, key="--L") from None
     except InputError as e:
         raise e.located(file=args.file) from None
     if args.json:
@@ -401,7 +404,7 @@ def build_parser() -> argparse.ArgumentParser:
     rg.add_argument("file", help="scheme file (TOML)")
     rg.add_argument("--smoothness", required=True, metavar="N[,N...]",
                     help="C^N: uses ||(1/m S_(N+1))^L|| < 1; several orders (0,1,2) in one call give one result each")
-    rg.add_argument("--L", type=int, default=1, help="the power L (default 1)")
+    rg.add_argument("--L", type=int, default=1, help=f"the power L, 1 to {MAX_REGION_L} (default 1)")
     rg.add_argument("--param", help="the free parameter (the others fixed with --at)")
     rg.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
     rg.add_argument("--window", metavar="LO:HI", help="one-parameter window (exact ends; empty = unbounded)")
