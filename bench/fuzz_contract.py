@@ -89,10 +89,10 @@ def one_input(r: random.Random, tmp: str, i: int) -> list[str]:
     return argv
 
 
-def classify(argv: list[str], timeout: float) -> str:
-    try:
+def classify(argv: list[str], timeout: float, cwd: str) -> str:
+    try:  # in a scratch folder: a generated value may be a relative output path
         p = subprocess.run([sys.executable, "-m", "subcert", *argv], capture_output=True, text=True,
-                           timeout=timeout, errors="replace", cwd=tempfile.gettempdir())
+                           timeout=timeout, errors="replace", cwd=cwd)
     except subprocess.TimeoutExpired:
         return "hang"
     err = p.stderr
@@ -121,7 +121,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.n):
             argv = one_input(r, tmp, i)
-            kind = classify(argv, args.timeout)
+            kind = classify(argv, args.timeout, tmp)
             counts[kind] += 1
             if log:
                 text = open(argv[1], encoding="utf-8").read() if argv[1].startswith(tmp) else ""

@@ -10,6 +10,7 @@ Deterministic (``derandomize=True``): the same examples on every run. A few seco
 profile runs many more examples: ``SUBCERT_FUZZ=long python -m pytest tests/test_fuzz.py``.
 """
 
+import contextlib
 import os
 import subprocess
 import sys
@@ -91,6 +92,17 @@ def check_contract(code: int, out: str, err: str) -> None:
         assert err.startswith("subcert: error: ") and err.count("\n") == 1, err
 
 
+@contextlib.contextmanager
+def elsewhere(tmp_path_factory):
+    """In a fresh folder: a generated value may be a relative output path (`--cert w=0`)."""
+    old = os.getcwd()
+    os.chdir(tmp_path_factory.mktemp("cwd"))
+    try:
+        yield
+    finally:
+        os.chdir(old)
+
+
 def run(capsys, argv):
     code = main(argv)
     out, err = capsys.readouterr()
@@ -121,7 +133,7 @@ OPTIONS = {"analyze": ["--at", "--max-L", "--max-n", "--cert"],
 
 @FUZZ
 @given(command=st.sampled_from(sorted(OPTIONS)), data=st.data())
-def test_command_line_options_keep_the_contract(command, data, capsys):
+def test_command_line_options_keep_the_contract(command, data, capsys, tmp_path_factory):
     argv = [command, DLG]
     for _ in range(data.draw(st.integers(0, 4))):
         opt = data.draw(st.sampled_from(OPTIONS[command]))
@@ -131,8 +143,9 @@ def test_command_line_options_keep_the_contract(command, data, capsys):
     if command == "regularity" and "--max-length" not in argv:
         argv += ["--max-length", "4", "--max-seconds", "2"]
     if command == "report":
-        argv += ["--tables", data.draw(st.sampled_from(["", "/proc/x", CHAIKIN]))]
-    run(capsys, argv)
+        argv += ["--tables", data.draw(st.sampled_from(["", "/proc/x", CHAIKIN, "t"]))]
+    with elsewhere(tmp_path_factory):
+        run(capsys, argv)
 
 
 CLAIMS = ('[paper]\ntitle = "t"\nsource = "s"\n[[scheme]]\nid = "s"\nfile = "s.toml"\n[[claim]]\nid = "c1"\n'

@@ -10,6 +10,7 @@ import math
 from fractions import Fraction
 from typing import Iterable, Sequence
 
+from .atomic import check_path
 from .errors import InputError
 from .exact import expr as _expr
 
@@ -122,8 +123,6 @@ def path_value(value: str | None, *, key: str) -> str | None:
     """An output or input path given to an option: None (absent) passes; else non-empty, no null byte."""
     if value is None:
         return None
-    from .atomic import check_path
-
     return check_path(value, key=key)
 
 
