@@ -68,6 +68,9 @@ BAD = {
     "/dev/zero": ({}, ["analyze", "/dev/zero"], "not a regular file"),
     "a directory": ({"d/x": "x"}, ["analyze", "{tmp}/d"], "is a directory"),
     "nested TOML": ({"s.toml": "a = " + "[" * 5000 + "]" * 5000 + "\n"}, ["analyze", "{tmp}/s.toml"], "not valid TOML"),
+    "a result past 4,300 digits": ({"s.toml": scheme("(1+z)^2/2 * (1 + (2^1000)^3*3^600/7^700 * (z-1)^3)", ())},
+                                   ["analyze", "{tmp}/s.toml", "--max-L", "4", "--cert", "{tmp}/c.cert.json"],
+                                   "more than 4300 digits"),
     "beyond float range": ({"s.toml": scheme("(1+z)^2/2 * (1 + (2^1000)^3*3^600/7^700 * (z-1)^3)", ())},
                            ["regularity", "{tmp}/s.toml"], "beyond the floating-point range"),
     # ranges

@@ -487,16 +487,26 @@ def main(argv: list[str] | None = None) -> int:
     except RecursionError:
         print(f"subcert: error: {_where(args)}input nested too deeply", file=sys.stderr)
         return EXIT_INPUT
+    except ValueError as e:
+        if "integer string conversion" not in str(e):  # Python's int/str limit; any other is a bug
+            return _internal(e)
+        print(f"subcert: error: {_where(args)}a number of the result has more than {sys.get_int_max_str_digits()} "
+              "digits, more than Python prints; use smaller --max-L / --L or smaller coefficients", file=sys.stderr)
+        return EXIT_INPUT
     except OverflowError:  # floats propose and draw: an exact value past 1.8e308 cannot be shown as one
         print(f"subcert: error: {_where(args)}a value of the scheme is beyond the floating-point range "
               "(about 1.8e308) of the numeric proposals and views; rescale the mask", file=sys.stderr)
         return EXIT_INPUT
     except Exception as e:  # an internal error is a bug: say so plainly, no traceback unless asked
-        if os.environ.get("SUBCERT_DEBUG"):
-            raise
-        print(f"subcert: internal error: {type(e).__name__}: {e} (set SUBCERT_DEBUG=1 for a traceback; "
-              "please report)", file=sys.stderr)
-        return EXIT_INTERNAL
+        return _internal(e)
+
+
+def _internal(e: Exception) -> int:
+    if os.environ.get("SUBCERT_DEBUG"):
+        raise e
+    print(f"subcert: internal error: {type(e).__name__}: {e} (set SUBCERT_DEBUG=1 for a traceback; "
+          "please report)", file=sys.stderr)
+    return EXIT_INTERNAL
 
 
 if __name__ == "__main__":
