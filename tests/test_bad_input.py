@@ -67,6 +67,8 @@ BAD = {
     "null byte in a path": ({}, ["analyze", "a\0.toml"], "null byte"),
     "/dev/zero": ({}, ["analyze", "/dev/zero"], "not a regular file"),
     "a directory": ({"d/x": "x"}, ["analyze", "{tmp}/d"], "is a directory"),
+    "5000-digit TOML integer": ({"s.toml": f'name = "x"\narity = {BIG_INT}\nsymbol = "1"\n'},
+                                ["analyze", "{tmp}/s.toml"], "an integer with more than 4300 digits"),
     "nested TOML": ({"s.toml": "a = " + "[" * 5000 + "]" * 5000 + "\n"}, ["analyze", "{tmp}/s.toml"], "not valid TOML"),
     "a result past 4,300 digits": ({"s.toml": scheme("(1+z)^2/2 * (1 + (2^1000)^3*3^600/7^700 * (z-1)^3)", ())},
                                    ["analyze", "{tmp}/s.toml", "--max-L", "4", "--cert", "{tmp}/c.cert.json"],

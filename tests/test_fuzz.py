@@ -69,7 +69,7 @@ def scheme_files(draw):
     """Scheme files: well-formed TOML with fuzzed values, or fuzzed text."""
     if draw(st.integers(0, 9)) == 0:
         return draw(st.text(max_size=200))
-    arity = draw(st.sampled_from(["2", "3", "1", "0", "-2", "65", "1000000", "2.5", '"2"', "true"]))
+    arity = draw(st.sampled_from(["2", "3", "1", "0", "-2", "65", "1000000", "2.5", '"2"', "true", "1" * 5000]))
     params = draw(st.sampled_from(['["w"]', "[]", '["z"]', '["ǅ"]', '["w", "w"]', '["sqrt"]', '"w"', "[1]",
                                   "[" + ", ".join(f'"p{i}"' for i in range(20)) + "]"]))
     lines = [f"name = {toml_string(draw(st.text(max_size=10)))}", f"arity = {arity}", f"parameters = {params}"]

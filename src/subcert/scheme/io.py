@@ -6,6 +6,7 @@ See docs/scheme-format.md for the format. Every error is an InputError naming th
 from __future__ import annotations
 
 import re
+import sys
 import tomllib
 from fractions import Fraction
 from typing import Any, Mapping
@@ -61,6 +62,8 @@ def read_toml(path: str, *, root: str | None = None) -> dict:
         raise InputError(f"not valid TOML: {e}", file=path) from None
     except RecursionError:  # tomllib recurses into nested arrays and inline tables
         raise InputError("not valid TOML: nested too deeply", file=path) from None
+    except ValueError:  # int() inside tomllib: Python's int/str limit
+        raise InputError(f"an integer with more than {sys.get_int_max_str_digits()} digits", file=path) from None
 
 
 def load_scheme(path: str) -> Scheme:
