@@ -18,7 +18,8 @@ from subcert.exact.ratfunc import RatFunc, Ring
 
 RING = Ring(("w",))
 CASES = {
-    "sum of n terms w^(i%7)*z^(i%2000)/(i+1)": lambda n: " + ".join(f"w^{i % 7}*z^{i % 2000}/{i + 1}" for i in range(n)),
+    "sum of n terms w^(i%7)*z^(i%1000)/(i%16+1)": lambda n: " + ".join(f"w^{i % 7}*z^{i % 1000}/{i % 16 + 1}"
+                                                                    for i in range(n)),
     "product of n factors (1+z)": lambda n: "*".join(["(1+z)"] * n),
 }
 

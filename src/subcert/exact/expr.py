@@ -18,7 +18,8 @@ Limits (docs/scheme-format.md states them): an expression has at most MAX_LENGTH
 most MAX_DEPTH, every literal at most MAX_DIGITS digits, every exponent |e| <= MAX_EXPONENT. They bound the
 text; the VALUES are bounded too, before FLINT computes them: every value :func:`evaluate` forms (each
 sub-expression, each partial sum and product) has degree at most MAX_DEGREE in each variable, at most
-MAX_TERMS terms, and coefficients whose numerators and denominators have at most MAX_BITS bits. An
+MAX_TERMS terms, and, written as (integer polynomial)/(integer) over (integer polynomial)/(integer), no
+integer of more than MAX_BITS bits. An
 operation whose result could exceed four times these limits (a bound from the operands' sizes) is refused
 without being computed; a result over the limits is refused. So ``((2^1000)^1000)^1000`` is an InputError,
 never a GMP abort, and evaluation takes time about linear in the length of the text times the limits.
@@ -40,7 +41,7 @@ MAX_EXPONENT = 1_000  # |e| in a^e: a larger power is not a mask, and could exha
 MAX_DIGITS = 1_000  # digits of one number literal (Python refuses int/str conversions past 4,300)
 MAX_DEGREE = 2_000  # degree of any value in each variable
 MAX_TERMS = 100_000  # terms of any value (numerator and denominator together)
-MAX_BITS = 4_000  # bits of the numerator and of the denominator of any coefficient of any value
+MAX_BITS = 4_000  # bits of any integer of a value written as (integer polynomial)/(integer) over (the same)
 _SLACK = 4  # an operation is attempted when the bound on its result is within _SLACK times the limits
 
 _TOKEN = re.compile(
@@ -290,9 +291,15 @@ def _dense(degs) -> int:
 
 def _mul_bound(a: Size, b: Size, *, divide: bool = False) -> Size:
     """Bounds a·b (or a/b): (n_a/d_a)(n_b/d_b) multiplies numerators and denominators."""
+    if divide and b.poly and not b.degs:  # by a rational constant p/q: (Z/D)/(p/q) = Zq/(Dp), nothing to reduce
+        return Size(a.degs, a.bits + b.bits, a.terms, a.poly)
+    return _cross_bound(a, b, a.poly and b.poly and not divide)
+
+
+def _cross_bound(a: Size, b: Size, poly: bool) -> Size:
+    """Bounds n_a·n_b over d_a·d_b, reduced unless ``poly`` (both denominators constant)."""
     degs = _merge(a, b, lambda x, y: x + y)
     bits = a.bits + b.bits + max(1, min(a.terms, b.terms)).bit_length() + 1
-    poly = a.poly and b.poly and not divide
     # terms count the denominator unless it is 1: count it always, +1 each, where one may appear
     terms = a.terms * b.terms if poly else (a.terms + 1) * (b.terms + 1)
     if not poly:
@@ -310,7 +317,7 @@ def _reduced_bits(bits: int, degs) -> int:
 def _add_bound(a: Size, b: Size) -> Size:
     if a.poly and b.poly:
         return Size(_merge(a, b, max), a.bits + b.bits + 1, a.terms + b.terms, True)
-    m = _mul_bound(a, b, divide=True)  # a/b + c/d = (ad + bc)/bd
+    m = _cross_bound(a, b, False)  # a/b + c/d = (ad + bc)/bd, then reduced
     return Size(m.degs, m.bits + 1, 2 * m.terms, False)
 
 
@@ -399,21 +406,53 @@ SIZES = _Sizes()
 
 class _Sized:
     """:func:`evaluate`'s guard: refuses an operation whose bounded result exceeds _SLACK times the limits
-    before it is computed, and a computed value over the limits."""
+    before it is computed, and a computed value over the limits.
+
+    A value's size is its bound when the bound is within the limits (the bounds are upper bounds, so the
+    value is too: nothing to measure); only a value whose bound exceeds a limit is measured exactly, by
+    ``algebra.size``. So the guard costs O(1) per operation on small values."""
 
     def __init__(self, algebra: Algebra):
         self.a = algebra
+        self.sized = algebra.size(algebra.num(Fraction(0))) is not None
+        self.memo: dict[int, tuple[Any, Size | None]] = {}  # id -> (value, size bound)
 
-    def size(self, v) -> Size:
-        return self.a.size(v)
+    def known(self, v, size: Size | None):
+        if self.sized:
+            self.memo[id(v)] = (v, size)  # holding v keeps its id from being reused during this evaluation
+        return v
+
+    def size(self, v) -> Size | None:
+        if not self.sized:
+            return None
+        hit = self.memo.get(id(v))
+        if hit is not None and hit[0] is v:
+            return hit[1]
+        return self._measure(v)
+
+    def _measure(self, v) -> Size:
+        s = self.a.size(v)
+        self.known(v, s)
+        return s
 
     def check(self, v, what: str):
-        size = self.a.size(v)
-        if size is not None:
-            why = size.over()
+        """``v``, measured exactly, if it is within the limits."""
+        if self.sized:
+            why = self._measure(v).over()
             if why:
                 raise InputError(f"the value of {what} is too large ({why})")
         return v
+
+    def result(self, v, bound: Size | None, what: str):
+        if bound is not None and bound.over() is None:
+            return self.known(v, bound)
+        return self.check(v, what)
+
+    def leaf(self, v, size: Size, what: str):
+        why = size.over()
+        if why:
+            raise InputError(f"the value of {what} is too large ({why})")
+        return self.known(v, size)
 
     def before(self, bound: Size, what: str) -> None:
         why = bound.over(_SLACK)
@@ -421,19 +460,22 @@ class _Sized:
             raise InputError(f"the value of {what} would be too large ({why})")
 
     def binary(self, op: str, x, y, what: str):
-        sx, sy = self.a.size(x), self.a.size(y)
-        if sx is not None and sy is not None:
-            if op in ("add", "sub"):
-                self.before(_add_bound(sx, sy), what)
-            else:
-                self.before(_mul_bound(sx, sy, divide=op == "div"), what)
-        return self.check(getattr(self.a, op)(x, y), what)
+        bound = None
+        if self.sized:
+            sx, sy = self.size(x), self.size(y)
+            bound = _add_bound(sx, sy) if op in ("add", "sub") else _mul_bound(sx, sy, divide=op == "div")
+            self.before(bound, what)
+        return self.result(getattr(self.a, op)(x, y), bound, what)
 
     def pow(self, x, e: int, what: str):
-        sx = self.a.size(x)
-        if sx is not None:
-            self.before(_pow_bound(sx, e), what)
-        return self.check(self.a.pow(x, e), what)
+        bound = None
+        if self.sized:
+            bound = _pow_bound(self.size(x), e)
+            self.before(bound, what)
+        return self.result(self.a.pow(x, e), bound, what)
+
+    def neg(self, x):
+        return self.known(self.a.neg(x), self.size(x))
 
 
 def _balanced(values: list, combine):
@@ -465,11 +507,12 @@ def _fold(tree: tuple, g: _Sized):
     algebra = g.a
     op = tree[0]
     if op == "num":
-        return g.check(algebra.num(tree[1]), "a number")
+        q = tree[1]
+        return g.leaf(algebra.num(q), Size((), _fraction_bits(q), 1, True), "a number")
     if op == "name":
-        return algebra.name(tree[1])
+        return g.leaf(algebra.name(tree[1]), Size(((tree[1], 1),), 1, 1, True), "a name")
     if op == "neg":
-        return algebra.neg(_fold(tree[1], g))
+        return g.neg(_fold(tree[1], g))
     if op == "sqrt":
         return g.check(algebra.sqrt(_fold(tree[1], g)), "a square root")
     if op == "pow":
@@ -477,7 +520,7 @@ def _fold(tree: tuple, g: _Sized):
     items = tree[1]
     what = _what(tree)
     if op == "sum":
-        vals = [algebra.neg(v) if sym == "-" else v for sym, v in ((sym, _fold(sub, g)) for sym, sub in items)]
+        vals = [g.neg(v) if sym == "-" else v for sym, v in ((sym, _fold(sub, g)) for sym, sub in items)]
         return _balanced(vals, lambda x, y: g.binary("add", x, y, what))
     # a product: a*b/c*d = (a*b*d)/c in a field; division by zero is division by the product of the divisors
     vals = [(sym, _fold(sub, g)) for sym, sub in items]
