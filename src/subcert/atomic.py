@@ -5,7 +5,8 @@ same folder, then a rename, so readers (and a crash) see either the old file or 
 a half-written report; through a symbolic link the target is replaced, not the link. A device, a FIFO, a
 file under /dev, /proc or /sys is written to directly (renaming over ``/dev/null`` would replace the device
 with a regular file); ``-``, ``/dev/stdout`` and ``/dev/stderr`` go through Python's own streams, in order
-with the rest of the output. A directory is refused. Missing parent folders are created. Every OSError becomes an :class:`~subcert.errors.OutputError` naming the path and the reason.
+with the rest of the output. A directory is refused. Missing parent folders are created. Every OSError
+becomes an :class:`~subcert.errors.OutputError` naming the path and the reason.
 
 Reading: :func:`read_input` refuses special files (devices, FIFOs, sockets: reading them hangs or never
 ends), null bytes and empty paths, and reads at most ``cap + 1`` bytes, so the size limit holds whatever the

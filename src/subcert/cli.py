@@ -141,8 +141,8 @@ def cmd_region(args) -> int:
                     raise InputError(f"unknown or fixed parameter {args.param!r} (free: {', '.join(free) or 'none'})",
                                      file=args.file, key="--param")
                 if free != [args.param]:
-                    raise InputError(f"fix the other parameters with --at "
-                                     f"({', '.join(p for p in free if p != args.param)})", file=args.file, key="--param")
+                    others = ", ".join(p for p in free if p != args.param)
+                    raise InputError(f"fix the other parameters with --at ({others})", file=args.file, key="--param")
             if len(free) != 1:
                 raise InputError(f"a one-parameter region needs exactly one free parameter (free: "
                                  f"{', '.join(free) or 'none'}); fix the others with --at, or give two --box ranges",
