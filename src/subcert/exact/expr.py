@@ -27,6 +27,7 @@ never a GMP abort, and evaluation takes time about linear in the length of the t
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -494,9 +495,42 @@ def evaluate(tree: tuple, algebra: Algebra):
     limits of the module docstring (measured by ``algebra.size``; for an algebra without one, bounded
     beforehand by a dry run in :data:`SIZES`), else InputError before the offending operation is computed.
     Sums and products are folded as balanced trees (equal values: the operations are those of a field)."""
-    if algebra.size(algebra.num(Fraction(0))) is None:
-        _fold(tree, _Sized(SIZES))
-    return _fold(tree, _Sized(algebra))
+    g = _Sized(algebra)
+    if g.sized:
+        return _fold(tree, g)
+    _dry_run(tree)
+    return _plain(tree, algebra)
+
+
+@functools.lru_cache(maxsize=4096)
+def _dry_run(tree: tuple) -> None:
+    """Raises InputError if a value of ``tree`` could exceed the limits (bounds only; cached: a printed
+    condition is evaluated at many points)."""
+    _fold(tree, _Sized(SIZES))
+
+
+def _plain(tree: tuple, algebra: Algebra):
+    """The fold without measuring (after a dry run has bounded every value)."""
+    op = tree[0]
+    if op == "num":
+        return algebra.num(tree[1])
+    if op == "name":
+        return algebra.name(tree[1])
+    if op == "neg":
+        return algebra.neg(_plain(tree[1], algebra))
+    if op == "sqrt":
+        return algebra.sqrt(_plain(tree[1], algebra))
+    if op == "pow":
+        return algebra.pow(_plain(tree[1], algebra), tree[2])
+    items = tree[1]
+    if op == "sum":
+        vals = [algebra.neg(v) if sym == "-" else v
+                for sym, v in ((sym, _plain(sub, algebra)) for sym, sub in items)]
+        return _balanced(vals, algebra.add)
+    vals = [(sym, _plain(sub, algebra)) for sym, sub in items]
+    top = _balanced([v for sym, v in vals if sym == "*"], algebra.mul)
+    under = [v for sym, v in vals if sym == "/"]
+    return top if not under else algebra.div(top, _balanced(under, algebra.mul))
 
 
 def _what(tree: tuple) -> str:
