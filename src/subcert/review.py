@@ -22,7 +22,7 @@ import shutil
 import sys
 import tempfile
 
-from .atomic import safe_filename, write_text_atomic
+from .atomic import make_folder, safe_filename, write_text, write_text_atomic
 from .claims.audit import claim_progress, parse_only, run_audit
 from .errors import InputError
 
@@ -34,9 +34,10 @@ def tex_installed() -> bool:
     return shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
 
 
-def write_json_atomic(path: str, data) -> None:
-    """Write JSON to ``path`` via a temporary file and a rename: never a half-written report."""
-    write_text_atomic(path, json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
+def write_json_atomic(path: str, data, *, key: str | None = None) -> None:
+    """Write JSON to ``path`` with :func:`subcert.atomic.write_text` (atomic for a regular file, direct for a
+    device or FIFO): never a half-written report; OutputError naming ``path`` (and ``key``) on failure."""
+    write_text(path, json.dumps(data, indent=2, sort_keys=True, ensure_ascii=False) + "\n", key=key)
 
 
 def _split(made):
@@ -57,7 +58,7 @@ class CertificateSink:
 
     def __call__(self, result, report) -> None:
         from .certify.producers import claim_certificate
-        from .certify.writer import write_certificate
+        from .certify.writer import dumps
 
         cid = result.claim.id
         cert, why = _split(claim_certificate(result, report, self.claims_path))
@@ -65,7 +66,7 @@ class CertificateSink:
             self.index[cid] = f"no certificate: {why or 'none produced'}"
             return
         path = os.path.join(self.folder, f"{safe_filename(cid)}.cert.json")
-        write_certificate(path, cert)
+        write_text(path, dumps(cert), key="--certificates")  # the project's one writer, canonical bytes
         self.written.append(path)
         self.index[cid] = os.path.basename(path)
 
@@ -94,10 +95,10 @@ def audit_command(claims: str, *, json_out: str | None = None, pdf: str | None =
     ids = parse_only(only, claims)
     sink = CertificateSink(certificates, claims) if certificates else None
     if sink:
-        os.makedirs(certificates, exist_ok=True)
+        make_folder(certificates, key="--certificates")
     report = run_audit(claims, progress=None if quiet else claim_progress(stream), only=ids, on_result=sink)
     if json_out:
-        write_json_atomic(json_out, report.as_dict())
+        write_json_atomic(json_out, report.as_dict(), key="--json")
     if sink:
         write_json_atomic(os.path.join(certificates, "index.json"), sink.index)
         missing = sink.missing()

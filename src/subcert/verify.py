@@ -24,7 +24,7 @@ from collections import Counter
 from .analysis import analyze
 from .certify.producers import repo_root
 from .atomic import safe_filename as _safe
-from .atomic import write_text_atomic
+from .atomic import write_text
 from .claims.audit import run_audit
 from .errors import InputError, SubcertError
 from .facts import check_facts
@@ -58,9 +58,9 @@ class _Run:
         print(line, file=self.stream)
 
     def write_certificate(self, path: str, cert: dict) -> None:
-        from .certify.writer import write_certificate
+        from .certify.writer import dumps
 
-        write_certificate(path, cert)
+        write_text(path, dumps(cert))  # the project's one atomic writer, the writer's canonical bytes
         self.certificates.append(path)
 
 
@@ -207,7 +207,7 @@ def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certifi
 
     folder = os.path.join(run.out, paper)  # beside audit.json, whatever the paper's id says
     path = os.path.join(folder, "certificate.tex")
-    write_text_atomic(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
+    write_text(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
                                                 certificates=certificates, folder=f"reports/{paper}/certificates",
                                                 cert_folder="certificates"))
     if not tex:
