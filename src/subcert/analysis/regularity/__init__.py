@@ -16,7 +16,7 @@ Conventions (these are what the certificate means; an independent checker needs 
       max_{|w| = L} ‖T_w‖_1 = ‖((1/m) S_k)^L‖∞ = max_r Σ_j |c_{r + m^L j}|,
   ‖·‖_1 the maximum column sum. Hence ρ := JSR{T_e} = lim_L ‖((1/m) S_k)^L‖∞^(1/L) on the whole of R^N:
   no restriction to an invariant subspace is needed for this ρ.
-* Hölder exponent (DESIGN.md): α = k − 1 − log_m ρ. The engine proves ρ_lo ≤ ρ ≤ ρ_hi and hence
+* Hölder exponent (docs/conventions.md): α = k − 1 − log_m ρ. The engine proves ρ_lo ≤ ρ ≤ ρ_hi and hence
   α_lo ≤ α ≤ α_hi with α_lo, α_hi rational.
 * k = 0, or a(1) ≠ m: the scheme does not converge (no sum rules); no exponent is reported
   (``convergent`` False, ``lower``/``upper`` None, the float values −inf) and C^0 is refuted.
