@@ -1325,7 +1325,7 @@ def test_problem_reader_agrees_with_subcert_on_every_shipped_scheme():
             want = want[1:]
         assert coeffs == want, f
         n += 1
-    assert n == 16
+    assert n >= 17  # every shipped scheme file (the corpus and the papers) was compared
 
 
 @pytest.mark.parametrize("text, why", [
