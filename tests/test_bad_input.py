@@ -269,3 +269,24 @@ def test_standard_output_is_written_in_order_not_replaced(dest, capsys):
     out, err = capsys.readouterr()
     assert code == 0 and out.startswith('{\n "format"') and "scheme" in out.split("\n}\n", 1)[1]
     assert os.path.islink("/dev/stdout")
+
+
+def test_written_files_get_the_mode_a_plain_open_gives(tmp_path):
+    """The atomic writer's temporary file is private (mkstemp); the result is not: 0666 less the umask for a
+    new file, the old mode for a replaced one."""
+    import stat as st_
+
+    from subcert.atomic import write_text
+
+    new = tmp_path / "new.json"
+    old_mask = os.umask(0o022)
+    try:
+        write_text(str(new), "{}\n")
+    finally:
+        os.umask(old_mask)
+    assert st_.S_IMODE(os.stat(new).st_mode) == 0o644
+    kept = tmp_path / "kept.json"
+    kept.write_text("x")
+    os.chmod(kept, 0o640)
+    write_text(str(kept), "y")
+    assert st_.S_IMODE(os.stat(kept).st_mode) == 0o640 and kept.read_text() == "y"

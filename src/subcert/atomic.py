@@ -81,6 +81,9 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".", suffix=".tmp")
+        # mkstemp makes the file private (0600); the result gets the mode a plain open() would give it: the
+        # replaced file's mode, or 0666 less the umask for a new file
+        os.chmod(tmp, stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask())
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
             fh.flush()
@@ -93,6 +96,13 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
         if tmp is not None and os.path.lexists(tmp):
             os.unlink(tmp)
     return path
+
+
+def _umask() -> int:
+    """The process's umask (read by setting it and putting it back: the only portable way)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 _STREAMS = {"-": "stdout", "/dev/stdout": "stdout", "/dev/fd/1": "stdout", "/proc/self/fd/1": "stdout",
