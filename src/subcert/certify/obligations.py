@@ -92,7 +92,7 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
                 return "confirmed", f"alpha(nearer) >= alpha(farther): certified bounds"
         raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
     if kind == "divides":
-        return _divides(claim, schemes)
+        return _divides(claim, at, schemes)
     if kind == "interpolatory":
         want = claim.get("expected")
         if printed != "confirmed" or want not in ("primal", "dual"):
@@ -108,9 +108,16 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
     return _region(claim, at, schemes, steps, printed)
 
 
-def _divides(claim, schemes):
-    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params])."""
+def _divides(claim, at, schemes):
+    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params]); with
+    the claim's ``at``, the numerator of the scheme file's mask with those parameters fixed exactly (so a
+    certificate of another point proves nothing here)."""
     S = schemes[0]
+    where = "identically in the parameters"
+    if at:
+        S = S.restrict(at)
+        where = "at " + ", ".join(f"{k} = {v}" for k, v in at.items()) + \
+            (f", identically in {', '.join(S.params)}" if S.params else "")
     num, den = parse_expr(claim.get("factor"), ["z"], f"claim {claim.get('id')}: factor")
     if set(den) != {(0,)}:
         raise Unreadable(f"claim {claim.get('id')}: factor", "expected a polynomial in z")
@@ -131,8 +138,9 @@ def _divides(claim, schemes):
                 A[i + j] = p_add(A[i + j], c, -fj)
     rem = [p for p in A[: len(f) - 1] if p]
     if rem:
-        return "refuted", f"{claim['factor']} does not divide a(z): a nonzero remainder (exact division by the checker)"
-    return "confirmed", f"{claim['factor']} divides a(z) identically in the parameters (exact division by the checker)"
+        return "refuted", (f"{claim['factor']} does not divide a(z)" + (f" {where}" if at else "") +
+                           ": a nonzero remainder (exact division by the checker)")
+    return "confirmed", f"{claim['factor']} divides a(z) {where} (exact division by the checker)"
 
 
 def _value(claim, at, schemes, steps):

@@ -930,13 +930,20 @@ def _claim_divides(claim, verdict, ctx):
     if verdict.verdict != "confirmed":
         return NoCertificate("non-divisibility by a general factor has no step that can expect 'fails'")
     s = ctx.scheme(claim)
-    fac = Laurent.from_ratfunc(RatFunc.parse(s.ring, str(claim.fields["factor"])))
-    quo, rem = divmod(s.symbol.num, fac.num)
+    symbol, where = s.symbol, ""
+    if "at" in claim.fields:  # the numerator specialised exactly at the claim's point (the checker binds it)
+        from ..scheme.io import parse_point
+
+        at = parse_point(s.ring, claim.fields["at"], None, f"{claim.id}.at")
+        symbol = s.symbol.at(at)
+        where = " at " + ", ".join(f"{k} = {v}" for k, v in at.items())
+    fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
+    quo, rem = divmod(symbol.num, fac.num)
     if not rem.is_zero():
         return NoCertificate("the division leaves a remainder")
-    step = W.polynomial_identity_step(["z", *s.ring.params], [[_poly_dict(s.symbol.num)]],
+    step = W.polynomial_identity_step(["z", *symbol.ring.params], [[_poly_dict(symbol.num)]],
                                       [[_poly_dict(fac.num), _poly_dict(quo)]])
-    step["note"] = "the numerator of a(z) (without its power of z) = the factor x a quotient"
+    step["note"] = f"the numerator of a(z){where} (without its power of z) = the factor x a quotient"
     return [step], [claim.scheme]
 
 
