@@ -92,3 +92,44 @@ def test_divides_at_bad_input_exits_2(capsys, tmp_path):
     code = main(["audit", str(root / "proofs" / "claims.toml"), "--quiet"])
     err = capsys.readouterr().err.strip()
     assert code == 2 and len(err.splitlines()) == 1 and "claims.toml" in err and "at.v" in err
+
+
+# ------------------------------------------------------------------------------- beyond_L in one parameter
+def region(cid, cond, L, extra=""):
+    return (f'id = "{cid}"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\nL = {L}\n'
+            f'condition = ["{cond}"]\n{extra}')
+
+
+# DLG, C^1: the exact criterion region is (0, (sqrt(5) - 1)/8) ~ (0, 0.1545) at L = 2, (0, 0.1639) at L = 3,
+# (0, 0.1723) at L = 4
+BEYOND = (region("l3-proves", "0 < w < 4/25", 2, "beyond_L = [3, 4]\n"),
+          region("none-proves", "0 < w < 1/4", 2, "beyond_L = [3]\n"),
+          region("plain", "0 < w < 4/25", 2),
+          region("confirmed-beyond", "0 < w < 1/8", 2, "beyond_L = [3]\n"))
+
+
+def test_beyond_L_one_parameter_regions_in_evidence_and_reason(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*BEYOND))
+    _, rows = audit(capsys, root)
+    r = rows["l3-proves"]
+    assert r["verdict"] == "refuted" and "with L = 3 (beyond_L)" in r["reason"]
+    bp = r["evidence"]["beyond_print"]
+    assert bp["3_covers_print"] is True and bp["4_covers_print"] is True
+    assert 0.163 < bp["3"][0]["upper"]["float"] < 0.164 and 0.172 < bp["4"][0]["upper"]["float"] < 0.173
+    r = rows["none-proves"]
+    assert r["verdict"] == "refuted" and "nor does the exact criterion region at L = 3" in r["reason"]
+    assert r["evidence"]["beyond_print"]["3_covers_print"] is False
+    assert rows["plain"]["verdict"] == "refuted" and "beyond_print" not in rows["plain"]["evidence"]
+    assert "beyond_L" not in rows["plain"]["reason"]
+    r = rows["confirmed-beyond"]
+    assert r["verdict"] == "confirmed" and r["evidence"]["beyond_print"]["3_covers_print"] is True
+
+
+def test_beyond_L_certificates_still_check(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*BEYOND))
+    certs = root / "certs"
+    audit(capsys, root, "--certificates", str(certs))
+    paths = sorted(glob.glob(str(certs / "*.cert.json")))
+    assert len(paths) == 4
+    code, res = check(capsys, root, *paths)
+    assert code == 0 and all(r["ok"] for r in res), res

@@ -559,6 +559,7 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
         claimed.append((lo, hi))
     ev["claimed"] = [[str(a), str(b)] for a, b in claimed]
     ev["length_on_window"] = _lengths(claim, p, [(iv.lower, iv.upper) for iv in reg.intervals], claimed)
+    beyond = _beyond_1d(claim, ctx, n, claimed, ev)
     for lo, hi in claimed:
         if any(_contains(iv, lo, hi) for iv in reg.intervals):
             continue
@@ -572,8 +573,36 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
                 ev["counterexample"] = {p: str(q)}
                 ev["value"] = str(v)
                 return Verdict("refuted", f"{p} = {q} lies in the printed interval but the exact norm there is {v} "
-                               ">= 1 (or a pole)", ev)
+                               ">= 1 (or a pole)" + beyond, ev)
     return Verdict("confirmed", "every printed interval lies inside the exact criterion region", ev)
+
+
+def _covers(reg, claimed) -> bool:
+    """Every claimed (lo, hi) inside one interval of the exact criterion region ``reg`` (exact comparisons)."""
+    return all(any(_contains(iv, lo, hi) for iv in reg.intervals) for lo, hi in claimed)
+
+
+def _beyond_1d(claim, ctx, n: int, claimed, ev) -> str:
+    """One parameter, each L2 of ``beyond_L``: the exact criterion region ‖(1/m S_{n+1})^{L2}‖∞ < 1 in
+    ev["beyond_print"][str(L2)] and whether it contains every printed interval (exact, as at L) in
+    ev["beyond_print"][f"{L2}_covers_print"]; returns a sentence for a refuted verdict's reason naming the
+    smallest such L2 that proves the printed set (or that none of them does), "" without ``beyond_L``."""
+    Ls = sorted(int(x) for x in claim.fields.get("beyond_L", []))
+    if not Ls:
+        return ""
+    beyond: dict[str, Any] = {}
+    proving = []
+    for L2 in Ls:
+        reg2 = criterion_region(ctx.analysis(claim.scheme, max_L=L2, max_n=n + 1).norm(n + 1, L2))
+        beyond[str(L2)] = [_iv(iv) for iv in reg2.intervals]
+        beyond[f"{L2}_covers_print"] = _covers(reg2, claimed)
+        if beyond[f"{L2}_covers_print"]:
+            proving.append(L2)
+    ev["beyond_print"] = beyond
+    if proving:
+        return (f"; with L = {proving[0]} (beyond_L) the exact criterion region contains every printed interval, "
+                f"so the printed set is C^{n} by the criterion at L = {proving[0]}")
+    return f"; nor does the exact criterion region at L = {', '.join(map(str, Ls))} (beyond_L) contain the printed set"
 
 
 def _lengths(claim, p: str, certified, claimed) -> dict:
