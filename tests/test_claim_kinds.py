@@ -133,3 +133,91 @@ def test_beyond_L_certificates_still_check(capsys, tmp_path):
     assert len(paths) == 4
     code, res = check(capsys, root, *paths)
     assert code == 0 and all(r["ok"] for r in res), res
+
+
+# ----------------------------------------------------------------------------------------- L = "auto"
+AUTO = (region("auto-l3", "0 < w < 4/25", '"auto"'),
+        region("auto-l2", "0 < w < 1/8", '"auto"'),
+        region("auto-none", "0 < w < 4/25", '"auto"', "max_L = 2\n"),
+        region("auto-max4", "0 < w < 1/4", '"auto"', "max_L = 4\n"))
+
+
+def test_L_auto_smallest_L_or_the_verdict_at_max_L(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*AUTO))
+    _, rows = audit(capsys, root)
+    r = rows["auto-l3"]
+    assert r["verdict"] == "confirmed" and r["reason"].startswith("with L = 3, the smallest L <= 8")
+    assert r["evidence"]["L"] == 3 and r["evidence"]["criterion"] == "||(1/2 S_2)^3||_inf < 1"
+    r = rows["auto-l2"]
+    assert r["verdict"] == "confirmed" and r["evidence"]["L"] == 2 and "with L = 2," in r["reason"]
+    r = rows["auto-none"]
+    assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set; with L = 2:")
+    assert r["evidence"]["L"] == 2 and "counterexample" in r["evidence"]
+    r = rows["auto-max4"]
+    assert r["verdict"] == "refuted" and r["evidence"]["L"] == 4 and "no L up to 4" in r["reason"]
+
+
+def test_L_auto_certificates_check_and_a_tampered_L_fails(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*AUTO))
+    certs = root / "certs"
+    audit(capsys, root, "--certificates", str(certs))
+    paths = {os.path.basename(p)[: -len(".cert.json")]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    assert set(paths) == {"auto-l3", "auto-l2", "auto-none", "auto-max4"}
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    by = {r["claim"]: r for r in res}
+    assert "L = 3" in by["auto-l3"]["reason"] and "the verdict at L = 2" in by["auto-none"]["reason"]
+    # the L = 3 proof presented for the claim with max_L = 2: no criterion step at L <= 2 covers the print
+    cert = json.loads(open(paths["auto-l3"]).read())
+    cert["subject"]["id"] = "auto-none"
+    bad = tmp_path / "copied.cert.json"
+    bad.write_text(json.dumps(cert))
+    code, res = check(capsys, root, bad)
+    assert code == 1 and not res[0]["ok"] and "no criterion step (n = 2, L = 2)" in res[0]["reason"], res
+
+
+@pytest.mark.parametrize("body, key, needle", [
+    ('L = 2\nmax_L = 4\n', "max_L", 'only with L = "auto"'),
+    ('L = "auto"\nmax_L = 9\n', "max_L", "1..8"),
+    ('L = "automatic"\n', ".L", 'or "auto"'),
+    ('L = "auto"\nbeyond_L = [3]\n', "beyond_L", "needs an integer L"),
+    ('L = 13\n', ".L", "1..12"),
+])
+def test_L_auto_schema_errors_exit_2(capsys, tmp_path, body, key, needle):
+    c = f'id = "c"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\n{body}condition = ["0 < w < 1/8"]\n'
+    root = make_root(tmp_path, claims_toml(c))
+    code = main(["audit", str(root / "proofs" / "claims.toml"), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "claims.toml" in err and key in err and needle in err, err
+
+
+# ------------------------------------------------------------------ proofs/dfh2005: support, symmetry, order
+DFH_DIR = os.path.join(os.path.dirname(__file__), "..", "proofs", "dfh2005")
+DFH_NEW = ("dfh-w1/128-support", "dfh-dual", "dfh-w1/128-approximation-order")
+
+
+def test_dfh2005_value_claims_confirmed_and_their_negations_refuted(capsys, tmp_path):
+    import tomllib
+
+    data = tomllib.loads(open(os.path.join(DFH_DIR, "claims.toml")).read())
+    found = {c["id"]: c for c in data["claim"] if c["id"] in DFH_NEW}
+    assert set(found) == set(DFH_NEW) and all(c.get("location") and c.get("statement") for c in found.values())
+
+    def toml(c, cid, expected):
+        at = f'at = {{ w = "{c["at"]["w"]}" }}\n' if "at" in c else ""
+        return (f'id = "{cid}"\nkind = "value"\nscheme = "dfh"\nquantity = "{c["quantity"]}"\n{at}'
+                f"expected = {expected}\n")
+
+    # (the value in the proofs file, as TOML; a false value, as TOML)
+    shown = {"dfh-w1/128-support": ([0, 7], "[0, 7]", "[0, 6]"), "dfh-dual": ("dual", '"dual"', '"primal"'),
+             "dfh-w1/128-approximation-order": (4, "4", "3")}
+    claims = []
+    for cid, c in found.items():
+        assert c["expected"] == shown[cid][0]
+        claims += [toml(c, cid, shown[cid][1]), toml(c, cid + "-negated", shown[cid][2])]
+    files = {"dfh.toml": open(os.path.join(DFH_DIR, "scheme.toml")).read()}
+    root = make_root(tmp_path, claims_toml(*claims, schemes=(("dfh", "dfh.toml"),)), files)
+    _, rows = audit(capsys, root)
+    for cid in DFH_NEW:
+        assert rows[cid]["verdict"] == "confirmed", rows[cid]
+        assert rows[cid + "-negated"]["verdict"] == "refuted", rows[cid + "-negated"]

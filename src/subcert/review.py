@@ -201,7 +201,7 @@ def _holder_curve(f: dict, scheme, figdir: str, paper_out: str):
 
 
 def _region_figures(report, figdir: str, paper_out: str) -> list:
-    from .claims.checks import _branches
+    from .claims.checks import _branches, chosen_L
     from .report.latex import Figure
     from .report.region_figures import pencil_region_figure
 
@@ -211,7 +211,7 @@ def _region_figures(report, figdir: str, paper_out: str) -> list:
             continue
         s = ctx.schemes[r.claim.scheme]
         eff = ctx.effective(r.claim.scheme)
-        n, L = int(r.claim.fields["smoothness"]), int(r.claim.fields["L"])
+        n, L = int(r.claim.fields["smoothness"]), chosen_L(r.claim, r.verdict)
         reg, _ = ctx.t_region(r.claim.scheme, n + 1, L)
         x, y = s.params
         stem = re.sub(r"[^A-Za-z0-9_-]", "_", r.claim.id)  # no dots: the stem must not look like an extension

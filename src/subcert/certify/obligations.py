@@ -186,7 +186,27 @@ def _region(claim, at, schemes, steps, printed):
     step failing at a point of the printed set) and example_interval (the same along ``param`` at ``at``)."""
     cid = claim.get("id")
     n = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1
-    L = _int(claim.get("L"), f"claim {cid}: L")
+    if claim.get("L") == "auto" and claim["kind"] == "region":
+        # L = "auto": confirmed by a criterion step covering the printed set at some L <= max_L (each such L
+        # tried); any other verdict is the one at L = max_L
+        max_L = _int(claim.get("max_L", 8), f"claim {cid}: max_L")
+        if printed == "confirmed":
+            for L in sorted({s["L"] for _, s in _steps(steps, "criterion_on_interval", n=n)
+                             if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
+                try:
+                    got = _region_L(claim, at, schemes, steps, printed, n, L)
+                except NotDischarged:
+                    continue
+                if got and got[0] == "confirmed":
+                    return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
+        got = _region_L(claim, at, schemes, steps, printed, n, max_L)
+        return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
+                                "are not bound here): " + got[1])
+    return _region_L(claim, at, schemes, steps, printed, n, _int(claim.get("L"), f"claim {cid}: L"))
+
+
+def _region_L(claim, at, schemes, steps, printed, n, L):
+    cid = claim.get("id")
     if claim["kind"] == "example_interval":
         param = claim.get("param")
         lo_, hi_ = claim.get("interval", [None, None])

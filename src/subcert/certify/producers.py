@@ -586,10 +586,10 @@ def _point_in_set(vars, point: Mapping, conds) -> dict:
 # -- regions ----------------------------------------------------------------------------------------------------
 
 def _claim_region(claim, verdict, ctx):
-    from ..claims.checks import _branches
+    from ..claims.checks import _branches, chosen_L
 
     s = ctx.scheme(claim)
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
+    n, L = int(claim.fields["smoothness"]), chosen_L(claim, verdict)  # L = "auto": the L the check chose
     branches = _branches(claim, s.params)
     if len(s.params) == 1:
         return _region_one(claim, verdict, ctx, s, branches, n, L)

@@ -25,6 +25,7 @@ from ..scheme.model import Scheme
 from .conditions import ExactAt, Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
+from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
 
 KINDS: dict[str, tuple[set, set]] = {}
@@ -407,13 +408,40 @@ def _slope_interval(side: int, bounds, apex, x, y):
     return t_lo, t_hi
 
 
-@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window"})
+@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window", "max_L"})
 def check_region(claim: Claim, ctx: Context) -> Verdict:
     """Soundness: every point of the printed set (where the mask is defined) satisfies
     ‖(1/m S_{n+1})^L‖∞ < 1. Decided exactly in the invariant t when the family is a pencil; otherwise a
-    refutation needs a witness and a confirmation is left undetermined (the 2-D proof is `subcert region`'s)."""
+    refutation needs a witness and a confirmation is left undetermined (the 2-D proof is `subcert region`'s).
+
+    ``L = "auto"``: the criterion at L = 1, 2, ..., max_L (default 8) in turn; confirmed at the first L whose
+    verdict is confirmed (that L in the reason and in evidence["L"]); if none, the verdict at L = max_L, its
+    reason saying that no L up to max_L proves the printed set (evidence["L"] = max_L)."""
+    if claim.fields["L"] == "auto":
+        return _region_auto(claim, ctx)
+    return _region_at_L(claim, ctx, int(claim.fields["L"]))
+
+
+def chosen_L(claim: Claim, verdict: Verdict) -> int:
+    """The L a region verdict is about: the claim's integer L, or for L = "auto" the one its check chose."""
+    return int(verdict.evidence["L"]) if claim.fields["L"] == "auto" else int(claim.fields["L"])
+
+
+def _region_auto(claim: Claim, ctx: Context) -> Verdict:
+    max_L = int(claim.fields.get("max_L", MAX_AUTO_L))
+    v = None
+    for L in range(1, max_L + 1):
+        v = _region_at_L(claim, ctx, L)
+        if v.verdict == "confirmed":
+            return Verdict("confirmed", f"with L = {L}, the smallest L <= {max_L} that proves it: {v.reason}",
+                           {**v.evidence, "L": L, "max_L": max_L})
+    return Verdict(v.verdict, f"no L up to {max_L} proves the printed set; with L = {max_L}: {v.reason}",
+                   {**v.evidence, "L": max_L, "max_L": max_L}, correction=v.correction)
+
+
+def _region_at_L(claim: Claim, ctx: Context, L: int) -> Verdict:
     s = ctx.scheme(claim)
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
+    n = int(claim.fields["smoothness"])
     branches = _branches(claim, s.params)
     ev: dict[str, Any] = {"criterion": f"||(1/{s.arity} S_{n + 1})^{L}||_inf < 1"}
     if len(s.params) == 1:
@@ -452,7 +480,7 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
             ev["area_on_window"] = _box_areas(claim, s, eff, reg, branches)
         witness = _search_witness(ctx, claim.scheme, branches, n, L)  # only once no proof was found
         if witness:
-            return _refuted_region(claim, ctx, witness, ev, eff, reg, x, y)
+            return _refuted_region(claim, ctx, witness, ev, eff, reg, x, y, L)
         return Verdict("undetermined", "the printed set is not a union of wedges through the apex and no exact "
                        "witness was found", ev)
     witness = _search_witness(ctx, claim.scheme, branches, n, L)
@@ -673,7 +701,7 @@ def _contains(iv, a, b) -> bool:
     return lo_ok and hi_ok
 
 
-def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
+def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y, L) -> Verdict:
     ev.update(witness)
     ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, witness["counterexample"],
                                                                 int(claim.fields["smoothness"]))
@@ -686,7 +714,7 @@ def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
     corr = "; ".join(lines) if lines else "the criterion holds nowhere"
     return Verdict("corrected", "an exact point of the printed set where the criterion fails; the exact criterion "
                    f"region is the wedge(s) through {_apex(eff)} given as the correction." + beyond, ev,
-                   correction=f"C^{claim.fields['smoothness']} by the L = {claim.fields['L']} criterion exactly for: "
+                   correction=f"C^{claim.fields['smoothness']} by the L = {L} criterion exactly for: "
                               + corr)
 
 

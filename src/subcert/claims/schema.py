@@ -464,6 +464,14 @@ def _param_free(f: dict, env: Env, prefix: str):
         _fail(env, prefix + "at", f"must fix every parameter but {f['param']}; unset: {', '.join(unset)}")
 
 
+def _auto_L(f: dict, env: Env, prefix: str):
+    """`max_L` only with `L = "auto"`; `beyond_L` only with an integer `L`."""
+    if "max_L" in f and f["L"] != "auto":
+        _fail(env, f"{prefix}max_L", f'only with L = "auto" (got L = {f["L"]})')
+    if "beyond_L" in f and f["L"] == "auto":
+        _fail(env, f"{prefix}beyond_L", 'needs an integer L (got L = "auto")')
+
+
 def _beyond_exceeds_L(f: dict, env: Env, prefix: str):
     """each `beyond_L` is larger than `L`."""
     for i, L2 in enumerate(f.get("beyond_L", [])):
@@ -520,6 +528,20 @@ def _equation(f: dict, env: Env, prefix: str):
 
 # --------------------------------------------------------------------------------------------- the kinds
 L_SPEC = Integer(1, MAX_L)
+MAX_AUTO_L = 8  # L = "auto" tries L = 1..max_L, max_L at most this (default)
+
+
+class LOrAuto(Spec):
+    """An integer 1..MAX_L (as :data:`L_SPEC`), or the string "auto" (the smallest L <= max_L that proves it)."""
+
+    text = f'integer {L_SPEC.lo}..{MAX_L}, or "auto"'
+
+    def read(self, v, env, key):
+        if v == "auto":
+            return "auto"
+        if isinstance(v, str) and not _INT_TEXT.fullmatch(v.strip()):
+            _fail(env, key, f"must be an {self.text} (got {_shown(v)})")
+        return L_SPEC.read(v, env, key)
 N_SPEC = Integer(0, MAX_SMOOTHNESS)
 CONDITIONS = ListOf(Condition(), text="list of conditions (strings, non-empty)")
 
@@ -593,15 +615,16 @@ KINDS: dict[str, Kind] = {
                                  "max_seconds": Seconds(), "invariant": Boolean()},
                        one_of=(("condition", "any_of"),),
                        rules=(_smoothness_fits("smoothness", at="at"),)),
-    "region": Kind("a printed smoothness region, by ‖(1/m S_(n+1))^L‖∞ < 1",
-                   required={"smoothness": N_SPEC, "L": L_SPEC},
-                   optional={"condition": CONDITIONS,
+    "region": Kind("a printed smoothness region, by ‖(1/m S_(n+1))^L‖∞ < 1 (L = \"auto\": the smallest L <= "
+                   f"`max_L` (default {MAX_AUTO_L}) that proves it, else the verdict at L = `max_L`)",
+                   required={"smoothness": N_SPEC, "L": LOrAuto()},
+                   optional={"condition": CONDITIONS, "max_L": Integer(1, MAX_AUTO_L),
                              "any_of": ListOf(CONDITIONS, text="list of lists of conditions (non-empty)"),
                              "beyond_L": ListOf(L_SPEC, unique=True, text=f"list of integers {L_SPEC.lo}..{MAX_L}, "
                                                 "each > L, each once"),
                              "window": Window()},
                    one_of=(("condition", "any_of"),),
-                   rules=(_smoothness_fits("smoothness"), _beyond_exceeds_L)),
+                   rules=(_smoothness_fits("smoothness"), _auto_L, _beyond_exceeds_L)),
     "boundary": Kind("printed boundary curves of a region (pencil families)",
                      required={"branches": ListOf(Record({"curve": Text('equation "y = f(x)"')},
                                                          {"where": ListOf(Condition(), min_len=0)},
