@@ -153,6 +153,8 @@ def test_L_auto_smallest_L_or_the_verdict_at_max_L(capsys, tmp_path):
     r = rows["auto-none"]
     assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set; with L = 2:")
     assert r["evidence"]["L"] == 2 and "counterexample" in r["evidence"]
+    assert r["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted"}
+    assert rows["auto-l3"]["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted", "3": "confirmed"}
     r = rows["auto-max4"]
     assert r["verdict"] == "refuted" and r["evidence"]["L"] == 4 and "no L up to 4" in r["reason"]
 
@@ -221,3 +223,17 @@ def test_dfh2005_value_claims_confirmed_and_their_negations_refuted(capsys, tmp_
     for cid in DFH_NEW:
         assert rows[cid]["verdict"] == "confirmed", rows[cid]
         assert rows[cid + "-negated"]["verdict"] == "refuted", rows[cid + "-negated"]
+
+
+def test_L_auto_two_parameters_says_whether_every_L_was_refuted(capsys, tmp_path):
+    two = open(os.path.join(os.path.dirname(__file__), "data", "dlg-4point-two-parameter.toml")).read()
+    c = 'kind = "region"\nscheme = "dlg"\nsmoothness = 0\nL = "auto"\nmax_L = 2\n'
+    root = make_root(tmp_path, claims_toml('id = "small"\n' + c + 'condition = ["0 < w < 1/20", "0 < v < 1/100"]\n',
+                                           'id = "big"\n' + c + 'condition = ["0 < w < 1", "0 < v < 1"]\n'),
+                     {"dlg.toml": two})
+    _, rows = audit(capsys, root)
+    r = rows["small"]  # not a pencil: no proof at any L, no witness either
+    assert r["verdict"] == "undetermined" and r["reason"].startswith("no L up to 2 gave a proof here (undetermined at L = 1, 2)")
+    r = rows["big"]  # an exact witness at each L
+    assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set")
+    assert r["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted"} and "counterexample" in r["evidence"]

@@ -416,7 +416,9 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
 
     ``L = "auto"``: the criterion at L = 1, 2, ..., max_L (default 8) in turn; confirmed at the first L whose
     verdict is confirmed (that L in the reason and in evidence["L"]); if none, the verdict at L = max_L, its
-    reason saying that no L up to max_L proves the printed set (evidence["L"] = max_L)."""
+    reason saying that no L up to max_L proves the printed set (each L refuted or corrected: an exact witness
+    or gap at each), or that none gave a proof here (some L undetermined); evidence["L"] = max_L and
+    evidence["verdicts_by_L"] the verdict at each L tried."""
     if claim.fields["L"] == "auto":
         return _region_auto(claim, ctx)
     return _region_at_L(claim, ctx, int(claim.fields["L"]))
@@ -429,14 +431,20 @@ def chosen_L(claim: Claim, verdict: Verdict) -> int:
 
 def _region_auto(claim: Claim, ctx: Context) -> Verdict:
     max_L = int(claim.fields.get("max_L", MAX_AUTO_L))
-    v = None
+    v, tried = None, {}
     for L in range(1, max_L + 1):
         v = _region_at_L(claim, ctx, L)
+        tried[str(L)] = v.verdict
         if v.verdict == "confirmed":
             return Verdict("confirmed", f"with L = {L}, the smallest L <= {max_L} that proves it: {v.reason}",
-                           {**v.evidence, "L": L, "max_L": max_L})
-    return Verdict(v.verdict, f"no L up to {max_L} proves the printed set; with L = {max_L}: {v.reason}",
-                   {**v.evidence, "L": max_L, "max_L": max_L}, correction=v.correction)
+                           {**v.evidence, "L": L, "max_L": max_L, "verdicts_by_L": tried})
+    if all(x in ("refuted", "corrected") for x in tried.values()):  # an exact witness or gap at every L
+        said = f"no L up to {max_L} proves the printed set"
+    else:
+        said = (f"no L up to {max_L} gave a proof here (undetermined at L = "
+                f"{', '.join(k for k, x in tried.items() if x == 'undetermined')})")
+    return Verdict(v.verdict, f"{said}; with L = {max_L}: {v.reason}",
+                   {**v.evidence, "L": max_L, "max_L": max_L, "verdicts_by_L": tried}, correction=v.correction)
 
 
 def _region_at_L(claim: Claim, ctx: Context, L: int) -> Verdict:
