@@ -237,3 +237,22 @@ def test_L_auto_two_parameters_says_whether_every_L_was_refuted(capsys, tmp_path
     r = rows["big"]  # an exact witness at each L
     assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set")
     assert r["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted"} and "counterexample" in r["evidence"]
+
+
+def test_divides_at_fixing_one_of_two_parameters(capsys, tmp_path):
+    two = open(os.path.join(os.path.dirname(__file__), "data", "dlg-4point-two-parameter.toml")).read()
+    c = 'kind = "divides"\nscheme = "dlg"\nat = { v = "0" }\n'
+    root = make_root(tmp_path, claims_toml('id = "sq"\n' + c + 'factor = "(1+z)^2"\n',
+                                           'id = "quartic"\n' + c + 'factor = "(1+z)^4"\n',
+                                           'id = "quartic-both"\nkind = "divides"\nscheme = "dlg"\n'
+                                           'at = { v = "0", w = "1/16" }\nfactor = "(1+z)^4"\n'),
+                     {"dlg.toml": two})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["sq"]["verdict"] == "confirmed" and "identically in w" in rows["sq"]["reason"]
+    assert rows["quartic"]["verdict"] == "refuted" and rows["quartic-both"]["verdict"] == "confirmed"
+    paths = sorted(glob.glob(str(certs / "*.cert.json")))
+    assert len(paths) == 2
+    code, res = check(capsys, root, *paths)
+    assert code == 0 and all(r["ok"] for r in res), res
+    assert any("at v = 0, identically in w" in r["reason"] for r in res)
