@@ -92,7 +92,7 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
                 return "confirmed", f"alpha(nearer) >= alpha(farther): certified bounds"
         raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
     if kind == "divides":
-        return _divides(claim, schemes)
+        return _divides(claim, at, schemes)
     if kind == "interpolatory":
         want = claim.get("expected")
         if printed != "confirmed" or want not in ("primal", "dual"):
@@ -108,9 +108,16 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
     return _region(claim, at, schemes, steps, printed)
 
 
-def _divides(claim, schemes):
-    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params])."""
+def _divides(claim, at, schemes):
+    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params]); with
+    the claim's ``at``, the numerator of the scheme file's mask with those parameters fixed exactly (so a
+    certificate of another point proves nothing here)."""
     S = schemes[0]
+    where = "identically in the parameters"
+    if at:
+        S = S.restrict(at)
+        where = "at " + ", ".join(f"{k} = {v}" for k, v in at.items()) + \
+            (f", identically in {', '.join(S.params)}" if S.params else "")
     num, den = parse_expr(claim.get("factor"), ["z"], f"claim {claim.get('id')}: factor")
     if set(den) != {(0,)}:
         raise Unreadable(f"claim {claim.get('id')}: factor", "expected a polynomial in z")
@@ -131,8 +138,9 @@ def _divides(claim, schemes):
                 A[i + j] = p_add(A[i + j], c, -fj)
     rem = [p for p in A[: len(f) - 1] if p]
     if rem:
-        return "refuted", f"{claim['factor']} does not divide a(z): a nonzero remainder (exact division by the checker)"
-    return "confirmed", f"{claim['factor']} divides a(z) identically in the parameters (exact division by the checker)"
+        return "refuted", (f"{claim['factor']} does not divide a(z)" + (f" {where}" if at else "") +
+                           ": a nonzero remainder (exact division by the checker)")
+    return "confirmed", f"{claim['factor']} divides a(z) {where} (exact division by the checker)"
 
 
 def _value(claim, at, schemes, steps):
@@ -178,7 +186,27 @@ def _region(claim, at, schemes, steps, printed):
     step failing at a point of the printed set) and example_interval (the same along ``param`` at ``at``)."""
     cid = claim.get("id")
     n = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1
-    L = _int(claim.get("L"), f"claim {cid}: L")
+    if claim.get("L") == "auto" and claim["kind"] == "region":
+        # L = "auto": confirmed by a criterion step covering the printed set at some L <= max_L (each such L
+        # tried); any other verdict is the one at L = max_L
+        max_L = _int(claim.get("max_L", 8), f"claim {cid}: max_L")
+        if printed == "confirmed":
+            for L in sorted({s["L"] for _, s in _steps(steps, "criterion_on_interval", n=n)
+                             if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
+                try:
+                    got = _region_L(claim, at, schemes, steps, printed, n, L)
+                except NotDischarged:
+                    continue
+                if got and got[0] == "confirmed":
+                    return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
+        got = _region_L(claim, at, schemes, steps, printed, n, max_L)
+        return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
+                                "are not bound here): " + got[1])
+    return _region_L(claim, at, schemes, steps, printed, n, _int(claim.get("L"), f"claim {cid}: L"))
+
+
+def _region_L(claim, at, schemes, steps, printed, n, L):
+    cid = claim.get("id")
     if claim["kind"] == "example_interval":
         param = claim.get("param")
         lo_, hi_ = claim.get("interval", [None, None])

@@ -25,6 +25,7 @@ from ..scheme.model import Scheme
 from .conditions import ExactAt, Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
+from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
 
 KINDS: dict[str, tuple[set, set]] = {}
@@ -231,16 +232,41 @@ def _witness_point(ring, diff: RatFunc) -> dict[str, Fraction] | None:
 
 
 # --------------------------------------------------------------------------------------------- divides
-@kind("divides", required={"factor"})
+@kind("divides", required={"factor"}, optional={"at"})
 def check_divides(claim: Claim, ctx: Context) -> Verdict:
+    """Exact division of the numerator of a(z) by the printed factor (free of the parameters), over
+    Q[parameters][z]; with ``at``, of the numerator of a(z) specialised exactly at that point (some or all
+    parameters fixed). Confirmed: a zero remainder (the factor divides a(z) identically in the remaining
+    parameters); refuted: a nonzero remainder (an exact polynomial, in the evidence). Input errors: a factor
+    with parameters, a pole of a(z) at ``at`` or a(z) vanishing identically there."""
     s = ctx.scheme(claim)
     fac = Laurent.from_ratfunc(RatFunc.parse(s.ring, str(claim.fields["factor"])))
     if not s.ring.is_param_free(fac.num):
         raise InputError("the factor must not involve the parameters", key=f"{claim.id}.factor")
-    q, r = divmod(s.symbol.num, fac.num)
+    symbol, where, ev = s.symbol, "at every admissible parameter", {}
+    if "at" in claim.fields:
+        at = _point(s.ring, claim.fields["at"], claim.id)
+        try:
+            symbol = s.symbol.at(at)
+        except DomainError as exc:
+            raise InputError(f"a(z) has a pole at the point ({exc})", key=f"{claim.id}.at") from None
+        if symbol.num.is_zero():
+            raise InputError("a(z) vanishes identically at the point", key=f"{claim.id}.at")
+        fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
+        pt = ", ".join(f"{k} = {v}" for k, v in at.items())
+        rest = symbol.ring.params
+        where = f"at {pt}" + (f", identically in {', '.join(rest)}" if rest else "")
+        ev["at"] = {k: str(v) for k, v in at.items()}
+    q, r = divmod(symbol.num, fac.num)
     if r.is_zero():
+        if "at" in claim.fields:
+            return Verdict("confirmed", "the factor divides the numerator of a(z) specialised exactly "
+                           f"{where} (exact division, zero remainder)",
+                           {**ev, "quotient_degree": int(max(e[0] for e in q.monoms()))})
         return Verdict("confirmed", "the factor divides the numerator of a(z) identically (exact division, zero "
                        "remainder), so at every admissible parameter", {"quotient_degree": int(max(e[0] for e in q.monoms()))})
+    if "at" in claim.fields:
+        return Verdict("refuted", f"nonzero remainder in the exact division {where}", {**ev, "remainder": str(r)})
     return Verdict("refuted", "nonzero remainder in the exact division", {"remainder": str(r)})
 
 
@@ -382,13 +408,48 @@ def _slope_interval(side: int, bounds, apex, x, y):
     return t_lo, t_hi
 
 
-@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window"})
+@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window", "max_L"})
 def check_region(claim: Claim, ctx: Context) -> Verdict:
     """Soundness: every point of the printed set (where the mask is defined) satisfies
     ‖(1/m S_{n+1})^L‖∞ < 1. Decided exactly in the invariant t when the family is a pencil; otherwise a
-    refutation needs a witness and a confirmation is left undetermined (the 2-D proof is `subcert region`'s)."""
+    refutation needs a witness and a confirmation is left undetermined (the 2-D proof is `subcert region`'s).
+
+    ``L = "auto"``: the criterion at L = 1, 2, ..., max_L (default 8) in turn; confirmed at the first L whose
+    verdict is confirmed (that L in the reason and in evidence["L"]); if none, the verdict at L = max_L, its
+    reason saying that no L up to max_L proves the printed set (each L refuted or corrected: an exact witness
+    or gap at each), or that none gave a proof here (some L undetermined); evidence["L"] = max_L and
+    evidence["verdicts_by_L"] the verdict at each L tried."""
+    if claim.fields["L"] == "auto":
+        return _region_auto(claim, ctx)
+    return _region_at_L(claim, ctx, int(claim.fields["L"]))
+
+
+def chosen_L(claim: Claim, verdict: Verdict) -> int:
+    """The L a region verdict is about: the claim's integer L, or for L = "auto" the one its check chose."""
+    return int(verdict.evidence["L"]) if claim.fields["L"] == "auto" else int(claim.fields["L"])
+
+
+def _region_auto(claim: Claim, ctx: Context) -> Verdict:
+    max_L = int(claim.fields.get("max_L", MAX_AUTO_L))
+    v, tried = None, {}
+    for L in range(1, max_L + 1):
+        v = _region_at_L(claim, ctx, L)
+        tried[str(L)] = v.verdict
+        if v.verdict == "confirmed":
+            return Verdict("confirmed", f"with L = {L}, the smallest L <= {max_L} that proves it: {v.reason}",
+                           {**v.evidence, "L": L, "max_L": max_L, "verdicts_by_L": tried})
+    if all(x in ("refuted", "corrected") for x in tried.values()):  # an exact witness or gap at every L
+        said = f"no L up to {max_L} proves the printed set"
+    else:
+        said = (f"no L up to {max_L} gave a proof here (undetermined at L = "
+                f"{', '.join(k for k, x in tried.items() if x == 'undetermined')})")
+    return Verdict(v.verdict, f"{said}; with L = {max_L}: {v.reason}",
+                   {**v.evidence, "L": max_L, "max_L": max_L, "verdicts_by_L": tried}, correction=v.correction)
+
+
+def _region_at_L(claim: Claim, ctx: Context, L: int) -> Verdict:
     s = ctx.scheme(claim)
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
+    n = int(claim.fields["smoothness"])
     branches = _branches(claim, s.params)
     ev: dict[str, Any] = {"criterion": f"||(1/{s.arity} S_{n + 1})^{L}||_inf < 1"}
     if len(s.params) == 1:
@@ -427,7 +488,7 @@ def check_region(claim: Claim, ctx: Context) -> Verdict:
             ev["area_on_window"] = _box_areas(claim, s, eff, reg, branches)
         witness = _search_witness(ctx, claim.scheme, branches, n, L)  # only once no proof was found
         if witness:
-            return _refuted_region(claim, ctx, witness, ev, eff, reg, x, y)
+            return _refuted_region(claim, ctx, witness, ev, eff, reg, x, y, L)
         return Verdict("undetermined", "the printed set is not a union of wedges through the apex and no exact "
                        "witness was found", ev)
     witness = _search_witness(ctx, claim.scheme, branches, n, L)
@@ -534,6 +595,7 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
         claimed.append((lo, hi))
     ev["claimed"] = [[str(a), str(b)] for a, b in claimed]
     ev["length_on_window"] = _lengths(claim, p, [(iv.lower, iv.upper) for iv in reg.intervals], claimed)
+    beyond = _beyond_1d(claim, ctx, n, claimed, ev)
     for lo, hi in claimed:
         if any(_contains(iv, lo, hi) for iv in reg.intervals):
             continue
@@ -547,8 +609,36 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
                 ev["counterexample"] = {p: str(q)}
                 ev["value"] = str(v)
                 return Verdict("refuted", f"{p} = {q} lies in the printed interval but the exact norm there is {v} "
-                               ">= 1 (or a pole)", ev)
+                               ">= 1 (or a pole)" + beyond, ev)
     return Verdict("confirmed", "every printed interval lies inside the exact criterion region", ev)
+
+
+def _covers(reg, claimed) -> bool:
+    """Every claimed (lo, hi) inside one interval of the exact criterion region ``reg`` (exact comparisons)."""
+    return all(any(_contains(iv, lo, hi) for iv in reg.intervals) for lo, hi in claimed)
+
+
+def _beyond_1d(claim, ctx, n: int, claimed, ev) -> str:
+    """One parameter, each L2 of ``beyond_L``: the exact criterion region ‖(1/m S_{n+1})^{L2}‖∞ < 1 in
+    ev["beyond_print"][str(L2)] and whether it contains every printed interval (exact, as at L) in
+    ev["beyond_print"][f"{L2}_covers_print"]; returns a sentence for a refuted verdict's reason naming the
+    smallest such L2 that proves the printed set (or that none of them does), "" without ``beyond_L``."""
+    Ls = sorted(int(x) for x in claim.fields.get("beyond_L", []))
+    if not Ls:
+        return ""
+    beyond: dict[str, Any] = {}
+    proving = []
+    for L2 in Ls:
+        reg2 = criterion_region(ctx.analysis(claim.scheme, max_L=L2, max_n=n + 1).norm(n + 1, L2))
+        beyond[str(L2)] = [_iv(iv) for iv in reg2.intervals]
+        beyond[f"{L2}_covers_print"] = _covers(reg2, claimed)
+        if beyond[f"{L2}_covers_print"]:
+            proving.append(L2)
+    ev["beyond_print"] = beyond
+    if proving:
+        return (f"; with L = {proving[0]} (beyond_L) the exact criterion region contains every printed interval, "
+                f"so the printed set is C^{n} by the criterion at L = {proving[0]}")
+    return f"; nor does the exact criterion region at L = {', '.join(map(str, Ls))} (beyond_L) contain the printed set"
 
 
 def _lengths(claim, p: str, certified, claimed) -> dict:
@@ -619,7 +709,7 @@ def _contains(iv, a, b) -> bool:
     return lo_ok and hi_ok
 
 
-def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
+def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y, L) -> Verdict:
     ev.update(witness)
     ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, witness["counterexample"],
                                                                 int(claim.fields["smoothness"]))
@@ -632,7 +722,7 @@ def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y) -> Verdict:
     corr = "; ".join(lines) if lines else "the criterion holds nowhere"
     return Verdict("corrected", "an exact point of the printed set where the criterion fails; the exact criterion "
                    f"region is the wedge(s) through {_apex(eff)} given as the correction." + beyond, ev,
-                   correction=f"C^{claim.fields['smoothness']} by the L = {claim.fields['L']} criterion exactly for: "
+                   correction=f"C^{claim.fields['smoothness']} by the L = {L} criterion exactly for: "
                               + corr)
 
 

@@ -1,0 +1,258 @@
+"""Claim kinds a reviewer needs: `divides` at a point, `beyond_L` for one-parameter regions, region claims
+with L = "auto". Each verdict is checked both ways (a true and a false claim), and each certificate is
+re-checked by `subcert check` (a genuine one accepted, a tampered one rejected)."""
+
+import glob
+import json
+import os
+
+import pytest
+
+from subcert.cli import main
+
+DLG_SYMBOL = "-w*z^(-3) + (1/2 + w)*z^(-1) + 1 + (1/2 + w)*z - w*z^3"
+
+
+def scheme_toml(symbol: str, params=("w",), name="dlg") -> str:
+    names = ", ".join(f'"{p}"' for p in params)
+    return f'name = "{name}"\narity = 2\nparameters = [{names}]\nsymbol = "{symbol}"\n'
+
+
+def claims_toml(*claims: str, schemes=(("dlg", "dlg.toml"),)) -> str:
+    head = '[paper]\ntitle = "t"\nsource = "s"\n'
+    head += "".join(f'[[scheme]]\nid = "{i}"\nfile = "{f}"\n' for i, f in schemes)
+    return head + "".join(f'[[claim]]\nlocation = "x"\nstatement = "x"\n{c}' for c in claims)
+
+
+def make_root(tmp_path, claims: str, files=None):
+    root = tmp_path / "root"
+    (root / "proofs").mkdir(parents=True)
+    (root / "pyproject.toml").write_text("")
+    for name, text in (files or {"dlg.toml": scheme_toml(DLG_SYMBOL)}).items():
+        (root / "proofs" / name).write_text(text)
+    (root / "proofs" / "claims.toml").write_text(claims)
+    return root
+
+
+def audit(capsys, root, *extra):
+    out_json = root / "audit.json"
+    code = main(["audit", str(root / "proofs" / "claims.toml"), "--quiet", "--json", str(out_json), *extra])
+    capsys.readouterr()
+    data = json.loads(out_json.read_text())
+    rows = data["claims"] if isinstance(data, dict) else data
+    return code, {r["id"]: r for r in rows}
+
+
+def check(capsys, root, *paths):
+    code = main(["check", "--root", str(root), "--json", *map(str, paths)])
+    out, _ = capsys.readouterr()
+    return code, json.loads(out)
+
+
+# ---------------------------------------------------------------------------------------- divides at
+DIVIDES = (
+    'id = "quartic-at-1/16"\nkind = "divides"\nscheme = "dlg"\nfactor = "(1+z)^4"\nat = { w = "1/16" }\n',
+    'id = "quartic-at-0"\nkind = "divides"\nscheme = "dlg"\nfactor = "(1+z)^4"\nat = { w = "0" }\n',
+    'id = "square-at-0"\nkind = "divides"\nscheme = "dlg"\nfactor = "(1+z)^2"\nat = { w = 0 }\n',
+    'id = "quartic-identically"\nkind = "divides"\nscheme = "dlg"\nfactor = "(1+z)^4"\n',
+)
+
+
+def test_divides_at_a_point_both_ways(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*DIVIDES))
+    code, rows = audit(capsys, root)
+    assert rows["quartic-at-1/16"]["verdict"] == "confirmed"
+    assert "w = 1/16" in rows["quartic-at-1/16"]["reason"]
+    assert rows["quartic-at-0"]["verdict"] == "refuted"
+    assert rows["square-at-0"]["verdict"] == "confirmed"
+    assert rows["quartic-identically"]["verdict"] == "refuted"  # (1+z)^4 divides only at w = 1/16
+
+
+def test_divides_at_certificates_check_and_a_copy_to_another_point_fails(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*DIVIDES))
+    certs = root / "certs"
+    audit(capsys, root, "--certificates", str(certs))
+    paths = {os.path.basename(p)[: -len(".cert.json")]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    good = [p for k, p in paths.items() if "1_16" in k or "square" in k]
+    assert len(good) == 2
+    code, res = check(capsys, root, *good)
+    assert code == 0 and all(r["ok"] for r in res), res
+    assert any("w = 1/16" in r["reason"] for r in res)
+    cert = json.loads(open([p for p in good if "square" not in p][0]).read())
+    cert["subject"]["id"] = "quartic-at-0"  # the w = 1/16 proof presented for the claim at w = 0
+    bad = tmp_path / "copied.cert.json"
+    bad.write_text(json.dumps(cert))
+    code, res = check(capsys, root, bad)
+    assert code == 1 and not res[0]["ok"] and "refuted" in res[0]["reason"], res
+
+
+def test_divides_at_bad_input_exits_2(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml('id = "c"\nkind = "divides"\nscheme = "dlg"\nfactor = "1+z"\n'
+                                           'at = { v = "1" }\n'))
+    code = main(["audit", str(root / "proofs" / "claims.toml"), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "claims.toml" in err and "at.v" in err
+
+
+# ------------------------------------------------------------------------------- beyond_L in one parameter
+def region(cid, cond, L, extra=""):
+    return (f'id = "{cid}"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\nL = {L}\n'
+            f'condition = ["{cond}"]\n{extra}')
+
+
+# DLG, C^1: the exact criterion region is (0, (sqrt(5) - 1)/8) ~ (0, 0.1545) at L = 2, (0, 0.1639) at L = 3,
+# (0, 0.1723) at L = 4
+BEYOND = (region("l3-proves", "0 < w < 4/25", 2, "beyond_L = [3, 4]\n"),
+          region("none-proves", "0 < w < 1/4", 2, "beyond_L = [3]\n"),
+          region("plain", "0 < w < 4/25", 2),
+          region("confirmed-beyond", "0 < w < 1/8", 2, "beyond_L = [3]\n"))
+
+
+def test_beyond_L_one_parameter_regions_in_evidence_and_reason(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*BEYOND))
+    _, rows = audit(capsys, root)
+    r = rows["l3-proves"]
+    assert r["verdict"] == "refuted" and "with L = 3 (beyond_L)" in r["reason"]
+    bp = r["evidence"]["beyond_print"]
+    assert bp["3_covers_print"] is True and bp["4_covers_print"] is True
+    assert 0.163 < bp["3"][0]["upper"]["float"] < 0.164 and 0.172 < bp["4"][0]["upper"]["float"] < 0.173
+    r = rows["none-proves"]
+    assert r["verdict"] == "refuted" and "nor does the exact criterion region at L = 3" in r["reason"]
+    assert r["evidence"]["beyond_print"]["3_covers_print"] is False
+    assert rows["plain"]["verdict"] == "refuted" and "beyond_print" not in rows["plain"]["evidence"]
+    assert "beyond_L" not in rows["plain"]["reason"]
+    r = rows["confirmed-beyond"]
+    assert r["verdict"] == "confirmed" and r["evidence"]["beyond_print"]["3_covers_print"] is True
+
+
+def test_beyond_L_certificates_still_check(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*BEYOND))
+    certs = root / "certs"
+    audit(capsys, root, "--certificates", str(certs))
+    paths = sorted(glob.glob(str(certs / "*.cert.json")))
+    assert len(paths) == 4
+    code, res = check(capsys, root, *paths)
+    assert code == 0 and all(r["ok"] for r in res), res
+
+
+# ----------------------------------------------------------------------------------------- L = "auto"
+AUTO = (region("auto-l3", "0 < w < 4/25", '"auto"'),
+        region("auto-l2", "0 < w < 1/8", '"auto"'),
+        region("auto-none", "0 < w < 4/25", '"auto"', "max_L = 2\n"),
+        region("auto-max4", "0 < w < 1/4", '"auto"', "max_L = 4\n"))
+
+
+def test_L_auto_smallest_L_or_the_verdict_at_max_L(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*AUTO))
+    _, rows = audit(capsys, root)
+    r = rows["auto-l3"]
+    assert r["verdict"] == "confirmed" and r["reason"].startswith("with L = 3, the smallest L <= 8")
+    assert r["evidence"]["L"] == 3 and r["evidence"]["criterion"] == "||(1/2 S_2)^3||_inf < 1"
+    r = rows["auto-l2"]
+    assert r["verdict"] == "confirmed" and r["evidence"]["L"] == 2 and "with L = 2," in r["reason"]
+    r = rows["auto-none"]
+    assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set; with L = 2:")
+    assert r["evidence"]["L"] == 2 and "counterexample" in r["evidence"]
+    assert r["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted"}
+    assert rows["auto-l3"]["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted", "3": "confirmed"}
+    r = rows["auto-max4"]
+    assert r["verdict"] == "refuted" and r["evidence"]["L"] == 4 and "no L up to 4" in r["reason"]
+
+
+def test_L_auto_certificates_check_and_a_tampered_L_fails(capsys, tmp_path):
+    root = make_root(tmp_path, claims_toml(*AUTO))
+    certs = root / "certs"
+    audit(capsys, root, "--certificates", str(certs))
+    paths = {os.path.basename(p)[: -len(".cert.json")]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    assert set(paths) == {"auto-l3", "auto-l2", "auto-none", "auto-max4"}
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    by = {r["claim"]: r for r in res}
+    assert "L = 3" in by["auto-l3"]["reason"] and "the verdict at L = 2" in by["auto-none"]["reason"]
+    # the L = 3 proof presented for the claim with max_L = 2: no criterion step at L <= 2 covers the print
+    cert = json.loads(open(paths["auto-l3"]).read())
+    cert["subject"]["id"] = "auto-none"
+    bad = tmp_path / "copied.cert.json"
+    bad.write_text(json.dumps(cert))
+    code, res = check(capsys, root, bad)
+    assert code == 1 and not res[0]["ok"] and "no criterion step (n = 2, L = 2)" in res[0]["reason"], res
+
+
+@pytest.mark.parametrize("body, key, needle", [
+    ('L = 2\nmax_L = 4\n', "max_L", 'only with L = "auto"'),
+    ('L = "auto"\nmax_L = 9\n', "max_L", "1..8"),
+    ('L = "automatic"\n', ".L", 'or "auto"'),
+    ('L = "auto"\nbeyond_L = [3]\n', "beyond_L", "needs an integer L"),
+    ('L = 13\n', ".L", "1..12"),
+])
+def test_L_auto_schema_errors_exit_2(capsys, tmp_path, body, key, needle):
+    c = f'id = "c"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\n{body}condition = ["0 < w < 1/8"]\n'
+    root = make_root(tmp_path, claims_toml(c))
+    code = main(["audit", str(root / "proofs" / "claims.toml"), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "claims.toml" in err and key in err and needle in err, err
+
+
+# ------------------------------------------------------------------ proofs/dfh2005: support, symmetry, order
+DFH_DIR = os.path.join(os.path.dirname(__file__), "..", "proofs", "dfh2005")
+DFH_NEW = ("dfh-w1/128-support", "dfh-dual", "dfh-w1/128-approximation-order")
+
+
+def test_dfh2005_value_claims_confirmed_and_their_negations_refuted(capsys, tmp_path):
+    import tomllib
+
+    data = tomllib.loads(open(os.path.join(DFH_DIR, "claims.toml")).read())
+    found = {c["id"]: c for c in data["claim"] if c["id"] in DFH_NEW}
+    assert set(found) == set(DFH_NEW) and all(c.get("location") and c.get("statement") for c in found.values())
+
+    def toml(c, cid, expected):
+        at = f'at = {{ w = "{c["at"]["w"]}" }}\n' if "at" in c else ""
+        return (f'id = "{cid}"\nkind = "value"\nscheme = "dfh"\nquantity = "{c["quantity"]}"\n{at}'
+                f"expected = {expected}\n")
+
+    # (the value in the proofs file, as TOML; a false value, as TOML)
+    shown = {"dfh-w1/128-support": ([0, 7], "[0, 7]", "[0, 6]"), "dfh-dual": ("dual", '"dual"', '"primal"'),
+             "dfh-w1/128-approximation-order": (4, "4", "3")}
+    claims = []
+    for cid, c in found.items():
+        assert c["expected"] == shown[cid][0]
+        claims += [toml(c, cid, shown[cid][1]), toml(c, cid + "-negated", shown[cid][2])]
+    files = {"dfh.toml": open(os.path.join(DFH_DIR, "scheme.toml")).read()}
+    root = make_root(tmp_path, claims_toml(*claims, schemes=(("dfh", "dfh.toml"),)), files)
+    _, rows = audit(capsys, root)
+    for cid in DFH_NEW:
+        assert rows[cid]["verdict"] == "confirmed", rows[cid]
+        assert rows[cid + "-negated"]["verdict"] == "refuted", rows[cid + "-negated"]
+
+
+def test_L_auto_two_parameters_says_whether_every_L_was_refuted(capsys, tmp_path):
+    two = open(os.path.join(os.path.dirname(__file__), "data", "dlg-4point-two-parameter.toml")).read()
+    c = 'kind = "region"\nscheme = "dlg"\nsmoothness = 0\nL = "auto"\nmax_L = 2\n'
+    root = make_root(tmp_path, claims_toml('id = "small"\n' + c + 'condition = ["0 < w < 1/20", "0 < v < 1/100"]\n',
+                                           'id = "big"\n' + c + 'condition = ["0 < w < 1", "0 < v < 1"]\n'),
+                     {"dlg.toml": two})
+    _, rows = audit(capsys, root)
+    r = rows["small"]  # not a pencil: no proof at any L, no witness either
+    assert r["verdict"] == "undetermined" and r["reason"].startswith("no L up to 2 gave a proof here (undetermined at L = 1, 2)")
+    r = rows["big"]  # an exact witness at each L
+    assert r["verdict"] == "refuted" and r["reason"].startswith("no L up to 2 proves the printed set")
+    assert r["evidence"]["verdicts_by_L"] == {"1": "refuted", "2": "refuted"} and "counterexample" in r["evidence"]
+
+
+def test_divides_at_fixing_one_of_two_parameters(capsys, tmp_path):
+    two = open(os.path.join(os.path.dirname(__file__), "data", "dlg-4point-two-parameter.toml")).read()
+    c = 'kind = "divides"\nscheme = "dlg"\nat = { v = "0" }\n'
+    root = make_root(tmp_path, claims_toml('id = "sq"\n' + c + 'factor = "(1+z)^2"\n',
+                                           'id = "quartic"\n' + c + 'factor = "(1+z)^4"\n',
+                                           'id = "quartic-both"\nkind = "divides"\nscheme = "dlg"\n'
+                                           'at = { v = "0", w = "1/16" }\nfactor = "(1+z)^4"\n'),
+                     {"dlg.toml": two})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["sq"]["verdict"] == "confirmed" and "identically in w" in rows["sq"]["reason"]
+    assert rows["quartic"]["verdict"] == "refuted" and rows["quartic-both"]["verdict"] == "confirmed"
+    paths = sorted(glob.glob(str(certs / "*.cert.json")))
+    assert len(paths) == 2
+    code, res = check(capsys, root, *paths)
+    assert code == 0 and all(r["ok"] for r in res), res
+    assert any("at v = 0, identically in w" in r["reason"] for r in res)
