@@ -1973,7 +1973,10 @@ def _verify_steps(obj, failures, first_only, label, statement):
             raise Malformed(f"{key}.expect", f"only {', '.join(NEGATABLE)} steps that are not corrections "
                             "may expect 'fails'")
         marks.append((e, r))
-    problem = verdict_problem(obj["subject"]["verdict"], marks)
+    # a holder_interval witness with verdict "above" holds and proves "not C^n" on its piece: a refuting mark
+    problem = verdict_problem(obj["subject"]["verdict"],
+                              [("fails" if st.get("kind") == "holder_interval" and st.get("verdict") == "above"
+                                and m[1] == "witness" else m[0], m[1]) for st, m in zip(obj["steps"], marks)])
     if problem:
         failures.append(f"verdict {obj['subject']['verdict']}: {problem}")
     for i, step in enumerate(obj["steps"]):

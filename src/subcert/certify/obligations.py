@@ -12,11 +12,13 @@ docs/certificates.md states each obligation and the theorem it rests on.
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 
-from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign
+from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign, qvalue
 
-BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval", "interpolatory")
+BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval", "interpolatory",
+         "smoothness")
 
 
 class NotDischarged(Exception):
@@ -105,6 +107,8 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
         raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
     if kind == "value":
         return _value(claim, at, schemes, steps)
+    if kind == "smoothness":
+        return _smoothness(claim, at, schemes, steps, printed)
     return _region(claim, at, schemes, steps, printed)
 
 
@@ -225,3 +229,94 @@ def _region(claim, at, schemes, steps, printed):
     if param is not None and len(branches) == 1:
         raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
     return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
+
+
+_BOUND_REL = re.compile(r"(<=|>=|!=|<|>|=)")
+
+
+def _closed_interval(conditions: list, param: str, key: str) -> tuple | None:
+    """(lo, hi) as (u, v, r) triples when the conditions are exactly one lower and one upper bound on ``param``
+    (<, <=, >, >=, chains allowed, ends free of the parameter); None otherwise. The ends are read without their
+    strictness: the caller compares the closed interval [lo, hi] (confirm) or its interior (refute)."""
+    lo = hi = None
+    for c in conditions:
+        parts = [p.strip() for p in _BOUND_REL.split(str(c))]
+        if len(parts) < 3:
+            return None
+        for i in range(0, len(parts) - 2, 2):
+            a, rel, b = parts[i], parts[i + 1], parts[i + 2]
+            if rel not in ("<", "<=", ">", ">="):
+                return None
+            if rel in (">", ">="):
+                a, b = b, a
+            try:  # an end with the parameter in it is not an end: qvalue refuses the name
+                if a == param and hi is None:
+                    hi = qvalue(b, {}, key)
+                elif b == param and lo is None:
+                    lo = qvalue(a, {}, key)
+                else:
+                    return None
+            except Unreadable:
+                return None
+    return (lo, hi) if lo is not None and hi is not None else None
+
+
+def _smoothness(claim, at, schemes, steps, printed):
+    """smoothness: C^n on the printed intervals, against the holder_interval steps (each checked by
+    holder_interval.py: "below" = C^n at every point of its closed piece, "above" = not C^n there).
+
+    confirmed: every printed interval, taken closed, lies in one union of adjacent or overlapping "below"
+    pieces; refuted: an "above" piece meets the interior of a printed interval (an open overlap: a point of the
+    printed set, whether its ends are strict or not, where the scheme is not C^n); corrected: refuted, with
+    every "below" piece marked as the correction (they hold; that they are the whole true region is not bound);
+    undetermined: neither. Only steps of the printed n whose family's parameter is the claim's free one count:
+    with ``at`` the scheme's one parameter left free (the steps' family is bound to the scheme at ``at``), with
+    ``invariant = true`` t, the steps' family then being a reparametrisation step's reduced family."""
+    cid = claim.get("id")
+    n = _int(claim.get("smoothness"), f"claim {cid}: smoothness")
+    if claim.get("invariant") is True:
+        param = "t"
+        reps = [s for _, s in _steps(steps, "reparametrisation")]
+        if not reps:
+            raise NotDischarged("a claim in the invariant t needs a reparametrisation step (t = P/Q)")
+    else:
+        free = [p for p in schemes[0].params if p not in (at or {})]
+        if len(free) != 1:
+            raise Unreadable(f"claim {cid}", "a smoothness claim leaves exactly one parameter free")
+        param = free[0]
+    branches = claim.get("any_of") or [claim.get("condition", [])]
+    ivs = []
+    for b in branches:
+        iv = _closed_interval(b if isinstance(b, list) else [b], param, f"claim {cid}: condition")
+        if iv is None:
+            raise NotDischarged(f"the printed set is not read as intervals in {param}")
+        ivs.append(iv)
+    pieces = {"below": [], "above": []}
+    for i, s in _steps(steps, "holder_interval", smoothness=n):
+        fam = s.get("family") if isinstance(s.get("family"), dict) else {}
+        if fam.get("param", "p") == param and s.get("verdict") in pieces:
+            pieces[s["verdict"]].append((Fraction(s["lower"]), Fraction(s["upper"]), i))
+    joined: list = []  # closed pieces joined where they touch or overlap: C^n on each union
+    for lo, hi, _ in sorted(pieces["below"]):
+        if joined and lo <= joined[-1][1]:
+            joined[-1][1] = max(joined[-1][1], hi)
+        else:
+            joined.append([lo, hi])
+    F3 = lambda x: (x, Fraction(0), Fraction(0))  # noqa: E731
+    for lo, hi in ivs:
+        for a, b, i in pieces["above"]:
+            if not qle(hi, F3(a)) and not qle(F3(b), lo):  # a < hi and lo < b: an open overlap
+                what = (f"not C^{n} on [{a}, {b}] (step {i}), which meets the printed interval in {param}")
+                below = _steps(steps, "holder_interval", verdict="below")
+                if below and all(s.get("role") == "correction" for _, s in below):
+                    return "corrected", (what + "; the correction's pieces prove C^" + str(n) + " on "
+                                         + ", ".join(f"[{x}, {y}]" for x, y in joined)
+                                         + " (that this is the whole true region is not bound)")
+                return "refuted", what
+    if all(any(qle(F3(x), lo) and qle(hi, F3(y)) for x, y in joined) for lo, hi in ivs):
+        return "confirmed", (f"C^{n} (the scheme converges to C^{n} limits) at every {param} of each printed "
+                             "interval, taken closed: it lies in the union of certified pieces "
+                             + ", ".join(f"[{x}, {y}]" for x, y in joined)
+                             + (f" (t as in the reparametrisation step)" if param == "t" and claim.get("invariant") is True else ""))
+    return "undetermined", (f"the certified pieces neither cover a printed interval by C^{n} pieces nor refute "
+                            f"C^{n} inside one: they certify only what was tried")

@@ -24,7 +24,8 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   a polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) with the prescribed values handed over; design_families as
   one design_solution step per printed family, the checker recomputing the design equations from the printed ansatz
   and the prescribed values, and one per repaired family; completeness of the printed list and uniqueness of a
-  repair are not certified).
+  repair are not certified); smoothness as the holder_interval steps of the true region's decided pieces
+  (plus a reparametrisation step for a pencil family read in its invariant t).
 """
 
 from __future__ import annotations
@@ -56,11 +57,11 @@ __all__ = [
 # 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of analysis certificates.
 CHECK_BUDGET_OPS = 450_000
 
-PARTIAL_KINDS = ("norm_classes",)  # undetermined verdicts that still certify the parts they decided
+PARTIAL_KINDS = ("norm_classes", "smoothness")  # undetermined verdicts that still certify the parts they decided
 
 CERTIFIED_KINDS = ("region", "example_interval", "point_in_regions", "value", "derivatives", "divides",
                    "reproduction_rule", "regularity", "holder_order", "interpolatory", "rules", "prescribed_values",
-                   "lemma24_lhs", "design_families")
+                   "lemma24_lhs", "design_families", "smoothness")
 
 
 @dataclass(frozen=True)
@@ -1511,7 +1512,15 @@ def _claim_design_families(claim, verdict, ctx):
                        "and that a repair is the only one, is not certified")
 
 
+def _claim_smoothness(claim, verdict, ctx):
+    """The holder_interval steps of the smoothness region (claims/smoothness.py ``certificate_steps``)."""
+    from ..claims.smoothness import certificate_steps
+
+    return certificate_steps(claim, verdict, ctx)
+
+
 _PRODUCERS = {
+    "smoothness": _claim_smoothness,
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
     "rules": _claim_rules,

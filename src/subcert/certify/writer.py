@@ -1567,12 +1567,15 @@ def subject(kind: str, id: str, statement: str, verdict: str) -> dict:
 
 def verdict_problem(verdict: str, steps: list[dict]) -> str | None:
     """Why the steps do not support the verdict (the checker's rules), or None: confirmed/holds and undetermined
-    have no step with expect='fails'; refuted/fails have one; corrected also has a step with role='correction'."""
+    have no step with expect='fails' (or a refuting holder_interval witness); refuted/fails have one; corrected also
+    has a step with role='correction'."""
     for s in steps:
         if s.get("expect", "holds") == "fails" and (s["kind"] not in NEGATABLE or s.get("role") == "correction"):
             raise ValueError(f"a {s['kind']} step{' with role correction' * (s.get('role') == 'correction')} "
                              "cannot expect 'fails'")
-    fails = any(s.get("expect") == "fails" for s in steps)
+    # as in the checker: a holder_interval witness with verdict "above" (it holds: not C^n on its piece) refutes
+    fails = any(s.get("expect") == "fails" or (s["kind"] == "holder_interval" and s.get("verdict") == "above"
+                                               and s.get("role") == "witness") for s in steps)
     if verdict in ("confirmed", "holds", "undetermined") and fails:
         return "a step expects its statement to fail"
     if verdict in ("refuted", "fails", "corrected") and not fails:

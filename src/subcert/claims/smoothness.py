@@ -17,6 +17,7 @@ Verdicts (each printed interval taken closed, [lo, hi]):
 
 from __future__ import annotations
 
+import weakref
 from fractions import Fraction
 from typing import Any
 
@@ -39,7 +40,19 @@ def _iv(a, b) -> list[str]:
 @kind("smoothness", required={"smoothness"},
       optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"})
 def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
-    """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module."""
+    """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module.
+    The region computed is kept for this audit context, so that ``certificate_steps`` re-uses it."""
+    verdict, region = _decide(claim, ctx)
+    _REGIONS.setdefault(ctx, {})[claim.id] = (verdict, region)
+    return verdict
+
+
+# {audit context: {claim id: (verdict, SmoothnessRegion or None)}}: the regions of the verdicts already given
+_REGIONS: "weakref.WeakKeyDictionary[Context, dict]" = weakref.WeakKeyDictionary()
+
+
+def _decide(claim: Claim, ctx: Context):
+    """(verdict, the SmoothnessRegion it rests on, or None when no region was searched)."""
     s = ctx.scheme(claim)
     at = _point(s.ring, claim.fields["at"], claim.id) if "at" in claim.fields else {}
     member = s.at(at) if at else s
@@ -59,7 +72,7 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     for conds in _branches(claim, member.params):
         lo, hi = printed_interval(conds, p, claim.id)
         if lo is None or hi is None or not lo < hi:
-            return Verdict("undetermined", "a printed interval is unbounded or empty", {})
+            return Verdict("undetermined", "a printed interval is unbounded or empty", {}), None
         printed.append((lo, hi))
     win = claim.fields.get("window", {})
     if win:
@@ -96,7 +109,7 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
 
     if all(inside(lo, hi) for lo, hi in printed):
         return Verdict("confirmed", f"C^{n} is proved on every printed interval (true region, "
-                       f"{len(r.pieces)} certified pieces)", ev)
+                       f"{len(r.pieces)} certified pieces)", ev), r
     for lo, hi in printed:
         for a, b in r.refuted:
             # a rational strictly inside both [a, b] and (lo, hi): an exact point where C^n is refuted
@@ -114,9 +127,49 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
                             + ", ".join(f"[{x}, {y}]" for x, y in r.refuted)
                             + ("; the ends lie in " + ", ".join(f"[{x}, {y}]" for x, y in r.undecided)
                                if r.undecided else ""))
-                    return Verdict("corrected", why, ev, correction=corr)
-                return Verdict("refuted", why + "; the true region is not fully located (partial)", ev)
+                    return Verdict("corrected", why, ev, correction=corr), r
+                return Verdict("refuted", why + "; the true region is not fully located (partial)", ev), r
     found = "; ".join(f"{label} on " + ", ".join(f"[{float(x):.8g}, {float(y):.8g}]" for x, y in ivs)
                       for label, ivs in (("C^%d proved" % n, r.proved), ("refuted", r.refuted)) if ivs)
     return Verdict("undetermined", "a printed end lies in an undecided interval or outside the proved region"
-                   + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev)
+                   + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev), r
+
+
+def certificate_steps(claim: Claim, verdict: Verdict, ctx: Context):
+    """The certificate steps of a smoothness verdict: (steps, [scheme id]) or a NoCertificate(reason).
+
+    The steps are the holder_interval steps of every decided piece of the region the verdict rests on (each
+    proves C^n, "below", or not C^n, "above", on a whole closed interval of the free parameter; checked by
+    certify/holder_interval.py); for ``invariant = true`` a reparametrisation step comes first (the mask is
+    c_i(t) with t the pencil's invariant, so the pieces' family in t is bound to the scheme file). Roles: a
+    refuted or corrected verdict's "above" pieces are witnesses, a corrected verdict's "below" pieces the
+    correction. The region is the one computed for ``verdict`` in this audit context; when there is none it
+    is recomputed, and a recomputed verdict that differs (another time budget) gives no certificate."""
+    from ..analysis.smoothness import certificate_steps as holder_steps
+    from ..certify import writer as W
+    from ..certify.producers import NoCertificate
+
+    got = _REGIONS.get(ctx, {}).get(claim.id)
+    if got is None or got[0] is not verdict:
+        again, region = _decide(claim, ctx)
+        if again.verdict != verdict.verdict:
+            return NoCertificate(f"the recomputed region gives {again.verdict}, not {verdict.verdict}")
+    else:
+        region = got[1]
+    if region is None or not region.pieces:
+        return NoCertificate("no piece of the smoothness region was decided")
+    steps = []
+    for st in holder_steps(region):
+        if verdict.verdict in ("refuted", "corrected") and st["verdict"] == "above":
+            st = W.with_role(st, "witness")
+        elif verdict.verdict == "corrected" and st["verdict"] == "below":
+            st = W.with_role(st, "correction")
+        steps.append(st)
+    if claim.fields.get("invariant") is True:
+        eff = ctx.effective(claim.scheme)
+        if eff.reduced is None or eff.invariant is None:
+            return NoCertificate("the pencil family has no exact invariant")
+        fam, _ = W.family_from_laurent(ctx.schemes[claim.scheme].symbol)
+        red, _ = W.family_from_laurent(eff.reduced.symbol)
+        steps.insert(0, W.reparametrisation_step(fam, red, eff.invariant))
+    return steps, [claim.scheme]

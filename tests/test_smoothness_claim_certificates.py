@@ -1,0 +1,158 @@
+"""Certificates of `smoothness` claim verdicts (claims/smoothness.py ``certificate_steps``): audit-claim
+certificates whose steps are the holder_interval steps of the true region's pieces (plus a reparametrisation
+step for a pencil family read in its invariant t), and the checker's obligation (obligations.py): the genuine
+certificates are accepted; the verdict swapped, a piece removed so the cover breaks, the refuting piece
+removed, or the certificate moved to another claim's id, are rejected."""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import shutil
+from fractions import Fraction as F
+
+import pytest
+
+from subcert.certify import check as C
+from subcert.certify import producers as P
+from subcert.certify import writer as W
+from subcert.claims.audit import run_audit
+
+from .conftest import LITERATURE, PROOFS
+from .test_smoothness_claims import CLAIMS, PENCIL
+
+DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
+SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
+
+AT = '''
+[[claim]]
+id = "at-C2"
+location = "test"
+statement = "with omega = 0.003: C^2 for 0.3733 < mu3 < 0.3735"
+kind = "smoothness"
+scheme = "family4"
+at = { omega = "0.003" }
+condition = ["0.3733 < mu3 < 0.3735"]
+smoothness = 2
+window = { mu3 = "0.3725:0.3745" }
+'''
+
+
+def verify(c, root):
+    return C.verify(json.loads(W.dumps(c)), root)
+
+
+def accepts(c, root) -> bool:
+    try:
+        return verify(c, root)[0] == []
+    except C.Malformed:
+        return False
+
+
+@pytest.fixture(scope="module")
+def dlg(tmp_path_factory):
+    d = tmp_path_factory.mktemp("dlg")
+    shutil.copy(DLG, d / "dlg.toml")
+    (d / "claims.toml").write_text(CLAIMS)
+    report = run_audit(str(d / "claims.toml"))
+    return str(d), report, P.audit_certificates(report, str(d / "claims.toml"))
+
+
+@pytest.fixture(scope="module")
+def seed(tmp_path_factory):
+    d = tmp_path_factory.mktemp("seed")
+    shutil.copy(SEED, d / "scheme-normalised.toml")
+    (d / "claims.toml").write_text(PENCIL + AT)
+    report = run_audit(str(d / "claims.toml"))
+    return str(d), report, P.audit_certificates(report, str(d / "claims.toml"))
+
+
+def test_genuine_certificates_accepted(dlg, seed):
+    for root, report, certs in (dlg, seed):
+        for r in report.results:
+            c = certs[r.claim.id]
+            if r.verdict.verdict == "undetermined" and not c:
+                assert "no piece" in c.reason
+                continue
+            assert c, (r.claim.id, c)
+            assert c["subject"]["kind"] == "audit-claim" and c["subject"]["verdict"] == r.verdict.verdict
+            failures, label, statement = verify(c, root)
+            assert failures == [] and label == r.claim.id, failures
+            assert statement.startswith(r.verdict.verdict + ":"), statement
+    kinds = [s["kind"] for s in seed[2]["thm-3.1-C2-print"]["steps"]]
+    assert kinds[0] == "reparametrisation" and set(kinds[1:]) == {"holder_interval"}
+    assert all(s["family"]["param"] == "t" for s in seed[2]["thm-3.1-C2-print"]["steps"][1:])
+    assert {s["family"]["param"] for s in seed[2]["at-C2"]["steps"]} == {"mu3"}
+    roles = {(s["verdict"], s.get("role", "proof")) for s in dlg[2]["too-wide"]["steps"]}
+    assert ("above", "witness") in roles and ("below", "correction") in roles
+
+
+def test_swapped_verdicts_rejected(dlg, seed):
+    for root, _, certs in (dlg, seed):
+        for cid, c in certs.items():
+            if not c:
+                continue
+            for w in {"confirmed", "refuted", "corrected", "undetermined"} - {c["subject"]["verdict"]}:
+                bad = copy.deepcopy(c)
+                bad["subject"]["verdict"] = w
+                assert not accepts(bad, root), (cid, w)
+
+
+def _drop_covering_piece(c, x):
+    """The certificate without the "below" piece that contains x, a point of the printed interval: the cover breaks."""
+    bad = copy.deepcopy(c)
+    i = next(i for i, s in enumerate(bad["steps"]) if s.get("kind") == "holder_interval" and s["verdict"] == "below"
+             and F(s["lower"]) < x < F(s["upper"]))
+    del bad["steps"][i]
+    return bad
+
+
+def test_cover_broken_rejected(dlg, seed):
+    for root, cert, x in ((dlg[0], dlg[2]["true"], F(3, 40)), (seed[0], seed[2]["at-C2"], F(3734, 10000)),
+                          (seed[0], seed[2]["thm-3.1-C2-print"], F(-39864, 100000))):
+        assert accepts(cert, root)
+        bad = _drop_covering_piece(cert, x)
+        failures, _, statement = verify(bad, root)
+        # the steps left prove less than C^n on the printed set: undetermined, not the printed confirmed
+        assert any("obligation" in f for f in failures) and "'undetermined'" in failures[0], failures
+        bad["subject"]["verdict"] = "undetermined"
+        assert accepts(bad, root)  # what the steps certify: nothing decided about the printed set
+
+
+def test_refutation_needs_a_refuting_piece(dlg):
+    root, _, certs = dlg
+    c = certs["too-wide"]
+    bad = copy.deepcopy(c)
+    bad["steps"] = [s for s in bad["steps"] if s["verdict"] != "above"]
+    assert not accepts(bad, root)
+    bad = copy.deepcopy(c)  # the witnesses kept as plain proof steps: no refutation is printed
+    for s in bad["steps"]:
+        s.pop("role", None)
+    assert not accepts(bad, root)
+
+
+def test_moved_to_another_claim_rejected(dlg, seed):
+    root, _, certs = dlg
+    for cid, other in (("true", "too-wide"), ("too-wide", "true"), ("true", "nonexistent")):
+        bad = copy.deepcopy(certs[cid])
+        bad["subject"]["id"] = other
+        assert not accepts(bad, root), (cid, other)
+    # "no-time" prints the same set and order: the pieces do prove it confirmed (the obligation is mathematical)
+    same = copy.deepcopy(certs["true"])
+    same["subject"]["id"] = "no-time"
+    assert accepts(same, root)
+    root, _, certs = seed
+    bad = copy.deepcopy(certs["at-C2"])
+    bad["subject"]["id"] = "thm-3.1-C2-print"
+    assert not accepts(bad, root)
+    bad = copy.deepcopy(certs["thm-3.1-C2-print"])
+    bad["subject"]["id"] = "at-C2"
+    assert not accepts(bad, root)
+
+
+def test_invariant_needs_the_reparametrisation(seed):
+    root, _, certs = seed
+    bad = copy.deepcopy(certs["thm-3.1-C2-print"])
+    del bad["steps"][0]
+    assert not accepts(bad, root)
