@@ -261,18 +261,20 @@ def test_inputs_are_hashed_and_rechecked(tmp_path):
 
 
 def test_checker_imports_only_the_standard_library():
-    """The trusted checker is check.py and what it imports from subcert: problem.py and obligations.py, each
-    importing only the standard library (relative imports stay inside these three files)."""
+    """The trusted checker is check.py and what it imports from subcert: problem.py, obligations.py and
+    holder_interval.py, each importing only the standard library (relative imports stay inside these files)."""
     total = 0
-    for name in ("check.py", "problem.py", "obligations.py"):
+    for name in ("check.py", "problem.py", "obligations.py", "holder_interval.py"):
         src = open(os.path.join(os.path.dirname(CHECK_PATH), name)).read()
         mods = set(re.findall(r"^\s*(?:from|import)\s+([A-Za-z_.][\w.]*)", src, re.M))
         assert mods <= {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "itertools",
-                        "math", "tomllib", ".problem", ".obligations"}, (name, mods)
+                        "math", "tomllib", ".problem", ".obligations", ".holder_interval"}, (name, mods)
         total += len(src.splitlines())
     # A ratchet, not the goal: the issue bounds the trusted checker by 2,000 lines (aim 1,200); this sitting
     # added the problem reader and the obligation layer on top of the 25 step kinds (docs: not done).
-    assert total <= 2850, total
+    # Since measured over holder_interval.py too (398 lines, trusted since the smoothness certificates) and
+    # with the smoothness obligation (about 100 lines in obligations.py).
+    assert total <= 3350, total
 
 
 def test_schema_rejects_what_the_checker_rejects():
@@ -1324,7 +1326,7 @@ def test_problem_reader_agrees_with_subcert_on_every_shipped_scheme():
             want = want[1:]
         assert coeffs == want, f
         n += 1
-    assert n == 16
+    assert n == 17  # every shipped scheme file (proofs/dfh2005 included)
 
 
 @pytest.mark.parametrize("text, why", [
