@@ -156,3 +156,9 @@ def test_invariant_needs_the_reparametrisation(seed):
     bad = copy.deepcopy(certs["thm-3.1-C2-print"])
     del bad["steps"][0]
     assert not accepts(bad, root)
+
+
+def test_confirmed_keeps_only_the_pieces_on_the_printed_set(seed):
+    # the window is [0.3725, 0.3745], the printed interval [0.3733, 0.3735]: pieces off it are left out
+    steps = seed[2]["at-C2"]["steps"]
+    assert steps and all(F(s["lower"]) <= F(3735, 10000) and F(s["upper"]) >= F(3733, 10000) for s in steps)

@@ -42,17 +42,18 @@ def _iv(a, b) -> list[str]:
 def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module.
     The region computed is kept for this audit context, so that ``certificate_steps`` re-uses it."""
-    verdict, region = _decide(claim, ctx)
-    _REGIONS.setdefault(ctx, {})[claim.id] = (verdict, region)
+    verdict, region, printed = _decide(claim, ctx)
+    _REGIONS.setdefault(ctx, {})[claim.id] = (verdict, region, printed)
     return verdict
 
 
-# {audit context: {claim id: (verdict, SmoothnessRegion or None)}}: the regions of the verdicts already given
+# {audit context: {claim id: (verdict, SmoothnessRegion or None, printed intervals)}}: the regions of the verdicts already given
 _REGIONS: "weakref.WeakKeyDictionary[Context, dict]" = weakref.WeakKeyDictionary()
 
 
 def _decide(claim: Claim, ctx: Context):
-    """(verdict, the SmoothnessRegion it rests on, or None when no region was searched)."""
+    """(verdict, the SmoothnessRegion it rests on or None when no region was searched, the printed closed
+    intervals as (lo, hi) RealAlgebraic pairs)."""
     s = ctx.scheme(claim)
     at = _point(s.ring, claim.fields["at"], claim.id) if "at" in claim.fields else {}
     member = s.at(at) if at else s
@@ -72,7 +73,7 @@ def _decide(claim: Claim, ctx: Context):
     for conds in _branches(claim, member.params):
         lo, hi = printed_interval(conds, p, claim.id)
         if lo is None or hi is None or not lo < hi:
-            return Verdict("undetermined", "a printed interval is unbounded or empty", {}), None
+            return Verdict("undetermined", "a printed interval is unbounded or empty", {}), None, []
         printed.append((lo, hi))
     win = claim.fields.get("window", {})
     if win:
@@ -109,7 +110,7 @@ def _decide(claim: Claim, ctx: Context):
 
     if all(inside(lo, hi) for lo, hi in printed):
         return Verdict("confirmed", f"C^{n} is proved on every printed interval (true region, "
-                       f"{len(r.pieces)} certified pieces)", ev), r
+                       f"{len(r.pieces)} certified pieces)", ev), r, printed
     for lo, hi in printed:
         for a, b in r.refuted:
             # a rational strictly inside both [a, b] and (lo, hi): an exact point where C^n is refuted
@@ -127,12 +128,12 @@ def _decide(claim: Claim, ctx: Context):
                             + ", ".join(f"[{x}, {y}]" for x, y in r.refuted)
                             + ("; the ends lie in " + ", ".join(f"[{x}, {y}]" for x, y in r.undecided)
                                if r.undecided else ""))
-                    return Verdict("corrected", why, ev, correction=corr), r
-                return Verdict("refuted", why + "; the true region is not fully located (partial)", ev), r
+                    return Verdict("corrected", why, ev, correction=corr), r, printed
+                return Verdict("refuted", why + "; the true region is not fully located (partial)", ev), r, printed
     found = "; ".join(f"{label} on " + ", ".join(f"[{float(x):.8g}, {float(y):.8g}]" for x, y in ivs)
                       for label, ivs in (("C^%d proved" % n, r.proved), ("refuted", r.refuted)) if ivs)
     return Verdict("undetermined", "a printed end lies in an undecided interval or outside the proved region"
-                   + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev), r
+                   + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev), r, printed
 
 
 def certificate_steps(claim: Claim, verdict: Verdict, ctx: Context):
@@ -143,7 +144,8 @@ def certificate_steps(claim: Claim, verdict: Verdict, ctx: Context):
     certify/holder_interval.py); for ``invariant = true`` a reparametrisation step comes first (the mask is
     c_i(t) with t the pencil's invariant, so the pieces' family in t is bound to the scheme file). Roles: a
     refuted or corrected verdict's "above" pieces are witnesses, a corrected verdict's "below" pieces the
-    correction. The region is the one computed for ``verdict`` in this audit context; when there is none it
+    correction; except for a correction (the true region on the whole window) only the pieces that meet a printed
+    interval are kept. The region is the one computed for ``verdict`` in this audit context; when there is none it
     is recomputed, and a recomputed verdict that differs (another time budget) gives no certificate."""
     from ..analysis.smoothness import certificate_steps as holder_steps
     from ..certify import writer as W
@@ -151,15 +153,18 @@ def certificate_steps(claim: Claim, verdict: Verdict, ctx: Context):
 
     got = _REGIONS.get(ctx, {}).get(claim.id)
     if got is None or got[0] is not verdict:
-        again, region = _decide(claim, ctx)
+        again, region, printed = _decide(claim, ctx)
         if again.verdict != verdict.verdict:
             return NoCertificate(f"the recomputed region gives {again.verdict}, not {verdict.verdict}")
     else:
-        region = got[1]
+        _, region, printed = got
     if region is None or not region.pieces:
         return NoCertificate("no piece of the smoothness region was decided")
     steps = []
-    for st in holder_steps(region):
+    for st, piece in zip(holder_steps(region), region.pieces):
+        meets = any(lo.cmp_rational(piece.upper) <= 0 and hi.cmp_rational(piece.lower) >= 0 for lo, hi in printed)
+        if verdict.verdict != "corrected" and not meets:
+            continue  # only a correction (the true region on the window) needs the pieces off the printed set
         if verdict.verdict in ("refuted", "corrected") and st["verdict"] == "above":
             st = W.with_role(st, "witness")
         elif verdict.verdict == "corrected" and st["verdict"] == "below":
