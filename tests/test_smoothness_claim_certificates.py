@@ -162,3 +162,11 @@ def test_confirmed_keeps_only_the_pieces_on_the_printed_set(seed):
     # the window is [0.3725, 0.3745], the printed interval [0.3733, 0.3735]: pieces off it are left out
     steps = seed[2]["at-C2"]["steps"]
     assert steps and all(F(s["lower"]) <= F(3735, 10000) and F(s["upper"]) >= F(3733, 10000) for s in steps)
+
+
+def test_own_parameter_refuses_a_reparametrisation(seed):
+    # a reduced family could be renamed into the claim's parameter: a claim in mu3 admits no reparametrisation step
+    root, _, certs = seed
+    bad = copy.deepcopy(certs["at-C2"])
+    bad["steps"].insert(0, certs["thm-3.1-C2-print"]["steps"][0])
+    assert accepts(certs["at-C2"], root) and not accepts(bad, root)

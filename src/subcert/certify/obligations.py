@@ -280,6 +280,8 @@ def _smoothness(claim, at, schemes, steps, printed):
         if not reps:
             raise NotDischarged("a claim in the invariant t needs a reparametrisation step (t = P/Q)")
     else:
+        if _steps(steps, "reparametrisation"):  # the pieces' family must be the scheme's own, not a reduced one
+            raise NotDischarged("a claim in the scheme's own parameter has no reparametrisation step")
         free = [p for p in schemes[0].params if p not in (at or {})]
         if len(free) != 1:
             raise Unreadable(f"claim {cid}", "a smoothness claim leaves exactly one parameter free")
