@@ -319,6 +319,6 @@ def _smoothness(claim, at, schemes, steps, printed):
         return "confirmed", (f"C^{n} (the scheme converges to C^{n} limits) at every {param} of each printed "
                              "interval, taken closed: it lies in the union of certified pieces "
                              + ", ".join(f"[{x}, {y}]" for x, y in joined)
-                             + (f" (t as in the reparametrisation step)" if param == "t" and claim.get("invariant") is True else ""))
+                             + (" (t as in the reparametrisation step)" if claim.get("invariant") is True else ""))
     return "undetermined", (f"the certified pieces neither cover a printed interval by C^{n} pieces nor refute "
                             f"C^{n} inside one: they certify only what was tried")

@@ -47,7 +47,7 @@ def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     return verdict
 
 
-# {audit context: {claim id: (verdict, SmoothnessRegion or None, printed intervals)}}: the regions of the verdicts already given
+# {audit context: {claim id: (verdict, SmoothnessRegion or None, printed intervals)}}: the verdicts given so far
 _REGIONS: "weakref.WeakKeyDictionary[Context, dict]" = weakref.WeakKeyDictionary()
 
 
