@@ -271,9 +271,10 @@ def test_checker_imports_only_the_standard_library():
                         "math", "tomllib", ".problem", ".obligations", ".holder_interval"}, (name, mods)
         total += len(src.splitlines())
     # A ratchet, not the goal: the issue bounds the trusted checker by 2,000 lines (aim 1,200); this sitting
-    # added the problem reader, the obligation layer and the holder_interval rule on top of the 25 step kinds
-    # (docs: not done).
-    assert total <= 3300, total
+    # added the problem reader and the obligation layer on top of the 25 step kinds (docs: not done).
+    # Since measured over holder_interval.py too (398 lines, trusted since the smoothness certificates) and
+    # with the smoothness obligation (about 100 lines in obligations.py).
+    assert total <= 3350, total
 
 
 def test_schema_rejects_what_the_checker_rejects():
@@ -1325,7 +1326,7 @@ def test_problem_reader_agrees_with_subcert_on_every_shipped_scheme():
             want = want[1:]
         assert coeffs == want, f
         n += 1
-    assert n >= 17  # every shipped scheme file (the corpus and the papers) was compared
+    assert n == 17  # every shipped scheme file (proofs/dfh2005 included)
 
 
 @pytest.mark.parametrize("text, why", [
