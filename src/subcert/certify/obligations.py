@@ -12,10 +12,9 @@ docs/certificates.md states each obligation and the theorem it rests on.
 
 from __future__ import annotations
 
-import re
 from fractions import Fraction
 
-from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign, qvalue
+from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign
 
 BOUND = ("regularity", "holder_order", "divides", "value", "region", "example_interval", "interpolatory",
          "smoothness")
@@ -91,7 +90,7 @@ def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: st
                 if _fails(s):
                     return "refuted", (f"alpha(nearer {claim['nearer']}) < alpha(farther {claim['farther']}): "
                                        "certified bounds (assuming stable integer shifts of phi; not verified)")
-                return "confirmed", f"alpha(nearer) >= alpha(farther): certified bounds"
+                return "confirmed", "alpha(nearer) >= alpha(farther): certified bounds"
         raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
     if kind == "divides":
         return _divides(claim, at, schemes)
@@ -259,34 +258,10 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
     return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
 
 
-_BOUND_REL = re.compile(r"(<=|>=|!=|<|>|=)")
-
-
 def _closed_interval(conditions: list, param: str, key: str) -> tuple | None:
-    """(lo, hi) as (u, v, r) triples when the conditions are exactly one lower and one upper bound on ``param``
-    (<, <=, >, >=, chains allowed, ends free of the parameter); None otherwise. The ends are read without their
-    strictness: the caller compares the closed interval [lo, hi] (confirm) or its interior (refute)."""
-    lo = hi = None
-    for c in conditions:
-        parts = [p.strip() for p in _BOUND_REL.split(str(c))]
-        if len(parts) < 3:
-            return None
-        for i in range(0, len(parts) - 2, 2):
-            a, rel, b = parts[i], parts[i + 1], parts[i + 2]
-            if rel not in ("<", "<=", ">", ">="):
-                return None
-            if rel in (">", ">="):
-                a, b = b, a
-            try:  # an end with the parameter in it is not an end: qvalue refuses the name
-                if a == param and hi is None:
-                    hi = qvalue(b, {}, key)
-                elif b == param and lo is None:
-                    lo = qvalue(a, {}, key)
-                else:
-                    return None
-            except Unreadable:
-                return None
-    return (lo, hi) if lo is not None and hi is not None else None
+    """(lo, hi) as (u, v, r) triples of one lower and one upper bound on ``param`` (<, <=, >, >=), read without
+    their strictness: the caller compares the closed interval [lo, hi] (confirm) or its interior (refute)."""
+    return interval_of(conditions, param, key, relations=("<", "<=", ">", ">="))
 
 
 def _smoothness(claim, at, schemes, steps, printed):

@@ -432,17 +432,21 @@ def condition_holds(text, point: dict, key: str) -> bool:
     return True
 
 
-def interval_of(conditions: list, param: str, key: str) -> tuple | None:
-    """(lo, hi) as (u, v, r) triples when the conditions are exactly bounds lo < param < hi (strict, ends
-    free of the parameter); None otherwise (then the printed set is not read as an interval)."""
+def interval_of(conditions: list, param: str, key: str, relations: tuple = ("<", ">")) -> tuple | None:
+    """(lo, hi) as (u, v, r) triples when the conditions are exactly one lower and one upper bound on ``param``
+    (chains allowed, ends free of the parameter), each with one of ``relations``; None otherwise (then the printed
+    set is not read as an interval). With the default, bounds lo < param < hi (strict); with non-strict relations
+    allowed the ends are read without their strictness, and the caller says how it uses them."""
     lo = hi = None
     for c in conditions:
         parts = [p.strip() for p in _REL.split(str(c))]
+        if len(parts) < 3:
+            return None
         for i in range(0, len(parts) - 2, 2):
             a, rel, b = parts[i], parts[i + 1], parts[i + 2]
-            if rel not in ("<", ">"):
+            if rel not in relations:
                 return None
-            if rel == ">":
+            if rel in (">", ">="):
                 a, b = b, a
             try:  # an end with the parameter in it is not an end: qvalue refuses the name
                 if a == param and hi is None:
