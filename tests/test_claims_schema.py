@@ -18,7 +18,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from subcert.claims import schema as S
 from subcert.claims.checks import KINDS as CHECK_KINDS
 from subcert.claims.io import load_claims
-from subcert.claims.paths import confined, proofs_root, read_capped
+from subcert.atomic import read_input
+from subcert.claims.paths import confined, proofs_root
 from subcert.cli import main
 from subcert.errors import InputError
 from subcert.scheme import load_scheme
@@ -336,7 +337,7 @@ def test_a_sibling_folder_of_the_proofs_tree_is_reachable_but_not_beyond(tmp_pat
 
 
 @pytest.mark.parametrize("name,needle", [("/etc/passwd", "relative path"), ("dlg\x00.toml", "relative path"),
-                                         (".", "not a regular file")])
+                                         (".", "is a directory")])
 def test_unsafe_file_names_are_refused(name, needle, tmp_path, capsys):
     path = write(tmp_path, claim("value", 'quantity = "tau"\nexpected = "0"', scheme="s"),
                  schemes=f'[[scheme]]\nid = "s"\nfile = {json.dumps(name)}\n')
@@ -356,14 +357,14 @@ def test_a_fifo_is_refused_without_blocking(tmp_path, capsys):
 def test_reading_is_capped(tmp_path):
     f = tmp_path / "big"
     f.write_bytes(b"x" * 101)
-    assert read_capped(str(f), 101) == b"x" * 101
+    assert read_input(str(f), cap=101) == b"x" * 101
     with pytest.raises(InputError, match="larger than 100 bytes"):
-        read_capped(str(f), 100)
-    with pytest.raises(InputError, match="not a regular file"):
-        read_capped(str(tmp_path), 100)
+        read_input(str(f), cap=100)
+    with pytest.raises(InputError, match="is a directory"):
+        read_input(str(tmp_path), cap=100)
     os.mkfifo(tmp_path / "fifo")
     with pytest.raises(InputError, match="not a regular file"):  # and returns at once: no writer is awaited
-        read_capped(str(tmp_path / "fifo"), 100)
+        read_input(str(tmp_path / "fifo"), cap=100)
 
 
 def test_the_proofs_tree_is_never_the_file_system_root():

@@ -12,12 +12,13 @@ import os
 import tomllib
 from typing import Any
 
+from ..atomic import read_input
 from ..errors import InputError
 from ..scheme.io import MAX_FILE_BYTES, parse_point, scheme_from_dict
 from ..scheme.model import Scheme
 from . import schema as S
 from .model import Claim
-from .paths import confined, read_capped
+from .paths import confined
 
 TOP = {"paper", "scheme", "claim", "design", "figure"}
 PAPER = {"title": S.Text(), "source": S.Text()}
@@ -64,7 +65,7 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> C
 
     Scheme files are resolved relative to the claims file, confined to the proofs tree and loaded eagerly.
     """
-    data = _toml(read_capped(path, MAX_FILE_BYTES, file=path), path)
+    data = _toml(read_input(path, cap=MAX_FILE_BYTES, file=path), path)
     env = S.Env(path, {}, {})
     S.read_fields(data, {"paper": S.Record(PAPER, PAPER_OPTIONAL)}, {k: S.Spec() for k in TOP - {"paper"}}, env, "")
     paper = data["paper"]
@@ -78,7 +79,7 @@ def load_claims(path: str, kinds: dict[str, tuple[set, set]] | None = None) -> C
             raise InputError(f"scheme id {sid!r} used twice", file=path, key=key + "id")
         real = confined(f, path, file=path, key=key + "file")
         shown = os.path.normpath(os.path.join(os.path.dirname(path), f))
-        schemes[sid] = scheme_from_dict(_toml(read_capped(real, MAX_FILE_BYTES, file=shown), shown), file=shown)
+        schemes[sid] = scheme_from_dict(_toml(read_input(real, cap=MAX_FILE_BYTES, file=shown), shown), file=shown)
         files[sid] = f
     env.schemes = schemes
     designs: dict[str, dict] = {}

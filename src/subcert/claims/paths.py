@@ -6,15 +6,13 @@ that folder itself when it lies directly under the file system's root. Every
 file a claims file names is a relative path whose real location -- every symbolic link resolved -- lies inside
 the proofs tree, is a regular file (no FIFO, device or folder) and has at most the cap in bytes.
 
-Guarantees: :func:`confined` returns a real path inside the root or raises InputError; :func:`read_capped` never
-blocks on a FIFO, reads at most ``cap + 1`` bytes and raises InputError (never OSError) when it cannot deliver the
-whole regular file.
+Guarantees: :func:`confined` returns a real path inside the root or raises InputError. The files are read with
+:func:`subcert.atomic.read_input` (regular files only, never blocking on a FIFO, at most ``cap + 1`` bytes).
 """
 
 from __future__ import annotations
 
 import os
-import stat
 
 from ..errors import InputError
 
@@ -42,30 +40,3 @@ def confined(name: str, claims_path: str, *, file: str | None, key: str) -> str:
                          "folder that contains the claims file's folder); this one resolves outside it",
                          file=file, key=key)
     return real
-
-
-def read_capped(path: str, cap: int, *, file: str | None = None, key: str | None = None) -> bytes:
-    """The bytes of the regular file at ``path`` (at most ``cap``); InputError for anything else."""
-    where = {"file": file or path, "key": key}
-    try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
-    except OSError as e:
-        raise InputError(f"cannot read file: {e.strerror}", **where) from None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):  # checked on the open descriptor: no race with a swapped name
-            raise InputError("not a regular file (a folder, FIFO or device)", **where)
-        chunks, got = [], 0
-        while got <= cap:
-            chunk = os.read(fd, min(1 << 20, cap + 1 - got))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            got += len(chunk)
-    except OSError as e:
-        raise InputError(f"cannot read file: {e.strerror}", **where) from None
-    finally:
-        os.close(fd)
-    if got > cap:
-        raise InputError(f"file larger than {cap} bytes", **where)
-    return b"".join(chunks)
