@@ -87,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
     rr.add_argument("--max-length", dest="max_length", type=int, default=8,
                     help="exhaustive search length for products (default 8)")
     rr.add_argument("--max-seconds", dest="max_seconds", type=float, default=10.0,
-                    help="time budget per scheme; past it the bounds are valid but wider, labelled partial")
+                    help="time budget per scheme (CPU seconds); past it the bounds are valid but wider, partial")
     rr.add_argument("--curve", metavar="NAME=LO:HI", help="alpha along a parameter (the others fixed with --at)")
     rr.add_argument("--points", type=int, default=21, help="grid points for --curve (default 21)")
     rr.add_argument("--refine", type=int, default=0,
@@ -128,7 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     sm.add_argument("--window", metavar="LO:HI", required=True, help="the parameter window (exact ends)")
     sm.add_argument("--tol", metavar="EPS", help="total undecided length per crossing (default 1e-4 of the window)")
     sm.add_argument("--max-seconds", dest="max_seconds", type=float, default=120.0,
-                    help="time budget; past it the rest of the window is undecided and the result partial")
+                    help="time budget (CPU seconds); past it the rest of the window is undecided, the result partial")
     sm.add_argument("--json", action="store_true")
     sm.add_argument("--cert", metavar="FILE.cert.json", help="also write a certificate (one step per interval)")
     sm.add_argument("--plot", metavar="FILE", help="write FILE.pdf and FILE.png (alpha's bounds, the bands)")

@@ -199,13 +199,14 @@ class Condition(Spec):
 
 
 class Seconds(Spec):
-    """A time budget in seconds: a finite number in (0, 3600] (a float is fine here: it decides nothing)."""
+    """A time budget in CPU seconds of the engine's process (so a verdict does not depend on how busy the machine
+    is): a finite number in (0, 3600] (a float is fine here: it decides nothing)."""
 
-    text = "seconds, a number in (0, 3600]"
+    text = "CPU seconds, a number in (0, 3600]"
 
     def read(self, v, env, key):
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v <= 3600:
-            _fail(env, key, f"must be a number of seconds in (0, 3600] (got {_shown(v)})")
+            _fail(env, key, f"must be a number of CPU seconds in (0, 3600] (got {_shown(v)})")
         return v
 
 
