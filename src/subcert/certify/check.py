@@ -35,6 +35,7 @@ from .obligations_kinds import derive
 from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
+UNBOUND = "steps checked as stated; not bound to a claim"  # the statement of steps not bound to a problem
 SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "smoothness", "fact")
 VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
@@ -271,12 +272,8 @@ def check_family_divides(s, key):
 
 def check_family_value(s, key):
     keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note"))
-    vs, nums, den = family(s["family"], f"{key}.family")
-    qty = s["quantity"]
-    top, bot = family_quantity(s, key, nums, den)
-    vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
-    if mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1):
-        raise Refuted(f"{qty} differs from the stated value (the cross-multiplied identity fails)")
+    if quantity_equation(s, key)[3]:
+        raise Refuted(f"{s['quantity']} differs from the stated value (the cross-multiplied identity fails)")
 
 
 def check_reparametrisation(s, key):
@@ -444,12 +441,18 @@ def family_quantity(s, key, nums, den, residue=None) -> tuple:
     return top, bot
 
 
-def check_no_solution(s, key):
-    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
+def quantity_equation(s, key) -> tuple:
+    """(vars, B, vd, F) for the step's family quantity T/B and value vn/vd: F = T vd − vn B, so quantity = value
+    exactly where F = 0 and B, vd != 0."""
     vs, nums, den = family(s["family"], f"{key}.family")
     top, bot = family_quantity(s, key, nums, den)
     vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
-    F = mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)  # quantity = value  <=>  F = 0 where B, vd != 0
+    return vs, bot, vd, mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)
+
+
+def check_no_solution(s, key):
+    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
+    vs, bot, vd, F = quantity_equation(s, key)
     if not F:
         raise Refuted("the equation holds identically")
     if "point" not in s:  # proof: one variable, F has no real root at all
@@ -845,6 +848,18 @@ def lattice_window(first: int, last: int, m: int, tau: Fraction) -> tuple:
     return T, [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]
 
 
+def eigen_residuals(a: dict, v: dict, D: dict, m: int, tau: Fraction, window: list) -> list:
+    """[(j, D v_j − Σ_k a_k v_(m j + τT − kT)) for j in window], T the denominator of τ, v_i = 0 where not given:
+    the refinement equation v = M v holds on the window iff every residual is the zero polynomial."""
+    T, out = tau.denominator, []
+    for j in window:
+        rhs: dict = {}
+        for k, p in a.items():
+            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + int(tau * T) - k * T, {})))
+        out.append((j, mp_add(mp_mul(v.get(j, {}), D), rhs, -1)))
+    return out
+
+
 def check_limit_values(s, key):
     keys(s, key, ("kind", "m", "tau", "values"),
          ("mask", "family", "shift", "denominator", "rank_point", "interpolatory", "note"))
@@ -882,12 +897,8 @@ def check_limit_values(s, key):
         P[int(j)] = {e: c for e, c in P[int(j)].items() if c}
     at = lambda j: P.get(j, {})  # noqa: E731
     tT = int(tau * T)
-    for j in window:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
-        rhs: dict = {}
-        for idx, Nk in enumerate(N):
-            if Nk and at(m * j + tT - (first + idx) * T):
-                rhs = mp_add(rhs, mp_mul(Nk, at(m * j + tT - (first + idx) * T)))
-        if mp_add(mp_mul(at(j), D), rhs, -1):
+    for j, res in eigen_residuals({first + i: Nk for i, Nk in enumerate(N) if Nk}, P, D, m, tau, window):
+        if res:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
             raise Fails(f"the refinement equation fails at x = {Fraction(j, T)}")
     for r in range(T):  # partition of unity: Σ_n v((r + nT)/T) = 1
         tot: dict = {}
@@ -1010,12 +1021,8 @@ def check_design_solution(s, key):
         v[int(j)] = mpoly(it[1], f"{key}.values[{i}][1]", nv)
     if any(e[x] for p in v.values() for e in p for x in elim):
         raise Malformed(f"{key}.values", "a value uses an eliminated variable")
-    eqs, tT = [], int(tau * T)
-    for j in window:  # v_j − Σ_k a_k v_(m j + τT − kT)
-        rhs: dict = {}
-        for k, p in a.items():
-            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + tT - k * T, {})))
-        eqs.append((f"the eigen-equation at x = {Fraction(j, T)}", mp_add(v.get(j, {}), rhs, -1)))
+    eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", res)
+           for j, res in eigen_residuals(a, v, one, m, tau, window)]
     for r in range(m):  # Σ_(k ≡ r) a_k − 1
         tot = mp_add({}, one, -1)
         for k in (k for k in a if (k - r) % m == 0):
@@ -1310,18 +1317,17 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     read: the steps are checked as stated and the statement says the obligation is not bound."""
     check_header(obj)
     reset_work()
-    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
-    if root is not None:
-        try:
-            return _verify_bound(obj, root, first_only)
-        except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
-            raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
-    return _verify_steps(obj, failures, first_only, label, statement)
+    if root is None:
+        return _verify_steps(obj, [], first_only, obj["subject"]["id"], UNBOUND)
+    try:
+        return _verify_bound(obj, root, first_only)
+    except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
+        raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
 
 
 def _verify_bound(obj, root, first_only):
     """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
-    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    failures, label, statement = [], obj["subject"]["id"], UNBOUND
     try:
         prob = Problem(obj, root)
         failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
@@ -1408,7 +1414,7 @@ def obligation_statement(obj, prob: Problem) -> str:
     """What a holding certificate proves about its problem (the obligation layer)."""
     sub = obj["subject"]
     if prob.claim is None and sub["kind"] == "fact":
-        return "steps checked as stated; not bound to a claim"
+        return UNBOUND
     if prob.claim is None and sub["kind"] == "smoothness":
         return smoothness_statement(obj, prob)
     if prob.claim is None:
