@@ -20,6 +20,7 @@ import stat
 import sys
 import tomllib
 from fractions import Fraction
+from functools import reduce
 from itertools import product
 
 from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
@@ -175,10 +176,7 @@ def criterion_terms(s, key):
     den = upoly(s["den"], f"{key}.den")
     if not den:
         raise Malformed(f"{key}.den", "the zero polynomial")
-    total = []
-    for c in A:
-        total = add(total, c)
-    if n < 1 or total != scale(den, Fraction(m)):  # Dyn's criterion gives C^(n-1) only for a(1) = m, n >= 1
+    if n < 1 or reduce(add, A, []) != scale(den, Fraction(m)):  # Dyn's criterion: C^(n-1) only if a(1) = m, n >= 1
         raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
                     "criterion proves no smoothness")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
@@ -743,12 +741,10 @@ def check_norms_upper(s, key):
     limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
     limit(m**ell * N**3, MAX_WORK, "MAX_WORK", f"{key}.length", "matrix work m^length N^3")
     rho, value = num(s["rho"], f"{key}.rho"), num(s["value"], f"{key}.value")
-    best = Fraction(0)
     level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
     for _ in range(ell):
         level = [matmul(P, t) for P in level for t in T]
-    for P in level:
-        best = max(best, max(sum(abs(x) for x in row) for row in P))
+    best = max(sum(abs(x) for x in row) for P in level for row in P)
     if best != value:
         raise Fails(f"the largest infinity norm of the products is {best}, not {value}")
     if rho <= 0 or value > rho**ell:
@@ -849,8 +845,7 @@ def lattice_window(first: int, last: int, m: int, tau: Fraction) -> tuple:
 
 
 def eigen_residuals(a: dict, v: dict, D: dict, m: int, tau: Fraction, window: list) -> list:
-    """[(j, D v_j − Σ_k a_k v_(m j + τT − kT)) for j in window], T the denominator of τ, v_i = 0 where not given:
-    the refinement equation v = M v holds on the window iff every residual is the zero polynomial."""
+    """[(j, D v_j − Σ_k a_k v_(m j + τT − kT))], T = den(τ), v_i = 0 where not given: v = M v iff all vanish."""
     T, out = tau.denominator, []
     for j in window:
         rhs: dict = {}
@@ -1368,15 +1363,14 @@ def _verify_steps(obj, failures, first_only, label, statement):
             break
         key, expect = f"steps[{i}]", marks[i][0]
         try:
-            refuted = None
             try:
                 STEPS[step["kind"]]({k: v for k, v in step.items() if k not in ("expect", "role")}, key)
-            except Refuted as exc:
-                refuted = exc
-            if refuted and expect == "holds":
-                raise Fails(str(refuted))
-            if not refuted and expect == "fails":
-                raise Fails("expected to fail (expect = 'fails'), but the statement holds")
+            except Refuted:
+                if expect == "holds":
+                    raise
+            else:
+                if expect == "fails":
+                    raise Fails("expected to fail (expect = 'fails'), but the statement holds")
         except (TypeError, KeyError, IndexError, ValueError) as exc:
             raise Malformed(key, f"unexpected data ({type(exc).__name__}: {exc})") from None
         except Fails as exc:
@@ -1529,12 +1523,9 @@ def main(argv=None) -> int:
             return 2
         results.append({"certificate": path, "claim": label, "verdict": obj["subject"]["verdict"], "ok": not failures,
                         "reason": failures[0] if failures else statement})
-        if failures:
-            status = 1
-            if not as_json:
-                print(f"{path}: FAILS: {failures[0]}")
-        elif not as_json:
-            print(f"{path}: ok")
+        status = 1 if failures else status
+        if not as_json:
+            print(f"{path}: FAILS: {failures[0]}" if failures else f"{path}: ok")
     if as_json:
         print(json.dumps(results, indent=1))
     return status

@@ -40,6 +40,7 @@ The step (all rationals are strings "p" or "p/q"; polynomials are coefficient li
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import reduce
 
 from .kernel import (Fails, Malformed, add, echelon, evaluate, integer, lst, matmul, matvec, num, scale, tail, taylor,
                      transition, upoly, zdiv_sigma)
@@ -63,10 +64,6 @@ class HolderIntervalError(ValueError):
     """The step does not hold (or is malformed); the message says which check failed."""
 
 
-def _fail(msg: str):
-    raise Fails(msg)
-
-
 def _q(x, where: str) -> Fraction:
     return num(x, where, MAX_DIGITS, ints=True)
 
@@ -88,26 +85,23 @@ def _compound2(A):
 def _family(fam) -> tuple[int, int, list[list[Fraction]], list[Fraction]]:
     """(m, k, [D_t], q) after the exact checks of the family (sum, division by σ_m^k)."""
     if not isinstance(fam, dict):
-        _fail("family: expected a table")
+        raise Fails("family: expected a table")
     m = integer(fam.get("m"), "family.m", 2, MAX_ARITY)
     k = integer(fam.get("k"), "family.k", 1, MAX_K)
     nums = lst(fam.get("mask_numerators"), "family.mask_numerators", 1, MAX_MASK)
     A = [_poly(a, MAX_DEGREE + 1, f"family.mask_numerators[{i}]") for i, a in enumerate(nums)]
     q = _poly(fam.get("mask_denominator"), MAX_DEGREE + 1, "family.mask_denominator")
     if not q:
-        _fail("family: the denominator is zero")
-    total: list[Fraction] = []
-    for a in A:
-        total = add(total, a)
-    if total != scale(q, Fraction(m)):
-        _fail("family: the mask does not sum to m for every parameter (a(1) != m)")
+        raise Fails("family: the denominator is zero")
+    if reduce(add, A, []) != scale(q, Fraction(m)):
+        raise Fails("family: the mask does not sum to m for every parameter (a(1) != m)")
     d = [scale(x, Fraction(m) ** (k - 1)) for x in zdiv_sigma(A, m, k, lambda x, y: add(x, scale(y, -1)))]
     while d and not d[0]:
         d.pop(0)
     while d and not d[-1]:
         d.pop()
     if not d:
-        _fail("family: the difference mask is zero")
+        raise Fails("family: the difference mask is zero")
     return m, k, d, q
 
 
@@ -130,23 +124,23 @@ def check_holder_interval(step: dict) -> None:
 
 def _check(step: dict) -> None:
     if not isinstance(step, dict) or step.get("kind") != "holder_interval":
-        _fail("not a holder_interval step")
+        raise Fails("not a holder_interval step")
     m, k, D, q = _family(step.get("family"))
     n = integer(step.get("smoothness"), "smoothness", 0, k - 1)
     theta = Fraction(m) ** (k - 1 - n)
     s = len(D) - 1
     N = max(1, -(-s // (m - 1)))
     if N > MAX_N:
-        _fail(f"the transition matrices have dimension {N} > {MAX_N}")
+        raise Fails(f"the transition matrices have dimension {N} > {MAX_N}")
     c = _q(step.get("centre"), "centre")
     delta = _q(step.get("radius"), "radius")
     lower, upper = _q(step.get("lower"), "lower"), _q(step.get("upper"), "upper")
     if delta < 0 or not (c - delta <= lower < upper <= c + delta):
-        _fail("the piece [lower, upper] is not a nonempty part of [centre - radius, centre + radius]")
+        raise Fails("the piece [lower, upper] is not a nonempty part of [centre - radius, centre + radius]")
     qs = taylor(q, c)
     q0 = _const(qs)
     if not abs(q0) > tail(qs, delta):
-        _fail("the denominator of the family may vanish on the interval")
+        raise Fails("the denominator of the family may vanish on the interval")
     Ds = [taylor(x, c) for x in D]
     verdict = step.get("verdict")
     if verdict == "below":
@@ -155,15 +149,15 @@ def _check(step: dict) -> None:
         deg = max([len(x) - 1 for x in D] + [len(q) - 1, 0])
         _check_above(step.get("product"), m, N, Ds, qs, delta, theta, deg)
     else:
-        _fail("verdict must be 'below' or 'above'")
+        raise Fails("verdict must be 'below' or 'above'")
 
 
 def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     if not isinstance(poly, dict):
-        _fail("polytope: expected a table")
+        raise Fails("polytope: expected a table")
     rho = _q(poly.get("rho"), "polytope.rho")
     if rho <= 0:
-        _fail("polytope.rho must be positive")
+        raise Fails("polytope.rho must be positive")
     raw = lst(poly.get("vertices"), "polytope.vertices", 1, MAX_VERTICES)
     V = [[_q(x, f"polytope.vertices[{j}][{i}]") for i, x in enumerate(lst(v, f"polytope.vertices[{j}]", N, N))]
          for j, v in enumerate(raw)]
@@ -174,7 +168,7 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     for i in range(N):  # e_i = Σ_k beta[i][k] v_basis[k]
         for r in range(N):
             if sum((beta[i][kk] * V[basis[kk]][r] for kk in range(N)), Fraction(0)) != (1 if r == i else 0):
-                _fail("polytope.beta: the basis vectors are not expressed exactly")
+                raise Fails("polytope.beta: the basis vectors are not expressed exactly")
     b = [sum((abs(x) for x in row), Fraction(0)) for row in beta]
     B = max(b)
     T = transition([_const(x) / q0 for x in Ds], m, N)
@@ -189,12 +183,12 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
             r = [x - rho * ck * y for x, y in zip(r, V[kk])]
         seen[(e, j)] = rho * sum((abs(ck) for _, ck in comb), Fraction(0)) + B * sum((abs(x) for x in r), Fraction(0))
     if len(seen) != m * nv:
-        _fail("polytope.combinations: not one combination for every (e, vertex)")
+        raise Fails("polytope.combinations: not one combination for every (e, vertex)")
     base = max(seen.values())
     # the Taylor coefficients of the numerator of d_t(c + h) − d_t(c) over q(c + h) q(c)
     nums = [add(scale(x, q0), scale(qs, -_const(x))) for x in Ds]
     if any(_const(x) != 0 for x in nums):
-        _fail("internal: perturbation numerator with a constant term")
+        raise Fails("internal: perturbation numerator with a constant term")
     R = max([len(x) - 1 for x in nums] + [0])
     given: dict[tuple[int, int, int], list[tuple[int, Fraction]]] = {}
     for t, item in enumerate(lst(poly.get("perturbation", []), "polytope.perturbation", 0, m * nv * max(R, 1))):
@@ -220,28 +214,28 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     qlow = abs(q0) - tail(qs, delta)
     bound = base + worst / (qlow * abs(q0))
     if not bound < theta:
-        _fail(f"the polytope bound {bound} is not below the threshold {theta}")
+        raise Fails(f"the polytope bound {bound} is not below the threshold {theta}")
 
 
 def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
     if not isinstance(prod, dict):
-        _fail("product: expected a table")
+        raise Fails("product: expected a table")
     word = [integer(x, "product.word", 0, m - 1) for x in lst(prod.get("word"), "product.word", 1, MAX_WORD)]
     kind = prod.get("matrix")
     if kind not in ("product", "compound2"):
-        _fail("product.matrix must be 'product' or 'compound2'")
+        raise Fails("product.matrix must be 'product' or 'compound2'")
     if kind == "compound2" and N < 2:
-        _fail("product.matrix: no second compound of a 1x1 matrix")
+        raise Fails("product.matrix: no second compound of a 1x1 matrix")
     ell = len(word)
     e = ell if kind == "product" else 2 * ell
     dim = N if kind == "product" else N * (N - 1) // 2
     br = lst(prod.get("bracket"), "product.bracket", 2, 2)
     x0, x1 = _q(br[0], "product.bracket[0]"), _q(br[1], "product.bracket[1]")
     if (x0 > 0) != (x1 > 0) or x0 == 0 or x1 == 0 or not min(abs(x0), abs(x1)) > theta**e:
-        _fail("product.bracket: not of one sign beyond theta^e")
+        raise Fails("product.bracket: not of one sign beyond theta^e")
     D = dim * e * deg
     if D + 1 > MAX_POLY:
-        _fail("product: the degree bound is too large")
+        raise Fails("product: the degree bound is too large")
     G = [_poly(g, D + 1, f"product.polynomials[{i}]")
          for i, g in enumerate(lst(prod.get("polynomials"), "product.polynomials", 2, 2))]
     for h in range(D + 1):
@@ -254,10 +248,10 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
         for x, g in zip((x0, x1), G):
             A = [[(x * qe if i == j else Fraction(0)) - M[i][j] for j in range(dim)] for i in range(dim)]
             if echelon(A)[1] != evaluate(g, Fraction(h)):
-                _fail(f"product.polynomials: G differs from the determinant at h = {h}")
+                raise Fails(f"product.polynomials: G differs from the determinant at h = {h}")
     g0 = [_const(g) for g in G]
     if not g0[0] * g0[1] < 0:
-        _fail("product.polynomials: no sign change at the centre")
+        raise Fails("product.polynomials: no sign change at the centre")
     for g, v in zip(G, g0):
         if not abs(v) > tail(g, delta):
-            _fail("product.polynomials: the sign is not constant on the interval")
+            raise Fails("product.polynomials: the sign is not constant on the interval")

@@ -247,10 +247,10 @@ def power(p, e: int):
 
 
 def divmod_poly(p, q):
-    """(quotient, remainder) of p by q != 0."""
+    """(quotient, remainder) of p by q != 0 (integers stay integers when q is monic)."""
     p, out = list(p), [Fraction(0)] * max(len(p) - len(q) + 1, 0)
     for i in range(len(p) - len(q), -1, -1):
-        c = p[i + len(q) - 1] / q[-1]
+        c = p[i + len(q) - 1] if q[-1] == 1 else Fraction(p[i + len(q) - 1]) / q[-1]
         out[i] = c
         if c:
             for j, b in enumerate(q):

@@ -12,7 +12,8 @@ from fractions import Fraction
 from itertools import chain, combinations
 from math import gcd
 
-from .problem import Unreadable, p_mul, qsign
+from .kernel import divmod_poly, gcd_poly, qeval_sign
+from .problem import Unreadable, p_mul
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
 _CYCLO = {1: [-1, 1]}
@@ -25,28 +26,17 @@ def _trim(p) -> list:
     return p
 
 
-def _divmod(p, q) -> tuple:
-    """(quotient, remainder) of p by q != 0, coefficient lists from the constant term (exact)."""
-    p, quo = list(p), [0] * max(0, len(p) - len(q) + 1)
-    for i in range(len(quo) - 1, -1, -1):
-        c = quo[i] = p[i + len(q) - 1] if q[-1] == 1 else Fraction(p[i + len(q) - 1]) / q[-1]
-        for j, x in enumerate(q):
-            p[i + j] -= c * x
-    return _trim(quo), _trim(p[:len(q) - 1])
-
-
 def _gcd(p, q) -> list:
-    p, q = _trim(p), _trim(q)
-    while q:
-        p, q = q, _divmod(p, q)[1]
-    return [Fraction(c) / p[-1] for c in p]
+    """The monic gcd of p and q (not both zero)."""
+    g = gcd_poly(_trim(p), _trim(q))
+    return [Fraction(c) / g[-1] for c in g]
 
 
 def _cyclotomic(n: int) -> list:
     if n not in _CYCLO:
         p = [-1] + [0] * (n - 1) + [1]
         for d in (d for d in range(1, n) if n % d == 0):
-            p = _divmod(p, _cyclotomic(d))[0]
+            p = divmod_poly(p, _cyclotomic(d))[0]
         _CYCLO[n] = p
     return _CYCLO[n]
 
@@ -63,22 +53,14 @@ def _phi(n: int) -> int:
     return out - out // k if k > 1 else out
 
 
-def _sign(p, x) -> int:
-    """The sign of p at x = (u, v, r), meaning u + v sqrt(r), exactly."""
-    A = B = Fraction(0)
-    for c in reversed(p):
-        A, B = A * x[0] + B * x[1] * x[2] + c, A * x[1] + B * x[0]
-    return qsign(A, B, x[2])
-
-
 def _has_root(p, lo, hi) -> bool:
     """Whether p has a real root in [lo, hi] (the zero polynomial has), by Sturm's theorem."""
-    if len(p := _trim(p)) < 2 or not _sign(p, lo) or not _sign(p, hi):
+    if len(p := _trim(p)) < 2 or not qeval_sign(p, lo) or not qeval_sign(p, hi):
         return len(p) != 1
     chain = [p, _trim(i * c for i, c in enumerate(p))[1:]]
-    while len(chain[-1]) > 1 and (r := _divmod(chain[-2], chain[-1])[1]):
+    while len(chain[-1]) > 1 and (r := divmod_poly(chain[-2], chain[-1])[1]):
         chain.append([-c / abs(r[-1]) for c in r])  # a positive scale keeps the signs and the numbers small
-    V = [[s for s in (_sign(q, x) for q in chain) if s] for x in (lo, hi)]
+    V = [[s for s in (qeval_sign(q, x) for q in chain) if s] for x in (lo, hi)]
     return sum(a != b for a, b in zip(V[0], V[0][1:])) != sum(a != b for a, b in zip(V[1], V[1][1:]))
 
 
@@ -86,13 +68,13 @@ def _res(f, g) -> Fraction:
     """Res(f, g) = lc(f)^deg g times the product of g over the roots of f (f nonconstant, both trimmed)."""
     if len(g) < 2:
         return Fraction(g[0] if g else 0) ** (len(f) - 1)
-    h = _divmod(f, g)[1]
+    h = divmod_poly(f, g)[1]
     return Fraction(0) if not h else (-1) ** ((len(f) - 1) * (len(g) - 1)) * Fraction(g[-1]) ** (len(f) - len(h)) * _res(g, h)
 
 
 def _sigma_free(a, m, k=-1) -> list:
     """a / sigma_m^k (k = -1: the largest k), a nonzero; sigma_m = 1 + z + ... + z^(m-1)."""
-    while k and not (qr := _divmod(a, [1] * m))[1]:
+    while k and not (qr := divmod_poly(a, [1] * m))[1]:
         a, k = qr[0], k - 1
     return a
 
@@ -100,7 +82,7 @@ def _sigma_free(a, m, k=-1) -> list:
 def _circle_root(g) -> bool:
     """Whether g (rational) has a root of modulus 1: such a root is one of h = gcd(g, reversed g), palindromic
     once w = 1, -1 are excluded, h(w) = w^e H(w + 1/w), and then H has the root 2 cos(theta) in (-2, 2)."""
-    if len(g := _trim(g)) < 2 or not _sign(g, (1, 0, 0)) or not _sign(g, (-1, 0, 0)):
+    if len(g := _trim(g)) < 2 or not qeval_sign(g, (1, 0, 0)) or not qeval_sign(g, (-1, 0, 0)):
         return len(g) > 1
     h = _gcd(g, _trim(g[::-1]))
     e = (len(h) - 1) // 2
@@ -122,7 +104,7 @@ def stable_shifts(mask: list, m: int) -> bool:
         g = _gcd(g, b[r::m])
     d = len(b) - 1  # (ii) for rational b: a zero at one primitive N-th root is one at all, Phi_N | b
     return not _circle_root(g) and not any(
-        gcd(n, m) == 1 and _phi(n * m) <= d and all(not _divmod(b, _cyclotomic(n * e))[1] for e in range(2, m + 1)
+        gcd(n, m) == 1 and _phi(n * m) <= d and all(not divmod_poly(b, _cyclotomic(n * e))[1] for e in range(2, m + 1)
                                                      if m % e == 0) for n in range(2, 2 * d * d + 3))
 
 
