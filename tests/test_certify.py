@@ -263,7 +263,8 @@ def test_inputs_are_hashed_and_rechecked(tmp_path):
 def test_checker_imports_only_the_standard_library():
     """The trusted checker is check.py and every module it imports from subcert, followed transitively (relative
     imports only, each inside certify/), each importing nothing but the standard library."""
-    stdlib = {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "itertools", "math", "tomllib"}
+    stdlib = {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "functools", "itertools", "math",
+              "tomllib"}
     total, seen, todo = 0, set(), ["check"]
     while todo:
         name = todo.pop()

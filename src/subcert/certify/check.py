@@ -136,9 +136,8 @@ def mp_sum_of_products(x, key, nv) -> dict:
         acc = {(0,) * nv: Fraction(1)}
         for j, p in enumerate(lst(prod_, f"{key}[{i}]")):
             acc = mp_mul(acc, mpoly(p, f"{key}[{i}][{j}]", nv))
-        for e, c in acc.items():
-            total[e] = total.get(e, 0) + c
-    return {e: c for e, c in total.items() if c}
+        total = mp_add(total, acc)
+    return total
 
 
 def check_polynomial_identity(s, key):
@@ -423,9 +422,7 @@ def family_quantity(s, key, nums, den, residue=None) -> tuple:
     top, bot = {}, den
     if qty == "sum_rule":
         r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1) if residue is None else residue
-        for i, p in enumerate(nums):
-            if (i + shift) % m == r:
-                top = mp_add(top, p)
+        top = reduce(mp_add, (p for i, p in enumerate(nums) if (i + shift) % m == r), {})
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
         k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
         for i, p in enumerate(nums):
@@ -870,8 +867,7 @@ def check_limit_values(s, key):
         raise Fails(f"tau = a'(1)/m is not {tau}")
     if tau.denominator > 64:
         raise Malformed(f"{key}.tau", "a denominator above 64")
-    first = shift
-    T, window = lattice_window(first, shift + len(N) - 1, m, tau)
+    T, window = lattice_window(shift, shift + len(N) - 1, m, tau)
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
@@ -892,22 +888,15 @@ def check_limit_values(s, key):
         P[int(j)] = {e: c for e, c in P[int(j)].items() if c}
     at = lambda j: P.get(j, {})  # noqa: E731
     tT = int(tau * T)
-    for j, res in eigen_residuals({first + i: Nk for i, Nk in enumerate(N) if Nk}, P, D, m, tau, window):
+    for j, res in eigen_residuals({shift + i: Nk for i, Nk in enumerate(N) if Nk}, P, D, m, tau, window):
         if res:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
             raise Fails(f"the refinement equation fails at x = {Fraction(j, T)}")
     for r in range(T):  # partition of unity: Σ_n v((r + nT)/T) = 1
-        tot: dict = {}
-        for j in window:
-            if j % T == r:
-                tot = mp_add(tot, at(j))
-        if mp_add(tot, E, -1):
+        if mp_add(reduce(mp_add, (at(j) for j in window if j % T == r), {}), E, -1):
             raise Fails(f"the values at x = {Fraction(r, T)} + Z do not sum to 1")
-    pt = []
-    if nv:
-        rp = field(s, "rank_point", key)
-        pt = point(rp, f"{key}.rank_point", vs)
-    elif "rank_point" in s:
+    if not nv and "rank_point" in s:
         raise Malformed(f"{key}.rank_point", "only a family has a rank point")
+    pt = point(field(s, "rank_point", key), f"{key}.rank_point", vs) if nv else []
     d, e = mp_eval(D, pt), mp_eval(E, pt)
     if not d or not e:
         raise Fails("a denominator vanishes at the rank point")
@@ -916,7 +905,7 @@ def check_limit_values(s, key):
     M = [[-Fraction(int(r == c)) for c in range(len(window))] for r in range(len(window))]
     for r, j in enumerate(window):
         for idx, c in enumerate(a):
-            i = m * j + tT - (first + idx) * T
+            i = m * j + tT - (shift + idx) * T
             if i in pos:
                 M[r][pos[i]] += c
     if echelon(M)[0] != len(window) - 1:
@@ -1019,10 +1008,8 @@ def check_design_solution(s, key):
     eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", res)
            for j, res in eigen_residuals(a, v, one, m, tau, window)]
     for r in range(m):  # Σ_(k ≡ r) a_k − 1
-        tot = mp_add({}, one, -1)
-        for k in (k for k in a if (k - r) % m == 0):
-            tot = mp_add(tot, a[k])
-        eqs.append((f"the sum rule of residue {r}", tot))
+        eqs.append((f"the sum rule of residue {r}", reduce(mp_add, (a[k] for k in a if (k - r) % m == 0),
+                                                          mp_add({}, one, -1))))
     bad = [label for label, p in eqs if substitute(p, rels)]
     if bad:
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
