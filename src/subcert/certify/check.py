@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
 import stat
@@ -245,10 +246,7 @@ def check_criterion_on_interval(s, key):
                     raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
                 base = add(base, scale(t, -sj))
             for ts in product((1, -1), repeat=len(free)):
-                h = base
-                for t, tj in zip(free, ts):
-                    h = add(h, scale(t, -tj))
-                if not positive_on(h, a, b, x):
+                if not positive_on(reduce(add, (scale(t, -tj) for t, tj in zip(free, ts)), base), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
                                 f"(free signs {ts})")
     for i, x in enumerate(bps):
@@ -497,12 +495,8 @@ def check_nowhere_divides(s, key):
     pt = [num(fix[v], f"{key}.fix.{v}") if v in fix else Fraction(1) for v in vs]
 
     def restrict(p):  # the fixed variables substituted: a polynomial in the free one
-        out: list = []
-        for e, c in p.items():
-            for j, (x, k) in enumerate(zip(pt, e)):
-                c = c if j == i else c * x**k
-            out = add(out, [Fraction(0)] * e[i] + [c])
-        return out
+        return univariate({e: c * math.prod(x**k for j, (x, k) in enumerate(zip(pt, e)) if j != i)
+                           for e, c in p.items()}, i)
 
     rem = [r for r in divmod_sigma([restrict(p) for p in nums], m, n) if r]
     if not rem:
@@ -669,9 +663,7 @@ def check_spectral_lower(s, key):
     prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
     limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
     limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
-    P = T[prod_[0]]
-    for e in prod_[1:]:
-        P = matmul(P, T[e])
+    P = reduce(matmul, [T[e] for e in prod_])
     br = lst(s["bracket"], f"{key}.bracket", 2)
     x0, x1 = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]")
     rho = num(s["rho"], f"{key}.rho")

@@ -96,10 +96,8 @@ def _family(fam) -> tuple[int, int, list[list[Fraction]], list[Fraction]]:
     if reduce(add, A, []) != scale(q, Fraction(m)):
         raise Fails("family: the mask does not sum to m for every parameter (a(1) != m)")
     d = [scale(x, Fraction(m) ** (k - 1)) for x in zdiv_sigma(A, m, k, lambda x, y: add(x, scale(y, -1)))]
-    while d and not d[0]:
-        d.pop(0)
-    while d and not d[-1]:
-        d.pop()
+    nz = [t for t, x in enumerate(d) if x]  # identically zero end coefficients removed
+    d = d[nz[0]: nz[-1] + 1] if nz else []
     if not d:
         raise Fails("family: the difference mask is zero")
     return m, k, d, q
@@ -128,12 +126,10 @@ def _check(step: dict) -> None:
     m, k, D, q = _family(step.get("family"))
     n = integer(step.get("smoothness"), "smoothness", 0, k - 1)
     theta = Fraction(m) ** (k - 1 - n)
-    s = len(D) - 1
-    N = max(1, -(-s // (m - 1)))
+    N = max(1, -(-(len(D) - 1) // (m - 1)))
     if N > MAX_N:
         raise Fails(f"the transition matrices have dimension {N} > {MAX_N}")
-    c = _q(step.get("centre"), "centre")
-    delta = _q(step.get("radius"), "radius")
+    c, delta = _q(step.get("centre"), "centre"), _q(step.get("radius"), "radius")
     lower, upper = _q(step.get("lower"), "lower"), _q(step.get("upper"), "upper")
     if delta < 0 or not (c - delta <= lower < upper <= c + delta):
         raise Fails("the piece [lower, upper] is not a nonempty part of [centre - radius, centre + radius]")
@@ -175,8 +171,7 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     seen: dict[tuple[int, int], Fraction] = {}
     for t, item in enumerate(lst(poly.get("combinations"), "polytope.combinations", 0, m * nv)):
         item = lst(item, f"polytope.combinations[{t}]", 3, 3)
-        e = integer(item[0], "combination e", 0, m - 1)
-        j = integer(item[1], "combination j", 0, nv - 1)
+        e, j = integer(item[0], "combination e", 0, m - 1), integer(item[1], "combination j", 0, nv - 1)
         comb = _combination(item[2], nv, f"polytope.combinations[{t}][2]")
         r = matvec(T[e], V[j])
         for kk, ck in comb:
@@ -193,8 +188,7 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     given: dict[tuple[int, int, int], list[tuple[int, Fraction]]] = {}
     for t, item in enumerate(lst(poly.get("perturbation", []), "polytope.perturbation", 0, m * nv * max(R, 1))):
         item = lst(item, f"polytope.perturbation[{t}]", 4, 5)
-        e = integer(item[0], "perturbation e", 0, m - 1)
-        j = integer(item[1], "perturbation j", 0, nv - 1)
+        e, j = integer(item[0], "perturbation e", 0, m - 1), integer(item[1], "perturbation j", 0, nv - 1)
         r = integer(item[2], "perturbation r", 1, max(R, 1))
         given[(e, j, r)] = _combination(item[3], nv, f"polytope.perturbation[{t}][3]")
     worst = Fraction(0)
@@ -211,8 +205,7 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
                 w = sum((abs(ck) for _, ck in comb), Fraction(0)) + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))
                 acc += w * pw
             worst = max(worst, acc)
-    qlow = abs(q0) - tail(qs, delta)
-    bound = base + worst / (qlow * abs(q0))
+    bound = base + worst / ((abs(q0) - tail(qs, delta)) * abs(q0))
     if not bound < theta:
         raise Fails(f"the polytope bound {bound} is not below the threshold {theta}")
 
@@ -226,8 +219,7 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
         raise Fails("product.matrix must be 'product' or 'compound2'")
     if kind == "compound2" and N < 2:
         raise Fails("product.matrix: no second compound of a 1x1 matrix")
-    ell = len(word)
-    e = ell if kind == "product" else 2 * ell
+    e = len(word) * (1 if kind == "product" else 2)
     dim = N if kind == "product" else N * (N - 1) // 2
     br = lst(prod.get("bracket"), "product.bracket", 2, 2)
     x0, x1 = _q(br[0], "product.bracket[0]"), _q(br[1], "product.bracket[1]")
@@ -240,9 +232,7 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
          for i, g in enumerate(lst(prod.get("polynomials"), "product.polynomials", 2, 2))]
     for h in range(D + 1):
         Tt = transition([evaluate(x, Fraction(h)) for x in Ds], m, N)
-        P = Tt[word[0]]
-        for letter in word[1:]:
-            P = matmul(P, Tt[letter])
+        P = reduce(matmul, [Tt[letter] for letter in word])
         M = _compound2(P) if kind == "compound2" else P
         qe = evaluate(qs, Fraction(h)) ** e
         for x, g in zip((x0, x1), G):

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import re
 from fractions import Fraction
+from functools import reduce
 
 LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
 # ---- resource limits (docs/certificates.md, "Limits"). Each is checked before the arithmetic it bounds, so
@@ -240,10 +241,7 @@ def mul(p, q):
 
 
 def power(p, e: int):
-    out = [Fraction(1)]
-    for _ in range(e):
-        out = mul(out, p)
-    return out
+    return reduce(mul, [p] * e, [Fraction(1)])
 
 
 def divmod_poly(p, q):
@@ -326,10 +324,7 @@ def mp_eval(p: dict, pt) -> Fraction:
 
 def univariate(p: dict, i: int) -> list:
     """p as a list in its variable i (p must not hold the others)."""
-    out: list = []
-    for e, c in p.items():
-        out = add(out, [Fraction(0)] * e[i] + [c])
-    return out
+    return reduce(add, ([Fraction(0)] * e[i] + [c] for e, c in p.items()), [])
 
 
 def as_mp(p: list) -> dict:
