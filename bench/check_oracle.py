@@ -1,12 +1,14 @@
 """Oracle for refactoring the trusted checker: its answers on genuine and mutated certificates, recorded once and
 compared after every change.
 
-    .venv/bin/python bench/check_oracle.py generate [--certs DIR] [--out DIR] [--per-cert 4] [--seed 2026]
+    .venv/bin/python bench/check_oracle.py generate [--certs DIR] [--out DIR] [--per-cert 5] [--per-kind 8]
+                                                   [--seed 2026] [--src OTHER/src]
     .venv/bin/python bench/check_oracle.py compare [--out DIR] [--src OTHER/src]
 
 ``generate`` writes a fixed, seeded set of mutants of every certificate under CERTS (default /work/certs-baseline,
 a copy of the proofs/ tree with reports/*/certificates/*.cert.json, as `make verify` writes them) into OUT
-(default /work/kernel-mutants) and records, in OUT/baseline.json, what the checker of this tree answers:
+(default /work/kernel-mutants) and records, in OUT/baseline.json, what the checker of this tree (or of --src, e.g.
+an exported older commit) answers:
 ``python -m subcert.certify.check --root CERTS --json`` on all genuine certificates at once, and on each genuine
 and mutated certificate alone (exit status, stdout, stderr). ``compare`` asks the checker of this tree (or of
 --src) the same questions and prints every answer that is not byte-identical; exit 1 when there is one.
@@ -14,7 +16,8 @@ and mutated certificate alone (exit status, stdout, stderr). ``compare`` asks th
 Mutations (each mutant has exactly one): an integer moved by ±1 or doubled, a rational string changed (numerator
 ±1, negated, its reciprocal), a verdict / role / relation word replaced by another of its kind, a list entry
 dropped, duplicated or two entries swapped, a key dropped, an unknown key added. The target is a uniformly drawn
-step (or, rarely, the header), then a uniformly drawn node inside it, so every step kind is exercised.
+step (or, rarely, the header), then a uniformly drawn node inside it; then, for every top-level step kind, --per-kind
+mutants inside steps of that kind, so the rare kinds are exercised too.
 
 The checks run in one child process per tree (``subcert.certify.check.main`` called per file, stdout and stderr
 captured), so the measurement does not import this tree's package into the oracle itself.
@@ -91,11 +94,15 @@ def mutate_rational(s: str, rng) -> str:
     return str(n) if d == 1 else f"{n}/{d}"
 
 
-def mutate(obj, rng):
-    """(description, mutant) with one change to a deep copy of obj, or None when the drawn node offers none."""
+def mutate(obj, rng, step=None):
+    """(description, mutant) with one change to a deep copy of obj (inside steps[step] when given), or None when
+    the drawn node offers none."""
     obj = json.loads(json.dumps(obj))
     steps = obj["steps"]
-    base = ("steps", rng.randrange(len(steps))) if rng.random() < 0.93 else ()
+    if step is not None:
+        base = ("steps", step)
+    else:
+        base = ("steps", rng.randrange(len(steps))) if rng.random() < 0.93 else ()
     where = get(obj, base)
     path, val = rng.choice(list(nodes(where, base)))
     parent = get(obj, path[:-1]) if path else None
@@ -173,7 +180,28 @@ def generate(args) -> int:
             made.append(out)
             log[out] = got[0]
             count += 1
-    res = ask(os.path.join(ROOT, "src"), args.certs, genuine + made, genuine)
+    # then every top-level step kind: per_kind mutants inside steps of that kind (rare kinds are hit too)
+    by_kind: dict = {}
+    for path in genuine:
+        with open(path, encoding="utf-8") as fh:
+            for i, st in enumerate(json.load(fh)["steps"]):
+                by_kind.setdefault(str(st.get("kind")), []).append((path, i))
+    for kind in sorted(by_kind):
+        count, tries = 0, 0
+        while count < args.per_kind and tries < 50 * args.per_kind:
+            tries += 1
+            path, i = rng.choice(by_kind[kind])
+            with open(path, encoding="utf-8") as fh:
+                got = mutate(json.load(fh), rng, i)
+            if got is None:
+                continue
+            out = os.path.join(args.out, f"kind-{kind}.m{count:02d}.cert.json")
+            with open(out, "w", encoding="utf-8") as fh:
+                json.dump(got[1], fh, indent=1)
+            made.append(out)
+            log[out] = f"{os.path.basename(path)} {got[0]}"
+            count += 1
+    res = ask(args.src, args.certs, genuine + made, genuine)
     with open(os.path.join(args.out, "baseline.json"), "w", encoding="utf-8") as fh:
         json.dump({"root": args.certs, "genuine": genuine, "mutants": made, "mutations": log, "answers": res},
                   fh, indent=1, sort_keys=True)
@@ -202,8 +230,10 @@ def main() -> int:
     g = sub.add_parser("generate")
     g.add_argument("--certs", default=CERTS)
     g.add_argument("--out", default=OUT)
-    g.add_argument("--per-cert", type=int, default=4)
+    g.add_argument("--per-cert", type=int, default=5)
+    g.add_argument("--per-kind", type=int, default=8)
     g.add_argument("--seed", type=int, default=2026)
+    g.add_argument("--src", default=os.path.join(ROOT, "src"), help="the package whose answers are the baseline")
     c = sub.add_parser("compare")
     c.add_argument("--out", default=OUT)
     c.add_argument("--src", default=os.path.join(ROOT, "src"))
