@@ -22,7 +22,7 @@ import sys
 import tomllib
 from fractions import Fraction
 from functools import reduce
-from itertools import product
+from itertools import accumulate, product
 
 from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
     add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
@@ -283,10 +283,7 @@ def check_reparametrisation(s, key):
         raise Fails(f"the supports differ: {len(A)} and {len(Cs)} coefficients")
     deg = max((e[0] for p in Cs + [E] for e in p), default=0)
     one = {(0,) * nv: Fraction(1)}
-    Pk, Qk = [one], [one]
-    for _ in range(deg):
-        Pk.append(mp_mul(Pk[-1], P))
-        Qk.append(mp_mul(Qk[-1], Q))
+    Pk, Qk = (list(accumulate([X] * deg, mp_mul, initial=one)) for X in (P, Q))  # P^k and Q^k, k <= deg
     PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]
 
     def hom(c):  # Q^deg · c(P/Q)
@@ -337,9 +334,8 @@ def check_criterion_fails_on_interval(s, key):
     sig, terms = s["signs"], classes[r]
     if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
         raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
-    h = scale(D, -sD)  # Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
-    for t, ch in zip(terms, sig):
-        h = add(h, t if ch == "+" else scale(t, -1))
+    # h = Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
+    h = reduce(add, (t if ch == "+" else scale(t, -1) for t, ch in zip(terms, sig)), scale(D, -sD))
     if not positive_on(h, a, b, x):
         raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
 
@@ -423,11 +419,8 @@ def family_quantity(s, key, nums, den, residue=None) -> tuple:
         top = reduce(mp_add, (p for i, p in enumerate(nums) if (i + shift) % m == r), {})
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
         k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
-        for i, p in enumerate(nums):
-            f = 1
-            for t in range(k):
-                f *= i + shift - t
-            top = mp_add(top, p, f)
+        for i, p in enumerate(nums):  # Σ_i (i + shift)_k N_i, the falling factorial of order k
+            top = mp_add(top, p, math.prod(i + shift - t for t in range(k)))
         bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
     else:
         raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
@@ -501,9 +494,7 @@ def check_nowhere_divides(s, key):
     rem = [r for r in divmod_sigma([restrict(p) for p in nums], m, n) if r]
     if not rem:
         raise Fails(f"sigma_{m}^{n} divides the numerator identically")
-    g, Dp = rem[0], restrict(den)
-    for r in rem[1:]:  # g = gcd of the remainders, then free of the factors it shares with D
-        g = gcd_poly(g, r)
+    g, Dp = reduce(gcd_poly, rem), restrict(den)  # g = gcd of the remainders, then free of the factors shared with D
     while len(gcd_poly(g, Dp)) > 1:
         g = divmod_poly(g, gcd_poly(g, Dp))[0]
     if real_root_count(g):
@@ -584,9 +575,7 @@ def check_class_sum(s, key):
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
     q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
     C = iterate(q, m, L, {(0,) * nv: Fraction(1)}, mp_add, mp_mul)
-    Dn = {(0,) * nv: Fraction(m) ** L}
-    for _ in range(L):
-        Dn = mp_mul(Dn, den)
+    Dn = reduce(mp_mul, [den] * L, {(0,) * nv: Fraction(m) ** L})
     r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)
     exact = [c for e, c in enumerate(C) if e % m**L == r and c]
     match = lst(field(s, "match", key), f"{key}.match")

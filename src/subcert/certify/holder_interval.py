@@ -161,10 +161,8 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     basis = [integer(b, "polytope.basis", 0, nv - 1) for b in lst(poly.get("basis"), "polytope.basis", N, N)]
     beta = [[_q(x, "polytope.beta") for x in lst(row, "polytope.beta", N, N)]
             for row in lst(poly.get("beta"), "polytope.beta", N, N)]
-    for i in range(N):  # e_i = Σ_k beta[i][k] v_basis[k]
-        for r in range(N):
-            if sum((beta[i][kk] * V[basis[kk]][r] for kk in range(N)), Fraction(0)) != (1 if r == i else 0):
-                raise Fails("polytope.beta: the basis vectors are not expressed exactly")
+    if matmul(beta, [V[t] for t in basis]) != [[int(r == i) for r in range(N)] for i in range(N)]:
+        raise Fails("polytope.beta: the basis vectors are not expressed exactly")  # e_i = Σ_k beta[i][k] v_basis[k]
     b = [sum((abs(x) for x in row), Fraction(0)) for row in beta]
     B = max(b)
     T = transition([_const(x) / q0 for x in Ds], m, N)
