@@ -314,12 +314,7 @@ def mp_scale(p: dict, c) -> dict:
 
 
 def mp_eval(p: dict, pt) -> Fraction:
-    tot = Fraction(0)
-    for e, c in p.items():
-        for x, k in zip(pt, e):
-            c = c * x**k
-        tot += c
-    return tot
+    return sum((c * math.prod(x**k for x, k in zip(pt, e)) for e, c in p.items()), Fraction(0))
 
 
 def univariate(p: dict, i: int) -> list:
@@ -383,17 +378,13 @@ def rational(x) -> tuple:
 
 def primitive(p: list) -> list:
     """p over Z divided by the gcd of its coefficients (a positive number: signs are kept)."""
-    g = 0
-    for c in p:
-        g = math.gcd(g, c)
+    g = math.gcd(*p)
     return [c // g for c in p] if g > 1 else p
 
 
 def integral(p: list) -> list:
     """A positive multiple of p with integer coefficients (the same roots and signs)."""
-    den = 1
-    for c in p:
-        den = den * c.denominator // math.gcd(den, c.denominator)
+    den = math.lcm(*(c.denominator for c in p))
     return primitive([int(c * den) for c in p])
 
 

@@ -9,6 +9,7 @@ r = 1..m-1. No such zero is an m-th root of unity: both are tested on b = a / si
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import reduce
 from itertools import chain, combinations
 from math import gcd
 
@@ -187,13 +188,8 @@ def scheme_stable(S, at: dict | None, piece: tuple | None = None) -> bool:
         if len(S.params) != 1:
             return False
         dens = list({tuple(sorted(d.items())): d for _, d in S.coeffs}.values())
-        nums = [dict(n) for n, _ in S.coeffs]
-        for i, (_, d) in enumerate(S.coeffs):
-            for e in (e for e in dens if e != d):
-                nums[i] = p_mul(nums[i], e)
-        den = {(0,): Fraction(1)}
-        for e in dens:
-            den = p_mul(den, e)
+        nums = [reduce(p_mul, (e for e in dens if e != d), dict(n)) for n, d in S.coeffs]
+        den = reduce(p_mul, dens, {(0,): Fraction(1)})
         lst = [[p.get((i,), 0) for i in range(max([e[0] for e in p] + [0]) + 1)] for p in nums + [den]]
         return stable_on(lst[:-1], lst[-1], S.m, *piece)
     except (ValueError, ArithmeticError, Unreadable):
