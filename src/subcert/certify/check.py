@@ -938,8 +938,7 @@ def substitute(p: dict, rels: dict) -> dict:
     for e, c in p.items():
         t = {tuple(0 if i in rels else x for i, x in enumerate(e)): c}
         for i, (P, Q) in rels.items():
-            for f in [P] * e[i] + [Q] * (d[i] - e[i]):
-                t = mp_mul(t, f)
+            t = reduce(mp_mul, [P] * e[i] + [Q] * (d[i] - e[i]), t)
         out = mp_add(out, t)
     return out
 
@@ -1006,19 +1005,17 @@ def check_holder_step(s, key) -> None:
 
 
 STEPS = {
-    "holder_interval": check_holder_step,
-    "divides": check_divides, "not_divides": check_divides, "value": check_value, "norm": check_norm,
-    "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
-    "criterion_on_interval": check_criterion_on_interval, "spectral_lower": check_spectral_lower,
-    "polytope_upper": check_polytope_upper, "norms_upper": check_norms_upper,
-    "family_divides": check_family_divides, "family_value": check_family_value,
-    "reparametrisation": check_reparametrisation, "wedge": check_wedge,
-    "holder_claim": check_holder_claim, "holder_order": check_holder_order,
-    "limit_values": check_limit_values, "refinement_rules": check_refinement_rules,
-    "criterion_fails_on_interval": check_criterion_fails_on_interval, "boundary_line": check_boundary_line,
-    "no_solution": check_no_solution, "nowhere_divides": check_nowhere_divides,
-    "effective_parameters": check_effective_parameters, "class_sum": check_class_sum,
-    "design_solution": check_design_solution,
+    "holder_interval": check_holder_step, "divides": check_divides, "not_divides": check_divides,
+    "value": check_value, "norm": check_norm, "polynomial_identity": check_polynomial_identity,
+    "point_in_set": check_point_in_set, "criterion_on_interval": check_criterion_on_interval,
+    "spectral_lower": check_spectral_lower, "polytope_upper": check_polytope_upper,
+    "norms_upper": check_norms_upper, "family_divides": check_family_divides, "family_value": check_family_value,
+    "reparametrisation": check_reparametrisation, "wedge": check_wedge, "holder_claim": check_holder_claim,
+    "holder_order": check_holder_order, "limit_values": check_limit_values,
+    "refinement_rules": check_refinement_rules, "criterion_fails_on_interval": check_criterion_fails_on_interval,
+    "boundary_line": check_boundary_line, "no_solution": check_no_solution,
+    "nowhere_divides": check_nowhere_divides, "effective_parameters": check_effective_parameters,
+    "class_sum": check_class_sum, "design_solution": check_design_solution,
 }
 
 
