@@ -27,7 +27,7 @@ from itertools import accumulate, product
 from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
     add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
     field, gcd_poly, holds, integer, iterate, iterated_degree, join, keys, LIMIT, limit, lst, lstrip0, Malformed,
-    matmul, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
+    matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
     MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mpoly, mul, num, pair, point,
     positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted, relation,
     reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables, zdiv_sigma)
@@ -687,9 +687,8 @@ def check_polytope_upper(s, key):
     beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
     if len(basis) != N or len(beta) != N:
         raise Malformed(f"{key}.basis", f"expected {N} basis indices and {N} rows of beta")
-    for i in range(N):  # e_i = Σ_k beta_ik v_{basis_k}
-        if [sum((beta[i][t] * V[basis[t]][c] for t in range(N)), Fraction(0)) for c in range(N)] != \
-                [Fraction(int(c == i)) for c in range(N)]:
+    for i, row in enumerate(matmul(beta, [V[t] for t in basis])):  # e_i = Σ_k beta_ik v_{basis_k}
+        if row != [int(c == i) for c in range(N)]:
             raise Fails(f"beta row {i} does not express e_{i} in the basis vertices")
     coef = lst(s["coefficients"], f"{key}.coefficients")
     if len(coef) != m:
@@ -700,7 +699,7 @@ def check_polytope_upper(s, key):
             raise Malformed(f"{key}.coefficients[{e}]", f"expected {K} coefficient vectors")
         for j in range(K):
             c = vector(ce[j], f"{key}.coefficients[{e}][{j}]", K)
-            img = [sum((T[e][i][t] * V[j][t] for t in range(N)), Fraction(0)) for i in range(N)]
+            img = matvec(T[e], V[j])
             res = [img[i] - rho * sum((c[t] * V[t][i] for t in range(K)), Fraction(0)) for i in range(N)]
             w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
             for t in range(N):
