@@ -10,7 +10,8 @@ a copy of the proofs/ tree with reports/*/certificates/*.cert.json, as `make ver
 (default /work/kernel-mutants) and records, in OUT/baseline.json, what the checker of this tree (or of --src, e.g.
 an exported older commit) answers:
 ``python -m subcert.certify.check --root CERTS --json`` on all genuine certificates at once, and on each genuine
-and mutated certificate alone (exit status, stdout, stderr). ``compare`` asks the checker of this tree (or of
+and mutated certificate alone (exit status, stdout, stderr), and ``verify`` of each without the root and without
+stopping at the first failing step (every step's answer, nothing bound). ``compare`` asks the checker of this tree (or of
 --src) the same questions and prints every answer that is not byte-identical; exit 1 when there is one.
 
 Mutations (each mutant has exactly one): an integer moved by ±1 or doubled, a rational string changed (numerator
@@ -55,9 +56,15 @@ def ask(argv):
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         rc = C.main(argv)
     return [rc, out.getvalue(), err.getvalue()]
+def unbound(f):  # every step checked (no stop at the first failure), nothing read under the root
+    try:
+        return list(C.verify(C.load(f), None, first_only=False))
+    except Exception as exc:
+        return [type(exc).__name__, str(exc)]
 res = {"(all genuine)": ask(["--root", root, "--json"] + genuine)}
 for f in files:
     res[f] = ask(["--root", root, "--json", f])
+    res[f + " (unbound, every step)"] = unbound(f)
 print(json.dumps(res))
 """
 
@@ -205,7 +212,7 @@ def generate(args) -> int:
     with open(os.path.join(args.out, "baseline.json"), "w", encoding="utf-8") as fh:
         json.dump({"root": args.certs, "genuine": genuine, "mutants": made, "mutations": log, "answers": res},
                   fh, indent=1, sort_keys=True)
-    rcs = [v[0] for v in res.values()]
+    rcs = [v[0] for f, v in res.items() if not f.endswith("(unbound, every step)")]
     print(f"{len(genuine)} genuine, {len(made)} mutants; exit 0: {rcs.count(0)}, 1: {rcs.count(1)}, "
           f"2: {rcs.count(2)}")
     return 0
