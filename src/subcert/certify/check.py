@@ -1461,11 +1461,11 @@ def main(argv=None) -> int:
         elif a == "--json":
             as_json = True
         elif a in ("-h", "--help") or a.startswith("--"):
-            print(USAGE, file=sys.stderr)
-            return 2
+            files = []
+            break
         else:
             files.append(a)
-    if not files:
+    if not files:  # no certificate, a request for help or an unknown option
         print(USAGE, file=sys.stderr)
         return 2
     status, results = 0, []

@@ -213,10 +213,7 @@ def trim(p: list) -> list:
 
 
 def lstrip0(a: list) -> list:
-    i = 0
-    while i < len(a) and a[i] == 0:
-        i += 1
-    return a[i:]
+    return a[next((i for i, c in enumerate(a) if c != 0), len(a)):]
 
 
 def add(p, q):
