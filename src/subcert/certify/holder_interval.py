@@ -140,7 +140,7 @@ def _check(step: dict) -> None:
     Ds = [taylor(x, c) for x in D]
     verdict = step.get("verdict")
     if verdict == "below":
-        _check_below(step.get("polytope"), m, N, D, Ds, qs, q0, delta, theta)
+        _check_below(step.get("polytope"), m, N, Ds, qs, q0, delta, theta)
     elif verdict == "above":
         deg = max([len(x) - 1 for x in D] + [len(q) - 1, 0])
         _check_above(step.get("product"), m, N, Ds, qs, delta, theta, deg)
@@ -148,7 +148,7 @@ def _check(step: dict) -> None:
         raise Fails("verdict must be 'below' or 'above'")
 
 
-def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
+def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
     if not isinstance(poly, dict):
         raise Fails("polytope: expected a table")
     rho = _q(poly.get("rho"), "polytope.rho")
@@ -193,15 +193,14 @@ def _check_below(poly, m, N, D, Ds, qs, q0, delta, theta) -> None:
     Nr = [transition([x[r] if r < len(x) else Fraction(0) for x in nums], m, N) for r in range(R + 1)]
     for e in range(m):
         for j in range(nv):
-            acc, pw = Fraction(0), Fraction(1)
+            acc = Fraction(0)
             for r in range(1, R + 1):
-                pw *= delta
                 u = matvec(Nr[r][e], V[j])
                 comb = given.get((e, j, r), [])
                 for kk, ck in comb:
                     u = [x - ck * y for x, y in zip(u, V[kk])]
                 w = sum((abs(ck) for _, ck in comb), Fraction(0)) + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))
-                acc += w * pw
+                acc += w * delta**r
             worst = max(worst, acc)
     bound = base + worst / ((abs(q0) - tail(qs, delta)) * abs(q0))
     if not bound < theta:
