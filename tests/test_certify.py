@@ -263,7 +263,8 @@ def test_inputs_are_hashed_and_rechecked(tmp_path):
 def test_checker_imports_only_the_standard_library():
     """The trusted checker is check.py and every module it imports from subcert, followed transitively (relative
     imports only, each inside certify/), each importing nothing but the standard library."""
-    stdlib = {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "itertools", "math", "tomllib"}
+    stdlib = {"__future__", "hashlib", "json", "os", "re", "stat", "sys", "fractions", "functools", "itertools", "math",
+              "tomllib"}
     total, seen, todo = 0, set(), ["check"]
     while todo:
         name = todo.pop()
@@ -283,8 +284,8 @@ def test_checker_imports_only_the_standard_library():
     # A ratchet, not the goal: the bound is 2,000 lines for everything the checker imports (aim 1,200). Now
     # check.py (the 26 step rules and the format), kernel.py (arithmetic, validation), problem.py, obligations.py
     # and obligations_kinds.py (every claim kind bound), holder_interval.py and stability.py (the exact
-    # stable-shift test): 4,211 lines; the bound is not met.
-    assert total <= 4211, total
+    # stable-shift test): 4,114 lines; the bound is not met.
+    assert total <= 4114, total
 
 
 def test_schema_rejects_what_the_checker_rejects():

@@ -14,18 +14,20 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import re
 import stat
 import sys
 import tomllib
 from fractions import Fraction
-from itertools import product
+from functools import reduce
+from itertools import accumulate, product
 
 from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
     add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
     field, gcd_poly, holds, integer, iterate, iterated_degree, join, keys, LIMIT, limit, lst, lstrip0, Malformed,
-    matmul, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
+    matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
     MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mpoly, mul, num, pair, point,
     positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted, relation,
     reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables, zdiv_sigma)
@@ -35,6 +37,7 @@ from .obligations_kinds import derive
 from .problem import Scheme, Unreadable, constant
 
 FORMAT = "subcert-certificate/1"
+UNBOUND = "steps checked as stated; not bound to a claim"  # the statement of steps not bound to a problem
 SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "smoothness", "fact")
 VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails")
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
@@ -134,9 +137,8 @@ def mp_sum_of_products(x, key, nv) -> dict:
         acc = {(0,) * nv: Fraction(1)}
         for j, p in enumerate(lst(prod_, f"{key}[{i}]")):
             acc = mp_mul(acc, mpoly(p, f"{key}[{i}][{j}]", nv))
-        for e, c in acc.items():
-            total[e] = total.get(e, 0) + c
-    return {e: c for e, c in total.items() if c}
+        total = mp_add(total, acc)
+    return total
 
 
 def check_polynomial_identity(s, key):
@@ -174,10 +176,7 @@ def criterion_terms(s, key):
     den = upoly(s["den"], f"{key}.den")
     if not den:
         raise Malformed(f"{key}.den", "the zero polynomial")
-    total = []
-    for c in A:
-        total = add(total, c)
-    if n < 1 or total != scale(den, Fraction(m)):  # Dyn's criterion gives C^(n-1) only for a(1) = m, n >= 1
+    if n < 1 or reduce(add, A, []) != scale(den, Fraction(m)):  # Dyn's criterion: C^(n-1) only if a(1) = m, n >= 1
         raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
                     "criterion proves no smoothness")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
@@ -247,10 +246,7 @@ def check_criterion_on_interval(s, key):
                     raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
                 base = add(base, scale(t, -sj))
             for ts in product((1, -1), repeat=len(free)):
-                h = base
-                for t, tj in zip(free, ts):
-                    h = add(h, scale(t, -tj))
-                if not positive_on(h, a, b, x):
+                if not positive_on(reduce(add, (scale(t, -tj) for t, tj in zip(free, ts)), base), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
                                 f"(free signs {ts})")
     for i, x in enumerate(bps):
@@ -271,12 +267,8 @@ def check_family_divides(s, key):
 
 def check_family_value(s, key):
     keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note"))
-    vs, nums, den = family(s["family"], f"{key}.family")
-    qty = s["quantity"]
-    top, bot = family_quantity(s, key, nums, den)
-    vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
-    if mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1):
-        raise Refuted(f"{qty} differs from the stated value (the cross-multiplied identity fails)")
+    if quantity_equation(s, key)[3]:
+        raise Refuted(f"{s['quantity']} differs from the stated value (the cross-multiplied identity fails)")
 
 
 def check_reparametrisation(s, key):
@@ -291,10 +283,7 @@ def check_reparametrisation(s, key):
         raise Fails(f"the supports differ: {len(A)} and {len(Cs)} coefficients")
     deg = max((e[0] for p in Cs + [E] for e in p), default=0)
     one = {(0,) * nv: Fraction(1)}
-    Pk, Qk = [one], [one]
-    for _ in range(deg):
-        Pk.append(mp_mul(Pk[-1], P))
-        Qk.append(mp_mul(Qk[-1], Q))
+    Pk, Qk = (list(accumulate([X] * deg, mp_mul, initial=one)) for X in (P, Q))  # P^k and Q^k, k <= deg
     PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]
 
     def hom(c):  # Q^deg · c(P/Q)
@@ -345,9 +334,8 @@ def check_criterion_fails_on_interval(s, key):
     sig, terms = s["signs"], classes[r]
     if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
         raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
-    h = scale(D, -sD)  # Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
-    for t, ch in zip(terms, sig):
-        h = add(h, t if ch == "+" else scale(t, -1))
+    # h = Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
+    h = reduce(add, (t if ch == "+" else scale(t, -1) for t, ch in zip(terms, sig)), scale(D, -sD))
     if not positive_on(h, a, b, x):
         raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
 
@@ -428,28 +416,29 @@ def family_quantity(s, key, nums, den, residue=None) -> tuple:
     top, bot = {}, den
     if qty == "sum_rule":
         r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1) if residue is None else residue
-        for i, p in enumerate(nums):
-            if (i + shift) % m == r:
-                top = mp_add(top, p)
+        top = reduce(mp_add, (p for i, p in enumerate(nums) if (i + shift) % m == r), {})
     elif qty in ("mask_at_one", "derivative_at_one", "tau"):
         k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
-        for i, p in enumerate(nums):
-            f = 1
-            for t in range(k):
-                f *= i + shift - t
-            top = mp_add(top, p, f)
+        for i, p in enumerate(nums):  # Σ_i (i + shift)_k N_i, the falling factorial of order k
+            top = mp_add(top, p, math.prod(i + shift - t for t in range(k)))
         bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
     else:
         raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
     return top, bot
 
 
-def check_no_solution(s, key):
-    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
+def quantity_equation(s, key) -> tuple:
+    """(vars, B, vd, F) for the step's family quantity T/B and value vn/vd: F = T vd − vn B, so quantity = value
+    exactly where F = 0 and B, vd != 0."""
     vs, nums, den = family(s["family"], f"{key}.family")
     top, bot = family_quantity(s, key, nums, den)
     vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
-    F = mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)  # quantity = value  <=>  F = 0 where B, vd != 0
+    return vs, bot, vd, mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)
+
+
+def check_no_solution(s, key):
+    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
+    vs, bot, vd, F = quantity_equation(s, key)
     if not F:
         raise Refuted("the equation holds identically")
     if "point" not in s:  # proof: one variable, F has no real root at all
@@ -499,19 +488,13 @@ def check_nowhere_divides(s, key):
     pt = [num(fix[v], f"{key}.fix.{v}") if v in fix else Fraction(1) for v in vs]
 
     def restrict(p):  # the fixed variables substituted: a polynomial in the free one
-        out: list = []
-        for e, c in p.items():
-            for j, (x, k) in enumerate(zip(pt, e)):
-                c = c if j == i else c * x**k
-            out = add(out, [Fraction(0)] * e[i] + [c])
-        return out
+        return univariate({e: c * math.prod(x**k for j, (x, k) in enumerate(zip(pt, e)) if j != i)
+                           for e, c in p.items()}, i)
 
     rem = [r for r in divmod_sigma([restrict(p) for p in nums], m, n) if r]
     if not rem:
         raise Fails(f"sigma_{m}^{n} divides the numerator identically")
-    g, Dp = rem[0], restrict(den)
-    for r in rem[1:]:  # g = gcd of the remainders, then free of the factors it shares with D
-        g = gcd_poly(g, r)
+    g, Dp = reduce(gcd_poly, rem), restrict(den)  # g = gcd of the remainders, then free of the factors shared with D
     while len(gcd_poly(g, Dp)) > 1:
         g = divmod_poly(g, gcd_poly(g, Dp))[0]
     if real_root_count(g):
@@ -592,9 +575,7 @@ def check_class_sum(s, key):
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
     q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
     C = iterate(q, m, L, {(0,) * nv: Fraction(1)}, mp_add, mp_mul)
-    Dn = {(0,) * nv: Fraction(m) ** L}
-    for _ in range(L):
-        Dn = mp_mul(Dn, den)
+    Dn = reduce(mp_mul, [den] * L, {(0,) * nv: Fraction(m) ** L})
     r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)
     exact = [c for e, c in enumerate(C) if e % m**L == r and c]
     match = lst(field(s, "match", key), f"{key}.match")
@@ -671,9 +652,7 @@ def check_spectral_lower(s, key):
     prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
     limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
     limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
-    P = T[prod_[0]]
-    for e in prod_[1:]:
-        P = matmul(P, T[e])
+    P = reduce(matmul, [T[e] for e in prod_])
     br = lst(s["bracket"], f"{key}.bracket", 2)
     x0, x1 = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]")
     rho = num(s["rho"], f"{key}.rho")
@@ -708,9 +687,8 @@ def check_polytope_upper(s, key):
     beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
     if len(basis) != N or len(beta) != N:
         raise Malformed(f"{key}.basis", f"expected {N} basis indices and {N} rows of beta")
-    for i in range(N):  # e_i = Σ_k beta_ik v_{basis_k}
-        if [sum((beta[i][t] * V[basis[t]][c] for t in range(N)), Fraction(0)) for c in range(N)] != \
-                [Fraction(int(c == i)) for c in range(N)]:
+    for i, row in enumerate(matmul(beta, [V[t] for t in basis])):  # e_i = Σ_k beta_ik v_{basis_k}
+        if row != [int(c == i) for c in range(N)]:
             raise Fails(f"beta row {i} does not express e_{i} in the basis vertices")
     coef = lst(s["coefficients"], f"{key}.coefficients")
     if len(coef) != m:
@@ -721,7 +699,7 @@ def check_polytope_upper(s, key):
             raise Malformed(f"{key}.coefficients[{e}]", f"expected {K} coefficient vectors")
         for j in range(K):
             c = vector(ce[j], f"{key}.coefficients[{e}][{j}]", K)
-            img = [sum((T[e][i][t] * V[j][t] for t in range(N)), Fraction(0)) for i in range(N)]
+            img = matvec(T[e], V[j])
             res = [img[i] - rho * sum((c[t] * V[t][i] for t in range(K)), Fraction(0)) for i in range(N)]
             w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
             for t in range(N):
@@ -740,12 +718,10 @@ def check_norms_upper(s, key):
     limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
     limit(m**ell * N**3, MAX_WORK, "MAX_WORK", f"{key}.length", "matrix work m^length N^3")
     rho, value = num(s["rho"], f"{key}.rho"), num(s["value"], f"{key}.value")
-    best = Fraction(0)
     level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
     for _ in range(ell):
         level = [matmul(P, t) for P in level for t in T]
-    for P in level:
-        best = max(best, max(sum(abs(x) for x in row) for row in P))
+    best = max(sum(abs(x) for x in row) for P in level for row in P)
     if best != value:
         raise Fails(f"the largest infinity norm of the products is {best}, not {value}")
     if rho <= 0 or value > rho**ell:
@@ -845,6 +821,17 @@ def lattice_window(first: int, last: int, m: int, tau: Fraction) -> tuple:
     return T, [j for j in range(int(lo) - 1, int(hi) + 2) if lo < j < hi]
 
 
+def eigen_residuals(a: dict, v: dict, D: dict, m: int, tau: Fraction, window: list) -> list:
+    """[(j, D v_j − Σ_k a_k v_(m j + τT − kT))], T = den(τ), v_i = 0 where not given: v = M v iff all vanish."""
+    T, out = tau.denominator, []
+    for j in window:
+        rhs: dict = {}
+        for k, p in a.items():
+            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + int(tau * T) - k * T, {})))
+        out.append((j, mp_add(mp_mul(v.get(j, {}), D), rhs, -1)))
+    return out
+
+
 def check_limit_values(s, key):
     keys(s, key, ("kind", "m", "tau", "values"),
          ("mask", "family", "shift", "denominator", "rank_point", "interpolatory", "note"))
@@ -860,8 +847,7 @@ def check_limit_values(s, key):
         raise Fails(f"tau = a'(1)/m is not {tau}")
     if tau.denominator > 64:
         raise Malformed(f"{key}.tau", "a denominator above 64")
-    first = shift
-    T, window = lattice_window(first, shift + len(N) - 1, m, tau)
+    T, window = lattice_window(shift, shift + len(N) - 1, m, tau)
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
@@ -882,26 +868,15 @@ def check_limit_values(s, key):
         P[int(j)] = {e: c for e, c in P[int(j)].items() if c}
     at = lambda j: P.get(j, {})  # noqa: E731
     tT = int(tau * T)
-    for j in window:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
-        rhs: dict = {}
-        for idx, Nk in enumerate(N):
-            if Nk and at(m * j + tT - (first + idx) * T):
-                rhs = mp_add(rhs, mp_mul(Nk, at(m * j + tT - (first + idx) * T)))
-        if mp_add(mp_mul(at(j), D), rhs, -1):
+    for j, res in eigen_residuals({shift + i: Nk for i, Nk in enumerate(N) if Nk}, P, D, m, tau, window):
+        if res:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
             raise Fails(f"the refinement equation fails at x = {Fraction(j, T)}")
     for r in range(T):  # partition of unity: Σ_n v((r + nT)/T) = 1
-        tot: dict = {}
-        for j in window:
-            if j % T == r:
-                tot = mp_add(tot, at(j))
-        if mp_add(tot, E, -1):
+        if mp_add(reduce(mp_add, (at(j) for j in window if j % T == r), {}), E, -1):
             raise Fails(f"the values at x = {Fraction(r, T)} + Z do not sum to 1")
-    pt = []
-    if nv:
-        rp = field(s, "rank_point", key)
-        pt = point(rp, f"{key}.rank_point", vs)
-    elif "rank_point" in s:
+    if not nv and "rank_point" in s:
         raise Malformed(f"{key}.rank_point", "only a family has a rank point")
+    pt = point(field(s, "rank_point", key), f"{key}.rank_point", vs) if nv else []
     d, e = mp_eval(D, pt), mp_eval(E, pt)
     if not d or not e:
         raise Fails("a denominator vanishes at the rank point")
@@ -910,7 +885,7 @@ def check_limit_values(s, key):
     M = [[-Fraction(int(r == c)) for c in range(len(window))] for r in range(len(window))]
     for r, j in enumerate(window):
         for idx, c in enumerate(a):
-            i = m * j + tT - (first + idx) * T
+            i = m * j + tT - (shift + idx) * T
             if i in pos:
                 M[r][pos[i]] += c
     if echelon(M)[0] != len(window) - 1:
@@ -962,8 +937,7 @@ def substitute(p: dict, rels: dict) -> dict:
     for e, c in p.items():
         t = {tuple(0 if i in rels else x for i, x in enumerate(e)): c}
         for i, (P, Q) in rels.items():
-            for f in [P] * e[i] + [Q] * (d[i] - e[i]):
-                t = mp_mul(t, f)
+            t = reduce(mp_mul, [P] * e[i] + [Q] * (d[i] - e[i]), t)
         out = mp_add(out, t)
     return out
 
@@ -1010,17 +984,11 @@ def check_design_solution(s, key):
         v[int(j)] = mpoly(it[1], f"{key}.values[{i}][1]", nv)
     if any(e[x] for p in v.values() for e in p for x in elim):
         raise Malformed(f"{key}.values", "a value uses an eliminated variable")
-    eqs, tT = [], int(tau * T)
-    for j in window:  # v_j − Σ_k a_k v_(m j + τT − kT)
-        rhs: dict = {}
-        for k, p in a.items():
-            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + tT - k * T, {})))
-        eqs.append((f"the eigen-equation at x = {Fraction(j, T)}", mp_add(v.get(j, {}), rhs, -1)))
+    eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", res)
+           for j, res in eigen_residuals(a, v, one, m, tau, window)]
     for r in range(m):  # Σ_(k ≡ r) a_k − 1
-        tot = mp_add({}, one, -1)
-        for k in (k for k in a if (k - r) % m == 0):
-            tot = mp_add(tot, a[k])
-        eqs.append((f"the sum rule of residue {r}", tot))
+        eqs.append((f"the sum rule of residue {r}", reduce(mp_add, (a[k] for k in a if (k - r) % m == 0),
+                                                          mp_add({}, one, -1))))
     bad = [label for label, p in eqs if substitute(p, rels)]
     if bad:
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
@@ -1036,19 +1004,17 @@ def check_holder_step(s, key) -> None:
 
 
 STEPS = {
-    "holder_interval": check_holder_step,
-    "divides": check_divides, "not_divides": check_divides, "value": check_value, "norm": check_norm,
-    "polynomial_identity": check_polynomial_identity, "point_in_set": check_point_in_set,
-    "criterion_on_interval": check_criterion_on_interval, "spectral_lower": check_spectral_lower,
-    "polytope_upper": check_polytope_upper, "norms_upper": check_norms_upper,
-    "family_divides": check_family_divides, "family_value": check_family_value,
-    "reparametrisation": check_reparametrisation, "wedge": check_wedge,
-    "holder_claim": check_holder_claim, "holder_order": check_holder_order,
-    "limit_values": check_limit_values, "refinement_rules": check_refinement_rules,
-    "criterion_fails_on_interval": check_criterion_fails_on_interval, "boundary_line": check_boundary_line,
-    "no_solution": check_no_solution, "nowhere_divides": check_nowhere_divides,
-    "effective_parameters": check_effective_parameters, "class_sum": check_class_sum,
-    "design_solution": check_design_solution,
+    "holder_interval": check_holder_step, "divides": check_divides, "not_divides": check_divides,
+    "value": check_value, "norm": check_norm, "polynomial_identity": check_polynomial_identity,
+    "point_in_set": check_point_in_set, "criterion_on_interval": check_criterion_on_interval,
+    "spectral_lower": check_spectral_lower, "polytope_upper": check_polytope_upper,
+    "norms_upper": check_norms_upper, "family_divides": check_family_divides, "family_value": check_family_value,
+    "reparametrisation": check_reparametrisation, "wedge": check_wedge, "holder_claim": check_holder_claim,
+    "holder_order": check_holder_order, "limit_values": check_limit_values,
+    "refinement_rules": check_refinement_rules, "criterion_fails_on_interval": check_criterion_fails_on_interval,
+    "boundary_line": check_boundary_line, "no_solution": check_no_solution,
+    "nowhere_divides": check_nowhere_divides, "effective_parameters": check_effective_parameters,
+    "class_sum": check_class_sum, "design_solution": check_design_solution,
 }
 
 
@@ -1310,18 +1276,17 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     read: the steps are checked as stated and the statement says the obligation is not bound."""
     check_header(obj)
     reset_work()
-    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
-    if root is not None:
-        try:
-            return _verify_bound(obj, root, first_only)
-        except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
-            raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
-    return _verify_steps(obj, failures, first_only, label, statement)
+    if root is None:
+        return _verify_steps(obj, [], first_only, obj["subject"]["id"], UNBOUND)
+    try:
+        return _verify_bound(obj, root, first_only)
+    except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
+        raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
 
 
 def _verify_bound(obj, root, first_only):
     """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
-    failures, label, statement = [], obj["subject"]["id"], "steps checked as stated; not bound to a claim"
+    failures, label, statement = [], obj["subject"]["id"], UNBOUND
     try:
         prob = Problem(obj, root)
         failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
@@ -1362,15 +1327,14 @@ def _verify_steps(obj, failures, first_only, label, statement):
             break
         key, expect = f"steps[{i}]", marks[i][0]
         try:
-            refuted = None
             try:
                 STEPS[step["kind"]]({k: v for k, v in step.items() if k not in ("expect", "role")}, key)
-            except Refuted as exc:
-                refuted = exc
-            if refuted and expect == "holds":
-                raise Fails(str(refuted))
-            if not refuted and expect == "fails":
-                raise Fails("expected to fail (expect = 'fails'), but the statement holds")
+            except Refuted:
+                if expect == "holds":
+                    raise
+            else:
+                if expect == "fails":
+                    raise Fails("expected to fail (expect = 'fails'), but the statement holds")
         except (TypeError, KeyError, IndexError, ValueError) as exc:
             raise Malformed(key, f"unexpected data ({type(exc).__name__}: {exc})") from None
         except Fails as exc:
@@ -1408,7 +1372,7 @@ def obligation_statement(obj, prob: Problem) -> str:
     """What a holding certificate proves about its problem (the obligation layer)."""
     sub = obj["subject"]
     if prob.claim is None and sub["kind"] == "fact":
-        return "steps checked as stated; not bound to a claim"
+        return UNBOUND
     if prob.claim is None and sub["kind"] == "smoothness":
         return smoothness_statement(obj, prob)
     if prob.claim is None:
@@ -1497,11 +1461,11 @@ def main(argv=None) -> int:
         elif a == "--json":
             as_json = True
         elif a in ("-h", "--help") or a.startswith("--"):
-            print(USAGE, file=sys.stderr)
-            return 2
+            files = []
+            break
         else:
             files.append(a)
-    if not files:
+    if not files:  # no certificate, a request for help or an unknown option
         print(USAGE, file=sys.stderr)
         return 2
     status, results = 0, []
@@ -1523,12 +1487,9 @@ def main(argv=None) -> int:
             return 2
         results.append({"certificate": path, "claim": label, "verdict": obj["subject"]["verdict"], "ok": not failures,
                         "reason": failures[0] if failures else statement})
-        if failures:
-            status = 1
-            if not as_json:
-                print(f"{path}: FAILS: {failures[0]}")
-        elif not as_json:
-            print(f"{path}: ok")
+        status = 1 if failures else status
+        if not as_json:
+            print(f"{path}: FAILS: {failures[0]}" if failures else f"{path}: ok")
     if as_json:
         print(json.dumps(results, indent=1))
     return status

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 import re
 from fractions import Fraction
+from functools import reduce
 
 LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
 # ---- resource limits (docs/certificates.md, "Limits"). Each is checked before the arithmetic it bounds, so
@@ -212,10 +213,7 @@ def trim(p: list) -> list:
 
 
 def lstrip0(a: list) -> list:
-    i = 0
-    while i < len(a) and a[i] == 0:
-        i += 1
-    return a[i:]
+    return a[next((i for i, c in enumerate(a) if c != 0), len(a)):]
 
 
 def add(p, q):
@@ -240,17 +238,14 @@ def mul(p, q):
 
 
 def power(p, e: int):
-    out = [Fraction(1)]
-    for _ in range(e):
-        out = mul(out, p)
-    return out
+    return reduce(mul, [p] * e, [Fraction(1)])
 
 
 def divmod_poly(p, q):
-    """(quotient, remainder) of p by q != 0."""
+    """(quotient, remainder) of p by q != 0 (integers stay integers when q is monic)."""
     p, out = list(p), [Fraction(0)] * max(len(p) - len(q) + 1, 0)
     for i in range(len(p) - len(q), -1, -1):
-        c = p[i + len(q) - 1] / q[-1]
+        c = p[i + len(q) - 1] if q[-1] == 1 else Fraction(p[i + len(q) - 1]) / q[-1]
         out[i] = c
         if c:
             for j, b in enumerate(q):
@@ -316,20 +311,12 @@ def mp_scale(p: dict, c) -> dict:
 
 
 def mp_eval(p: dict, pt) -> Fraction:
-    tot = Fraction(0)
-    for e, c in p.items():
-        for x, k in zip(pt, e):
-            c = c * x**k
-        tot += c
-    return tot
+    return sum((c * math.prod(x**k for x, k in zip(pt, e)) for e, c in p.items()), Fraction(0))
 
 
 def univariate(p: dict, i: int) -> list:
     """p as a list in its variable i (p must not hold the others)."""
-    out: list = []
-    for e, c in p.items():
-        out = add(out, [Fraction(0)] * e[i] + [c])
-    return out
+    return reduce(add, ([Fraction(0)] * e[i] + [c] for e, c in p.items()), [])
 
 
 def as_mp(p: list) -> dict:
@@ -388,17 +375,13 @@ def rational(x) -> tuple:
 
 def primitive(p: list) -> list:
     """p over Z divided by the gcd of its coefficients (a positive number: signs are kept)."""
-    g = 0
-    for c in p:
-        g = math.gcd(g, c)
+    g = math.gcd(*p)
     return [c // g for c in p] if g > 1 else p
 
 
 def integral(p: list) -> list:
     """A positive multiple of p with integer coefficients (the same roots and signs)."""
-    den = 1
-    for c in p:
-        den = den * c.denominator // math.gcd(den, c.denominator)
+    den = math.lcm(*(c.denominator for c in p))
     return primitive([int(c * den) for c in p])
 
 
