@@ -8,11 +8,12 @@ permutes the residues, so it does not change the norm.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from math import lcm
 from typing import Mapping
 
 from flint import fmpq, fmpq_mpoly
 
-from ..errors import DomainError
+from ..errors import DomainError, InputError
 from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc, Ring, pole_message
 
@@ -72,6 +73,77 @@ class NormFormula:
             else:
                 parts.append(" + ".join(f"|{t}|" for t in terms))
         return "max{" + ", ".join(parts) + "}"
+
+
+Terms = tuple[tuple[tuple[int, ...], int], ...]  # ((parameter exponents, nonzero integer coefficient), ...), sorted
+
+
+@dataclass(frozen=True)
+class IntegerForm:
+    """The norm formula as integers: D and every numerator multiplied by one positive integer (the lcm of
+    their coefficient denominators), so every ratio Σ_j |N_j| / |D| is unchanged. ``numerators`` are the
+    distinct nonzero numerators in order of first appearance; a class is the tuple of their indices, with
+    repetition, in the order of its numerators."""
+
+    params: tuple[str, ...]
+    den: Terms
+    numerators: tuple[Terms, ...]
+    classes: tuple[tuple[int, ...], ...]
+
+
+def common_denominator(polys) -> int:
+    """The lcm of the denominators of every coefficient of ``polys`` (1 for none)."""
+    d = 1
+    for p in polys:
+        for c in p.coeffs():
+            d = lcm(d, int(fmpq(c).q))
+    return d
+
+
+def integer_terms(poly: fmpq_mpoly, scale: int) -> Terms:
+    """scale·poly as sorted (parameter exponents, integer) pairs; ``scale`` must clear every denominator.
+    InputError if poly involves z (a norm formula's polynomials are functions of the parameters only)."""
+    terms = []
+    for e, c in poly.to_dict().items():
+        if e[0]:
+            raise InputError("a norm numerator involves z")
+        v = fmpq(c) * scale
+        if v.q != 1:
+            raise ValueError(f"the scale {scale} does not clear the denominator of {c}")
+        if v != 0:
+            terms.append((tuple(int(k) for k in e[1:]), int(v.p)))
+    return tuple(sorted(terms))
+
+
+_COUNT = {1: "one", 2: "two"}
+
+
+def integer_form(f: NormFormula, nparams: int) -> IntegerForm:
+    """The integer form of ``f``, exactly; InputError unless f has exactly ``nparams`` (1 or 2) free parameters,
+    or when its denominator is zero."""
+    if f.ring.nparams != nparams:
+        word = _COUNT[nparams]
+        raise InputError(f"a {word}-parameter region needs exactly {word} free parameter{'s' if nparams > 1 else ''}, "
+                         f"not {list(f.ring.params)}")
+    scale = common_denominator([f.den] + [nj for c in f.classes for nj in c.numerators])
+    den = integer_terms(f.den, scale)
+    if not den:
+        raise InputError("the denominator of the norm formula is zero")
+    numerators: list[Terms] = []
+    index: dict[Terms, int] = {}
+    classes = []
+    for c in f.classes:
+        row = []
+        for nj in c.numerators:
+            t = integer_terms(nj, scale)
+            if not t:
+                continue
+            if t not in index:
+                index[t] = len(numerators)
+                numerators.append(t)
+            row.append(index[t])
+        classes.append(tuple(row))
+    return IntegerForm(tuple(f.ring.params), den, tuple(numerators), tuple(classes))
 
 
 def _eval(ring: Ring, poly: fmpq_mpoly, point: Mapping[str, fmpq]) -> fmpq:

@@ -21,7 +21,7 @@ from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, eval_q, real_roots
 from ..exact.algebraic import sign as _sign
-from .norms import NormFormula
+from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
 
 @dataclass
@@ -59,14 +59,11 @@ class _Formula:
     """The norm formula as integer polynomials in the one free parameter."""
 
     def __init__(self, f: NormFormula):
-        ring = f.ring
-        if ring.nparams != 1:
-            raise InputError(f"a one-parameter region needs exactly one free parameter, not {list(ring.params)}")
-        self.param = ring.params[0]
-        polys = [f.den] + [nj for c in f.classes for nj in c.numerators]
-        self.scale = common_denominator(polys)
-        self.D = integer_poly(ring, f.den, self.scale)
-        self.classes = [[integer_poly(ring, nj, self.scale) for nj in c.numerators] for c in f.classes]
+        form = integer_form(f, 1)
+        self.param = form.params[0]
+        self.D = _fmpz_poly(form.den)
+        distinct = [_fmpz_poly(t) for t in form.numerators]
+        self.classes = [[distinct[i] for i in row] for row in form.classes]
         # the same polynomials as arb polynomials, for cheap rigorous enclosures over a cell
         self.D_arb = arb_poly(self.D)
         self.classes_arb = [[arb_poly(nj) for nj in nums] for nums in self.classes]
@@ -92,27 +89,15 @@ class _Formula:
         return (True, []) if not open_classes else (None, open_classes)
 
 
-def common_denominator(polys) -> int:
-    from math import lcm
-
-    d = 1
-    for p in polys:
-        for c in p.coeffs():
-            d = lcm(d, int(fmpq(c).q))
-    return d
+def integer_poly(ring, poly, scale: int | None = None) -> fmpz_poly:
+    """scale·poly (a one-parameter polynomial free of z) as an integer polynomial in the parameter; the
+    scale defaults to the lcm of poly's coefficient denominators."""
+    return _fmpz_poly(integer_terms(poly, common_denominator([poly]) if scale is None else scale))
 
 
-def integer_poly(ring, poly, scale: int) -> fmpz_poly:
-    """scale·poly (a one-parameter polynomial free of z) as an integer polynomial in the parameter."""
-    coeffs: dict[int, int] = {}
-    for e, c in poly.to_dict().items():
-        if e[0]:
-            raise ValueError("polynomial involves z")
-        v = fmpq(c) * scale
-        coeffs[int(e[1])] = int(v.p)
-    if not coeffs:
-        return fmpz_poly([])
-    return fmpz_poly([coeffs.get(i, 0) for i in range(max(coeffs) + 1)])
+def _fmpz_poly(terms: Terms) -> fmpz_poly:
+    coeffs = {e[0]: c for e, c in terms}
+    return fmpz_poly([coeffs.get(i, 0) for i in range(max(coeffs) + 1)]) if coeffs else fmpz_poly([])
 
 
 def _factor_key(f: fmpz_poly) -> str:

@@ -93,7 +93,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
-from math import lcm
 
 from flint import arb, arb_poly, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz, fmpz_mpoly, fmpz_mpoly_ctx, fmpz_poly
 
@@ -101,7 +100,7 @@ from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, real_roots, simplest_between
 from ..exact.algebraic import sign as _sign
 from ..exact.ratfunc import to_fmpq
-from .norms import NormFormula
+from .norms import NormFormula, integer_form
 
 # roles of a polynomial of the decomposition
 DEN, NUM, CLASS, WINDOW = "denominator", "numerator", "class", "window"
@@ -236,43 +235,12 @@ class _Formula2:
     """D and the class numerators scaled by one positive integer (the ratios are unchanged)."""
 
     def __init__(self, f: NormFormula):
-        ring = f.ring
-        if ring.nparams != 2:
-            raise InputError(f"a two-parameter region needs exactly two free parameters, not {list(ring.params)}")
-        self.params = tuple(ring.params)
+        form = integer_form(f, 2)
+        self.params = form.params
         self.ctx = fmpz_mpoly_ctx.get(self.params, "lex")
-        allp = [f.den] + [nj for c in f.classes for nj in c.numerators]
-        scale = 1
-        for p in allp:
-            for c in p.coeffs():
-                scale = lcm(scale, int(fmpq(c).q))
-
-        def conv(p) -> fmpz_mpoly:
-            d = {}
-            for e, c in p.to_dict().items():
-                if e[0]:
-                    raise InputError("a norm numerator involves z")
-                v = fmpq(c) * scale
-                if v != 0:
-                    d[(int(e[1]), int(e[2]))] = int(v.p)
-            return self.ctx.from_dict(d) if d else self.ctx.from_dict({})
-
-        self.D = conv(f.den)
-        if self.D.is_zero():
-            raise InputError("the denominator of the norm formula is zero")
-        nums = [[q for q in (conv(nj) for nj in c.numerators) if not q.is_zero()] for c in f.classes]
-        index: dict[str, int] = {}
-        self.distinct: list[fmpz_mpoly] = []
-        self.classes: list[list[int]] = []  # indices into distinct, with repetition
-        for cl in nums:
-            row = []
-            for q in cl:
-                k = _key(q)
-                if k not in index:
-                    index[k] = len(self.distinct)
-                    self.distinct.append(q)
-                row.append(index[k])
-            self.classes.append(row)
+        self.D = self.ctx.from_dict(dict(form.den))
+        self.distinct: list[fmpz_mpoly] = [self.ctx.from_dict(dict(t)) for t in form.numerators]
+        self.classes: list[list[int]] = [list(row) for row in form.classes]  # indices into distinct, with repetition
         self.qD = _Q(self.D)
         self.qdistinct = [_Q(q) for q in self.distinct]
         self._uni_cache: dict[tuple[str, fmpq], list[fmpq_poly]] = {}

@@ -41,17 +41,17 @@ when the time limit is hit (then ``partial`` is True).
 from __future__ import annotations
 
 import time
-from collections import deque
+from collections import Counter, deque
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from fractions import Fraction
-from math import comb, lcm
+from math import comb
 from typing import Callable, Sequence
 
 from flint import arb, ctx, fmpq
 
 from ..errors import InputError
-from .norms import NormFormula
+from .norms import NormFormula, Terms, integer_form
 
 Interval = tuple[Fraction, Fraction]
 Box = tuple[Interval, Interval]
@@ -207,43 +207,13 @@ class PlainFormula:
 
 def plain_formula(f: NormFormula) -> PlainFormula:
     """Integer data of ``f`` (two free parameters; numerators free of z), exactly."""
-    if f.ring.nparams != 2:
-        raise InputError(f"a two-parameter region needs exactly two free parameters, not {list(f.ring.params)}")
-    allp = [f.den] + [nj for c in f.classes for nj in c.numerators]
-    scale = 1
-    for p in allp:
-        for c in p.coeffs():
-            scale = lcm(scale, int(fmpq(c).q))
+    form = integer_form(f, 2)
 
-    def conv(p) -> Poly:
-        terms = []
-        for e, c in p.to_dict().items():
-            if e[0]:
-                raise InputError("a norm numerator involves z")
-            v = fmpq(c) * scale
-            assert v.q == 1
-            if v != 0:
-                terms.append((int(e[1]), int(e[2]), int(v.p)))
-        return tuple(sorted(terms))
+    def conv(terms: Terms) -> Poly:
+        return tuple((a, b, c) for (a, b), c in terms)
 
-    den = conv(f.den)
-    if not den:
-        raise InputError("the denominator of the norm formula is zero")
-    polys: list[Poly] = []
-    index: dict[Poly, int] = {}
-    classes = []
-    for c in f.classes:
-        mult: dict[int, int] = {}
-        for nj in c.numerators:
-            p = conv(nj)
-            if not p:
-                continue
-            if p not in index:
-                index[p] = len(polys)
-                polys.append(p)
-            mult[index[p]] = mult.get(index[p], 0) + 1
-        classes.append(tuple(sorted(mult.items())))
-    return PlainFormula(den, tuple(polys), tuple(classes))
+    classes = tuple(tuple(sorted(Counter(row).items())) for row in form.classes)
+    return PlainFormula(conv(form.den), tuple(conv(t) for t in form.numerators), classes)
 
 
 class _TaylorPoly:

@@ -46,34 +46,32 @@ def _holder_rational_below(lo: Fraction, w: Fraction) -> Fraction:
     return best_below(lo, ALPHA_DEN)
 
 
-def _alpha_lower(rho_hi: Fraction, k: int, m: int, w: Fraction) -> Fraction:
-    """A rational a/b ≤ k − 1 − log_m ρ_hi (b ≤ ALPHA_DEN), checked exactly: ρ_hi^b ≤ m^((k−1)b − a)."""
+def _alpha_bound(rho: Fraction, k: int, m: int, w: Fraction, upper: bool) -> Fraction:
+    """A rational a/b (b ≤ ALPHA_DEN) bounding k − 1 − log_m ρ, checked exactly: from below, ρ^b ≤ m^((k−1)b − a);
+    from above (``upper``), ρ^b ≥ m^((k−1)b − a)."""
     old = ctx.prec
     ctx.prec = 200
     try:
-        lo, _ = _arb_to_bounds(_alpha_arb(rho_hi, k, m))
+        lo, hi = _arb_to_bounds(_alpha_arb(rho, k, m))
     finally:
         ctx.prec = old
+    # the upper bound is the lower bound of the negated quantity
+    s, edge, holds = (-1, -hi, _pow_ge) if upper else (1, lo, _pow_le)
     while True:
-        a = _holder_rational_below(lo, w)
-        if _pow_le(rho_hi, a.denominator, m, (k - 1) * a.denominator - a.numerator):
+        a = s * _holder_rational_below(edge, w)
+        if holds(rho, a.denominator, m, (k - 1) * a.denominator - a.numerator):
             return a
-        lo, w = lo - w, w * 2  # never expected (arb's endpoint is a valid bound)
+        edge, w = edge - w, w * 2  # never expected (arb's endpoint is a valid bound)
+
+
+def _alpha_lower(rho_hi: Fraction, k: int, m: int, w: Fraction) -> Fraction:
+    """A rational a/b ≤ k − 1 − log_m ρ_hi (b ≤ ALPHA_DEN), checked exactly: ρ_hi^b ≤ m^((k−1)b − a)."""
+    return _alpha_bound(rho_hi, k, m, w, upper=False)
 
 
 def _alpha_upper(rho_lo: Fraction, k: int, m: int, w: Fraction) -> Fraction:
     """A rational a/b ≥ k − 1 − log_m ρ_lo (b ≤ ALPHA_DEN), checked exactly: ρ_lo^b ≥ m^((k−1)b − a)."""
-    old = ctx.prec
-    ctx.prec = 200
-    try:
-        _, hi = _arb_to_bounds(_alpha_arb(rho_lo, k, m))
-    finally:
-        ctx.prec = old
-    while True:
-        a = -_holder_rational_below(-hi, w)
-        if _pow_ge(rho_lo, a.denominator, m, (k - 1) * a.denominator - a.numerator):
-            return a
-        hi, w = hi + w, w * 2
+    return _alpha_bound(rho_lo, k, m, w, upper=True)
 
 
 def _closed_form(rho: Fraction, k: int, m: int) -> tuple[str, Fraction | None]:
