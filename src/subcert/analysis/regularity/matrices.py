@@ -8,6 +8,7 @@ import numpy as np
 from flint import fmpq, fmpq_mat, fmpq_poly
 
 from ...errors import InputError
+from ..differences import divide_sigma
 from .numbers import _F, _q
 
 
@@ -48,14 +49,8 @@ def difference_mask(coeffs: Sequence, m: int) -> tuple[int, list[fmpq]]:
     a = fmpq_poly([_q(c) for c in coeffs])
     if a.is_zero():
         raise InputError("the mask is zero")
-    sigma = fmpq_poly([1] * m)
-    k = 0
-    while True:
-        q, r = divmod(a, sigma)
-        if not r.is_zero():
-            break
-        a, k = q, k + 1
-    d = [c * fmpq(m) ** k / m for c in a.coeffs()]
+    q, k = divide_sigma(a.coeffs(), m)
+    d = [c * fmpq(m) ** k / m for c in q]
     while d and d[0] == 0:
         d = d[1:]
     return k, d
