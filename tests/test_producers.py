@@ -16,6 +16,7 @@ import pytest
 
 from subcert.analysis import analyze
 from subcert.analysis.regularity import holder_exponent
+from subcert.analysis.regularity.engine import _norm_bound
 from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
@@ -463,8 +464,6 @@ def test_regularity_dubuc_deslauriers_and_he():
 
 
 def test_regularity_without_checkable_lower_and_norm_fallback():
-    from subcert.analysis import regularity as R
-
     s = load_scheme(os.path.join(LIT, "dubuc-deslauriers-6point.toml"))
     h = holder_exponent(s)
     h2 = copy.deepcopy(h)
@@ -474,7 +473,7 @@ def test_regularity_without_checkable_lower_and_norm_fallback():
     assert "only the lower bound of alpha" in c["subject"]["statement"] and accepts(c)
     h3 = copy.deepcopy(h)  # the engine's norm fallback (column sums): re-done with the checker's row sums
     d = [F(x) for x in h.certificate["difference_mask"]]
-    rho, up = R._norm_bound([W.q(x) for x in d], 2, 6, time.monotonic() + 5, F(1, 10**6))
+    rho, up = _norm_bound([W.q(x) for x in d], 2, 6, time.monotonic() + 5, F(1, 10**6))
     h3.certificate["upper"] = up
     c = P.regularity_certificate(s, h3)
     assert [st["kind"] for st in c["steps"]] == ["spectral_lower", "norms_upper"] and accepts(c)

@@ -54,103 +54,36 @@ root enclosures, by FLINT's arb; a wrong proposal can only make a bound weaker o
 
 from __future__ import annotations
 
-from .numbers import (  # noqa: F401
-    _F,
-    _arb_of,
-    _arb_to_bounds,
-    _floor,
-    _int_root,
-    _pow_ge,
-    _pow_le,
-    _q,
-    _rational_root_above,
-    _rational_root_below,
-    _s,
-    clock,
-    simplest_between,
-)
-from .matrices import (  # noqa: F401
-    compound2,
-    product,
-    to_float,
-    _compound2,
-    _mask_input,
-    _primitive_root,
-    _product,
-    _to_float,
-    difference_mask,
-    subdivision_norm,
-    transition_matrices,
-)
-from .results import (  # noqa: F401
-    GridBest,
-    HolderResult,
-    _fs,
-)
-from .search import (  # noqa: F401
-    propose_products,
-    BEAM,
-    SCAN_LIMIT,
-    _rates,
-    _scan,
-)
-from .lower import (  # noqa: F401
-    _Lower,
-    _arb_lower,
-    _certify_lower,
-    _root_bracket,
-)
-from .polytope import (  # noqa: F401
-    Polytope,
-    dominant_eigenvectors,
-    invariant_polytope,
-    is_complex_dominant,
-    l1_combination,
-    MAX_POLYGON,
-    MAX_VERTICES,
-    _Polytope,
-    _compact,
-    _eigvec_float,
-    _eigvecs_exact,
-    _exact_combination,
-    _inside,
-    _is_complex_dominant,
-    _l1_basis,
-    _pick_basis,
-    _polytope,
-    _vkey,
-)
-from .holder import (  # noqa: F401
-    ALPHA_DEN,
-    _alpha_arb,
-    _alpha_lower,
-    _alpha_upper,
-    _closed_form,
-    _holder_rational_below,
-    best_below,
-)
-from .engine import (  # noqa: F401
-    MARGINS,
-    NORM_TERMS,
-    Progress,
-    _norm_bound,
-    _polytope_cert,
-    holder_exponent,
-)
-from .curves import (  # noqa: F401
-    best_of,
-    best_on_grid,
-    holder_curve,
-    refined_curve,
-)
+# The package's public names, each from the submodule that defines it. Private helpers are imported from their
+# submodule (e.g. ``from subcert.analysis.regularity.engine import _norm_bound``), never through here.
+from .numbers import clock, simplest_between
+from .matrices import compound2, difference_mask, product, subdivision_norm, to_float, transition_matrices
+from .results import GridBest, HolderResult
+from .search import propose_products
+from .polytope import dominant_eigenvectors, invariant_polytope, is_complex_dominant, l1_combination
+from .holder import best_below
+from .engine import holder_exponent
+from .curves import best_on_grid, holder_curve, refined_curve
 
 __all__ = [
     "HolderResult",
     "GridBest",
     "holder_exponent",
     "holder_curve",
+    "refined_curve",
     "best_on_grid",
+    "best_below",
     "difference_mask",
     "transition_matrices",
     "subdivision_norm",
+    "simplest_between",
+    "clock",
+    "compound2",
+    "product",
+    "to_float",
+    "propose_products",
+    "dominant_eigenvectors",
+    "invariant_polytope",
+    "is_complex_dominant",
+    "l1_combination",
 ]
