@@ -63,12 +63,7 @@ COMMANDS_SHARED = "subcert.commands.common"  # exit codes and helpers: cli.py an
 
 # Edges that break the rules today, each with why it is not fixed yet. The test fails when a listed edge is
 # gone (delete it from here) as well as when a new one appears: the list can only shrink.
-KNOWN_DEBTS: dict[tuple[str, str], str] = {
-    ("subcert.claims.smoothness", "subcert.certify.writer"):
-        "the smoothness claim's certificate steps are produced in claims/, not in certify/producers.py",
-    ("subcert.claims.smoothness", "subcert.certify.producers"):
-        "the same producer, for NoCertificate",
-}
+KNOWN_DEBTS: dict[tuple[str, str], str] = {}
 
 
 def module_name(path: Path) -> str:

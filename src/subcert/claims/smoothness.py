@@ -43,7 +43,7 @@ def _iv(a, b) -> list[str]:
       optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"})
 def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
     """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module.
-    The region computed is kept for this audit context, so that ``certificate_steps`` re-uses it."""
+    The region computed is kept for this audit context, so that ``verdict_region`` re-uses it."""
     verdict, region, printed = _decide(claim, ctx)
     _REGIONS.setdefault(ctx, {})[claim.id] = (verdict, region, printed)
     return verdict
@@ -138,45 +138,18 @@ def _decide(claim: Claim, ctx: Context):
                    + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev), r, printed
 
 
-def certificate_steps(claim: Claim, verdict: Verdict, ctx: Context):
-    """The certificate steps of a smoothness verdict: (steps, [scheme id]) or a NoCertificate(reason).
-
-    The steps are the holder_interval steps of every decided piece of the region the verdict rests on (each
-    proves C^n, "below", or not C^n, "above", on a whole closed interval of the free parameter; checked by
-    certify/holder_interval.py); for ``invariant = true`` a reparametrisation step comes first (the mask is
-    c_i(t) with t the pencil's invariant, so the pieces' family in t is bound to the scheme file). Roles: a
-    refuted or corrected verdict's "above" pieces are witnesses, a corrected verdict's "below" pieces the
-    correction; except for a correction (the true region on the whole window) only the pieces that meet a printed
-    interval are kept. The region is the one computed for ``verdict`` in this audit context; when there is none it
-    is recomputed, and a recomputed verdict that differs (another time budget) gives no certificate."""
-    from ..analysis.smoothness import certificate_steps as holder_steps
-    from ..certify import writer as W
-    from ..certify.producers import NoCertificate
-
+def verdict_region(claim: Claim, verdict: Verdict, ctx: Context):
+    """The smoothness region ``verdict`` rests on, with the printed intervals as exact real numbers:
+    (region, printed), or the reason (a string) when there is none to certify. The region is the one computed
+    for ``verdict`` in this audit context; when there is none it is recomputed, and a recomputed verdict that
+    differs (another time budget) gives a reason instead."""
     got = _REGIONS.get(ctx, {}).get(claim.id)
     if got is None or got[0] is not verdict:
         again, region, printed = _decide(claim, ctx)
         if again.verdict != verdict.verdict:
-            return NoCertificate(f"the recomputed region gives {again.verdict}, not {verdict.verdict}")
+            return f"the recomputed region gives {again.verdict}, not {verdict.verdict}"
     else:
         _, region, printed = got
     if region is None or not region.pieces:
-        return NoCertificate("no piece of the smoothness region was decided")
-    steps = []
-    for st, piece in zip(holder_steps(region), region.pieces):
-        meets = any(lo.cmp_rational(piece.upper) <= 0 and hi.cmp_rational(piece.lower) >= 0 for lo, hi in printed)
-        if verdict.verdict != "corrected" and not meets:
-            continue  # only a correction (the true region on the window) needs the pieces off the printed set
-        if verdict.verdict in ("refuted", "corrected") and st["verdict"] == "above":
-            st = W.with_role(st, "witness")
-        elif verdict.verdict == "corrected" and st["verdict"] == "below":
-            st = W.with_role(st, "correction")
-        steps.append(st)
-    if claim.fields.get("invariant") is True:
-        eff = ctx.effective(claim.scheme)
-        if eff.reduced is None or eff.invariant is None:
-            return NoCertificate("the pencil family has no exact invariant")
-        fam, _ = W.family_from_laurent(ctx.schemes[claim.scheme].symbol)
-        red, _ = W.family_from_laurent(eff.reduced.symbol)
-        steps.insert(0, W.reparametrisation_step(fam, red, eff.invariant))
-    return steps, [claim.scheme]
+        return "no piece of the smoothness region was decided"
+    return region, printed
