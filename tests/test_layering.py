@@ -315,7 +315,7 @@ import contextlib, io, json, sys
 from subcert.cli import main
 with contextlib.redirect_stdout(io.StringIO()):
     code = main(sys.argv[1:])
-loaded = sorted({m.split(".")[0] for m in sys.modules} & {"sympy", "matplotlib", "numpy", "flint"})
+loaded = sorted({m.split(".")[0] for m in sys.modules} & {"sympy", "matplotlib", "mpmath", "numpy", "flint"})
 print(json.dumps({"code": code, "loaded": loaded}))
 """
 
@@ -336,11 +336,11 @@ def _loaded_by(*argv: str) -> dict:
     ("analyze", "proofs/literature/dubuc-deslauriers-4point.toml", "--json"),
     ("region", "proofs/literature/dyn-levin-gregory-4point-family.toml", "--smoothness", "0"),
 ])
-def test_commands_that_neither_typeset_nor_plot_load_no_sympy_or_matplotlib(argv):
+def test_commands_that_neither_typeset_nor_plot_load_no_sympy_matplotlib_or_mpmath(argv):
     got = _loaded_by(*argv)
     assert got["code"] == 0
     assert "flint" in got["loaded"]  # the probe sees what a command imports
-    assert not {"sympy", "matplotlib"} & set(got["loaded"]), got
+    assert not {"sympy", "matplotlib", "mpmath"} & set(got["loaded"]), got
 
 
 def test_the_probe_sees_sympy_when_a_command_loads_it():

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from flint import fmpq
 
 from ..analysis.analyze import Analysis, subsymbols
@@ -23,14 +25,93 @@ def cond_str(ring, poly) -> str:
 
 
 def float_str(q: fmpq) -> str:
-    """A decimal approximation for people (never used to decide anything): 17 significant digits."""
-    from fractions import Fraction
+    """A decimal approximation for people (never used to decide anything): 17 significant digits.
 
-    from mpmath import mp, mpf
+    The digits are those mpmath's ``nstr(mpf(p) / q, 17)`` prints at 80 bits (the numerator rounded to 80 bits,
+    the quotient rounded to nearest, then the digits), reproduced in integer arithmetic so that printing a
+    number does not load mpmath; a number beyond 2^±3500 is left to mpmath itself."""
+    p, d = int(q.p), int(q.q)
+    if p == 0:
+        return "0.0"
+    sign = "-" if p < 0 else ""
+    man, exp = _round_bits(abs(p), 1, _PREC)
+    man, exp = _round_bits(man << exp, d, _PREC)
+    bc = man.bit_length()
+    if abs(exp + bc) > 3500:
+        from mpmath import mp, mpf
 
-    with mp.workprec(80):
-        f = Fraction(int(q.p), int(q.q))
-        return mp.nstr(mpf(f.numerator) / f.denominator, FLOAT_DIGITS)
+        with mp.workprec(_PREC):
+            return mp.nstr(mpf(p) / d, FLOAT_DIGITS)
+    return sign + _digits_str(man, exp, bc, FLOAT_DIGITS)
+
+
+_PREC = 80
+
+
+def _round_bits(num: int, den: int, prec: int) -> tuple[int, int]:
+    """(m, e) with m·2^e = num/den (both > 0) rounded to ``prec`` significant bits, to nearest with ties to
+    even, and m odd: mpmath's normalised mpf of the quotient."""
+    e = num.bit_length() - den.bit_length() - prec
+    while True:
+        n, D = (num, den << e) if e >= 0 else (num << -e, den)
+        m, r = divmod(n, D)
+        if m >> prec:
+            e += 1
+        elif not m >> (prec - 1):
+            e -= 1
+        else:
+            break
+    if 2 * r > D or (2 * r == D and m & 1):
+        m += 1
+    while not m & 1:
+        m >>= 1
+        e += 1
+    return m, e
+
+
+_LOG2_10 = math.log(10, 2)
+
+
+def _digits_str(man: int, exp: int, bc: int, dps: int) -> str:
+    """mpmath's ``to_str`` of the positive binary number man·2^exp (bc the bit length of man) with ``dps``
+    digits: dps + 3 digits truncated, then rounded half up on the next digit, fixed point for a leading digit
+    at 10^k with min(−dps//3, −5) < k < dps, else scientific; trailing zeros stripped."""
+    bitprec = int((dps + 3) * _LOG2_10) + 10
+    fixprec = max(bitprec - exp - bc, 0)
+    fixdps = int(fixprec / _LOG2_10 + 0.5)
+    off = exp + fixprec
+    sf = man << off if off >= 0 else man >> -off
+    digits = str(sf * 10**fixdps >> fixprec)
+    exponent = len(digits) - fixdps - 1
+    if len(digits) > dps and digits[dps] in "56789":
+        digits = digits[:dps]
+        i = dps - 1
+        while i >= 0 and digits[i] == "9":
+            i -= 1
+        if i >= 0:
+            digits = digits[:i] + str(int(digits[i]) + 1) + "0" * (dps - i - 1)
+        else:
+            digits = "1" + "0" * (dps - 1)
+            exponent += 1
+    else:
+        digits = digits[:dps]
+    if min(-(dps // 3), -5) < exponent < dps:
+        if exponent < 0:
+            digits = "0" * -exponent + digits
+            split = 1
+        else:
+            split = exponent + 1
+            if split > dps:
+                digits += "0" * (split - dps)
+        exponent = 0
+    else:
+        split = 1
+    digits = (digits[:split] + "." + digits[split:]).rstrip("0")
+    if digits[-1] == ".":
+        digits += "0"
+    if exponent == 0:
+        return digits
+    return digits + ("e+" if exponent > 0 else "e") + str(exponent)
 
 
 def _num(q: fmpq):
