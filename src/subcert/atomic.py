@@ -20,7 +20,6 @@ import os
 import re
 import stat
 import sys
-import tempfile
 
 from .errors import InputError, OutputError
 
@@ -78,6 +77,8 @@ def write_bytes(path: str, data: bytes, *, key: str | None = None) -> str:
         os.makedirs(folder, exist_ok=True)
     except OSError as e:
         raise OutputError(f"cannot create the folder {folder!r}: {_why(e)}", file=path, key=key) from None
+    import tempfile  # here, not at the top: a command that writes no file does not pay for it
+
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".", suffix=".tmp")

@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import time
 from collections import Counter, deque
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from fractions import Fraction
 from math import comb
@@ -463,6 +462,8 @@ def branch_and_bound(f: NormFormula, box: Box, *, min_width=Fraction(1, 2**12), 
 
     pool = None
     if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor  # here: a serial search loads no multiprocessing
+
         pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(plain, window))
         local = None
     else:

@@ -5,8 +5,6 @@ Imports only what the analysis and its terminal and JSON views need: no SymPy, n
 
 from __future__ import annotations
 
-import json
-
 from .. import options
 from ..analysis import analyze
 from ..errors import DomainError, InputError, ResourceError
@@ -34,6 +32,8 @@ def run(args) -> int:
 
         write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
     if args.json:
+        import json  # only for --json: the text output does not load it
+
         print(json.dumps(analysis_dict(an), indent=2, sort_keys=False, ensure_ascii=False))
     else:
         print(analysis_text(an))
