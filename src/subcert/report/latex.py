@@ -495,6 +495,16 @@ def _split_word(w: str) -> tuple[str, str, str]:
     return pre, w, post
 
 
+def _is_identifier(w: str) -> bool:
+    return bool(re.fullmatch(r"[A-Za-z]\w*(?:\.\w+)*", w)) and len(re.findall(r"[A-Z][a-z]{2,}", w)) >= 2
+
+
+def _identifier_tex(w: str) -> str:
+    """A CamelCase identifier as text that may break before each capital after a lower-case letter or a digit,
+    and after a dot (TeX does not hyphenate it)."""
+    return r"\allowbreak{}".join(escape(part) for part in re.split(r"(?<=[a-z0-9])(?=[A-Z])|(?<=\.)(?=\w)", w))
+
+
 def _is_math_word(w: str) -> bool:
     if w.startswith("(") and w.endswith(")") and w.count("(") == 1:
         w = w[1:-1]  # "(symmetry)" is a word in brackets, "(3.1)" a number in brackets
@@ -511,6 +521,11 @@ def _is_math_word(w: str) -> bool:
         return False  # an English word
     if re.fullmatch(r"[A-Za-z]{2,}-\w+|[A-Za-z]+-[A-Za-z]+|\d+-[A-Za-z]{2,}", w):
         return False  # hyphenated words: "one-parameter", "degree-4"
+    if re.fullmatch(r"[A-Za-z]{3,}(?:/[A-Za-z]{3,})+", w) and not any(
+            re.fullmatch(r"(?:%s)\d*" % "|".join(_GREEK), part) for part in w.split("/")):
+        return False  # words joined by slashes: "owner/repository", "and/or"
+    if _is_identifier(w):
+        return False  # a CamelCase identifier of a program ("DualC2FourPointCurveSubdivision.cubic"), not a product
     return bool(_MATHY.search(w)) or any(ch in w for ch in "()")
 
 
@@ -657,7 +672,7 @@ def prose_tex(text: Any, clip: int | None = None) -> str:
         if space:
             out.append(" ")
         if not is_m:
-            out.append(escape(src, len(src) > 20))
+            out.append(_identifier_tex(src) if _is_identifier(src) else escape(src, len(src) > 20))
             i += 1
             continue
         run, j = src, i
