@@ -10,6 +10,7 @@ attack is still accepted (a checker that rejects everything fails these tests).
 from __future__ import annotations
 
 import copy
+import hashlib
 import json
 import os
 from fractions import Fraction as F
@@ -18,6 +19,7 @@ import pytest
 
 from subcert.certify import check as C
 from subcert.certify import writer as W
+from subcert.certify.problem import claim_digest
 
 DD4 = [F(-1, 16), 0, F(9, 16), 1, F(9, 16), 0, F(-1, 16)]
 DLG = [[0, -1], [], [F(1, 2), 1], [1], [F(1, 2), 1], [], [0, -1]]
@@ -358,12 +360,63 @@ def test_divides_is_decided_by_the_checker_both_ways(tmp_path, factor, truth):
         if printed == "refuted":  # a step that fails as it expects (a(1) is 2, not 3): refutes nothing printed
             steps = [W.value_step("mask_at_one", DD4, 2, shift=-3)]
             steps[0]["value"], steps[0]["expect"] = "3", "fails"
-        c = W.certificate(W.subject("audit-claim", "c", "s", printed), inputs, steps)
+        c = W.certificate(W.subject("audit-claim", "c", "s", printed, claims=os.path.join(root, "p", "claims.toml")),
+                          inputs, steps)
         failures, _, statement = C.verify(c, root)
         if printed == truth:
             assert failures == [] and statement.startswith(truth), (factor, printed, failures)
         else:
             assert failures and "obligation" in failures[0], (factor, printed, failures)
+
+
+def value_claims(tmp_path, claims):
+    """A root with the DD4 scheme and a claims file of ``claims`` [(id, quantity, expected TOML)]:
+    (root, claims path, inputs)."""
+    root = tmp_path / "r"
+    (root / "p").mkdir(parents=True)
+    (root / "p" / "dd4.toml").write_text(
+        'name = "dd4"\narity = 2\n[mask]\nfirst = -3\ncoefficients = ["-1/16", 0, "9/16", 1, "9/16", 0, "-1/16"]\n')
+    text = '[[scheme]]\nid = "dd4"\nfile = "dd4.toml"\n'
+    for cid, q, exp in claims:
+        text += f'[[claim]]\nid = "{cid}"\nkind = "value"\nscheme = "dd4"\nquantity = "{q}"\nexpected = {exp}\n'
+    (root / "p" / "claims.toml").write_text(text)
+    files = [str(root / "p" / "claims.toml"), str(root / "p" / "dd4.toml")]
+    return str(root), files[0], W.inputs(files, root=str(root))
+
+
+def test_certificate_copied_to_another_true_claim_of_a_checker_computed_kind_is_rejected(tmp_path):
+    """Both claims are true and the checker computes both values itself; the certificate of one, with only
+    subject.id changed, is rejected because it is bound to the first claim's table."""
+    root, claims, inputs = value_claims(tmp_path, [("sig", "sigma_multiplicity", "4"),
+                                                   ("sup", "support", "[-3, 3]")])
+    steps = [W.divides_step(DD4, 2, 4), W.not_divides_step(DD4, 2, 5)]
+    c = W.certificate(W.subject("audit-claim", "sig", "s", "confirmed", claims=claims), inputs, steps)
+    failures, statement = verdict_of(root, c)
+    assert failures == [] and statement.startswith("confirmed: sigma_multiplicity"), (failures, statement)
+    copied = copy.deepcopy(c)
+    copied["subject"]["id"] = "sup"
+    failures, _ = verdict_of(root, copied)
+    assert failures and "subject.claim_sha256 is not the SHA-256 of claim 'sup'" in failures[0], failures
+    rebound = W.certificate(W.subject("audit-claim", "sup", "s", "confirmed", claims=claims), inputs, steps)
+    assert verdict_of(root, rebound)[0] == []  # bound to the other claim, the other claim's obligation holds
+    unbound = copy.deepcopy(c)
+    del unbound["subject"]["claim_sha256"]
+    failures, _ = verdict_of(root, unbound)
+    assert failures and "subject.claim_sha256" in failures[0], failures
+
+
+def test_claim_binding_covers_every_printed_field(tmp_path):
+    """Changing any printed field (re-hashing the file, so the input hashes match) breaks the binding."""
+    root, claims, inputs = value_claims(tmp_path, [("sig", "sigma_multiplicity", "4")])
+    steps = [W.divides_step(DD4, 2, 4), W.not_divides_step(DD4, 2, 5)]
+    c = W.certificate(W.subject("audit-claim", "sig", "s", "confirmed", claims=claims), inputs, steps)
+    with open(claims, "a") as fh:
+        fh.write('note = "an added field"\n')
+    c["inputs"] = W.inputs([claims, os.path.join(root, "p", "dd4.toml")], root=root)
+    failures, _ = verdict_of(root, c)
+    assert failures and "claim_sha256" in failures[0], failures
+    assert claim_digest({"id": "sig", "b": 1, "a": [1, "x"]}) == \
+        hashlib.sha256(b'{"a":[1,"x"],"b":1,"id":"sig"}').hexdigest()
 
 
 # ---- linked steps: a wedge is where the criterion step proved smoothness ------------------------------------------
@@ -394,7 +447,8 @@ def pencil_problem(tmp_path):
              W.criterion_interval_step(DLG, 2, 2, 2, 0, SQRT5_END, param="w"),
              W.wedge_step(["x", "y"], [-2, 1], 1, [0, SQRT5_END])]
     files = [str(root / "p" / "claims.toml"), str(root / "p" / "pencil.toml")]
-    return str(root), W.certificate(W.subject("audit-claim", "c2", "s", "confirmed"), W.inputs(files, root=str(root)),
+    return str(root), W.certificate(W.subject("audit-claim", "c2", "s", "confirmed", claims=files[0]),
+                                    W.inputs(files, root=str(root)),
                                     steps)
 
 

@@ -122,8 +122,8 @@ def test_certificate_copied_to_another_claim_is_rejected(certs, cid):
             failures, _, statement = verify(root, c)
         except C.Malformed:
             continue  # also a rejection (exit 2)
-        # accepted only where the checker decides the other claim itself, from the scheme file, with this verdict
-        assert failures or "by the checker" in statement, (cid, other)
+        # rejected always, also where the checker decides the other claim itself: bound to its own claim's table
+        assert failures and "subject.claim_sha256" in failures[0], (cid, other, failures)
 
 
 @pytest.mark.parametrize("cid", HE + DFH)

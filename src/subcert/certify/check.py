@@ -32,7 +32,7 @@ from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
 from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged
 from .obligations_kinds import derive
-from .problem import Scheme, Unreadable, constant
+from .problem import Scheme, Unreadable, claim_digest, constant
 
 FORMAT = "subcert-certificate/1"
 SUBJECT_KINDS = ("audit-claim", "analysis", "region", "regularity", "smoothness", "fact")
@@ -1059,7 +1059,7 @@ def check_header(obj) -> None:
     if obj["format"] != FORMAT:
         raise Malformed("format", f"expected {FORMAT!r}")
     sub = obj["subject"]
-    keys(sub, "subject", ("kind", "id", "statement", "verdict"))
+    keys(sub, "subject", ("kind", "id", "statement", "verdict"), ("claim_sha256",))
     if sub["kind"] not in SUBJECT_KINDS:
         raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
     allowed = {"audit-claim": VERDICTS[:4], "fact": VERDICTS}.get(sub["kind"], ("holds",))
@@ -1132,6 +1132,9 @@ class Problem:
             if len(found) != 1:
                 raise Fails(f"subject.id {sub['id']!r} is not a claim id of {path}")
             self.claim = found[0]
+            if sub.get("claim_sha256") != claim_digest(found[0]):  # bound to this claim's table, not a copy's
+                raise Fails(f"subject.claim_sha256 is not the SHA-256 of claim {sub['id']!r} of {path} (its table "
+                            "as canonical JSON): a certificate of another claim, or of none")
             designs = {d.get("id"): d for d in data.get("design", []) if isinstance(d, dict)}
             if "design" in self.claim:  # the obligation reads the claim's [[design]] table itself
                 self.claim = {**self.claim, "design": designs.get(self.claim["design"])}

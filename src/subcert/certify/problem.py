@@ -9,6 +9,8 @@ the parameters (a denominator may hold z only as a monomial factor). The mask de
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 import re
 from fractions import Fraction
@@ -29,6 +31,16 @@ class Unreadable(Malformed):
     def __init__(self, key: str, why: str):
         self.key, self.why = key, why
         super().__init__(key, why)
+
+
+def claim_digest(table: dict) -> str:
+    """The SHA-256 (lowercase hex) of a claim's table as ``tomllib`` parses it from the claims file, serialised
+    canonically: JSON with sorted keys, separators ``(",", ":")``, ASCII escapes, TOML dates and times as their
+    ISO text. An audit-claim certificate carries it as ``subject.claim_sha256``: it names the table (its id and
+    every printed field), so a certificate copied to another claim of the claims file is bound to nothing."""
+    text = json.dumps(table, sort_keys=True, separators=(",", ":"), ensure_ascii=True,
+                      default=lambda x: x.isoformat())
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
 
 
 # ---- polynomials: {exponent tuple: Fraction}, the first exponent that of z (it may be negative) ------------

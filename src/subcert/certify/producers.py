@@ -520,7 +520,8 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
         statement += f" [{scope[0]}]"
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
-    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict), _inputs(files), steps)
+    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
+                         _inputs(files), steps)
 
 
 def _witness(step):

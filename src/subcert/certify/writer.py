@@ -1561,8 +1561,29 @@ def tool_versions() -> dict:
     return {"subcert": __version__, "python-flint": flint.__version__, "python": f"{v.major}.{v.minor}.{v.micro}"}
 
 
-def subject(kind: str, id: str, statement: str, verdict: str) -> dict:
-    return {"kind": kind, "id": id, "statement": statement, "verdict": verdict}
+def claim_sha256(claims_path: str, claim_id: str) -> str:
+    """The binding of an audit-claim certificate to its claim (docs/certificates.md): the SHA-256 of the claim's
+    table in the claims file, as ``tomllib`` reads it, serialised as canonical JSON (sorted keys, separators
+    ``(",", ":")``, ASCII, dates and times as ISO text). ValueError unless exactly one table has this id."""
+    import tomllib
+
+    with open(claims_path, "rb") as fh:
+        data = tomllib.load(fh)
+    found = [c for c in data.get("claim", []) if isinstance(c, dict) and c.get("id") == claim_id]
+    if len(found) != 1:
+        raise ValueError(f"{claims_path}: {len(found)} claims with id {claim_id!r}")
+    text = json.dumps(found[0], sort_keys=True, separators=(",", ":"), ensure_ascii=True,
+                      default=lambda x: x.isoformat())
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
+
+
+def subject(kind: str, id: str, statement: str, verdict: str, claims: str | None = None) -> dict:
+    """The subject object; with ``claims`` (the claims file of an audit-claim certificate) bound to the claim
+    ``id`` of that file by ``claim_sha256``, which the checker requires and recomputes."""
+    out = {"kind": kind, "id": id, "statement": statement, "verdict": verdict}
+    if claims is not None:
+        out["claim_sha256"] = claim_sha256(claims, id)
+    return out
 
 
 def verdict_problem(verdict: str, steps: list[dict]) -> str | None:
