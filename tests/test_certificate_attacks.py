@@ -504,10 +504,37 @@ def test_attack_flipped_nearer_smoother_by_a_window():
     assert failing_step(cert(genuine))
 
 
+def test_interpolatory_needs_a_convergence_proof(lit):
+    """Lattice values are phi's only for a convergent scheme: the C^0 norm step (Dyn's criterion) at the rank
+    point is part of the obligation; without it, or at another member, confirmed is not discharged."""
+    root, certs = lit
+    c = copy.deepcopy(certs["dlg-interpolatory"])
+    failures, statement = verdict_of(root, c)
+    assert failures == [] and "the scheme converges (C^0 by Dyn's criterion" in statement, (failures, statement)
+    assert [s["kind"] for s in c["steps"]] == ["limit_values", "norm"]
+    gone = copy.deepcopy(c)
+    gone["steps"] = gone["steps"][:1]
+    failures, _ = verdict_of(root, gone)
+    assert failures and "no C^0 convergence proof" in failures[0], failures
+    moved = copy.deepcopy(c)  # a true norm step, at a member other than the rank point
+    moved["steps"][1] = W.norm_step(W.Family(["w"], [{(e,): x for e, x in enumerate(p)} for p in DLG], 1), 2, 1, 1,
+                                    "<", 1, point={"w": F(1, 16)})
+    assert moved["steps"][1]["point"] != c["steps"][0]["rank_point"]
+    assert C.check_certificate(moved) == []
+    failures, _ = verdict_of(root, moved)
+    assert failures and "no C^0 convergence proof" in failures[0], failures
+    higher = copy.deepcopy(c)  # a norm step of C^1 (n = 2) is not the C^0 step asked for
+    higher["steps"][1] = W.norm_step(W.Family(["w"], [{(e,): x for e, x in enumerate(p)} for p in DLG], 1), 2, 2, 2,
+                                     "<", 1, point={"w": F(1, 16)})
+    higher["steps"][0]["rank_point"] = {"w": "1/16"}
+    failures, _ = verdict_of(root, higher)
+    assert failures and "no C^0 convergence proof" in failures[0], failures
+
+
 def test_interpolatory_needs_the_printed_kind_of_interpolation(lit):
     root, certs = lit
     c = copy.deepcopy(certs["dlg-interpolatory"])
-    assert "assuming the scheme converges" in verdict_of(root, c)[1]
+    assert "the scheme converges" in verdict_of(root, c)[1]
     c["steps"][0].pop("interpolatory")  # phi's lattice values still hold; interpolation is no longer stated
     assert C.check_certificate(c) == []
     failures, _ = verdict_of(root, c)

@@ -96,8 +96,10 @@ def test_literature_audit_certificates(lit_audit):
     assert len(got) >= 7
     assert certs["dlg-C1-L2"]["inputs"][0]["path"] == "proofs/literature/claims.toml"
     assert "proofs/literature/dyn-levin-gregory-4point-family.toml" in [i["path"] for i in certs["dlg-C1-L2"]["inputs"]]
-    (lv,) = certs["dlg-interpolatory"]["steps"]
+    lv, conv = certs["dlg-interpolatory"]["steps"]
     assert lv["kind"] == "limit_values" and lv["interpolatory"] == "primal" and "family" in lv
+    assert (conv["kind"], conv["n"], conv["relation"], conv["bound"]) == ("norm", 1, "<", "1")  # C^0 (Dyn)
+    assert conv["point"] == lv["rank_point"]  # the member proved convergent is where simplicity is checked
     (hc,) = certs["planted-C2-at-w-1/32"]["steps"]
     assert (hc["kind"], hc["claim"], hc["bound"], hc["expect"]) == ("holder_claim", "C^n", "2", "fails")
     assert hc["point"] == {"w": "1/32"} and [b["kind"] for b in hc["bounds"]] == ["spectral_lower"]
@@ -120,8 +122,9 @@ def test_he_audit_certificates(he_audit):
     assert ho["kind"] == "holder_order" and ho["relation"] == ">=" and ho["expect"] == "fails"
     assert [b["kind"] for b in ho["first"]["bounds"]] == ["spectral_lower"]
     assert ho["first"]["point"] == {"mu3": "1867/5000", "omega": "3/1000"}
-    (lv,) = certs["title-dual-interpolatory"]["steps"]
+    lv, conv = certs["title-dual-interpolatory"]["steps"]
     assert lv["interpolatory"] == "dual" and lv["tau"] == "1/2"
+    assert conv["kind"] == "norm" and conv["n"] == 1 and conv["point"] == lv["rank_point"]
     assert [s["kind"] for s in certs["rules-3.1"]["steps"]] == ["refinement_rules"]
     pv = certs["prescribed-values-3"]["steps"]
     assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"),

@@ -1128,8 +1128,9 @@ def _claim_holder_order(claim, verdict, ctx):
     return [step if confirm else _witness(step)], [claim.scheme]
 
 
-def _lattice_steps(s, an, interpolatory=None):
-    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate)."""
+def _lattice_steps(s, an, interpolatory=None, rank_point=None):
+    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate); ``rank_point`` the
+    point of a family where simplicity is checked (default: one the writer finds)."""
     lv = an.lattice
     if lv is None or lv.values is None:
         return NoCertificate("the lattice values of phi are not determined")
@@ -1137,24 +1138,84 @@ def _lattice_steps(s, an, interpolatory=None):
     vals = {Fraction(j, lv.T): (v if is_fam else _F(v.constant_value())) for j, v in zip(lv.indices, lv.values)
             if not v.is_zero()}
     try:
-        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory)
+        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory,
+                                   rank_point=rank_point)
     except ValueError as exc:
         return NoCertificate(f"the lattice values are not certified ({exc})")
+
+
+CONVERGENCE_MAX_L = 3        # the powers L tried for the C^0 criterion of an interpolatory claim
+CONVERGENCE_TRIES = 400      # the rational points of a family tried for it
+
+
+def _simple_rationals():
+    """0, 1, -1, 2, -2, 1/2, -1/2, 3/2, ..., the dyadic rationals in [-2, 2] of denominator <= 16 by height."""
+    out = []
+    for q in (1, 2, 4, 8, 16):
+        out += [Fraction(sg * p, q) for p in range(0, 2 * q + 1) if math.gcd(p, q) == 1
+                for sg in ((1, -1) if p else (1,))]
+    return out
+
+
+def _convergence_points(names):
+    """Candidate rational points of a family (simplest first): pairs ordered by the larger index."""
+    vals = _simple_rationals()
+    if len(names) == 1:
+        return [{names[0]: v} for v in vals]
+    if len(names) == 2:
+        out = []
+        for top in range(len(vals)):
+            out += [{names[0]: vals[i], names[1]: vals[top]} for i in range(top)]
+            out += [{names[0]: vals[top], names[1]: vals[j]} for j in range(top + 1)]
+        return out
+    return []
+
+
+def _convergence_norm(obj, m, point=None):
+    """A norm step ||(1/m S_1)^L|| < 1 for the smallest L <= CONVERGENCE_MAX_L where it holds, or None."""
+    for L in range(1, CONVERGENCE_MAX_L + 1):
+        if m**L > 256:
+            break
+        try:
+            return W.norm_step(obj, m, 1, L, "<", 1, point=point)
+        except (ValueError, ZeroDivisionError, ArithmeticError):
+            continue
+    return None
+
+
+_CONVERGENCE_NOTE = ("C^0 by Dyn's criterion (sigma_m | a, a(1) = m, ||(1/m S_1)^L|| < 1): the scheme converges here, "
+                     "so phi is continuous and its lattice values are those of the limit_values step")
+
+
+def _claim_interpolatory(claim, verdict, ctx):
+    """Confirmed: phi(n) = delta_(n,0) on the lattice eigenvector (limit_values) and a C^0 convergence proof (a
+    norm step of Dyn's criterion); for a family at a rational member, which is also the limit_values step's rank
+    point, so that member is proved interpolatory and, generically, every member that converges."""
+    if verdict.verdict != "confirmed":
+        return NoCertificate("a refuted interpolation claim has no certificate form yet")
+    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    s = ctx.scheme(claim)
+    is_fam, obj, _ = _fam_or_mask(s)
+    want = str(claim.fields["expected"])
+    if not is_fam:
+        conv = _convergence_norm(obj, s.arity)
+        step = _lattice_steps(s, an, interpolatory=want) if conv else NoCertificate("C^0 is not proved")
+        return ([{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}], [claim.scheme]) if step \
+            else step
+    for pt in _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES]:
+        conv = _convergence_norm(obj, s.arity, point=pt)
+        if conv is None:
+            continue
+        step = _lattice_steps(s, an, interpolatory=want, rank_point=pt)
+        if step:
+            return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}], [claim.scheme]
+    return NoCertificate("no rational member of the family was found where C^0 is proved (and phi's lattice "
+                         "eigenvalue is simple)")
 
 
 _LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
                  "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
                  "for a family); convergence itself is not part of this step")
-
-
-def _claim_interpolatory(claim, verdict, ctx):
-    if verdict.verdict != "confirmed":
-        return NoCertificate("a refuted interpolation claim has no certificate form yet")
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    step = _lattice_steps(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
-    if not step:
-        return step
-    return [{**step, "note": _LATTICE_NOTE}], [claim.scheme]
 
 
 def _claim_rules(claim, verdict, ctx):
