@@ -20,7 +20,8 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 - ``claim_certificate`` / ``audit_certificates``: the audit verdicts of the kinds that have a producer in
   ``claim_certificate`` (regularity
   and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
-  as limit_values, valid wherever the scheme converges and, for a family, generically; rules as
+  as limit_values plus a C^0 norm step (Dyn's criterion) of the mask or, for a family, of a rational member that is
+  the limit_values rank point (that member proved; the others where they converge, generically); rules as
   refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity; lemma24_lhs as
   a polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) with the prescribed values handed over; design_families as
   one design_solution step per printed family, the checker recomputing the design equations from the printed ansatz
