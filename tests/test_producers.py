@@ -127,7 +127,7 @@ def test_he_audit_certificates(he_audit):
     assert conv["kind"] == "norm" and conv["n"] == 1 and conv["point"] == lv["rank_point"]
     assert [s["kind"] for s in certs["rules-3.1"]["steps"]] == ["refinement_rules"]
     pv = certs["prescribed-values-3"]["steps"]
-    assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"),
+    assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"), ("norm", "holds"),
                                                                    ("polynomial_identity", "fails")]
     b0 = certs["thm-3.1-C0-lower"]["steps"]
     assert [st["kind"] for st in b0] == ["reparametrisation", "boundary_line", "boundary_line"]

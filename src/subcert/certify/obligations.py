@@ -101,42 +101,53 @@ def _holder_order(claim, at, schemes, steps, printed):
     raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
 
 
+def convergence_proof(S, at, steps, lv) -> tuple | None:
+    """(index, L, point) of a C^0 convergence proof for the limit_values step ``lv``: a holding norm step n = 1,
+    relation '<', bound 1 (it divides by sigma_m exactly: sigma_m | a) on the scheme file's mask (bound by
+    check.py) where the checker finds a(1) = m, which is Dyn's criterion; for a family at a rational member equal
+    to ``lv``'s rank point (there the lattice eigenvalue 1 is simple, so that member's phi is ``lv``'s values).
+    None when the steps hold no such proof."""
+    free = [p for p in S.params if p not in (at or {})]
+    rank = _step_point({"point": lv.get("rank_point")}) or {}
+    for c, s in _steps(steps, "norm", n=1, relation="<", bound="1"):
+        pt = _step_point(s) or {}
+        if not _fails(s) and set(pt) == set(free) and pt == rank and _a1_is_m(S, {**(at or {}), **pt}):
+            return c, s["L"], pt
+    return None
+
+
+def convergence_text(proof) -> str:
+    c, L, pt = proof
+    where = (" at the member " + ", ".join(f"{k} = {v}" for k, v in pt.items())) if pt else ""
+    return (f"the scheme converges{where} (C^0 by Dyn's criterion: ||(1/m S_1)^{L}|| < 1, step {c}, with sigma_m | a "
+            "and a(1) = m on the scheme file's mask)")
+
+
+GENERIC = ("; identically in the parameters the same holds at every member that converges, off a proper algebraic "
+           "subset (poles, the simplicity minor's zeros); which members converge is not bound")
+
+NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) of Dyn's criterion on the scheme's "
+                  "mask where a(1) = m, for a family at the limit_values step's rank point (limit values of a scheme "
+                  "not proved to converge prove nothing)")
+
+
 def _interpolatory(claim, at, schemes, steps, printed):
     """interpolatory (confirmed): a limit_values step of the printed kind (phi(n) = delta_(n,0) on the lattice
-    eigenvector, identically in the parameters) and a C^0 convergence proof by Dyn's criterion: a holding norm
-    step n = 1, relation '<', bound 1 (it divides by sigma_m exactly) at a mask where the checker finds
-    a(1) = m from the scheme file; for a family, at a rational member that is also the limit_values step's
-    rank point (there the lattice eigenvalue 1 is simple, so that member's phi is the step's v)."""
+    eigenvector, identically in the parameters) and a C^0 convergence proof (``convergence_proof``)."""
     want = claim.get("expected")
     if printed != "confirmed" or want not in ("primal", "dual"):
         return None  # a refutation of interpolation has no step form yet
     lvs = [(i, s) for i, s in _steps(steps, "limit_values") if s.get("interpolatory") == want]
     if not lvs:
         raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
-    S = schemes[0]
-    free = [p for p in S.params if p not in (at or {})]
-    for c, s in _steps(steps, "norm", n=1, relation="<", bound="1"):
-        pt = _step_point(s) or {}
-        if _fails(s) or set(pt) != set(free) or not _a1_is_m(S, {**(at or {}), **pt}):
-            continue
-        for i, lv in lvs:
-            rank = _step_point({"point": lv.get("rank_point")}) or {}
-            if rank != pt:
-                continue
-            kind = f"phi(n) = delta_(n,0) on the integers ({want}: tau in {'Z' if want == 'primal' else 'Z + 1/2'})"
-            conv = (f"the scheme converges (C^0 by Dyn's criterion: ||(1/m S_1)^{s['L']}|| < 1, step {c}, with "
-                    "sigma_m | a and a(1) = m checked on the scheme file's mask)")
-            if not free:
-                return "confirmed", (f"{kind}: {conv}, and phi on the lattice is the simple eigenvector of the "
-                                     f"lattice map with partition of unity (step {i})")
-            where = ", ".join(f"{k} = {v}" for k, v in pt.items())
-            return "confirmed", (f"{kind} at the member {where}: there {conv}, and phi on the lattice is the "
-                                 f"eigenvector of step {i}, its eigenvalue 1 simple there; identically in the "
-                                 "parameters the same holds at every member that converges, off a proper algebraic "
-                                 "subset (poles, the simplicity minor's zeros); which members converge is not bound")
-    raise NotDischarged("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) of Dyn's criterion at the "
-                        "scheme's mask" + (", at the limit_values step's rank point" if free else "")
-                        + " where a(1) = m (limit values of a scheme not proved to converge prove nothing)")
+    for i, lv in lvs:
+        proof = convergence_proof(schemes[0], at, steps, lv)
+        if proof:
+            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
+                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}): {convergence_text(proof)}, and phi on "
+                                 f"the lattice is the simple eigenvector of the lattice map with partition of unity "
+                                 f"(step {i})" + (GENERIC if proof[2] else ""))
+    raise NotDischarged(NO_CONVERGENCE)
 
 
 def _a1_is_m(S, pt) -> bool:

@@ -425,6 +425,10 @@ def _prescribed_values(claim, at, schemes, steps, printed):
         phi = {Fraction(x): (_mp(P, perm) if fam else ({(): Fraction(P)} if Fraction(P) else {}), E)
                for x, P in s["values"]}
         zero = ({}, {(0,) * len(S.params): Fraction(1)})
+        proof = O.convergence_proof(S, at, steps, s)
+        if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
+            continue
+        conv = O.convergence_text(proof) + (O.GENERIC if proof[2] else "")
         for x in sorted(set(phi) | set(vals)):
             try:
                 want = _rf(_subst(vals[x], rels), S.params, "relations") if x in vals else zero
@@ -432,9 +436,10 @@ def _prescribed_values(claim, at, schemes, steps, printed):
                 raise O.NotDischarged("the relations leave names the scheme does not have") from None
             if not _eq(want, phi.get(x, zero)):
                 return "refuted", (f"at x = {x} the prescribed value differs from phi (step {i}, phi the simple "
-                                   "eigenvector of the lattice map with partition of unity; assuming convergence)")
-        return "confirmed", (f"the prescribed values are phi on the lattice (step {i}; assuming the scheme converges, "
-                             "not verified)")
+                                   f"eigenvector of the lattice map with partition of unity, identically): {conv}")
+        return "confirmed", f"the prescribed values are phi on the lattice (step {i}): {conv}"
+    if _of(steps, "limit_values"):
+        raise O.NotDischarged(O.NO_CONVERGENCE)
     raise O.NotDischarged("no limit_values step on the scheme's family")
 
 

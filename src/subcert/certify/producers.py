@@ -1184,8 +1184,32 @@ def _convergence_norm(obj, m, point=None):
     return None
 
 
+_LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
+                 "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
+                 "for a family); convergence itself is the norm step beside this one")
+
+
 _CONVERGENCE_NOTE = ("C^0 by Dyn's criterion (sigma_m | a, a(1) = m, ||(1/m S_1)^L|| < 1): the scheme converges here, "
                      "so phi is continuous and its lattice values are those of the limit_values step")
+
+
+def _convergent_lattice(s, an, interpolatory=None):
+    """[limit_values step, C^0 norm step] with notes: the lattice values of phi and a convergence proof (Dyn's
+    criterion) of the mask or, for a family, of the simplest rational member found where it holds, which is then
+    the limit_values step's rank point; or a NoCertificate."""
+    is_fam, obj, _ = _fam_or_mask(s)
+    points = _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES] if is_fam else [None]
+    for pt in points:
+        conv = _convergence_norm(obj, s.arity, point=pt)
+        if conv is None:
+            continue
+        step = _lattice_steps(s, an, interpolatory=interpolatory, rank_point=pt)
+        if step:
+            return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}]
+        if not is_fam:
+            return step
+    return NoCertificate("C^0 is not proved by the norm criterion" + (
+        " at any rational member tried (with a simple lattice eigenvalue there)" if is_fam else ""))
 
 
 def _claim_interpolatory(claim, verdict, ctx):
@@ -1195,28 +1219,8 @@ def _claim_interpolatory(claim, verdict, ctx):
     if verdict.verdict != "confirmed":
         return NoCertificate("a refuted interpolation claim has no certificate form yet")
     an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    s = ctx.scheme(claim)
-    is_fam, obj, _ = _fam_or_mask(s)
-    want = str(claim.fields["expected"])
-    if not is_fam:
-        conv = _convergence_norm(obj, s.arity)
-        step = _lattice_steps(s, an, interpolatory=want) if conv else NoCertificate("C^0 is not proved")
-        return ([{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}], [claim.scheme]) if step \
-            else step
-    for pt in _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES]:
-        conv = _convergence_norm(obj, s.arity, point=pt)
-        if conv is None:
-            continue
-        step = _lattice_steps(s, an, interpolatory=want, rank_point=pt)
-        if step:
-            return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}], [claim.scheme]
-    return NoCertificate("no rational member of the family was found where C^0 is proved (and phi's lattice "
-                         "eigenvalue is simple)")
-
-
-_LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
-                 "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
-                 "for a family); convergence itself is not part of this step")
+    steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
+    return (steps, [claim.scheme]) if steps else steps
 
 
 def _claim_rules(claim, verdict, ctx):
@@ -1231,7 +1235,8 @@ def _claim_rules(claim, verdict, ctx):
 
 
 def _claim_prescribed_values(claim, verdict, ctx):
-    """Refuted: phi's lattice values (limit_values) and, at one lattice point, prescribed != phi identically."""
+    """Refuted: phi's lattice values (limit_values) with a C^0 convergence proof at its rank point, and, at one
+    lattice point, prescribed != phi identically."""
     if verdict.verdict != "refuted":
         return NoCertificate(f"verdict {verdict.verdict}")
     from ..analysis.design import substitute_all
@@ -1240,9 +1245,12 @@ def _claim_prescribed_values(claim, verdict, ctx):
     design, _ = ctx.design(claim.fields["design"])
     s = ctx.scheme(claim)
     an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    step = _lattice_steps(s, an)
-    if not step or not s.is_parametric:
-        return step or NoCertificate("only families are handled")
+    if not s.is_parametric:
+        return NoCertificate("only families are handled")
+    lattice = _convergent_lattice(s, an)
+    if not lattice:
+        return lattice
+    step = lattice[0]
     rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
     lv = an.lattice
     fam, _ = W.family_from_laurent(s.symbol)
@@ -1260,7 +1268,7 @@ def _claim_prescribed_values(claim, verdict, ctx):
                                            [[Px.get(x, {}), d_]], expect="fails")
         ident["note"] = (f"at x = {x}: the prescribed value Np/Dp = {pv_s} times the common denominator E "
                          f"of the limit_values step differs from phi's numerator P_x times Dp, so prescribed != phi(x)")
-        return [{**step, "note": _LATTICE_NOTE}, _witness(ident)], [claim.scheme]
+        return lattice + [_witness(ident)], [claim.scheme]
     return NoCertificate("no lattice point where the prescribed value differs")
 
 
