@@ -8,6 +8,7 @@ import os
 
 import pytest
 
+from subcert.certify import writer as W
 from subcert.cli import main
 
 DLG_SYMBOL = "-w*z^(-3) + (1/2 + w)*z^(-1) + 1 + (1/2 + w)*z - w*z^3"
@@ -82,6 +83,10 @@ def test_divides_at_certificates_check_and_a_copy_to_another_point_fails(capsys,
     cert["subject"]["id"] = "quartic-at-0"  # the w = 1/16 proof presented for the claim at w = 0
     bad = tmp_path / "copied.cert.json"
     bad.write_text(json.dumps(cert))
+    code, res = check(capsys, root, bad)
+    assert code == 1 and not res[0]["ok"] and "subject.claim_sha256" in res[0]["reason"], res
+    cert["subject"]["claim_sha256"] = W.claim_sha256(str(root / "proofs" / "claims.toml"), "quartic-at-0")
+    bad.write_text(json.dumps(cert))  # bound to the other claim: then its obligation, a refutation, is derived
     code, res = check(capsys, root, bad)
     assert code == 1 and not res[0]["ok"] and "refuted" in res[0]["reason"], res
 
@@ -258,3 +263,65 @@ def test_divides_at_fixing_one_of_two_parameters(capsys, tmp_path):
     assert any("at v = 0, identically in w" in r["reason"] for r in res)
     assert {r["claim"]: r["verdict"] for r in res} == {"sq": "confirmed", "quartic": "refuted",
                                                        "quartic-both": "confirmed"}
+
+
+# --------------------------------------------- refuted sigma_multiplicity, support, symmetry: the true value stated
+DD4_TOML = 'name = "dd4"\narity = 2\n[mask]\nfirst = -3\ncoefficients = ["-1/16", 0, "9/16", 1, "9/16", 0, "-1/16"]\n'
+SKEW_TOML = 'name = "skew"\narity = 2\n[mask]\nfirst = 0\ncoefficients = ["1/4", "3/4", "3/4", "1/4"]\n'
+SKEW2_TOML = 'name = "skew2"\narity = 2\nsymbol = "(1 + z)^2*(3 + z)/4"\n'
+
+
+def value_claim(cid, scheme, q, expected):
+    return f'id = "{cid}"\nkind = "value"\nscheme = "{scheme}"\nquantity = "{q}"\nexpected = {expected}\n'
+
+
+STRUCTURE = (value_claim("sigma-wrong", "dd4", "sigma_multiplicity", 5),
+             value_claim("sigma-low", "dd4", "sigma_multiplicity", 3),
+             value_claim("support-wrong", "dd4", "support", "[-3, 4]"),
+             value_claim("symmetry-wrong", "dd4", "symmetry", '"dual"'),
+             value_claim("symmetry-none", "skew2", "symmetry", '"primal"'),
+             value_claim("sigma-family", "dlg", "sigma_multiplicity", 4),
+             value_claim("support-right", "skew", "support", "[0, 3]"))
+
+
+def structure_root(tmp_path):
+    files = {"dd4.toml": DD4_TOML, "skew.toml": SKEW_TOML, "skew2.toml": SKEW2_TOML, "dlg.toml": scheme_toml(DLG_SYMBOL)}
+    return make_root(tmp_path, claims_toml(*STRUCTURE, schemes=(("dd4", "dd4.toml"), ("skew", "skew.toml"),
+                                                                ("skew2", "skew2.toml"), ("dlg", "dlg.toml"))), files)
+
+
+def test_refuted_structural_values_have_certificates_stating_the_true_value(capsys, tmp_path):
+    root = structure_root(tmp_path)
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert {k: r["verdict"] for k, r in rows.items()} == {
+        "sigma-wrong": "refuted", "sigma-low": "refuted", "support-wrong": "refuted", "symmetry-wrong": "refuted",
+        "symmetry-none": "refuted", "sigma-family": "refuted", "support-right": "confirmed"}
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    assert sorted(paths) == sorted(rows)
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    reasons = {r["claim"]: r["reason"] for r in res}
+    assert "sigma_multiplicity identically in the parameters is 4, not the printed 5" in reasons["sigma-wrong"]
+    assert "states the true value, which the checker confirms" in reasons["support-wrong"]
+    assert "symmetry" in reasons["symmetry-none"] and "is none, not the printed primal" in reasons["symmetry-none"]
+    for cid in ("sigma-wrong", "support-wrong", "symmetry-wrong", "symmetry-none", "sigma-family"):
+        cert = json.load(open(paths[cid]))
+        (wit,) = [s for s in cert["steps"] if s["kind"] == "polynomial_identity" and s.get("vars") == ["x"]]
+        assert wit["expect"] == "fails" and wit["role"] == "witness"
+        for name, mutate in (
+                ("no statement of the true value", lambda c: c["steps"].remove(
+                    [s for s in c["steps"] if s.get("vars") == ["x"]][0])),
+                ("a wrong true value", lambda c: [s for s in c["steps"] if s.get("vars") == ["x"]][0].update(
+                    rhs=[[[["7", [0]]]]])),
+                ("confirmed", lambda c: c["subject"].update(verdict="confirmed"))):
+            bad = json.loads(json.dumps(cert))
+            mutate(bad)
+            if not bad["steps"]:
+                continue
+            out = tmp_path / "bad.cert.json"
+            out.write_text(json.dumps(bad))
+            code, res = check(capsys, root, out)
+            assert code == 1 and not res[0]["ok"], (cid, name, res)
+            if name != "confirmed":
+                assert "step" in res[0]["reason"] and "true" in res[0]["reason"], (cid, name, res)

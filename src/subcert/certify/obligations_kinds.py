@@ -203,8 +203,52 @@ def _value(claim, at, schemes, steps, printed):
     shown = got if not isinstance(got, tuple) else "the checker's exact value"
     if same:
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
-    return _refuted(steps, printed, f"{what} is {shown}, not the printed {exp}: computed by the checker from the "
-                    "scheme file (exact)")
+    why = f"{what} is {shown}, not the printed {exp}: computed by the checker from the scheme file (exact)"
+    if q in STATED:  # the refutation states the true value, and the checker confirms it
+        i = _stated(steps, _encode(q, exp, key), _encode(q, got, key))
+        if i is None:
+            raise O.NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
+                                  "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
+        why += f"; step {i} states the true value, which the checker confirms"
+    return _refuted(steps, printed, why)
+
+
+STATED = ("sigma_multiplicity", "support", "symmetry")  # refuted by a step stating the true value
+SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
+
+
+def _encode(q, v, key) -> dict:
+    """The value of a STATED quantity as a polynomial in one variable: sigma_multiplicity k the constant k;
+    support [f, l] the polynomial f + l x; symmetry none/primal/dual the constants 0/1/2."""
+    if q == "sigma_multiplicity":
+        vals = [Fraction(_int(v, key))]
+    elif q == "support":
+        vals = [Fraction(_int(x, key)) for x in v]
+    elif v in SYMMETRY_CODE:
+        vals = [Fraction(SYMMETRY_CODE[v])]
+    else:
+        raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
+    return {(e,): c for e, c in enumerate(vals) if c}
+
+
+def _stated(steps, printed: dict, true: dict) -> int | None:
+    """The index of a polynomial_identity step in one variable expecting fails whose lhs expands to ``printed`` and
+    rhs to ``true`` (the step itself, checked by check.py, then fails: printed != true), or None."""
+    for i, s in _of(steps, "polynomial_identity"):
+        if not _fails(s) or len(s.get("vars", [])) != 1:
+            continue
+        sides = []
+        for side in (s["lhs"], s["rhs"]):
+            tot: dict = {}
+            for prod in side:
+                t = {(0,): Fraction(1)}
+                for f in prod:
+                    t = p_mul(t, _mp(f))
+                tot = p_add(tot, t)
+            sides.append(tot)
+        if sides == [printed, true]:
+            return i
+    return None
 
 
 def _refuted(steps, printed, why):
