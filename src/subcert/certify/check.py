@@ -862,6 +862,7 @@ def check_limit_values(s, key):
         raise Malformed(f"{key}.tau", "a denominator above 64")
     first = shift
     T, window = lattice_window(first, shift + len(N) - 1, m, tau)
+    limit(len(window), MAX_DIM, "MAX_DIM", f"{key}.tau", "points of the lattice window")
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
@@ -1455,8 +1456,11 @@ def parse(text: str):
     while parsing; floats, over-long arrays and nesting beyond MAX_DEPTH refused after (except under a key
     named 'display', which is ignored)."""
     limit(len(text.encode("utf-8")), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
-    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
-                     parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    try:
+        obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
+                         parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    except RecursionError:  # nesting beyond the reader's recursion, far beyond MAX_DEPTH
+        raise Malformed("(file)", f"nesting depth exceeds the limit MAX_DEPTH = {MAX_DEPTH}") from None
     _scan(obj, "(top)", 0)
     return obj
 

@@ -57,6 +57,7 @@ MAX_VERTICES = 5000
 MAX_WORD = 48
 MAX_COMBINATION = 5000  # terms of one combination
 MAX_POLY = 20000  # coefficients of one G_i
+MAX_ABOVE_WORK = 3_000_000  # exact operations of an "above" step: (D + 1) evaluations of ((l - 1) N^3 + 2 dim^3)
 
 
 class HolderIntervalError(ValueError):
@@ -242,6 +243,10 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
     D = dim * e * deg
     if D + 1 > MAX_POLY:
         _fail("product: the degree bound is too large")
+    work = (D + 1) * ((ell - 1) * N**3 + 2 * dim**3)
+    if work > MAX_ABOVE_WORK:  # before the evaluations: a matrix product and two determinants at each h
+        _fail(f"product: the work (D + 1)((l - 1) N^3 + 2 dim^3) = {work} exceeds the limit MAX_ABOVE_WORK = "
+              f"{MAX_ABOVE_WORK}")
     G = [_poly(g, D + 1, f"product.polynomials[{i}]")
          for i, g in enumerate(lst(prod.get("polynomials"), "product.polynomials", 2, 2))]
     for h in range(D + 1):

@@ -32,6 +32,9 @@ MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enum
 MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
 MAX_ROOT_WORK = 4 * 10**9   # Sturm sequences of one certificate: the sum of deg^3 * digits^2 (integer form)
 MAX_WORK = 200_000         # estimated exact operations of one step (matrix products, divisions over Q[p])
+MAX_MPOLY_WORK = 2_000_000  # multivariate products of one certificate: term pairs, weighted by coefficient size
+MAX_MATRIX_DIGITS = 40     # digits of a numerator or denominator of the Hölder steps' difference mask
+MAX_CHARPOLY_DIGITS = 2000  # N times the digits of an N x N matrix whose characteristic polynomial is formed
 RELATIONS = ("<", "<=", "=", ">=", ">")
 
 
@@ -302,7 +305,21 @@ def mp_add(p: dict, q: dict, c=1) -> dict:
     return {e: x for e, x in out.items() if x}
 
 
+_mp_work = [0]  # reset for every certificate (reset_work)
+
+
+def _bits(p: dict) -> int:
+    return max((c.numerator.bit_length() + c.denominator.bit_length() for c in p.values()), default=0)
+
+
 def mp_mul(p: dict, q: dict) -> dict:
+    """p q; its len(p) len(q) term pairs, weighted by 1 + (bits of the largest coefficients of p and q) / 2000
+    (a product of 1000-digit rationals costs about seven of small ones), are counted against MAX_MPOLY_WORK for
+    the certificate before the arithmetic."""
+    if len(p) * len(q) > 1:
+        _mp_work[0] += len(p) * len(q) * (1 + (_bits(p) + _bits(q)) // 2000)
+        limit(_mp_work[0], MAX_MPOLY_WORK, "MAX_MPOLY_WORK", "(the certificate's polynomial products)",
+              "weighted term pairs")
     out: dict = {}
     for e, a in p.items():
         for f, b in q.items():
@@ -431,8 +448,10 @@ _root_work = [0]  # reset for every certificate (reset_work)
 
 
 def reset_work() -> None:
-    """Start a new certificate: its root-counting work (MAX_ROOT_WORK) is counted from zero."""
+    """Start a new certificate: its root-counting work (MAX_ROOT_WORK) and its multivariate products
+    (MAX_MPOLY_WORK) are counted from zero."""
     _root_work[0] = 0
+    _mp_work[0] = 0
     _sturm_cache.clear()
 
 
@@ -556,7 +575,12 @@ def difference_mask(a, m: int, k: int):
     q = divide_sigma(a, m, k)
     if not divmod_poly(q, [Fraction(1)] * m)[1]:
         raise Fails(f"sigma_{m}^{k + 1} divides the mask: k is not the exact multiplicity")
-    return scale(q, Fraction(m) ** (k - 1))
+    d = scale(q, Fraction(m) ** (k - 1))
+    # the entries of the transition matrices, bounded before their products and characteristic polynomials
+    bits = max((max(abs(x.numerator).bit_length(), x.denominator.bit_length()) for x in d), default=0)
+    limit(bits * 30103 // 100000 + 1, MAX_MATRIX_DIGITS, "MAX_MATRIX_DIGITS", "mask",
+          "digits (about) of a coefficient of the difference mask")
+    return d
 
 
 def iterated_degree(d: int, m: int, L: int, key: str) -> None:
@@ -615,8 +639,12 @@ def echelon(A) -> tuple:
 
 
 def charpoly(A) -> list:
-    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q)."""
+    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q). Its matrices' entries have up to about N
+    times the digits of A's: N times those digits is bounded by MAX_CHARPOLY_DIGITS before the arithmetic."""
     N = len(A)
+    bits = max((max(abs(x.numerator).bit_length(), x.denominator.bit_length()) for row in A for x in row), default=0)
+    limit(N * (bits * 30103 // 100000 + 1), MAX_CHARPOLY_DIGITS, "MAX_CHARPOLY_DIGITS", "(a characteristic polynomial)",
+          "size N times the digits (about) of the matrix")
     c = [Fraction(0)] * N + [Fraction(1)]
     Mk = [[Fraction(0)] * N for _ in range(N)]
     for k in range(1, N + 1):
