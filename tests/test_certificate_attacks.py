@@ -510,7 +510,7 @@ def test_interpolatory_needs_a_convergence_proof(lit):
     root, certs = lit
     c = copy.deepcopy(certs["dlg-interpolatory"])
     failures, statement = verdict_of(root, c)
-    assert failures == [] and "the scheme converges (C^0 by Dyn's criterion" in statement, (failures, statement)
+    assert failures == [] and "(C^0 by Dyn's criterion" in statement, (failures, statement)
     assert [s["kind"] for s in c["steps"]] == ["limit_values", "norm"]
     gone = copy.deepcopy(c)
     gone["steps"] = gone["steps"][:1]

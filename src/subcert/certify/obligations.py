@@ -102,16 +102,17 @@ def _holder_order(claim, at, schemes, steps, printed):
 
 
 def convergence_proof(S, at, steps, lv) -> tuple | None:
-    """(index, L, point) of a C^0 convergence proof for the limit_values step ``lv``: a holding norm step n = 1,
-    relation '<', bound 1 (it divides by sigma_m exactly: sigma_m | a) on the scheme file's mask (bound by
-    check.py) where the checker finds a(1) = m, which is Dyn's criterion; for a family at a rational member equal
-    to ``lv``'s rank point (there the lattice eigenvalue 1 is simple, so that member's phi is ``lv``'s values).
-    None when the steps hold no such proof."""
+    """(index, L, point) of a C^0 convergence proof for the limit_values step ``lv`` (Dyn's criterion): a holding
+    norm step n = 1, '<' 1 (it divides by sigma_m exactly) on the scheme file's mask (bound by check.py) where
+    the checker finds a(1) = m; for a family at a rational member equal to ``lv``'s rank point (where the lattice
+    eigenvalue 1 is simple, so that member's phi is ``lv``'s values). None without one."""
     free = [p for p in S.params if p not in (at or {})]
     rank = _step_point({"point": lv.get("rank_point")}) or {}
     for c, s in _steps(steps, "norm", n=1, relation="<", bound="1"):
         pt = _step_point(s) or {}
-        if not _fails(s) and set(pt) == set(free) and pt == rank and _a1_is_m(S, {**(at or {}), **pt}):
+        full = {**(at or {}), **pt}
+        got = S.at(full) if set(full) == set(S.params) else None  # a(1) = m at the member (None: a pole)
+        if not _fails(s) and set(pt) == set(free) and pt == rank and got is not None and sum(got[1]) == S.m:
             return c, s["L"], pt
     return None
 
@@ -120,12 +121,11 @@ def convergence_text(proof) -> str:
     c, L, pt = proof
     where = (" at the member " + ", ".join(f"{k} = {v}" for k, v in pt.items())) if pt else ""
     return (f"the scheme converges{where} (C^0 by Dyn's criterion: ||(1/m S_1)^{L}|| < 1, step {c}, with sigma_m | a "
-            "and a(1) = m on the scheme file's mask)")
+            "and a(1) = m on the scheme file's mask)" + (GENERIC if pt else ""))
 
 
 GENERIC = ("; identically in the parameters the same holds at every member that converges, off a proper algebraic "
            "subset (poles, the simplicity minor's zeros); which members converge is not bound")
-
 NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) of Dyn's criterion on the scheme's "
                   "mask where a(1) = m, for a family at the limit_values step's rank point (limit values of a scheme "
                   "not proved to converge prove nothing)")
@@ -144,16 +144,10 @@ def _interpolatory(claim, at, schemes, steps, printed):
         proof = convergence_proof(schemes[0], at, steps, lv)
         if proof:
             return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
-                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}): {convergence_text(proof)}, and phi on "
-                                 f"the lattice is the simple eigenvector of the lattice map with partition of unity "
-                                 f"(step {i})" + (GENERIC if proof[2] else ""))
+                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}); phi on the lattice is the simple "
+                                 f"eigenvector of the lattice map with partition of unity (step {i}): "
+                                 + convergence_text(proof))
     raise NotDischarged(NO_CONVERGENCE)
-
-
-def _a1_is_m(S, pt) -> bool:
-    """a(1) = m for the scheme file's mask at the full point ``pt`` (False where a denominator vanishes)."""
-    got = S.at(pt) if set(pt) == set(S.params) else None
-    return got is not None and sum(got[1]) == S.m
 
 
 def _divides(claim, at, schemes, steps, printed):

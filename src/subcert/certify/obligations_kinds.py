@@ -218,37 +218,26 @@ SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
 
 
 def _encode(q, v, key) -> dict:
-    """The value of a STATED quantity as a polynomial in one variable: sigma_multiplicity k the constant k;
-    support [f, l] the polynomial f + l x; symmetry none/primal/dual the constants 0/1/2."""
-    if q == "sigma_multiplicity":
-        vals = [Fraction(_int(v, key))]
-    elif q == "support":
-        vals = [Fraction(_int(x, key)) for x in v]
-    elif v in SYMMETRY_CODE:
-        vals = [Fraction(SYMMETRY_CODE[v])]
-    else:
+    """A STATED value as a polynomial in one variable: sigma_multiplicity k: k; support [f, l]: f + l x;
+    symmetry none/primal/dual: 0/1/2."""
+    if q == "symmetry" and v not in SYMMETRY_CODE:
         raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
-    return {(e,): c for e, c in enumerate(vals) if c}
+    vals = [SYMMETRY_CODE[v]] if q == "symmetry" else [_int(x, key) for x in (v if q == "support" else [v])]
+    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
 
 
 def _stated(steps, printed: dict, true: dict) -> int | None:
-    """The index of a polynomial_identity step in one variable expecting fails whose lhs expands to ``printed`` and
-    rhs to ``true`` (the step itself, checked by check.py, then fails: printed != true), or None."""
-    for i, s in _of(steps, "polynomial_identity"):
-        if not _fails(s) or len(s.get("vars", [])) != 1:
-            continue
-        sides = []
-        for side in (s["lhs"], s["rhs"]):
-            tot: dict = {}
-            for prod in side:
-                t = {(0,): Fraction(1)}
-                for f in prod:
-                    t = p_mul(t, _mp(f))
-                tot = p_add(tot, t)
-            sides.append(tot)
-        if sides == [printed, true]:
-            return i
-    return None
+    """A polynomial_identity step in one variable expecting fails, its lhs ``printed`` and rhs ``true``."""
+    def expand(side):
+        tot: dict = {}
+        for prod in side:
+            t = {(0,): Fraction(1)}
+            for f in prod:
+                t = p_mul(t, _mp(f))
+            tot = p_add(tot, t)
+        return tot
+    return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
+                 and [expand(s["lhs"]), expand(s["rhs"])] == [printed, true]), None)
 
 
 def _refuted(steps, printed, why):
@@ -472,7 +461,7 @@ def _prescribed_values(claim, at, schemes, steps, printed):
         proof = O.convergence_proof(S, at, steps, s)
         if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
             continue
-        conv = O.convergence_text(proof) + (O.GENERIC if proof[2] else "")
+        conv = O.convergence_text(proof)
         for x in sorted(set(phi) | set(vals)):
             try:
                 want = _rf(_subst(vals[x], rels), S.params, "relations") if x in vals else zero
