@@ -7,6 +7,7 @@ import os
 
 import pytest
 
+from subcert.certify import writer as W
 from subcert.cli import main
 
 from .conftest import LITERATURE
@@ -113,6 +114,12 @@ def test_a_certificate_copied_to_another_claim_fails(capsys, literature_audit, t
     cert = json.loads(open(certs["dd4-C1"]).read())
     cert["subject"]["id"] = "planted-C2-at-w-1/32"  # same scheme, another point: the masks do not bind
     p = tmp_path / "copied.cert.json"
+    p.write_text(json.dumps(cert))
+    code, res, _ = check_json(capsys, root, str(p))
+    assert code == 1 and not res[0]["ok"] and "subject.claim_sha256 is not the SHA-256" in res[0]["reason"]
+    # bound to the other claim as well, the masks still do not bind: a proof at another point
+    cert["subject"]["claim_sha256"] = W.claim_sha256(str(root / "proofs" / "literature" / "claims.toml"),
+                                                     "planted-C2-at-w-1/32")
     p.write_text(json.dumps(cert))
     code, res, _ = check_json(capsys, root, str(p))
     assert code == 1 and not res[0]["ok"] and "not at the claim's at" in res[0]["reason"]

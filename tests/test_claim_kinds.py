@@ -180,6 +180,10 @@ def test_L_auto_certificates_check_and_a_tampered_L_fails(capsys, tmp_path):
     bad = tmp_path / "copied.cert.json"
     bad.write_text(json.dumps(cert))
     code, res = check(capsys, root, bad)
+    assert code == 1 and not res[0]["ok"] and "subject.claim_sha256" in res[0]["reason"], res
+    cert["subject"]["claim_sha256"] = W.claim_sha256(str(root / "proofs" / "claims.toml"), "auto-none")
+    bad.write_text(json.dumps(cert))  # bound to the other claim: its obligation is not discharged
+    code, res = check(capsys, root, bad)
     assert code == 1 and not res[0]["ok"] and "no criterion step (n = 2, L = 2)" in res[0]["reason"], res
 
 
