@@ -32,7 +32,7 @@ MAX_CLASSES = 4096         # m^L and m^length: residue classes and products enum
 MAX_SIGN_CHOICES = 20_000  # sign tests of one criterion step: 2^free plus fixed terms, over cells and residues
 MAX_ROOT_WORK = 4 * 10**9   # Sturm sequences of one certificate: the sum of deg^3 * digits^2 (integer form)
 MAX_WORK = 200_000         # estimated exact operations of one step (matrix products, divisions over Q[p])
-MAX_MPOLY_WORK = 2_000_000  # multivariate products of one certificate: term pairs, weighted by coefficient size
+MAX_MPOLY_WORK = 1_000_000  # multivariate products of one certificate: term pairs, weighted by coefficient size
 MAX_MATRIX_DIGITS = 40     # digits of a numerator or denominator of the Hölder steps' difference mask
 MAX_CHARPOLY_DIGITS = 2000  # N times the digits of an N x N matrix whose characteristic polynomial is formed
 RELATIONS = ("<", "<=", "=", ">=", ">")
