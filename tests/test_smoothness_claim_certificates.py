@@ -137,9 +137,12 @@ def test_moved_to_another_claim_rejected(dlg, seed):
         bad = copy.deepcopy(certs[cid])
         bad["subject"]["id"] = other
         assert not accepts(bad, root), (cid, other)
-    # "no-time" prints the same set and order: the pieces do prove it confirmed (the obligation is mathematical)
+    # "no-time" prints the same set and order: a copy is still bound to the claim "true" (its table's SHA-256);
+    # bound to "no-time" instead, the pieces do prove it confirmed (the obligation is mathematical)
     same = copy.deepcopy(certs["true"])
     same["subject"]["id"] = "no-time"
+    assert not accepts(same, root)
+    same["subject"]["claim_sha256"] = W.claim_sha256(os.path.join(root, "claims.toml"), "no-time")
     assert accepts(same, root)
     root, _, certs = seed
     bad = copy.deepcopy(certs["at-C2"])
