@@ -20,6 +20,7 @@ import json
 import os
 import sys
 import tempfile
+import tomllib
 from fractions import Fraction
 from itertools import product
 from math import isqrt
