@@ -14,10 +14,15 @@ import hashlib
 import json
 import os
 import shutil
+import tomllib
+from fractions import Fraction
 
 import pytest
 
 from subcert.certify import check as C
+from subcert.certify import writer as W
+from subcert.certify.obligations import convergence_proof
+from subcert.certify.problem import Scheme
 from subcert.cli import main
 
 PROOFS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "proofs")
@@ -188,3 +193,18 @@ def test_undetermined_is_accepted_only_as_undetermined(certs):
     flipped = copy.deepcopy(c)
     flipped["subject"]["verdict"] = "confirmed"
     assert "the steps prove 'undetermined'" in verify(root, flipped)[0][0]
+
+
+@pytest.mark.parametrize("mask, m, proved", [(["1/2", 1, "1/2"], 2, True),      # a(1) = 2: the hat function
+                                             (["1/4", "1/2", "1/4"], 2, False)])  # a(1) = 1: not normalised
+def test_convergence_proof_needs_a_of_1_equal_m(mask, m, proved):
+    """Dyn's criterion needs a(1) = m besides sigma_m | a and the norm: the checker reads a(1) from the scheme file,
+    so a holding norm step (n = 1, < 1) of an unnormalised mask is no convergence proof."""
+    S = Scheme(tomllib.loads(f'name = "s"\narity = {m}\n[mask]\nfirst = 0\ncoefficients = {json.dumps(mask)}\n'), "s")
+    norm = W.norm_step([Fraction(c) for c in mask], m, 1, 1, "<", 1)  # holds for both masks
+    assert C.check_certificate(json.loads(W.dumps(W.certificate(W.subject("fact", "f", "s", "holds"), [], [norm])))) \
+        == []
+    lv = {"kind": "limit_values"}
+    got = convergence_proof(S, None, [lv, norm], lv)
+    assert (got is not None) == proved and (not got or got[:2] == (1, 1)), got
+    assert convergence_proof(S, None, [lv, {**norm, "n": 2}], lv) is None  # a C^1 step is not the C^0 one asked
