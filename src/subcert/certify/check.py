@@ -34,7 +34,7 @@ from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
 from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged
 from .obligations_kinds import derive
-from .problem import Scheme, Unreadable, constant
+from .problem import Scheme, Unreadable, claim_digest, constant
 
 FORMAT = "subcert-certificate/1"
 UNBOUND = "steps checked as stated; not bound to a claim"  # the statement of steps not bound to a problem
@@ -848,6 +848,7 @@ def check_limit_values(s, key):
     if tau.denominator > 64:
         raise Malformed(f"{key}.tau", "a denominator above 64")
     T, window = lattice_window(shift, shift + len(N) - 1, m, tau)
+    limit(len(window), MAX_DIM, "MAX_DIM", f"{key}.tau", "points of the lattice window")
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
@@ -1025,7 +1026,7 @@ def check_header(obj) -> None:
     if obj["format"] != FORMAT:
         raise Malformed("format", f"expected {FORMAT!r}")
     sub = obj["subject"]
-    keys(sub, "subject", ("kind", "id", "statement", "verdict"))
+    keys(sub, "subject", ("kind", "id", "statement", "verdict"), ("claim_sha256",))
     if sub["kind"] not in SUBJECT_KINDS:
         raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
     allowed = {"audit-claim": VERDICTS[:4], "fact": VERDICTS}.get(sub["kind"], ("holds",))
@@ -1098,6 +1099,9 @@ class Problem:
             if len(found) != 1:
                 raise Fails(f"subject.id {sub['id']!r} is not a claim id of {path}")
             self.claim = found[0]
+            if sub.get("claim_sha256") != claim_digest(found[0]):  # bound to this claim's table, not a copy's
+                raise Fails(f"subject.claim_sha256 is not the SHA-256 of claim {sub['id']!r} of {path} (its table "
+                            "as canonical JSON): a certificate of another claim, or of none")
             designs = {d.get("id"): d for d in data.get("design", []) if isinstance(d, dict)}
             if "design" in self.claim:  # the obligation reads the claim's [[design]] table itself
                 self.claim = {**self.claim, "design": designs.get(self.claim["design"])}
@@ -1416,8 +1420,11 @@ def parse(text: str):
     while parsing; floats, over-long arrays and nesting beyond MAX_DEPTH refused after (except under a key
     named 'display', which is ignored)."""
     limit(len(text.encode("utf-8")), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
-    obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
-                     parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    try:
+        obj = json.loads(text, parse_float=lambda x: ("__float__", x), parse_int=_json_int,
+                         parse_constant=_no_constant, object_pairs_hook=_unique_keys)
+    except RecursionError:  # nesting beyond the reader's recursion, far beyond MAX_DEPTH
+        raise Malformed("(file)", f"nesting depth exceeds the limit MAX_DEPTH = {MAX_DEPTH}") from None
     _scan(obj, "(top)", 0)
     return obj
 

@@ -101,16 +101,53 @@ def _holder_order(claim, at, schemes, steps, printed):
     raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
 
 
+def convergence_proof(S, at, steps, lv) -> tuple | None:
+    """(index, L, point) of a C^0 convergence proof for the limit_values step ``lv`` (Dyn's criterion): a holding
+    norm step n = 1, '<' 1 (it divides by sigma_m exactly) on the scheme file's mask (bound by check.py) where
+    the checker finds a(1) = m; for a family at a rational member equal to ``lv``'s rank point (where the lattice
+    eigenvalue 1 is simple, so that member's phi is ``lv``'s values). None without one."""
+    free = [p for p in S.params if p not in (at or {})]
+    rank = _step_point({"point": lv.get("rank_point")}) or {}
+    for c, s in _steps(steps, "norm", n=1, relation="<", bound="1"):
+        pt = _step_point(s) or {}
+        full = {**(at or {}), **pt}
+        got = S.at(full) if set(full) == set(S.params) else None  # a(1) = m at the member (None: a pole)
+        if not _fails(s) and set(pt) == set(free) and pt == rank and got is not None and sum(got[1]) == S.m:
+            return c, s["L"], pt
+    return None
+
+
+def convergence_text(proof) -> str:
+    c, L, pt = proof
+    where = (" at the member " + ", ".join(f"{k} = {v}" for k, v in pt.items())) if pt else ""
+    return (f"the scheme converges{where} (C^0 by Dyn's criterion: ||(1/m S_1)^{L}|| < 1, step {c}, with sigma_m | a "
+            "and a(1) = m on the scheme file's mask)" + (GENERIC if pt else ""))
+
+
+GENERIC = ("; identically in the parameters the same holds at every member that converges, off a proper algebraic "
+           "subset (poles, the simplicity minor's zeros); which members converge is not bound")
+NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) of Dyn's criterion on the scheme's "
+                  "mask where a(1) = m, for a family at the limit_values step's rank point (limit values of a scheme "
+                  "not proved to converge prove nothing)")
+
+
 def _interpolatory(claim, at, schemes, steps, printed):
+    """interpolatory (confirmed): a limit_values step of the printed kind (phi(n) = delta_(n,0) on the lattice
+    eigenvector, identically in the parameters) and a C^0 convergence proof (``convergence_proof``)."""
     want = claim.get("expected")
     if printed != "confirmed" or want not in ("primal", "dual"):
         return None  # a refutation of interpolation has no step form yet
-    if any(s.get("interpolatory") == want for _, s in _steps(steps, "limit_values")):
-        return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
-                             f"{'Z' if want == 'primal' else 'Z + 1/2'}), the simple eigenvector of the lattice "
-                             "map with partition of unity, identically in the parameters; assuming the scheme "
-                             "converges (phi continuous), which is not verified here")
-    raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
+    lvs = [(i, s) for i, s in _steps(steps, "limit_values") if s.get("interpolatory") == want]
+    if not lvs:
+        raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
+    for i, lv in lvs:
+        proof = convergence_proof(schemes[0], at, steps, lv)
+        if proof:
+            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
+                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}); phi on the lattice is the simple "
+                                 f"eigenvector of the lattice map with partition of unity (step {i}): "
+                                 + convergence_text(proof))
+    raise NotDischarged(NO_CONVERGENCE)
 
 
 def _divides(claim, at, schemes, steps, printed):

@@ -203,8 +203,41 @@ def _value(claim, at, schemes, steps, printed):
     shown = got if not isinstance(got, tuple) else "the checker's exact value"
     if same:
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
-    return _refuted(steps, printed, f"{what} is {shown}, not the printed {exp}: computed by the checker from the "
-                    "scheme file (exact)")
+    why = f"{what} is {shown}, not the printed {exp}: computed by the checker from the scheme file (exact)"
+    if q in STATED:  # the refutation states the true value, and the checker confirms it
+        i = _stated(steps, _encode(q, exp, key), _encode(q, got, key))
+        if i is None:
+            raise O.NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
+                                  "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
+        why += f"; step {i} states the true value, which the checker confirms"
+    return _refuted(steps, printed, why)
+
+
+STATED = ("sigma_multiplicity", "support", "symmetry")  # refuted by a step stating the true value
+SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
+
+
+def _encode(q, v, key) -> dict:
+    """A STATED value as a polynomial in one variable: sigma_multiplicity k: k; support [f, l]: f + l x;
+    symmetry none/primal/dual: 0/1/2."""
+    if q == "symmetry" and v not in SYMMETRY_CODE:
+        raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
+    vals = [SYMMETRY_CODE[v]] if q == "symmetry" else [_int(x, key) for x in (v if q == "support" else [v])]
+    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
+
+
+def _stated(steps, printed: dict, true: dict) -> int | None:
+    """A polynomial_identity step in one variable expecting fails, its lhs ``printed`` and rhs ``true``."""
+    def expand(side):
+        tot: dict = {}
+        for prod in side:
+            t = {(0,): Fraction(1)}
+            for f in prod:
+                t = p_mul(t, _mp(f))
+            tot = p_add(tot, t)
+        return tot
+    return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
+                 and [expand(s["lhs"]), expand(s["rhs"])] == [printed, true]), None)
 
 
 def _refuted(steps, printed, why):
@@ -425,6 +458,10 @@ def _prescribed_values(claim, at, schemes, steps, printed):
         phi = {Fraction(x): (_mp(P, perm) if fam else ({(): Fraction(P)} if Fraction(P) else {}), E)
                for x, P in s["values"]}
         zero = ({}, {(0,) * len(S.params): Fraction(1)})
+        proof = O.convergence_proof(S, at, steps, s)
+        if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
+            continue
+        conv = O.convergence_text(proof)
         for x in sorted(set(phi) | set(vals)):
             try:
                 want = _rf(_subst(vals[x], rels), S.params, "relations") if x in vals else zero
@@ -432,9 +469,10 @@ def _prescribed_values(claim, at, schemes, steps, printed):
                 raise O.NotDischarged("the relations leave names the scheme does not have") from None
             if not _eq(want, phi.get(x, zero)):
                 return "refuted", (f"at x = {x} the prescribed value differs from phi (step {i}, phi the simple "
-                                   "eigenvector of the lattice map with partition of unity; assuming convergence)")
-        return "confirmed", (f"the prescribed values are phi on the lattice (step {i}; assuming the scheme converges, "
-                             "not verified)")
+                                   f"eigenvector of the lattice map with partition of unity, identically): {conv}")
+        return "confirmed", f"the prescribed values are phi on the lattice (step {i}): {conv}"
+    if _of(steps, "limit_values"):
+        raise O.NotDischarged(O.NO_CONVERGENCE)
     raise O.NotDischarged("no limit_values step on the scheme's family")
 
 

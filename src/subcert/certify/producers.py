@@ -20,7 +20,8 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 - ``claim_certificate`` / ``audit_certificates``: the audit verdicts of the kinds that have a producer in
   ``claim_certificate`` (regularity
   and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
-  as limit_values, valid wherever the scheme converges and, for a family, generically; rules as
+  as limit_values plus a C^0 norm step (Dyn's criterion) of the mask or, for a family, of a rational member that is
+  the limit_values rank point (that member proved; the others where they converge, generically); rules as
   refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity; lemma24_lhs as
   a polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) with the prescribed values handed over; design_families as
   one design_solution step per printed family, the checker recomputing the design equations from the printed ansatz
@@ -520,7 +521,8 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
         statement += f" [{scope[0]}]"
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
-    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict), _inputs(files), steps)
+    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
+                         _inputs(files), steps)
 
 
 def _witness(step):
@@ -830,14 +832,57 @@ def _claim_value(claim, verdict, ctx):
 def _claim_structure(claim, verdict, s):
     """sigma_multiplicity k: σ_m^k divides the mask and σ_m^(k+1) does not (at a point of a family); support
     [f, l]: the refinement rules of exactly a_f..a_l (ends nonzero); symmetry primal/dual: z^s a(1/z) = a(z)
-    for the mask a_0..a_s. Confirmed verdicts only (the checker computes each quantity itself; a refutation
-    has no step that can expect 'fails')."""
-    q, m = claim.fields["quantity"], s.arity
+    for the mask a_0..a_s. The checker computes each quantity itself; a refutation states the true value
+    (``_structure_refuted``)."""
+    q = claim.fields["quantity"]
+    if verdict.verdict == "refuted":
+        return _structure_refuted(claim, s)
     if verdict.verdict != "confirmed":
-        return NoCertificate(f"a {verdict.verdict} {q} has no step that can expect 'fails' (the checker decides it)")
+        return NoCertificate(f"a {verdict.verdict} {q} has no certificate form (the checker decides it)")
+    return _structure_steps(claim, s, claim.fields["expected"])
+
+
+_SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}  # docs/certificates.md: the encoding of a stated value
+
+
+def _encoded(q, v) -> dict:
+    """sigma_multiplicity k -> k; support [f, l] -> f + l x; symmetry none/primal/dual -> 0/1/2 (polynomials in x)."""
+    vals = [int(v)] if q == "sigma_multiplicity" else [int(x) for x in v] if q == "support" else [_SYMMETRY_CODE[v]]
+    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
+
+
+def _structure_refuted(claim, s):
+    """A refuted sigma_multiplicity / support / symmetry: the steps of the true value (as for a confirmed print of
+    it, where it has a holding form) and a witness 'printed = true' (a polynomial identity in x of the encoded
+    values, expecting fails), which the checker binds to the printed value and to the value it computes."""
+    from ..analysis import analyze
+
+    q = claim.fields["quantity"]
+    an = analyze(s, max_L=1, max_n=0)
+    true = {"sigma_multiplicity": an.sigma_multiplicity, "support": list(an.support), "symmetry": an.symmetry}[q]
+    printed = claim.fields["expected"]
+    if q == "symmetry" and printed not in _SYMMETRY_CODE:
+        return NoCertificate(f"the printed symmetry {printed!r} is none of {sorted(_SYMMETRY_CODE)}")
+    if (q, true) == ("symmetry", "none"):
+        is_fam, obj, _ = _fam_or_mask(s)
+        made = [_witness(_reversal_identity(is_fam, obj, list(obj.numerators if is_fam else obj), "fails"))], \
+            [claim.scheme]
+    else:
+        made = _structure_steps(claim, s, true)
+    if isinstance(made, NoCertificate):
+        return made
+    wit = W.polynomial_identity_step(["x"], [[_encoded(q, printed)]], [[_encoded(q, true)]], expect="fails")
+    wit["note"] = (f"printed {q} {printed} = true {q} {true}, encoded as polynomials in x (sigma_multiplicity k: k; "
+                   "support [f, l]: f + l x; symmetry none/primal/dual: 0/1/2): false")
+    return made[0] + [_witness(wit)], made[1]
+
+
+def _structure_steps(claim, s, value):
+    """The holding steps stating the structural quantity ``value`` (see _claim_structure)."""
+    q, m = claim.fields["quantity"], s.arity
     is_fam, obj, shift = _fam_or_mask(s)
     if q == "sigma_multiplicity":
-        k = int(claim.fields["expected"])
+        k = int(value)
         if not is_fam:
             return [W.divides_step(obj, m, k), W.not_divides_step(obj, m, k + 1)], [claim.scheme]
         pt = next(({v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(obj.vars)} for i in range(8)
@@ -850,16 +895,22 @@ def _claim_structure(claim, verdict, s):
         idx = range(shift, shift + len(N))
         rules = [(r, [(i, (r - i) // m) for i in idx if (r - i) % m == 0]) for r in range(m)]
         return [W.refinement_rules_step(obj, m, rules, shift)], [claim.scheme]
-    if claim.fields["expected"] == "none":
+    if value == "none":
         return NoCertificate("an asymmetric mask has no step form that holds")
+    return [_reversal_identity(is_fam, obj, N)], [claim.scheme]
+
+
+def _reversal_identity(is_fam, obj, N, expect="holds"):
+    """z^s a(1/z) = a(z) for the mask a_0..a_s (a polynomial identity over z and the parameters)."""
     vars_ = ["z", *(obj.vars if is_fam else ())]
     nv = len(vars_) - 1
     terms = [({(0,) * nv: c} if not is_fam else _poly_dict(c)) for c in N]
     lhs = {(len(N) - 1 - i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
     rhs = {(i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
-    step = W.polynomial_identity_step(vars_, [[lhs]], [[rhs]])
-    step["note"] = "z^s a(1/z) = a(z) for the mask a_0..a_s (shift removed): a_i = a_(s-i), the mask is symmetric"
-    return [step], [claim.scheme]
+    step = W.polynomial_identity_step(vars_, [[lhs]], [[rhs]], expect=expect)
+    step["note"] = ("z^s a(1/z) = a(z) for the mask a_0..a_s (shift removed): a_i = a_(s-i), the mask is symmetric"
+                    + (" -- false: the mask is not symmetric" if expect == "fails" else ""))
+    return step
 
 
 def _divides_at(fam, m, n, i):
@@ -1127,8 +1178,9 @@ def _claim_holder_order(claim, verdict, ctx):
     return [step if confirm else _witness(step)], [claim.scheme]
 
 
-def _lattice_steps(s, an, interpolatory=None):
-    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate)."""
+def _lattice_steps(s, an, interpolatory=None, rank_point=None):
+    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate); ``rank_point`` the
+    point of a family where simplicity is checked (default: one the writer finds)."""
     lv = an.lattice
     if lv is None or lv.values is None:
         return NoCertificate("the lattice values of phi are not determined")
@@ -1136,24 +1188,88 @@ def _lattice_steps(s, an, interpolatory=None):
     vals = {Fraction(j, lv.T): (v if is_fam else _F(v.constant_value())) for j, v in zip(lv.indices, lv.values)
             if not v.is_zero()}
     try:
-        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory)
+        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory,
+                                   rank_point=rank_point)
     except ValueError as exc:
         return NoCertificate(f"the lattice values are not certified ({exc})")
 
 
+CONVERGENCE_MAX_L = 3        # the powers L tried for the C^0 criterion of an interpolatory claim
+CONVERGENCE_TRIES = 400      # the rational points of a family tried for it
+
+
+def _simple_rationals():
+    """0, 1, -1, 2, -2, 1/2, -1/2, 3/2, ..., the dyadic rationals in [-2, 2] of denominator <= 16 by height."""
+    out = []
+    for q in (1, 2, 4, 8, 16):
+        out += [Fraction(sg * p, q) for p in range(0, 2 * q + 1) if math.gcd(p, q) == 1
+                for sg in ((1, -1) if p else (1,))]
+    return out
+
+
+def _convergence_points(names):
+    """Candidate rational points of a family (simplest first): pairs ordered by the larger index."""
+    vals = _simple_rationals()
+    if len(names) == 1:
+        return [{names[0]: v} for v in vals]
+    if len(names) == 2:
+        out = []
+        for top in range(len(vals)):
+            out += [{names[0]: vals[i], names[1]: vals[top]} for i in range(top)]
+            out += [{names[0]: vals[top], names[1]: vals[j]} for j in range(top + 1)]
+        return out
+    return []
+
+
+def _convergence_norm(obj, m, point=None):
+    """A norm step ||(1/m S_1)^L|| < 1 for the smallest L <= CONVERGENCE_MAX_L where it holds, or None."""
+    for L in range(1, CONVERGENCE_MAX_L + 1):
+        if m**L > 256:
+            break
+        try:
+            return W.norm_step(obj, m, 1, L, "<", 1, point=point)
+        except (ValueError, ZeroDivisionError, ArithmeticError):
+            continue
+    return None
+
+
 _LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
                  "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
-                 "for a family); convergence itself is not part of this step")
+                 "for a family); convergence itself is the norm step beside this one")
+
+
+_CONVERGENCE_NOTE = ("C^0 by Dyn's criterion (sigma_m | a, a(1) = m, ||(1/m S_1)^L|| < 1): the scheme converges here, "
+                     "so phi is continuous and its lattice values are those of the limit_values step")
+
+
+def _convergent_lattice(s, an, interpolatory=None):
+    """[limit_values step, C^0 norm step] with notes: the lattice values of phi and a convergence proof (Dyn's
+    criterion) of the mask or, for a family, of the simplest rational member found where it holds, which is then
+    the limit_values step's rank point; or a NoCertificate."""
+    is_fam, obj, _ = _fam_or_mask(s)
+    points = _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES] if is_fam else [None]
+    for pt in points:
+        conv = _convergence_norm(obj, s.arity, point=pt)
+        if conv is None:
+            continue
+        step = _lattice_steps(s, an, interpolatory=interpolatory, rank_point=pt)
+        if step:
+            return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}]
+        if not is_fam:
+            return step
+    return NoCertificate("C^0 is not proved by the norm criterion" + (
+        " at any rational member tried (with a simple lattice eigenvalue there)" if is_fam else ""))
 
 
 def _claim_interpolatory(claim, verdict, ctx):
+    """Confirmed: phi(n) = delta_(n,0) on the lattice eigenvector (limit_values) and a C^0 convergence proof (a
+    norm step of Dyn's criterion); for a family at a rational member, which is also the limit_values step's rank
+    point, so that member is proved interpolatory and, generically, every member that converges."""
     if verdict.verdict != "confirmed":
         return NoCertificate("a refuted interpolation claim has no certificate form yet")
     an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    step = _lattice_steps(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
-    if not step:
-        return step
-    return [{**step, "note": _LATTICE_NOTE}], [claim.scheme]
+    steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
+    return (steps, [claim.scheme]) if steps else steps
 
 
 def _claim_rules(claim, verdict, ctx):
@@ -1168,7 +1284,8 @@ def _claim_rules(claim, verdict, ctx):
 
 
 def _claim_prescribed_values(claim, verdict, ctx):
-    """Refuted: phi's lattice values (limit_values) and, at one lattice point, prescribed != phi identically."""
+    """Refuted: phi's lattice values (limit_values) with a C^0 convergence proof at its rank point, and, at one
+    lattice point, prescribed != phi identically."""
     if verdict.verdict != "refuted":
         return NoCertificate(f"verdict {verdict.verdict}")
     from ..analysis.design import substitute_all
@@ -1177,9 +1294,12 @@ def _claim_prescribed_values(claim, verdict, ctx):
     design, _ = ctx.design(claim.fields["design"])
     s = ctx.scheme(claim)
     an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    step = _lattice_steps(s, an)
-    if not step or not s.is_parametric:
-        return step or NoCertificate("only families are handled")
+    if not s.is_parametric:
+        return NoCertificate("only families are handled")
+    lattice = _convergent_lattice(s, an)
+    if not lattice:
+        return lattice
+    step = lattice[0]
     rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
     lv = an.lattice
     fam, _ = W.family_from_laurent(s.symbol)
@@ -1197,7 +1317,7 @@ def _claim_prescribed_values(claim, verdict, ctx):
                                            [[Px.get(x, {}), d_]], expect="fails")
         ident["note"] = (f"at x = {x}: the prescribed value Np/Dp = {pv_s} times the common denominator E "
                          f"of the limit_values step differs from phi's numerator P_x times Dp, so prescribed != phi(x)")
-        return [{**step, "note": _LATTICE_NOTE}, _witness(ident)], [claim.scheme]
+        return lattice + [_witness(ident)], [claim.scheme]
     return NoCertificate("no lattice point where the prescribed value differs")
 
 
