@@ -35,8 +35,13 @@ UNIT = ((F(0), F(1)), (F(0), F(1)))
 WIDE = ((F(-3), F(1)), (F(0), F(2)))
 SMALL = ((F(-1, 2), F(1, 2)), (F(-1, 2), F(1, 2)))
 
+# the formulas, regions and oracle answers are shared by the tests of this module (each is computed once); under
+# pytest-xdist the module runs in one worker so that they are computed once per run
+pytestmark = pytest.mark.xdist_group("region2d_exact")
+
 _F: dict = {}
 _R: dict = {}
+_FULL: dict = {}
 
 
 def formula(scheme, n, L):
@@ -311,19 +316,29 @@ def _grid_and_sections(r_full, box, k=9):
     return pts
 
 
+def full_oracle(scheme, n, L, box):
+    """The full projection's region (with the module's default settings) and its answers at the points of
+    _grid_and_sections: (region, points, [region.contains(p) for each point])."""
+    key = (id(scheme), n, L, box)
+    if key not in _FULL:
+        full = exact_region(formula(scheme, n, L), box, projection="full")
+        pts = _grid_and_sections(full, box)
+        _FULL[key] = full, pts, [full.contains(p) for p in pts]
+    return _FULL[key]
+
+
 REDUCED_CASES = HE_CASES + TWO_CASES
 
 
 @pytest.mark.parametrize("case", REDUCED_CASES, ids=IDS)
 def test_reduced_projection_gives_the_full_region(case):
     s, n, L, box = case
-    full = exact_region(formula(s, n, L), box, projection="full")
+    full, pts, answers = full_oracle(s, n, L, box)
     red = region(s, n, L, box)
     assert red.projection == "reduced" and full.projection == "full"
-    pts = _grid_and_sections(full, box)
     assert len(pts) > 81
-    for p in pts:
-        assert red.contains(p) == full.contains(p), p
+    for p, want in zip(pts, answers):
+        assert red.contains(p) == want, p
     # the boundary curves are a property of the region, not of the decomposition
     assert sorted(map(str, red.boundary_polynomials())) == sorted(map(str, full.boundary_polynomials()))
     # and the reduced basis is smaller: no numerator is needed, factors without zeros in the box are dropped
@@ -335,16 +350,18 @@ def test_reduced_projection_gives_the_full_region(case):
                          ids=["he-n1-wide", "he-n2-wide", "two-n2-L2"])
 def test_resultants_skipped_for_apart_zero_sets_give_the_same_region(case, monkeypatch):
     """With the separation test on for every pair (it is off by default), pairs whose
-    zero-set enclosures are apart get no resultant, and the region is still the full projection's."""
+    zero-set enclosures are apart get no resultant, and the region is still the full projection's (the full
+    projection as made by default, every pairwise resultant computed)."""
     import subcert.analysis.region2d_exact as mod
 
     s, n, L, box = case
+    full, pts, answers = full_oracle(s, n, L, box)  # before the separation test is switched on
+    assert full.skipped == 0
     monkeypatch.setattr(mod, "SEPARATE_FROM", 0)
     sep = exact_region(formula(s, n, L), box)
-    full = exact_region(formula(s, n, L), box, projection="full")
     assert sep.skipped > 0
-    for p in _grid_and_sections(full, box):
-        assert sep.contains(p) == full.contains(p), p
+    for p, want in zip(pts, answers):
+        assert sep.contains(p) == want, p
     assert sorted(map(str, sep.boundary_polynomials())) == sorted(map(str, full.boundary_polynomials()))
 
 
