@@ -204,6 +204,7 @@ def test_check_refuses_a_refutation_when_the_shifts_are_unstable(tmp_path, capsy
     itself, refuses it, while it accepts a genuine refutation."""
     import json
 
+    from subcert.analysis.regularity import engine
     from subcert.analysis.regularity.results import HolderResult
     from subcert.cli import main
 
@@ -218,16 +219,23 @@ def test_check_refuses_a_refutation_when_the_shifts_are_unstable(tmp_path, capsy
         claims += (f'[[claim]]\nid = "{cid}"\nlocation = "x"\nstatement = "x"\nkind = "regularity"\nscheme = "dlg"\n'
                    f'at = {{ w = "{w}" }}\n{what}\n')
     (root / "proofs" / "claims.toml").write_text(claims)
-    main(["audit", str(root / "proofs" / "claims.toml"), "--quiet", "--json", str(root / "audit.json")])
-    capsys.readouterr()
-    rows = {r["id"]: r for r in json.loads((root / "audit.json").read_text())["claims"]}
-    assert rows["unstable"]["verdict"] == "undetermined" and "not proved stable" in rows["unstable"]["reason"]
-    assert rows["dd4"]["verdict"] == "refuted"
-    monkeypatch.setattr(HolderResult, "stable_shifts", True)
-    certs = root / "certs"
-    main(["audit", str(root / "proofs" / "claims.toml"), "--quiet", "--json", str(root / "audit.json"),
-          "--certificates", str(certs)])
-    capsys.readouterr()
+    # the Hölder bounds of the first audit answer the second (the engine's memo, as verify uses it): the second
+    # audit differs only in the stability the (patched) results report, which is read from the class
+    prev = engine.use_memo(True)
+    try:
+        main(["audit", str(root / "proofs" / "claims.toml"), "--quiet", "--json", str(root / "audit.json")])
+        capsys.readouterr()
+        rows = {r["id"]: r for r in json.loads((root / "audit.json").read_text())["claims"]}
+        assert rows["unstable"]["verdict"] == "undetermined" and "not proved stable" in rows["unstable"]["reason"]
+        assert rows["dd4"]["verdict"] == "refuted"
+        assert len(engine.memo_entries()) == 2
+        monkeypatch.setattr(HolderResult, "stable_shifts", True)
+        certs = root / "certs"
+        main(["audit", str(root / "proofs" / "claims.toml"), "--quiet", "--json", str(root / "audit.json"),
+              "--certificates", str(certs)])
+        capsys.readouterr()
+    finally:
+        engine.use_memo(prev)
     code = main(["check", "--root", str(root), "--json", str(certs / "unstable.cert.json"), str(certs / "dd4.cert.json")])
     rows = {r["claim"]: r for r in json.loads(capsys.readouterr()[0])}
     assert code == 1
