@@ -514,7 +514,8 @@ def test_complex_dominant_eigenvalue_certificate():
         a[i] += x
         a[i + 1] += x
     a = [x * 2 / sum(a) for x in a]
-    r = holder((a, 2), max_seconds=3.0)
+    # the search runs to its budget (CPU seconds); both certificates are found within the first 0.05 s
+    r = holder((a, 2), max_seconds=0.5)
     assert r.certificate["lower"]["kind"] == "complex"
     assert r.certificate["lower"]["matrix"] == "compound2"
     assert r.lower <= r.upper < 0  # not even continuous: C^0 refuted
