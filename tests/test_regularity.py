@@ -468,7 +468,9 @@ def test_curve_and_best_on_grid():
 # ------------------------------------------------------------------------------------------------
 # properties
 # ------------------------------------------------------------------------------------------------
-@settings(max_examples=25, deadline=None)
+# derandomized: a drawn mask whose search runs out of its budget costs 2 x 2 s, so a random draw cost from 0.4 to
+# 5 CPU seconds a run; the fixed draw costs about 1 s, and every example of it is checked bit for bit (no budget ran out)
+@settings(max_examples=25, deadline=None, derandomize=True)
 @given(masks(arities=(2, 3), min_k=1, max_k=3), st.integers(-5, 5))
 def test_random_masks_certificates_and_shift_invariance(mk, shift):
     """lower ≤ upper; the certificate re-verifies with fractions; shifting the mask changes nothing."""
