@@ -56,6 +56,7 @@ from .regularity import (
     propose_products,
     simplest_between,
     to_float,
+    word_rates,
 )
 
 __all__ = ["LineFamily", "Piece", "SmoothnessRegion", "line_family", "smoothness_region", "memo_entries",
@@ -66,6 +67,10 @@ Progress = Callable[[float, float], None]
 SCAN_LENGTH = 8  # longest product the float scan tries exhaustively (a beam goes further)
 POLYTOPE_SECONDS = 3.0  # most seconds of one invariant-polytope attempt
 POLYTOPE_VERTICES = 300  # vertex budget of one attempt
+WARM_WORDS = 8  # proposals a centre hands to the intervals it leaves (their warm start)
+WARM_SHORT = 64  # at most this many short words are rated beside them
+WARM_SECONDS = 0.5  # most seconds of one polytope attempt from warm words (about what a scan costs)
+WARM_VERTICES = 100  # vertex budget of such an attempt
 MAX_POLYGON = 16
 HALVINGS = 40
 SPREADS = (Fraction(1, 2), Fraction(1), None)  # unit-vector starting vertices tried  # radius search: δ halved at most this often
@@ -347,11 +352,12 @@ def _alpha(rho: float, k: int, m: int) -> float:
 
 
 def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
-           deadline: float) -> Piece | None:
-    """The best of a few proposals (spreads of unit vectors among the starting vertices); see _prove_one."""
+           deadline: float, seconds: float = POLYTOPE_SECONDS, vertices: int = POLYTOPE_VERTICES) -> Piece | None:
+    """The best of a few proposals (spreads of unit vectors among the starting vertices); see _prove_one.
+    ``seconds`` and ``vertices``: the budget of each polytope attempt."""
     best = None
     for spread in SPREADS:
-        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread)
+        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread, seconds, vertices)
         if pc is not None and (best is None or pc.radius > best.radius):
             best = pc
             if pc.radius >= need:
@@ -360,7 +366,8 @@ def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fracti
 
 
 def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
-               deadline: float, spread) -> Piece | None:
+               deadline: float, spread, seconds: float = POLYTOPE_SECONDS,
+               vertices: int = POLYTOPE_VERTICES) -> Piece | None:
     """An invariant polytope at c with ρ* between the proposed ρ(c) and θ, and the largest radius ≤ need
     on which the perturbation keeps every ‖T_e(p)‖_P below θ (exact)."""
     rate = cands[0][0]
@@ -383,8 +390,7 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
         # where the perturbation would otherwise have a large P-norm
         N0 = T[0].nrows()
         starts += [fmpq_mat(N0, 1, [_Q(spread) if t == i else 0 for t in range(N0)]) for i in range(N0)]
-    poly, _why = invariant_polytope(T, rho, starts, min(deadline, clock() + POLYTOPE_SECONDS),
-                                    max_vertices=POLYTOPE_VERTICES)
+    poly, _why = invariant_polytope(T, rho, starts, min(deadline, clock() + seconds), max_vertices=vertices)
     if poly is None:
         return None
     m, N = fam.m, fam.N
@@ -700,14 +706,15 @@ def _check_poles(fam: LineFamily, lo: Fraction, hi: Fraction) -> None:
 
 def smoothness_region(scheme, smoothness: int, window, *, param: str | None = None,
                       at: Mapping[str, Any] | None = None, tol=None, max_seconds: float = 60.0,
-                      progress: Progress | None = None) -> SmoothnessRegion:
+                      progress: Progress | None = None, warm: bool = True) -> SmoothnessRegion:
     """Proved, refuted and undecided intervals of C^n (n = ``smoothness``) for ``param`` in ``window``.
 
     Guarantees: see SmoothnessRegion and the module docstring; every piece is decided exactly (floats only
     propose products, polytope vertices, centres). ``tol`` (default 1e-4 of the window) bounds the total
     undecided length unless the ``max_seconds`` budget (CPU seconds of this process) runs out (``partial``).
     InputError (one line) for an empty window, a pole inside it, n ≥ k (C^n needs σ_m^(n+1) | a) or a badly
-    fixed family.
+    fixed family. ``warm=False`` (to measure the warm start of the bisection, see _search) scans at every
+    centre and bypasses the memo.
     """
     t0 = time.monotonic()  # the seconds reported
     deadline = clock() + max_seconds  # the budget: CPU seconds of this process (regularity.numbers.clock)
@@ -724,8 +731,8 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
     tol = (hi - lo) / 10**4 if tol is None else _F(tol)
     if tol <= 0:
         raise InputError("the tolerance must be positive", file=fam.path)
-    if not _MEMO.on:
-        return _search(fam, smoothness, lo, hi, tol, deadline, max_seconds, progress, t0)
+    if not _MEMO.on or not warm:
+        return _search(fam, smoothness, lo, hi, tol, deadline, max_seconds, progress, t0, warm)
     key = _memo_key(fam, smoothness, lo, hi, tol, max_seconds)
     if key in _MEMO.entries:  # the family is left out of an entry (picklable), rebuilt from the scheme here
         return replace(_MEMO.entries[key], family=fam)
@@ -747,19 +754,58 @@ def _memo_key(fam: LineFamily, n: int, lo: Fraction, hi: Fraction, tol: Fraction
             str(tol), float(max_seconds))
 
 
+def _short_words(m: int) -> tuple:
+    """Every word of the lengths 1, 2, … while there are at most WARM_SHORT of them: rated with the warm
+    words, they reveal a spectrum maximiser that changed to a short product since the nearby centre."""
+    out: list[tuple] = []
+    level: list[tuple] = [()]
+    while len(out) + len(level) * m <= WARM_SHORT:
+        level = [w + (e,) for w in level for e in range(m)]
+        out += level
+    return tuple(out)
+
+
+def _top_words(cands) -> tuple:
+    """The words handed from a centre to the intervals it leaves: its WARM_WORDS best proposals."""
+    return tuple(w for _, w in cands[:WARM_WORDS])
+
+
+def _decide(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
+            deadline: float, a: Fraction, b: Fraction, min_width: Fraction, warm: bool = False) -> Piece | None:
+    """A proved or refuted piece around c from the proposals ``cands`` (the side their best rate points to),
+    or None. An interval of width ≤ min_width is decided only as a whole (so that the gaps at crossings stay
+    below the tolerance). ``warm``: the proposals are only the words of a nearby centre, so the polytope
+    attempt gets the smaller budget WARM_VERTICES / WARM_SECONDS (a failure then costs less than the scan)."""
+    if not cands or cands[0][0] <= 0:
+        return None
+    piece = None
+    if cands[0][0] < float(theta):
+        if warm:
+            piece = _prove(fam, c, T, cands, theta, need, deadline, WARM_SECONDS, WARM_VERTICES)
+        else:
+            piece = _prove(fam, c, T, cands, theta, need, deadline)
+    elif cands[0][0] > float(theta):
+        piece = _refute(fam, c, T, cands, theta, need)
+    if piece is not None and b - a <= min_width and (piece.lower > a or piece.upper < b):
+        piece = None
+    return piece
+
+
 def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: Fraction, deadline: float,
-            max_seconds: float, progress: Progress | None, t0: float) -> SmoothnessRegion:
-    """The bisection of smoothness_region on [lo, hi] (its arguments checked)."""
+            max_seconds: float, progress: Progress | None, t0: float, warm: bool = True) -> SmoothnessRegion:
+    """The bisection of smoothness_region on [lo, hi] (its arguments checked). ``warm`` (the default; off
+    only to measure what it saves): a centre first tries the words proposed at the centre its interval came
+    from, and scans only when they decide nothing; every piece is decided exactly either way."""
     theta = Fraction(fam.m) ** (fam.k - 1 - smoothness)
     min_width = tol / 4
-    work = [(lo, hi)]
+    work: list[tuple[Fraction, Fraction, tuple]] = [(lo, hi, ())]  # (a, b, the words proposed nearby)
     pieces: list[Piece] = []
     undecided: list[tuple[Fraction, Fraction]] = []
     partial, reason = False, None
     done = Fraction(0)
     total = hi - lo
     while work:
-        a, b = work.pop()
+        a, b, hint = work.pop()
         w = b - a
         if clock() > deadline:
             partial, reason = True, f"time limit of {max_seconds:g} s (CPU) reached"
@@ -769,15 +815,18 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
         c = simplest_between(mid - w / 4, mid + w / 4)
         need = max(c - a, b - c)
         T = fam.matrices_at(c)
-        cands, _ = propose_products([to_float(t) for t in T], SCAN_LENGTH, min(deadline, clock() + 2.0))
-        piece = None
-        if cands and cands[0][0] > 0:
-            if cands[0][0] < float(theta):
-                piece = _prove(fam, c, T, cands, theta, need, deadline)
-            elif cands[0][0] > float(theta):
-                piece = _refute(fam, c, T, cands, theta, need)
-        if piece is not None and w <= min_width and (piece.lower > a or piece.upper < b):
-            piece = None  # narrow: decided only as a whole, so the gaps at crossings stay below tol
+        Tf = [to_float(t) for t in T]
+        piece, words = None, ()
+        if hint and warm:
+            # warm start: the words that maximised the spectrum at the centre this interval came from, rated
+            # at c (a few products); the full scan only when they decide nothing here
+            cands = word_rates(Tf, hint + _short_words(fam.m))
+            piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width, warm=True)
+            words = _top_words(cands)
+        if piece is None:
+            cands, _ = propose_products(Tf, SCAN_LENGTH, min(deadline, clock() + 2.0))
+            piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width)
+            words = _top_words(cands)
         if piece is None and w <= min_width:
             undecided.append((a, b))
             done += w
@@ -788,12 +837,12 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
             done += pb - pa
             # right part first on the stack so that the window is swept from left to right
             if pb < b:
-                work.append((pb, b))
+                work.append((pb, b, words))
             if a < pa:
-                work.append((a, pa))
+                work.append((a, pa, words))
         else:
-            work.append((c, b))
-            work.append((a, c))
+            work.append((c, b, words))
+            work.append((a, c, words))
         if progress:
             progress(float(done), float(total))
     undecided = _join_gaps(_merge(undecided), tol)

@@ -89,6 +89,7 @@ from .results import (  # noqa: F401
 )
 from .search import (  # noqa: F401
     propose_products,
+    word_rates,
     BEAM,
     SCAN_LIMIT,
     _rates,

@@ -114,3 +114,25 @@ def _scan_uncached(Tf, max_length, deadline, beam_length):
 
 
 propose_products = _scan  # public name: float proposals of spectrum-maximising products
+
+
+def word_rates(Tf: list[np.ndarray], words) -> list[tuple[float, tuple]]:
+    """Float rates ρ(T_w)^(1/|w|) of the given words, [(rate, word)] best first in the order of
+    propose_products (rate, then length, then word); words whose rate is not a positive finite float are
+    left out. A few products instead of a scan (a warm start from words proposed nearby). Proposals only."""
+    out = []
+    for w in dict.fromkeys(tuple(int(x) for x in w) for w in words):
+        if not w:
+            continue
+        P = Tf[w[0]]
+        for e in w[1:]:
+            P = P @ Tf[e]
+        with np.errstate(all="ignore"):
+            try:
+                rad = float(np.max(np.abs(np.linalg.eigvals(P))))
+            except np.linalg.LinAlgError:
+                continue
+            r = rad ** (1.0 / len(w)) if rad > 0 else 0.0
+        if np.isfinite(r) and r > 0:
+            out.append((float(r), w))
+    return sorted(out, key=lambda t: (-t[0], len(t[1]), t[1]))
