@@ -32,17 +32,83 @@ def _rates(level: np.ndarray, L: int, scale: float) -> np.ndarray:
 
 
 def _level_rates(level: np.ndarray, L: int, scale: float) -> tuple[np.ndarray, np.ndarray]:
-    """(``_rates(level, L, scale)``, ``_rates(level, L, 1.0)``) bit for bit, from one eigenvalue computation
-    (the beam keeps the products by the second; computing it again was half of a scan's time)."""
-    try:
-        ev = np.abs(np.linalg.eigvals(level))
-    except np.linalg.LinAlgError:
+    """(rates ρ(P)^(1/L) · scale, the same without the scale) of the products P of one level, from one
+    spectral-radius computation (the beam keeps the products by the second)."""
+    rad = _radii(level)
+    if rad is None:
         zero = np.zeros(level.shape[0])
         return zero, zero.copy()
-    rad = ev.max(axis=1)
     with np.errstate(divide="ignore", invalid="ignore"):
         root = np.where(rad > 0, rad ** (1.0 / L), 0.0)
     return np.nan_to_num(root * scale), np.nan_to_num(root * 1.0)
+
+
+def _radii(level: np.ndarray) -> np.ndarray | None:
+    """Spectral radii of a stack of N×N float matrices (None if LAPACK fails). For N ≤ 2 in closed form
+    (as accurate as eigvals: the only cancellation, in tr² − 4 det, is the ill-conditioned double
+    eigenvalue for both), about 40 times faster than eigvals on the 2×2 stacks the scans of the
+    six-ary families make."""
+    N = level.shape[1]
+    if N == 1:
+        return np.abs(level[:, 0, 0])
+    if N == 2:
+        a, b, c, d = level[:, 0, 0], level[:, 0, 1], level[:, 1, 0], level[:, 1, 1]
+        tr, det = a + d, a * d - b * c
+        disc = tr * tr - 4 * det
+        with np.errstate(invalid="ignore"):
+            real = (np.abs(tr) + np.sqrt(np.maximum(disc, 0.0))) / 2
+            return np.where(disc >= 0, real, np.sqrt(np.abs(det)))
+    try:
+        return np.abs(np.linalg.eigvals(level)).max(axis=1)
+    except np.linalg.LinAlgError:
+        return None
+
+
+def _times(level: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Every product level[a] @ S[b], rows in the order a-major (as einsum("aij,bjk->abik"))."""
+    n, N = level.shape[0], level.shape[1]
+    if N == 2:  # written out: a quarter of the time of matmul's batched loop on 2×2 blocks
+        A, B = level[:, None], S[None]
+        out = np.empty((n, S.shape[0], 2, 2))
+        out[..., 0, 0] = A[..., 0, 0] * B[..., 0, 0] + A[..., 0, 1] * B[..., 1, 0]
+        out[..., 0, 1] = A[..., 0, 0] * B[..., 0, 1] + A[..., 0, 1] * B[..., 1, 1]
+        out[..., 1, 0] = A[..., 1, 0] * B[..., 0, 0] + A[..., 1, 1] * B[..., 1, 0]
+        out[..., 1, 1] = A[..., 1, 0] * B[..., 0, 1] + A[..., 1, 1] * B[..., 1, 1]
+        return out.reshape(-1, 2, 2)
+    return np.matmul(level[:, None], S[None]).reshape(-1, N, N)
+
+
+def _row_max_abs(level: np.ndarray) -> np.ndarray:
+    """max |entry| of each matrix of the stack (a running maximum over the N² entries: numpy's reduction
+    along a short last axis is several times slower)."""
+    flat = level.reshape(level.shape[0], -1)
+    out = np.abs(flat[:, 0])
+    for j in range(1, flat.shape[1]):
+        np.maximum(out, np.abs(flat[:, j]), out=out)
+    return out
+
+
+def _norms1(level: np.ndarray) -> np.ndarray:
+    """‖P‖_1 (largest column sum of |entries|) of each matrix of the stack, as
+    np.abs(level).sum(axis=1).max(axis=1) but by running sums and maxima for small N (faster)."""
+    N = level.shape[1]
+    if N > 8:
+        return np.abs(level).sum(axis=1).max(axis=1)
+    out = None
+    for j in range(N):
+        col = np.abs(level[:, 0, j])
+        for i in range(1, N):
+            col = col + np.abs(level[:, i, j])
+        out = col if out is None else np.maximum(out, col)
+    return out
+
+
+def _largest(x: np.ndarray, k: int) -> np.ndarray:
+    """Indices of the k largest entries of x (all if fewer), in no particular order (introselect: linear
+    time, where a full argsort of a 280k level cost more than its products)."""
+    if k >= x.shape[0]:
+        return np.arange(x.shape[0])
+    return np.argpartition(-x, k)[:k]
 
 
 def _scan(Tf: list[np.ndarray], max_length: int, deadline: float,
@@ -92,19 +158,19 @@ def _scan_uncached(Tf, max_length, deadline, beam_length):
                 exhaustive = False
             if not exhaustive and level.shape[0] > BEAM:
                 r = base  # = _rates(level, L - 1, 1.0), computed with this level's rates
-                nrm = np.abs(level).sum(axis=1).max(axis=1)
-                keep = np.union1d(np.argsort(-r)[:BEAM // 2], np.argsort(-nrm)[:BEAM // 2])
+                nrm = _norms1(level)
+                keep = np.union1d(_largest(r, BEAM // 2), _largest(nrm, BEAM // 2))
                 level, words = level[keep], words[keep]
-            level = np.einsum("aij,bjk->abik", level, S).reshape(-1, N, N)
+            level = _times(level, S)
             words = np.hstack([np.repeat(words, m, axis=0), np.tile(np.arange(m), len(words)).reshape(-1, 1)])
             # keep the products away from overflow and underflow (rates use the true scale)
-            mx = np.abs(level).reshape(level.shape[0], -1).max(axis=1)
+            mx = _row_max_abs(level)
             if np.any(mx > 1e100) or np.any((mx > 0) & (mx < 1e-100)):
                 break
         rates, base = _level_rates(level, L, scale)
         if exhaustive:
             scanned = L
-        for idx in np.argsort(-rates)[:TOP]:
+        for idx in _largest(rates, TOP):
             word = _primitive_root(tuple(int(x) for x in words[idx]))
             r = float(rates[idx])
             if r > best.get(word, -1.0):
