@@ -46,6 +46,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 from ..errors import InputError
 from .memo import Memo
 from .regularity import (
+    Facets,
     clock,
     compound2,
     dominant_eigenvectors,
@@ -408,6 +409,7 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
     pert = _Perturbation(fam, c)
     vf = [np.array([float(_F(x)) for x in v.entries()]) for v in verts]
     brow = [sum((abs(_F(poly.beta[i, kk])) for kk in range(N)), Fraction(0)) for i in range(N)]
+    facets = Facets()  # the LP optima met so far on this polytope
     weights: dict[tuple[int, int], list[Fraction]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
     pdata = []
     for e in range(m):
@@ -418,7 +420,7 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
                 if all(x == 0 for x in u.entries()):
                     weights.setdefault((e, j), []).append(Fraction(0))
                     continue
-                comb = l1_combination(u, verts, vf) or []
+                comb = l1_combination(u, verts, vf, facets) or []
                 res = u
                 for kk, t in comb:
                     res = res - verts[kk] * t

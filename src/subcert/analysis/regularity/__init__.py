@@ -102,6 +102,7 @@ from .lower import (  # noqa: F401
     _root_bracket,
 )
 from .polytope import (  # noqa: F401
+    Facets,
     Polytope,
     dominant_eigenvectors,
     invariant_polytope,

@@ -95,6 +95,56 @@ def _l1_basis(V: np.ndarray, x: np.ndarray, tol: float = 1e-11, max_iter: int = 
     return val, cols
 
 
+class Facets:
+    """Facets of P = absconv{±v_k} met by earlier l1 LPs over the same (possibly growing) vertex set:
+    normals π with π·(s_k v_k) = 1 on an optimal basis (signs s_k) and |π·v_j| ≤ 1 for every vertex.
+    For a new x, the stored facet with the largest |π·x| is the LP's optimum when x lies in its cone
+    (the basis coefficients have the facet's signs); then its columns are returned without a simplex.
+    Floats only propose (the caller combines exactly); a normal no longer feasible for the grown vertex
+    set is dropped. State lives in one object per vertex set, so answers do not depend on other searches."""
+
+    MAX = 64  # normals kept
+
+    def __init__(self):
+        self.normals: list[np.ndarray] = []
+        self.cols: list[tuple[int, ...]] = []
+        self.signs: list[np.ndarray] = []
+
+    def solve(self, V: np.ndarray, x: np.ndarray):
+        """(value, columns) as _l1_basis(V, x) (None when it fails), from a stored facet when one is optimal."""
+        N = V.shape[0]
+        if self.normals:
+            vals = np.array(self.normals) @ x
+            for k in np.argsort(-np.abs(vals))[:2]:
+                k = int(k)
+                pi, cols, sg = self.normals[k], self.cols[k], self.signs[k]
+                if max(cols) >= V.shape[1] or float(np.abs(V.T @ pi).max()) > 1 + 1e-9:
+                    continue
+                flip = -1.0 if vals[k] < 0 else 1.0
+                try:
+                    c = np.linalg.solve(V[:, list(cols)] * (sg * flip), x)
+                except np.linalg.LinAlgError:
+                    continue
+                if float(c.min()) >= -1e-12 * (1.0 + float(np.abs(c).max())):
+                    return float(np.abs(c).sum()), sorted(cols)
+        res = _l1_basis(V, x)
+        if res is not None and len(res[1]) == N:
+            cols = tuple(res[1])
+            B = V[:, list(cols)]
+            try:
+                c = np.linalg.solve(B, x)
+                sg = np.where(c < 0, -1.0, 1.0)
+                pi = np.linalg.solve((B * sg).T, np.ones(N))
+            except np.linalg.LinAlgError:
+                return res
+            if float(np.abs(V.T @ pi).max()) <= 1 + 1e-9:
+                self.normals.insert(0, pi)
+                self.cols.insert(0, cols)
+                self.signs.insert(0, sg)
+                del self.normals[self.MAX:], self.cols[self.MAX:], self.signs[self.MAX:]
+        return res
+
+
 def _exact_combination(cols: list[int], verts: list[fmpq_mat], u: fmpq_mat) -> list[tuple[int, fmpq]] | None:
     """Exact c with Σ c_k verts[cols[k]] = u (None if inconsistent or the columns are dependent)."""
     N = u.nrows()
@@ -157,6 +207,7 @@ def _polytope(T: list[fmpq_mat], rho: Fraction, starts: list[fmpq_mat], deadline
     queue = list(range(len(verts)))
     pos = 0
     quick = None  # a fixed basis of vertices: a cheap sufficient test before the LP
+    facets = Facets()  # the LP's optima so far, for this vertex set
     added_complement = False
     while True:
         while pos < len(queue):
@@ -184,7 +235,7 @@ def _polytope(T: list[fmpq_mat], rho: Fraction, starts: list[fmpq_mat], deadline
                             quick = (qb, np.linalg.inv(np.column_stack([vf[i] for i in qb])))
                         except np.linalg.LinAlgError:
                             quick = None
-                c = _inside(u, verts, vf, quick)
+                c = _inside(u, verts, vf, quick, facets)
                 if c is not None:
                     combos.append((e, j, c))
                     continue
@@ -221,8 +272,10 @@ def _polytope(T: list[fmpq_mat], rho: Fraction, starts: list[fmpq_mat], deadline
     return _Polytope(rho, verts, combos, basis, beta, Bnorm), ""
 
 
-def _inside(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray], quick=None) -> list[tuple[int, fmpq]] | None:
-    """An exact combination u = Σ c_k v_k with Σ|c_k| ≤ 1, or None (float LP proposes the columns)."""
+def _inside(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray], quick=None,
+            facets: Facets | None = None) -> list[tuple[int, fmpq]] | None:
+    """An exact combination u = Σ c_k v_k with Σ|c_k| ≤ 1, or None (float LP proposes the columns;
+    ``facets``, when given, remembers the LP's optima for this growing vertex set)."""
     if not verts:
         return None
     V = np.column_stack(vf)
@@ -234,7 +287,7 @@ def _inside(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray], quick=None
             c = _exact_combination(cols, verts, u)
             if c is not None and sum((abs(t) for _, t in c), fmpq(0)) <= 1:
                 return c
-    res = _l1_basis(V, x)
+    res = facets.solve(V, x) if facets is not None else _l1_basis(V, x)
     if res is None:
         return None
     val, cols = res
@@ -359,12 +412,15 @@ dominant_eigenvectors = _eigvec_float
 is_complex_dominant = _is_complex_dominant
 
 
-def l1_combination(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray]) -> list[tuple[int, fmpq]] | None:
+def l1_combination(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray],
+                   facets: Facets | None = None) -> list[tuple[int, fmpq]] | None:
     """An exact combination u = Σ c_k verts[k] (so ‖u‖_P ≤ Σ|c_k| for P = absconv{±verts}), its columns
-    proposed by a float l1-minimising LP; None when the proposal fails. Exact: Σ c_k verts[k] == u."""
+    proposed by a float l1-minimising LP; None when the proposal fails. Exact: Σ c_k verts[k] == u.
+    ``facets`` (one Facets object per vertex set) skips the LP where an earlier optimum answers."""
     if not verts:
         return None
-    res = _l1_basis(np.column_stack(vf), np.array([float(_F(t)) for t in u.entries()]))
+    V, x = np.column_stack(vf), np.array([float(_F(t)) for t in u.entries()])
+    res = facets.solve(V, x) if facets is not None else _l1_basis(V, x)
     if res is None:
         return None
     return _exact_combination(res[1], verts, u)
