@@ -9,35 +9,23 @@ from __future__ import annotations
 import copy
 import json
 import os
-import shutil
 from fractions import Fraction as F
+from types import SimpleNamespace
 
 import pytest
 
 from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
-from subcert.claims.audit import run_audit
 
-from .conftest import LITERATURE, PROOFS
-from .test_smoothness_claims import PENCIL, claims_folder, dlg_audit
+from .conftest import HE2025_CLAIMS, HE2025_GROUP, LITERATURE, ROOT
+from .test_smoothness_claims import claims_folder, dlg_audit
 
 DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
-pytestmark = pytest.mark.xdist_group("dlg-smoothness-claims")  # one worker makes dlg_audit once
-SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
-
-AT = '''
-[[claim]]
-id = "at-C2"
-location = "test"
-statement = "with omega = 0.003: C^2 for 0.3733 < mu3 < 0.3735"
-kind = "smoothness"
-scheme = "family4"
-at = { omega = "0.003" }
-condition = ["0.3733 < mu3 < 0.3735"]
-smoothness = 2
-window = { mu3 = "0.3725:0.3745" }
-'''
+# the worker of the he2025 session audit (the seed's claims are read from it; dlg_audit is a few seconds)
+pytestmark = HE2025_GROUP
+PENCIL_C2 = "thm-3.1-C2-true"  # C^2 for t in the printed interval, window [-41/100, -37/100] in t
+AT_C2 = "example-3.3-C2-true"  # with omega = 0.003: C^2 for 0.3733 < mu3 < 0.3735, window [0.3725, 0.3745]
 
 
 def verify(c, root):
@@ -59,12 +47,14 @@ def dlg(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def seed(tmp_path_factory):
-    d = tmp_path_factory.mktemp("seed")
-    shutil.copy(SEED, d / "scheme-normalised.toml")
-    (d / "claims.toml").write_text(PENCIL + AT)
-    report = run_audit(str(d / "claims.toml"))
-    return str(d), report, P.audit_certificates(report, str(d / "claims.toml"))
+def seed(he2025_audit):
+    """The two C^2 smoothness claims of the he2025 session audit (conftest): PENCIL_C2, the pencil family in its
+    invariant t, and AT_C2, the family at omega = 0.003 in mu3 (window [0.3725, 0.3745], printed
+    [0.3733, 0.3735]); their certificates bound to the repository's proofs/he2025."""
+    results = [r for r in he2025_audit.results if r.claim.id in (PENCIL_C2, AT_C2)]
+    assert [r.claim.id for r in results] == [PENCIL_C2, AT_C2]
+    certs = {r.claim.id: P.claim_certificate(r, he2025_audit, HE2025_CLAIMS) for r in results}
+    return ROOT, SimpleNamespace(results=results), certs
 
 
 def test_genuine_certificates_accepted(dlg, seed):
@@ -79,10 +69,10 @@ def test_genuine_certificates_accepted(dlg, seed):
             failures, label, statement = verify(c, root)
             assert failures == [] and label == r.claim.id, failures
             assert statement.startswith(r.verdict.verdict + ":"), statement
-    kinds = [s["kind"] for s in seed[2]["thm-3.1-C2-print"]["steps"]]
+    kinds = [s["kind"] for s in seed[2][PENCIL_C2]["steps"]]
     assert kinds[0] == "reparametrisation" and set(kinds[1:]) == {"holder_interval"}
-    assert all(s["family"]["param"] == "t" for s in seed[2]["thm-3.1-C2-print"]["steps"][1:])
-    assert {s["family"]["param"] for s in seed[2]["at-C2"]["steps"]} == {"mu3"}
+    assert all(s["family"]["param"] == "t" for s in seed[2][PENCIL_C2]["steps"][1:])
+    assert {s["family"]["param"] for s in seed[2][AT_C2]["steps"]} == {"mu3"}
     roles = {(s["verdict"], s.get("role", "proof")) for s in dlg[2]["too-wide"]["steps"]}
     assert ("above", "witness") in roles and ("below", "correction") in roles
 
@@ -108,8 +98,8 @@ def _drop_covering_piece(c, x):
 
 
 def test_cover_broken_rejected(dlg, seed):
-    for root, cert, x in ((dlg[0], dlg[2]["true"], F(3, 40)), (seed[0], seed[2]["at-C2"], F(3734, 10000)),
-                          (seed[0], seed[2]["thm-3.1-C2-print"], F(-39864, 100000))):
+    for root, cert, x in ((dlg[0], dlg[2]["true"], F(3, 40)), (seed[0], seed[2][AT_C2], F(3734, 10000)),
+                          (seed[0], seed[2][PENCIL_C2], F(-39864, 100000))):
         assert accepts(cert, root)
         bad = _drop_covering_piece(cert, x)
         failures, _, statement = verify(bad, root)
@@ -142,30 +132,30 @@ def test_moved_to_another_claim_rejected(dlg, seed):
     same["subject"]["id"] = "no-time"
     assert accepts(same, root)
     root, _, certs = seed
-    bad = copy.deepcopy(certs["at-C2"])
-    bad["subject"]["id"] = "thm-3.1-C2-print"
+    bad = copy.deepcopy(certs[AT_C2])
+    bad["subject"]["id"] = PENCIL_C2
     assert not accepts(bad, root)
-    bad = copy.deepcopy(certs["thm-3.1-C2-print"])
-    bad["subject"]["id"] = "at-C2"
+    bad = copy.deepcopy(certs[PENCIL_C2])
+    bad["subject"]["id"] = AT_C2
     assert not accepts(bad, root)
 
 
 def test_invariant_needs_the_reparametrisation(seed):
     root, _, certs = seed
-    bad = copy.deepcopy(certs["thm-3.1-C2-print"])
+    bad = copy.deepcopy(certs[PENCIL_C2])
     del bad["steps"][0]
     assert not accepts(bad, root)
 
 
 def test_confirmed_keeps_only_the_pieces_on_the_printed_set(seed):
     # the window is [0.3725, 0.3745], the printed interval [0.3733, 0.3735]: pieces off it are left out
-    steps = seed[2]["at-C2"]["steps"]
+    steps = seed[2][AT_C2]["steps"]
     assert steps and all(F(s["lower"]) <= F(3735, 10000) and F(s["upper"]) >= F(3733, 10000) for s in steps)
 
 
 def test_own_parameter_refuses_a_reparametrisation(seed):
     # a reduced family could be renamed into the claim's parameter: a claim in mu3 admits no reparametrisation step
     root, _, certs = seed
-    bad = copy.deepcopy(certs["at-C2"])
-    bad["steps"].insert(0, certs["thm-3.1-C2-print"]["steps"][0])
-    assert accepts(certs["at-C2"], root) and not accepts(bad, root)
+    bad = copy.deepcopy(certs[AT_C2])
+    bad["steps"].insert(0, certs[PENCIL_C2]["steps"][0])
+    assert accepts(certs[AT_C2], root) and not accepts(bad, root)
