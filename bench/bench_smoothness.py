@@ -6,6 +6,12 @@ six-ary family at omega = 3/1000, C^2 for mu3 in [0.3725, 0.3745]. Points: `regu
 Dubuc–Deslauriers 12-, 16- and 20-point schemes (bench/schemes/), certified width. Prints the median time
 of --repeat runs side by side with the target, the regions' ends and the number of certified pieces.
 
+Claims: the regions of the six `smoothness` claims of proofs/he2025/claims.toml, smoothness_region called
+with the arguments the audit passes (recorded from one audit of those claims), each run with warm=False
+(a float scan at every bisection centre) and with the default warm start, side by side: median CPU
+seconds, full scans per run, and whether the two regions (proved / refuted / undecided intervals) agree.
+The scan cache is emptied before every run, so repeats measure the same work.
+
     .venv/bin/python bench/bench_smoothness.py [--repeat 3] [--only NAME]
 """
 
@@ -37,11 +43,80 @@ def regions():
     ]
 
 
+def claim_regions():
+    """[(claim id, args, kwargs)]: what the audit of proofs/he2025/claims.toml passes to smoothness_region for
+    each smoothness claim (recorded from an audit of those claims alone)."""
+    import tomllib
+
+    from subcert.claims import smoothness as claims_smoothness
+    from subcert.claims.audit import run_audit
+
+    path = os.path.join(ROOT, "proofs", "he2025", "claims.toml")
+    with open(path, "rb") as fh:
+        ids = [c["id"] for c in tomllib.load(fh)["claim"] if c.get("kind") == "smoothness"]
+    calls = []
+    real = claims_smoothness.smoothness_region
+
+    def record(*args, **kwargs):
+        calls.append((args, kwargs))
+        return real(*args, **kwargs)
+
+    claims_smoothness.smoothness_region = record
+    try:
+        run_audit(path, only=ids)
+    finally:
+        claims_smoothness.smoothness_region = real
+    return [(cid, a, k) for cid, (a, k) in zip(ids, calls)]
+
+
+def bench_claims(repeat: int, only: str | None) -> None:
+    from subcert.analysis.regularity import search
+    from subcert.analysis.smoothness import smoothness_region
+
+    scans = [0]
+    real = search._scan_uncached
+
+    def counted(*a, **k):
+        scans[0] += 1
+        return real(*a, **k)
+
+    search._scan_uncached = counted
+    print(f"{'he2025 smoothness claim':46} {'scan s':>8} {'warm s':>8} {'scans':>11} {'pieces':>9}  same region")
+    total = {False: [], True: []}
+    try:
+        for cid, args, kwargs in claim_regions():
+            if only and only not in cid:
+                continue
+            times, runs = {False: [], True: []}, {}
+            for _ in range(repeat):
+                for warm in (False, True):
+                    search._CACHE.clear()
+                    scans[0] = 0
+                    t0 = time.process_time()
+                    r = smoothness_region(*args, **kwargs, warm=warm)
+                    times[warm].append(time.process_time() - t0)
+                    runs[warm] = (r, scans[0])
+            (r0, s0), (r1, s1) = runs[False], runs[True]
+            same = (r0.proved, r0.refuted, r0.undecided) == (r1.proved, r1.refuted, r1.undecided)
+            for w in (False, True):
+                total[w].append(statistics.median(times[w]))
+            print(f"{cid:46} {statistics.median(times[False]):8.2f} {statistics.median(times[True]):8.2f} "
+                  f"{s0:5d} {s1:5d} {len(r0.pieces):4d} {len(r1.pieces):4d}  {'yes' if same else 'NO'}")
+        if total[True]:
+            print(f"{'total of the medians':46} {sum(total[False]):8.2f} {sum(total[True]):8.2f}")
+    finally:
+        search._scan_uncached = real
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--only", help="run only the rows whose name contains this text")
+    ap.add_argument("--claims-only", action="store_true", help="only the he2025 claims' regions")
     args = ap.parse_args()
+    bench_claims(args.repeat, args.only)
+    if args.claims_only:
+        return 0
     from subcert.analysis.regularity import holder_exponent
     from subcert.analysis.smoothness import smoothness_region
     from subcert.scheme import load_scheme
