@@ -398,19 +398,22 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
     rq = _Q(rho)
     B = _F(poly.B)
     verts = poly.vertices
-    base = Fraction(0)
+    # exact sums in fmpq (FLINT), converted once: the same values as with Fraction, several times faster
+    base_q = fmpq(0)
     for e, j, cs in poly.combos:
         u = T[e] * verts[j]
         for kk, t in cs:
             u = u - verts[kk] * (rq * t)
-        r1 = sum((abs(_F(x)) for x in u.entries()), Fraction(0))
-        val = rho * sum((abs(_F(t)) for _, t in cs), Fraction(0)) + B * r1
-        base = max(base, val)
+        r1 = sum((abs(x) for x in u.entries()), fmpq(0))
+        val = rq * sum((abs(t) for _, t in cs), fmpq(0)) + poly.B * r1
+        if val > base_q:
+            base_q = val
+    base = _F(base_q)
     pert = _Perturbation(fam, c)
     vf = [np.array([float(_F(x)) for x in v.entries()]) for v in verts]
-    brow = [sum((abs(_F(poly.beta[i, kk])) for kk in range(N)), Fraction(0)) for i in range(N)]
+    brow = [sum((abs(poly.beta[i, kk]) for kk in range(N)), fmpq(0)) for i in range(N)]
     facets = Facets()  # the LP optima met so far on this polytope
-    weights: dict[tuple[int, int], list[Fraction]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
+    weights: dict[tuple[int, int], list[fmpq]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
     pdata = []
     for e in range(m):
         for r in range(1, pert.degree + 1):
@@ -418,31 +421,46 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
             for j, v in enumerate(verts):
                 u = Ner * v
                 if all(x == 0 for x in u.entries()):
-                    weights.setdefault((e, j), []).append(Fraction(0))
+                    weights.setdefault((e, j), []).append(fmpq(0))
                     continue
                 comb = l1_combination(u, verts, vf, facets) or []
                 res = u
                 for kk, t in comb:
                     res = res - verts[kk] * t
-                wt = (sum((abs(_F(t)) for _, t in comb), Fraction(0))
-                      + sum((brow[i] * abs(_F(res[i, 0])) for i in range(N)), Fraction(0)))
+                wt = (sum((abs(t) for _, t in comb), fmpq(0))
+                      + sum((brow[i] * abs(res[i, 0]) for i in range(N)), fmpq(0)))
                 weights.setdefault((e, j), []).append(wt)
-                pdata.append([e, j, r, [[kk, str(_F(t))] for kk, t in comb], str(wt)])
+                pdata.append([e, j, r, [[kk, str(_F(t))] for kk, t in comb], str(_F(wt))])
     if clock() > deadline:
         return None
+    wlists = list(weights.values())
+    wfloat = [[float(w) for w in ws] for ws in wlists]
+    maxdeg = max((len(ws) for ws in wlists), default=0)
+    # the float sums below are then accurate to 1e-12 relatively (no overflow, no underflow of a nonzero term)
+    tame = all(w == 0 or 1e-290 < w < 1e290 for ws in wfloat for w in ws)
 
     def bound(delta: Fraction) -> Fraction | None:
         sc = pert.scale(delta)
         if sc is None:
             return None
-        worst = Fraction(0)
-        for ws in weights.values():
-            acc, pw = Fraction(0), Fraction(1)
+        # max over (e, j) of Σ_r w_ejr δ^r, exactly; floats only pick which sums can be the largest (all
+        # terms are ≥ 0, so a float sum is within 1e-12 of its exact value, relatively)
+        df = float(delta)
+        sums = [sum(w * df ** (r + 1) for r, w in enumerate(ws)) for ws in wfloat]
+        top = max(sums, default=0.0)
+        pick = tame and 1e-290 < df ** maxdeg and df < 1e30 and math.isfinite(top) and top > 0
+        dq = _Q(delta)
+        worst = fmpq(0)
+        for ws, fs in zip(wlists, sums):
+            if pick and fs < top * (1 - 1e-9):
+                continue  # its exact sum is below the largest one's
+            acc, pw = fmpq(0), fmpq(1)
             for wt in ws:
-                pw *= delta
+                pw *= dq
                 acc += wt * pw
-            worst = max(worst, acc)
-        return base + sc * worst
+            if acc > worst:
+                worst = acc
+        return base + sc * _F(worst)
 
     def ok(delta: Fraction) -> bool:
         b = bound(delta)

@@ -106,19 +106,20 @@ class Facets:
     MAX = 64  # normals kept
 
     def __init__(self):
-        self.normals: list[np.ndarray] = []
+        self.normals = np.zeros((0, 0))  # one normal per row, the most recently found first
         self.cols: list[tuple[int, ...]] = []
         self.signs: list[np.ndarray] = []
 
     def solve(self, V: np.ndarray, x: np.ndarray):
         """(value, columns) as _l1_basis(V, x) (None when it fails), from a stored facet when one is optimal."""
         N = V.shape[0]
-        if self.normals:
-            vals = np.array(self.normals) @ x
-            for k in np.argsort(-np.abs(vals))[:2]:
+        if self.cols:
+            vals = self.normals @ x
+            order = np.argsort(-np.abs(vals))[:2] if len(self.cols) > 1 else (0,)
+            for k in order:
                 k = int(k)
                 pi, cols, sg = self.normals[k], self.cols[k], self.signs[k]
-                if max(cols) >= V.shape[1] or float(np.abs(V.T @ pi).max()) > 1 + 1e-9:
+                if max(cols) >= V.shape[1] or float(np.abs(pi @ V).max()) > 1 + 1e-9:
                     continue
                 flip = -1.0 if vals[k] < 0 else 1.0
                 try:
@@ -137,11 +138,10 @@ class Facets:
                 pi = np.linalg.solve((B * sg).T, np.ones(N))
             except np.linalg.LinAlgError:
                 return res
-            if float(np.abs(V.T @ pi).max()) <= 1 + 1e-9:
-                self.normals.insert(0, pi)
-                self.cols.insert(0, cols)
-                self.signs.insert(0, sg)
-                del self.normals[self.MAX:], self.cols[self.MAX:], self.signs[self.MAX:]
+            if float(np.abs(pi @ V).max()) <= 1 + 1e-9:
+                self.normals = np.vstack([pi[None, :], self.normals[: self.MAX - 1]]) if self.cols else pi[None, :]
+                self.cols = [cols] + self.cols[: self.MAX - 1]
+                self.signs = [sg] + self.signs[: self.MAX - 1]
         return res
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections import OrderedDict
 
 import numpy as np
@@ -186,19 +187,19 @@ def word_rates(Tf: list[np.ndarray], words) -> list[tuple[float, tuple]]:
     """Float rates ρ(T_w)^(1/|w|) of the given words, [(rate, word)] best first in the order of
     propose_products (rate, then length, then word); words whose rate is not a positive finite float are
     left out. A few products instead of a scan (a warm start from words proposed nearby). Proposals only."""
-    out = []
-    for w in dict.fromkeys(tuple(int(x) for x in w) for w in words):
-        if not w:
-            continue
+    words = [w for w in dict.fromkeys(tuple(int(x) for x in w) for w in words) if w]
+    if not words:
+        return []
+    prods = []
+    for w in words:
         P = Tf[w[0]]
         for e in w[1:]:
             P = P @ Tf[e]
-        with np.errstate(all="ignore"):
-            try:
-                rad = float(np.max(np.abs(np.linalg.eigvals(P))))
-            except np.linalg.LinAlgError:
-                continue
-            r = rad ** (1.0 / len(w)) if rad > 0 else 0.0
-        if np.isfinite(r) and r > 0:
-            out.append((float(r), w))
+        prods.append(P)
+    with np.errstate(all="ignore"):
+        rad = _radii(np.stack(prods))
+        if rad is None:
+            return []
+        rates = [float(x) ** (1.0 / len(w)) if x > 0 else 0.0 for x, w in zip(rad, words)]
+    out = [(r, w) for r, w in zip(rates, words) if math.isfinite(r) and r > 0]
     return sorted(out, key=lambda t: (-t[0], len(t[1]), t[1]))
