@@ -141,3 +141,41 @@ def test_dfh_c2_crossing_with_point_checks():
     assert holder_exponent(s.at({"w": below}), max_seconds=10).lower > 2
     ha = holder_exponent(s.at({"w": above}), max_seconds=10)
     assert ha.upper is not None and ha.upper < 2
+
+
+@pytest.mark.parametrize("which", ["dlg", "seed"])
+def test_warm_start_keeps_the_region_and_saves_the_scans(which, monkeypatch):
+    """The warm start of the bisection (words of the nearby centre first) against a float scan at every centre:
+    the same crossings bracketed (the same number of proved, refuted and undecided intervals, each undecided
+    gap meeting the other's, both within the tolerance), every warm piece accepted by the trusted checker, and
+    at most a third of the scans."""
+    from subcert.analysis import smoothness as S
+    from subcert.certify.holder_interval import check_holder_interval
+
+    if which == "dlg":  # across the C^1 crossing w* ~ 0.19273
+        args, kw = (load_scheme(DLG), 1, (F(19, 100), F(39, 200))), {"tol": F(1, 10**4)}
+    else:  # the seed at omega = 3/1000 across its lower C^2 crossing mu3 ~ 0.3732576
+        args, kw = (load_scheme(SEED), 2, (F(3725, 10000), F(3735, 10000))), {"at": {"omega": F(3, 1000)}}
+    real, calls = S.propose_products, []
+
+    def counted(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    monkeypatch.setattr(S, "propose_products", counted)
+    regions, scans = {}, {}
+    for warm in (False, True):
+        calls.clear()
+        regions[warm] = smoothness_region(*args, **kw, max_seconds=60, warm=warm)
+        scans[warm] = len(calls)
+    cold, hot = regions[False], regions[True]
+    assert not cold.partial and not hot.partial
+    for name in ("proved", "refuted", "undecided"):
+        assert len(getattr(cold, name)) == len(getattr(hot, name)) >= 1, name
+    for (a, b), (c, d) in zip(cold.undecided, hot.undecided):
+        assert a < d and c < b and d - c <= hot.tol
+    steps = S.certificate_steps(hot)
+    assert {s["verdict"] for s in steps} == {"below", "above"}
+    for s in steps:
+        check_holder_interval(s)
+    assert 3 * scans[True] <= scans[False], scans
