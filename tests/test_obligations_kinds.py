@@ -2,8 +2,9 @@
 mutations are rejected (the printed value changed in the claims file, the certificate copied to another claim,
 witness or proof steps deleted, the verdict word flipped).
 
-The audits run once per module on copies of proofs/he2025 and proofs/dfh2005 (only the claims of the kinds
-bound here, about 1 minute); each mutation re-checks one certificate with the standard-library checker.
+The he2025 certificates come from the shared session audit of proofs/he2025 (conftest), bound to the repository;
+the dfh2005 ones from one audit per module on a copy of proofs/dfh2005 (only the claims of the kinds bound here);
+each mutation re-checks one certificate with the standard-library checker.
 """
 
 from __future__ import annotations
@@ -18,9 +19,11 @@ import shutil
 import pytest
 
 from subcert.certify import check as C
+from subcert.certify import producers as P
+from subcert.certify import writer as W
 from subcert.cli import main
 
-PROOFS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "proofs")
+from .conftest import HE2025_CLAIMS, PROOFS, ROOT
 
 HE = ["rules-3.1", "lemma-2.3", "norm-S2", "norm-S3", "lhs-3", "families-3", "prescribed-values-3",
       "thm-3.2-derivatives", "thm-3.2-no-degree4", "thm-3.2-no-degree4-argument", "example-3.3-best",
@@ -66,20 +69,27 @@ KEY_STEPS = {"rules-3.1": "refinement_rules", "norm-S2": "class_sum", "norm-S3":
 
 
 @pytest.fixture(scope="module")
-def certs(tmp_path_factory):
-    """(root, {claim id: certificate}) for the claims above, audited on copies of the proofs."""
+def certs(he2025_audit, tmp_path_factory):
+    """({claim id: root}, {claim id: certificate}) for the claims above: the he2025 ones from the shared session
+    audit of proofs/he2025 (conftest), bound to the repository; the dfh2005 ones audited on a copy of the proofs."""
+    roots, out = {}, {}
+    for r in he2025_audit.results:
+        if r.claim.id in HE:
+            c = P.claim_certificate(r, he2025_audit, HE2025_CLAIMS)
+            if c:  # a NoCertificate is falsy: test_every_claim_has_a_certificate then fails
+                out[r.claim.id] = json.loads(W.dumps(c))  # the bytes `audit --certificates` writes
+                roots[r.claim.id] = ROOT
     root = tmp_path_factory.mktemp("bound")
-    for paper in ("he2025", "dfh2005", "literature"):
+    for paper in ("dfh2005", "literature"):
         shutil.copytree(os.path.join(PROOFS, paper), root / "proofs" / paper)
     (root / "pyproject.toml").write_text("")
-    for paper, ids in (("he2025", HE), ("dfh2005", DFH)):
-        assert main(["audit", str(root / "proofs" / paper / "claims.toml"), "--quiet", "--only", ",".join(ids),
-                     "--certificates", str(root / "certs" / paper)]) == 0
-    out = {}
+    assert main(["audit", str(root / "proofs" / "dfh2005" / "claims.toml"), "--quiet", "--only", ",".join(DFH),
+                 "--certificates", str(root / "certs" / "dfh2005")]) == 0
     for p in glob.glob(str(root / "certs" / "*" / "*.cert.json")):
         c = json.load(open(p))
         out[c["subject"]["id"]] = c
-    return str(root), out
+        roots[c["subject"]["id"]] = str(root)
+    return roots, out
 
 
 def verify(root, c):
@@ -93,7 +103,8 @@ def test_every_claim_has_a_certificate(certs):
 
 @pytest.mark.parametrize("cid", HE + DFH)
 def test_genuine_certificate_is_accepted_with_its_verdict(certs, cid):
-    root, cs = certs
+    roots, cs = certs
+    root = roots[cid]
     failures, label, statement = verify(root, cs[cid])
     assert failures == [] and label == cid, failures
     assert statement.startswith(cs[cid]["subject"]["verdict"] + ": "), statement
@@ -102,7 +113,8 @@ def test_genuine_certificate_is_accepted_with_its_verdict(certs, cid):
 
 @pytest.mark.parametrize("cid", HE + DFH)
 def test_flipped_verdict_is_rejected(certs, cid):
-    root, cs = certs
+    roots, cs = certs
+    root = roots[cid]
     was = cs[cid]["subject"]["verdict"]
     for v in ("confirmed", "refuted", "corrected", "undetermined"):
         if v != was and (was, v) != ("corrected", "refuted"):  # a corrected one's refutation still refutes
@@ -113,7 +125,8 @@ def test_flipped_verdict_is_rejected(certs, cid):
 
 @pytest.mark.parametrize("cid", HE + DFH)
 def test_certificate_copied_to_another_claim_is_rejected(certs, cid):
-    root, cs = certs
+    roots, cs = certs
+    root = roots[cid]
     others = [o for o in (HE if cid in HE else DFH) if o != cid]
     for other in others:
         c = copy.deepcopy(cs[cid])
@@ -128,12 +141,14 @@ def test_certificate_copied_to_another_claim_is_rejected(certs, cid):
 
 @pytest.mark.parametrize("cid", HE + DFH)
 def test_changed_printed_claim_is_rejected(certs, cid, tmp_path):
-    root, cs = certs
+    roots, cs = certs
     if cid not in CHANGE:
         pytest.skip("no change of this print flips its truth")
     new = tmp_path / "root"
-    shutil.copytree(root, new)
     c = copy.deepcopy(cs[cid])
+    for folder in sorted({os.path.dirname(i["path"]) for i in c["inputs"]}):  # the claims' and schemes' folders
+        shutil.copytree(os.path.join(roots[cid], folder), new / folder, dirs_exist_ok=True)
+    assert verify(str(new), c)[0] == [], cid  # the copy binds the genuine certificate: a rejection below is the change's
     path = [i["path"] for i in c["inputs"] if i["path"].endswith("claims.toml")][0]
     text = open(new / path).read()
     start = text.index(f'id = "{cid}"')
@@ -150,7 +165,8 @@ def test_changed_printed_claim_is_rejected(certs, cid, tmp_path):
 
 @pytest.mark.parametrize("cid", HE + DFH)
 def test_deleted_witness_or_key_steps_are_rejected(certs, cid):
-    root, cs = certs
+    roots, cs = certs
+    root = roots[cid]
     c0 = cs[cid]
     drops = []
     if any(s.get("role") == "witness" or s.get("expect") == "fails" for s in c0["steps"]):
@@ -172,7 +188,8 @@ def test_deleted_witness_or_key_steps_are_rejected(certs, cid):
 def test_two_parameter_correction_without_its_witness_does_not_confirm(certs):
     """thm-3.1-C1 with the witness steps deleted and the verdict 'confirmed': the correction's wedges are not the
     printed branches, so nothing confirms the printed region."""
-    root, cs = certs
+    roots, cs = certs
+    root = roots["thm-3.1-C1"]
     c = copy.deepcopy(cs["thm-3.1-C1"])
     c["steps"] = [s for s in c["steps"] if s.get("role") != "witness"]
     c["subject"]["verdict"] = "confirmed"
@@ -181,7 +198,8 @@ def test_two_parameter_correction_without_its_witness_does_not_confirm(certs):
 
 
 def test_undetermined_is_accepted_only_as_undetermined(certs):
-    root, cs = certs
+    roots, cs = certs
+    root = roots["norm-S3"]
     c = cs["norm-S3"]
     assert c["subject"]["verdict"] == "undetermined"
     assert verify(root, c)[2].startswith("undetermined: ")
