@@ -65,7 +65,8 @@ __all__ = ["LineFamily", "Piece", "SmoothnessRegion", "line_family", "smoothness
 
 Progress = Callable[[float, float], None]
 
-SCAN_LENGTH = 8  # longest product the float scan tries exhaustively (a beam goes further)
+SCAN_LENGTH = 8  # longest product the float scan tries exhaustively (a beam goes further) ...
+SCAN_PRODUCTS = 50_000  # ... while there are at most this many of that length (six matrices: length 6, not 7)
 POLYTOPE_SECONDS = 3.0  # most seconds of one invariant-polytope attempt
 POLYTOPE_VERTICES = 300  # vertex budget of one attempt
 WARM_WORDS = 8  # proposals a centre hands to the intervals it leaves (their warm start)
@@ -818,6 +819,9 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
     from, and scans only when they decide nothing; every piece is decided exactly either way."""
     theta = Fraction(fam.m) ** (fam.k - 1 - smoothness)
     min_width = tol / 4
+    # the beam (to 3 times this length) finds the longer maximisers; the regions of the paper's six-ary
+    # families are the same with length 5, 6 or 7, and length 7 costs six times as much as 6
+    scan_length = max([L for L in range(2, SCAN_LENGTH + 1) if fam.m ** L <= SCAN_PRODUCTS], default=1)
     work: list[tuple[Fraction, Fraction, tuple]] = [(lo, hi, ())]  # (a, b, the words proposed nearby)
     pieces: list[Piece] = []
     undecided: list[tuple[Fraction, Fraction]] = []
@@ -844,7 +848,7 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
             piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width, warm=True)
             words = _top_words(cands)
         if piece is None:
-            cands, _ = propose_products(Tf, SCAN_LENGTH, min(deadline, clock() + 2.0))
+            cands, _ = propose_products(Tf, scan_length, min(deadline, clock() + 2.0))
             piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width)
             words = _top_words(cands)
         if piece is None and w <= min_width:
