@@ -22,19 +22,17 @@ _CACHE: "OrderedDict[tuple, tuple[list[tuple[float, tuple]], int]]" = OrderedDic
 
 
 def _rates(level: np.ndarray, L: int, scale: float) -> np.ndarray:
-    try:
-        ev = np.abs(np.linalg.eigvals(level))
-    except np.linalg.LinAlgError:
+    rad = _radii(level)
+    if rad is None:
         return np.zeros(level.shape[0])
-    rad = ev.max(axis=1)
     with np.errstate(divide="ignore", invalid="ignore"):
         out = np.where(rad > 0, rad ** (1.0 / L), 0.0) * scale
     return np.nan_to_num(out)
 
 
 def _level_rates(level: np.ndarray, L: int, scale: float) -> tuple[np.ndarray, np.ndarray]:
-    """(rates ρ(P)^(1/L) · scale, the same without the scale) of the products P of one level, from one
-    spectral-radius computation (the beam keeps the products by the second)."""
+    """(``_rates(level, L, scale)``, ``_rates(level, L, 1.0)``) bit for bit, from one spectral-radius
+    computation (the beam keeps the products by the second; computing it again was half of a scan's time)."""
     rad = _radii(level)
     if rad is None:
         zero = np.zeros(level.shape[0])
@@ -66,7 +64,8 @@ def _radii(level: np.ndarray) -> np.ndarray | None:
 
 
 def _times(level: np.ndarray, S: np.ndarray) -> np.ndarray:
-    """Every product level[a] @ S[b], rows in the order a-major (as einsum("aij,bjk->abik"))."""
+    """Every product level[a] @ S[b], rows in the order a-major, as einsum("aij,bjk->abik") computes them
+    (for N = 2 the same sums written out, bit for bit)."""
     n, N = level.shape[0], level.shape[1]
     if N == 2:  # written out: a quarter of the time of matmul's batched loop on 2×2 blocks
         A, B = level[:, None], S[None]
@@ -76,7 +75,7 @@ def _times(level: np.ndarray, S: np.ndarray) -> np.ndarray:
         out[..., 1, 0] = A[..., 1, 0] * B[..., 0, 0] + A[..., 1, 1] * B[..., 1, 0]
         out[..., 1, 1] = A[..., 1, 0] * B[..., 0, 1] + A[..., 1, 1] * B[..., 1, 1]
         return out.reshape(-1, 2, 2)
-    return np.matmul(level[:, None], S[None]).reshape(-1, N, N)
+    return np.einsum("aij,bjk->abik", level, S).reshape(-1, N, N)
 
 
 def _row_max_abs(level: np.ndarray) -> np.ndarray:
