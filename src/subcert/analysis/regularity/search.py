@@ -51,12 +51,15 @@ def _radii(level: np.ndarray) -> np.ndarray | None:
     if N == 1:
         return np.abs(level[:, 0, 0])
     if N == 2:
-        a, b, c, d = level[:, 0, 0], level[:, 0, 1], level[:, 1, 0], level[:, 1, 1]
-        tr, det = a + d, a * d - b * c
-        disc = tr * tr - 4 * det
-        with np.errstate(invalid="ignore"):
+        # each matrix scaled to max |entry| 1 first, so that tr² and det neither overflow nor underflow
+        mx = _row_max_abs(level)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sc = np.where(mx > 0, mx, 1.0)
+            a, b, c, d = (level[:, i, j] / sc for i, j in ((0, 0), (0, 1), (1, 0), (1, 1)))
+            tr, det = a + d, a * d - b * c
+            disc = tr * tr - 4 * det
             real = (np.abs(tr) + np.sqrt(np.maximum(disc, 0.0))) / 2
-            return np.where(disc >= 0, real, np.sqrt(np.abs(det)))
+            return np.where(disc >= 0, real, np.sqrt(np.abs(det))) * sc
     try:
         return np.abs(np.linalg.eigvals(level)).max(axis=1)
     except np.linalg.LinAlgError:
@@ -189,16 +192,30 @@ def word_rates(Tf: list[np.ndarray], words) -> list[tuple[float, tuple]]:
     words = [w for w in dict.fromkeys(tuple(int(x) for x in w) for w in words) if w]
     if not words:
         return []
-    prods = []
-    for w in words:
-        P = Tf[w[0]]
-        for e in w[1:]:
-            P = P @ Tf[e]
-        prods.append(P)
+    # each partial product renormalised to max |entry| = 1, its logarithm kept: no overflow or underflow
+    prods, logs, kept = [], [], []
+    with np.errstate(all="ignore"):
+        for w in words:
+            P, lg = Tf[w[0]], 0.0
+            for e in w[1:] + (None,):
+                n = float(np.max(np.abs(P)))
+                if not (n > 0 and math.isfinite(n)):
+                    break
+                P, lg = P / n, lg + math.log(n)
+                if e is not None:
+                    P = P @ Tf[e]
+            else:
+                prods.append(P)
+                logs.append(lg)
+                kept.append(w)
+    words = kept
+    if not words:
+        return []
     with np.errstate(all="ignore"):
         rad = _radii(np.stack(prods))
         if rad is None:
             return []
-        rates = [float(x) ** (1.0 / len(w)) if x > 0 else 0.0 for x, w in zip(rad, words)]
+        rates = [math.exp((math.log(float(x)) + lg) / len(w)) if x > 0 else 0.0
+                 for x, lg, w in zip(rad, logs, words)]
     out = [(r, w) for r, w in zip(rates, words) if math.isfinite(r) and r > 0]
     return sorted(out, key=lambda t: (-t[0], len(t[1]), t[1]))
