@@ -72,20 +72,26 @@ def _arb_of(q: Fraction) -> arb:
     return arb(fmpq(q.numerator, q.denominator))
 
 
+def _pow_sides(base: Fraction, n: int, m: int, t: int) -> tuple[fmpz, fmpz]:
+    """(left, right) integers with base^n ≤ m^t ⇔ left ≤ right (base = p/q > 0): p^n and q^n m^t, the power
+    of m moved to the left when t < 0. FLINT integers: with n up to 2^17 these have millions of bits, where
+    Python's own multiplication was 30 times slower."""
+    p, q = fmpz(base.numerator), fmpz(base.denominator)
+    if t >= 0:
+        return p**n, q**n * fmpz(m) ** t
+    return p**n * fmpz(m) ** (-t), q**n
+
+
 def _pow_le(base: Fraction, n: int, m: int, t: int) -> bool:
     """base^n ≤ m^t exactly (base > 0, n ≥ 0, t any integer), by integer arithmetic."""
-    p, q = base.numerator, base.denominator
-    if t >= 0:
-        return p**n <= q**n * m**t
-    return p**n * m ** (-t) <= q**n
+    left, right = _pow_sides(base, n, m, t)
+    return left <= right
 
 
 def _pow_ge(base: Fraction, n: int, m: int, t: int) -> bool:
     """base^n ≥ m^t exactly (base > 0)."""
-    p, q = base.numerator, base.denominator
-    if t >= 0:
-        return p**n >= q**n * m**t
-    return p**n * m ** (-t) >= q**n
+    left, right = _pow_sides(base, n, m, t)
+    return left >= right
 
 
 def _rational_root(x: Fraction, n: int, rel: Fraction, up: bool) -> Fraction:
