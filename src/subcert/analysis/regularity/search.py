@@ -106,6 +106,17 @@ def _norms1(level: np.ndarray) -> np.ndarray:
     return out
 
 
+def _digits(rows: np.ndarray, L: int, m: int) -> np.ndarray:
+    """The words of the given rows of an exhaustive level of length L: row r is the word of r's L base-m
+    digits, first letter most significant (the order _times makes); one row per word."""
+    out = np.empty((len(rows), L), dtype=np.int64)
+    r = np.asarray(rows, dtype=np.int64).copy()
+    for i in range(L - 1, -1, -1):
+        out[:, i] = r % m
+        r //= m
+    return out
+
+
 def _largest(x: np.ndarray, k: int) -> np.ndarray:
     """Indices of the k largest entries of x (all if fewer), in no particular order (introselect: linear
     time, where a full argsort of a 280k level cost more than its products)."""
@@ -146,7 +157,7 @@ def _scan_uncached(Tf, max_length, deadline, beam_length):
                 max(float(np.abs(t).sum(axis=0).max()) for t in Tf) * 1e-6, 1e-300)
     S = np.stack(Tf) / scale
     level = S.copy()  # products of length L, row = word
-    words = np.arange(m, dtype=np.int64).reshape(m, 1)
+    words = None  # the words of the rows; None while exhaustive: row r is then the word of r's base-m digits
     best: dict[tuple, float] = {}
     scanned = 0
     exhaustive = True
@@ -163,9 +174,12 @@ def _scan_uncached(Tf, max_length, deadline, beam_length):
                 r = base  # = _rates(level, L - 1, 1.0), computed with this level's rates
                 nrm = _norms1(level)
                 keep = np.union1d(_largest(r, BEAM // 2), _largest(nrm, BEAM // 2))
-                level, words = level[keep], words[keep]
+                level, words = level[keep], (_digits(keep, L - 1, m) if words is None else words[keep])
             level = _times(level, S)
-            words = np.hstack([np.repeat(words, m, axis=0), np.tile(np.arange(m), len(words)).reshape(-1, 1)])
+            if words is not None or not exhaustive:
+                if words is None:
+                    words = _digits(np.arange(level.shape[0] // m), L - 1, m)
+                words = np.hstack([np.repeat(words, m, axis=0), np.tile(np.arange(m), len(words)).reshape(-1, 1)])
             # keep the products away from overflow and underflow (rates use the true scale)
             mx = _row_max_abs(level)
             if np.any(mx > 1e100) or np.any((mx > 0) & (mx < 1e-100)):
@@ -174,7 +188,8 @@ def _scan_uncached(Tf, max_length, deadline, beam_length):
         if exhaustive:
             scanned = L
         for idx in _largest(rates, TOP):
-            word = _primitive_root(tuple(int(x) for x in words[idx]))
+            row = words[idx] if words is not None else _digits(np.array([idx]), L, m)[0]
+            word = _primitive_root(tuple(int(x) for x in row))
             r = float(rates[idx])
             if r > best.get(word, -1.0):
                 best[word] = r
