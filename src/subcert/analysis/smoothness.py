@@ -71,7 +71,7 @@ POLYTOPE_SECONDS = 3.0  # most seconds of one invariant-polytope attempt
 POLYTOPE_VERTICES = 300  # vertex budget of one attempt
 WARM_WORDS = 8  # proposals a centre hands to the intervals it leaves (their warm start)
 WARM_SHORT = 64  # at most this many short words are rated beside them
-WARM_SECONDS = 0.5  # most seconds of one polytope attempt from warm words (about what a scan costs)
+WARM_SECONDS = 0.25  # most seconds of one polytope attempt from warm words (a failed one ends the attempt)
 WARM_VERTICES = 100  # vertex budget of such an attempt
 MAX_POLYGON = 16
 HALVINGS = 40
@@ -354,12 +354,18 @@ def _alpha(rho: float, k: int, m: int) -> float:
 
 
 def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
-           deadline: float, seconds: float = POLYTOPE_SECONDS, vertices: int = POLYTOPE_VERTICES) -> Piece | None:
+           deadline: float, seconds: float = POLYTOPE_SECONDS, vertices: int = POLYTOPE_VERTICES,
+           warm: bool = False) -> Piece | None:
     """The best of a few proposals (spreads of unit vectors among the starting vertices); see _prove_one.
-    ``seconds`` and ``vertices``: the budget of each polytope attempt."""
+    ``seconds`` and ``vertices``: the budget of each polytope attempt. ``warm`` (proposals from a nearby
+    centre): no further spread is tried once one finds no invariant polytope at all (the words then
+    underestimate the spectral radius here, and the other spreads share its ρ*)."""
     best = None
     for spread in SPREADS:
-        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread, seconds, vertices)
+        built: list = []
+        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread, seconds, vertices, built)
+        if warm and not built:
+            break
         if pc is not None and (best is None or pc.radius > best.radius):
             best = pc
             if pc.radius >= need:
@@ -369,9 +375,10 @@ def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fracti
 
 def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
                deadline: float, spread, seconds: float = POLYTOPE_SECONDS,
-               vertices: int = POLYTOPE_VERTICES) -> Piece | None:
+               vertices: int = POLYTOPE_VERTICES, built: list | None = None) -> Piece | None:
     """An invariant polytope at c with ρ* between the proposed ρ(c) and θ, and the largest radius ≤ need
-    on which the perturbation keeps every ‖T_e(p)‖_P below θ (exact)."""
+    on which the perturbation keeps every ‖T_e(p)‖_P below θ (exact). ``built`` (a list) gets an entry
+    when the polytope was found, whatever the radius."""
     rate = cands[0][0]
     r_f = Fraction(rate)
     rho = simplest_between(r_f + (theta - r_f) / 4, r_f + (theta - r_f) / 3)
@@ -395,6 +402,8 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
     poly, _why = invariant_polytope(T, rho, starts, min(deadline, clock() + seconds), max_vertices=vertices)
     if poly is None:
         return None
+    if built is not None:
+        built.append(True)
     m, N = fam.m, fam.N
     rq = _Q(rho)
     B = _F(poly.B)
@@ -796,13 +805,14 @@ def _decide(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fract
     """A proved or refuted piece around c from the proposals ``cands`` (the side their best rate points to),
     or None. An interval of width ≤ min_width is decided only as a whole (so that the gaps at crossings stay
     below the tolerance). ``warm``: the proposals are only the words of a nearby centre, so the polytope
-    attempt gets the smaller budget WARM_VERTICES / WARM_SECONDS (a failure then costs less than the scan)."""
+    attempt gets the smaller budget WARM_VERTICES / WARM_SECONDS and a failed polytope ends it (a wrong
+    guess then costs about what the scan it was meant to save costs)."""
     if not cands or cands[0][0] <= 0:
         return None
     piece = None
     if cands[0][0] < float(theta):
         if warm:
-            piece = _prove(fam, c, T, cands, theta, need, deadline, WARM_SECONDS, WARM_VERTICES)
+            piece = _prove(fam, c, T, cands, theta, need, deadline, WARM_SECONDS, WARM_VERTICES, warm=True)
         else:
             piece = _prove(fam, c, T, cands, theta, need, deadline)
     elif cands[0][0] > float(theta):
