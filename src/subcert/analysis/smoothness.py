@@ -46,6 +46,7 @@ from flint import fmpq, fmpq_mat, fmpq_poly
 from ..errors import InputError
 from .memo import Memo
 from .regularity import (
+    Facets,
     clock,
     compound2,
     dominant_eigenvectors,
@@ -56,6 +57,7 @@ from .regularity import (
     propose_products,
     simplest_between,
     to_float,
+    word_rates,
 )
 
 __all__ = ["LineFamily", "Piece", "SmoothnessRegion", "line_family", "smoothness_region", "memo_entries",
@@ -63,9 +65,14 @@ __all__ = ["LineFamily", "Piece", "SmoothnessRegion", "line_family", "smoothness
 
 Progress = Callable[[float, float], None]
 
-SCAN_LENGTH = 8  # longest product the float scan tries exhaustively (a beam goes further)
+SCAN_LENGTH = 8  # longest product the float scan tries exhaustively (a beam goes further) ...
+SCAN_PRODUCTS = 50_000  # ... while there are at most this many of that length (six matrices: length 6, not 7)
 POLYTOPE_SECONDS = 3.0  # most seconds of one invariant-polytope attempt
 POLYTOPE_VERTICES = 300  # vertex budget of one attempt
+WARM_WORDS = 8  # proposals a centre hands to the intervals it leaves (their warm start)
+WARM_SHORT = 64  # at most this many short words are rated beside them
+WARM_SECONDS = 0.25  # most seconds of one polytope attempt from warm words (a failed one ends the attempt)
+WARM_VERTICES = 100  # vertex budget of such an attempt
 MAX_POLYGON = 16
 HALVINGS = 40
 SPREADS = (Fraction(1, 2), Fraction(1), None)  # unit-vector starting vertices tried  # radius search: δ halved at most this often
@@ -347,11 +354,18 @@ def _alpha(rho: float, k: int, m: int) -> float:
 
 
 def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
-           deadline: float) -> Piece | None:
-    """The best of a few proposals (spreads of unit vectors among the starting vertices); see _prove_one."""
+           deadline: float, seconds: float = POLYTOPE_SECONDS, vertices: int = POLYTOPE_VERTICES,
+           warm: bool = False) -> Piece | None:
+    """The best of a few proposals (spreads of unit vectors among the starting vertices); see _prove_one.
+    ``seconds`` and ``vertices``: the budget of each polytope attempt. ``warm`` (proposals from a nearby
+    centre): no further spread is tried once one finds no invariant polytope at all (the words then
+    underestimate the spectral radius here, and the other spreads share its ρ*)."""
     best = None
     for spread in SPREADS:
-        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread)
+        built: list = []
+        pc = _prove_one(fam, c, T, cands, theta, need, deadline, spread, seconds, vertices, built)
+        if warm and not built:
+            break
         if pc is not None and (best is None or pc.radius > best.radius):
             best = pc
             if pc.radius >= need:
@@ -360,9 +374,11 @@ def _prove(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fracti
 
 
 def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
-               deadline: float, spread) -> Piece | None:
+               deadline: float, spread, seconds: float = POLYTOPE_SECONDS,
+               vertices: int = POLYTOPE_VERTICES, built: list | None = None) -> Piece | None:
     """An invariant polytope at c with ρ* between the proposed ρ(c) and θ, and the largest radius ≤ need
-    on which the perturbation keeps every ‖T_e(p)‖_P below θ (exact)."""
+    on which the perturbation keeps every ‖T_e(p)‖_P below θ (exact). ``built`` (a list) gets an entry
+    when the polytope was found, whatever the radius."""
     rate = cands[0][0]
     r_f = Fraction(rate)
     rho = simplest_between(r_f + (theta - r_f) / 4, r_f + (theta - r_f) / 3)
@@ -383,26 +399,31 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
         # where the perturbation would otherwise have a large P-norm
         N0 = T[0].nrows()
         starts += [fmpq_mat(N0, 1, [_Q(spread) if t == i else 0 for t in range(N0)]) for i in range(N0)]
-    poly, _why = invariant_polytope(T, rho, starts, min(deadline, clock() + POLYTOPE_SECONDS),
-                                    max_vertices=POLYTOPE_VERTICES)
+    poly, _why = invariant_polytope(T, rho, starts, min(deadline, clock() + seconds), max_vertices=vertices)
     if poly is None:
         return None
+    if built is not None:
+        built.append(True)
     m, N = fam.m, fam.N
     rq = _Q(rho)
     B = _F(poly.B)
     verts = poly.vertices
-    base = Fraction(0)
+    # exact sums in fmpq (FLINT), converted once: the same values as with Fraction, several times faster
+    base_q = fmpq(0)
     for e, j, cs in poly.combos:
         u = T[e] * verts[j]
         for kk, t in cs:
             u = u - verts[kk] * (rq * t)
-        r1 = sum((abs(_F(x)) for x in u.entries()), Fraction(0))
-        val = rho * sum((abs(_F(t)) for _, t in cs), Fraction(0)) + B * r1
-        base = max(base, val)
+        r1 = sum((abs(x) for x in u.entries()), fmpq(0))
+        val = rq * sum((abs(t) for _, t in cs), fmpq(0)) + poly.B * r1
+        if val > base_q:
+            base_q = val
+    base = _F(base_q)
     pert = _Perturbation(fam, c)
     vf = [np.array([float(_F(x)) for x in v.entries()]) for v in verts]
-    brow = [sum((abs(_F(poly.beta[i, kk])) for kk in range(N)), Fraction(0)) for i in range(N)]
-    weights: dict[tuple[int, int], list[Fraction]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
+    brow = [sum((abs(poly.beta[i, kk]) for kk in range(N)), fmpq(0)) for i in range(N)]
+    facets = Facets()  # the LP optima met so far on this polytope
+    weights: dict[tuple[int, int], list[fmpq]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
     pdata = []
     for e in range(m):
         for r in range(1, pert.degree + 1):
@@ -410,31 +431,46 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
             for j, v in enumerate(verts):
                 u = Ner * v
                 if all(x == 0 for x in u.entries()):
-                    weights.setdefault((e, j), []).append(Fraction(0))
+                    weights.setdefault((e, j), []).append(fmpq(0))
                     continue
-                comb = l1_combination(u, verts, vf) or []
+                comb = l1_combination(u, verts, vf, facets) or []
                 res = u
                 for kk, t in comb:
                     res = res - verts[kk] * t
-                wt = (sum((abs(_F(t)) for _, t in comb), Fraction(0))
-                      + sum((brow[i] * abs(_F(res[i, 0])) for i in range(N)), Fraction(0)))
+                wt = (sum((abs(t) for _, t in comb), fmpq(0))
+                      + sum((brow[i] * abs(res[i, 0]) for i in range(N)), fmpq(0)))
                 weights.setdefault((e, j), []).append(wt)
-                pdata.append([e, j, r, [[kk, str(_F(t))] for kk, t in comb], str(wt)])
+                pdata.append([e, j, r, [[kk, str(_F(t))] for kk, t in comb], str(_F(wt))])
     if clock() > deadline:
         return None
+    wlists = list(weights.values())
+    wfloat = [[float(w) for w in ws] for ws in wlists]
+    maxdeg = max((len(ws) for ws in wlists), default=0)
+    # the float sums below are then accurate to 1e-12 relatively (no overflow, no underflow of a nonzero term)
+    tame = all(w == 0 or 1e-290 < w < 1e290 for ws in wfloat for w in ws)
 
     def bound(delta: Fraction) -> Fraction | None:
         sc = pert.scale(delta)
         if sc is None:
             return None
-        worst = Fraction(0)
-        for ws in weights.values():
-            acc, pw = Fraction(0), Fraction(1)
+        # max over (e, j) of Σ_r w_ejr δ^r, exactly; floats only pick which sums can be the largest (all
+        # terms are ≥ 0, so a float sum is within 1e-12 of its exact value, relatively)
+        df = float(delta)
+        sums = [sum(w * df ** (r + 1) for r, w in enumerate(ws)) for ws in wfloat]
+        top = max(sums, default=0.0)
+        pick = tame and 1e-290 < df ** maxdeg and df < 1e30 and math.isfinite(top) and top > 0
+        dq = _Q(delta)
+        worst = fmpq(0)
+        for ws, fs in zip(wlists, sums):
+            if pick and fs < top * (1 - 1e-9):
+                continue  # its exact sum is below the largest one's
+            acc, pw = fmpq(0), fmpq(1)
             for wt in ws:
-                pw *= delta
+                pw *= dq
                 acc += wt * pw
-            worst = max(worst, acc)
-        return base + sc * worst
+            if acc > worst:
+                worst = acc
+        return base + sc * _F(worst)
 
     def ok(delta: Fraction) -> bool:
         b = bound(delta)
@@ -700,14 +736,15 @@ def _check_poles(fam: LineFamily, lo: Fraction, hi: Fraction) -> None:
 
 def smoothness_region(scheme, smoothness: int, window, *, param: str | None = None,
                       at: Mapping[str, Any] | None = None, tol=None, max_seconds: float = 60.0,
-                      progress: Progress | None = None) -> SmoothnessRegion:
+                      progress: Progress | None = None, warm: bool = True) -> SmoothnessRegion:
     """Proved, refuted and undecided intervals of C^n (n = ``smoothness``) for ``param`` in ``window``.
 
     Guarantees: see SmoothnessRegion and the module docstring; every piece is decided exactly (floats only
     propose products, polytope vertices, centres). ``tol`` (default 1e-4 of the window) bounds the total
     undecided length unless the ``max_seconds`` budget (CPU seconds of this process) runs out (``partial``).
     InputError (one line) for an empty window, a pole inside it, n ≥ k (C^n needs σ_m^(n+1) | a) or a badly
-    fixed family.
+    fixed family. ``warm=False`` (to measure the warm start of the bisection, see _search) scans at every
+    centre and bypasses the memo.
     """
     t0 = time.monotonic()  # the seconds reported
     deadline = clock() + max_seconds  # the budget: CPU seconds of this process (regularity.numbers.clock)
@@ -724,8 +761,8 @@ def smoothness_region(scheme, smoothness: int, window, *, param: str | None = No
     tol = (hi - lo) / 10**4 if tol is None else _F(tol)
     if tol <= 0:
         raise InputError("the tolerance must be positive", file=fam.path)
-    if not _MEMO.on:
-        return _search(fam, smoothness, lo, hi, tol, deadline, max_seconds, progress, t0)
+    if not _MEMO.on or not warm:
+        return _search(fam, smoothness, lo, hi, tol, deadline, max_seconds, progress, t0, warm)
     key = _memo_key(fam, smoothness, lo, hi, tol, max_seconds)
     if key in _MEMO.entries:  # the family is left out of an entry (picklable), rebuilt from the scheme here
         return replace(_MEMO.entries[key], family=fam)
@@ -747,19 +784,62 @@ def _memo_key(fam: LineFamily, n: int, lo: Fraction, hi: Fraction, tol: Fraction
             str(tol), float(max_seconds))
 
 
+def _short_words(m: int) -> tuple:
+    """Every word of the lengths 1, 2, … while there are at most WARM_SHORT of them: rated with the warm
+    words, they reveal a spectrum maximiser that changed to a short product since the nearby centre."""
+    out: list[tuple] = []
+    level: list[tuple] = [()]
+    while len(out) + len(level) * m <= WARM_SHORT:
+        level = [w + (e,) for w in level for e in range(m)]
+        out += level
+    return tuple(out)
+
+
+def _top_words(cands) -> tuple:
+    """The words handed from a centre to the intervals it leaves: its WARM_WORDS best proposals."""
+    return tuple(w for _, w in cands[:WARM_WORDS])
+
+
+def _decide(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fraction, need: Fraction,
+            deadline: float, a: Fraction, b: Fraction, min_width: Fraction, warm: bool = False) -> Piece | None:
+    """A proved or refuted piece around c from the proposals ``cands`` (the side their best rate points to),
+    or None. An interval of width ≤ min_width is decided only as a whole (so that the gaps at crossings stay
+    below the tolerance). ``warm``: the proposals are only the words of a nearby centre, so the polytope
+    attempt gets the smaller budget WARM_VERTICES / WARM_SECONDS and a failed polytope ends it (a wrong
+    guess then costs about what the scan it was meant to save costs)."""
+    if not cands or cands[0][0] <= 0:
+        return None
+    piece = None
+    if cands[0][0] < float(theta):
+        if warm:
+            piece = _prove(fam, c, T, cands, theta, need, deadline, WARM_SECONDS, WARM_VERTICES, warm=True)
+        else:
+            piece = _prove(fam, c, T, cands, theta, need, deadline)
+    elif cands[0][0] > float(theta):
+        piece = _refute(fam, c, T, cands, theta, need)
+    if piece is not None and b - a <= min_width and (piece.lower > a or piece.upper < b):
+        piece = None
+    return piece
+
+
 def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: Fraction, deadline: float,
-            max_seconds: float, progress: Progress | None, t0: float) -> SmoothnessRegion:
-    """The bisection of smoothness_region on [lo, hi] (its arguments checked)."""
+            max_seconds: float, progress: Progress | None, t0: float, warm: bool = True) -> SmoothnessRegion:
+    """The bisection of smoothness_region on [lo, hi] (its arguments checked). ``warm`` (the default; off
+    only to measure what it saves): a centre first tries the words proposed at the centre its interval came
+    from, and scans only when they decide nothing; every piece is decided exactly either way."""
     theta = Fraction(fam.m) ** (fam.k - 1 - smoothness)
     min_width = tol / 4
-    work = [(lo, hi)]
+    # the beam (to 3 times this length) finds the longer maximisers; the regions of the paper's six-ary
+    # families are the same with length 5, 6 or 7, and length 7 costs six times as much as 6
+    scan_length = max([L for L in range(2, SCAN_LENGTH + 1) if fam.m ** L <= SCAN_PRODUCTS], default=1)
+    work: list[tuple[Fraction, Fraction, tuple]] = [(lo, hi, ())]  # (a, b, the words proposed nearby)
     pieces: list[Piece] = []
     undecided: list[tuple[Fraction, Fraction]] = []
     partial, reason = False, None
     done = Fraction(0)
     total = hi - lo
     while work:
-        a, b = work.pop()
+        a, b, hint = work.pop()
         w = b - a
         if clock() > deadline:
             partial, reason = True, f"time limit of {max_seconds:g} s (CPU) reached"
@@ -769,15 +849,18 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
         c = simplest_between(mid - w / 4, mid + w / 4)
         need = max(c - a, b - c)
         T = fam.matrices_at(c)
-        cands, _ = propose_products([to_float(t) for t in T], SCAN_LENGTH, min(deadline, clock() + 2.0))
-        piece = None
-        if cands and cands[0][0] > 0:
-            if cands[0][0] < float(theta):
-                piece = _prove(fam, c, T, cands, theta, need, deadline)
-            elif cands[0][0] > float(theta):
-                piece = _refute(fam, c, T, cands, theta, need)
-        if piece is not None and w <= min_width and (piece.lower > a or piece.upper < b):
-            piece = None  # narrow: decided only as a whole, so the gaps at crossings stay below tol
+        Tf = [to_float(t) for t in T]
+        piece, words = None, ()
+        if hint and warm:
+            # warm start: the words that maximised the spectrum at the centre this interval came from, rated
+            # at c (a few products); the full scan only when they decide nothing here
+            cands = word_rates(Tf, hint + _short_words(fam.m))
+            piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width, warm=True)
+            words = _top_words(cands)
+        if piece is None:
+            cands, _ = propose_products(Tf, scan_length, min(deadline, clock() + 2.0))
+            piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width)
+            words = _top_words(cands)
         if piece is None and w <= min_width:
             undecided.append((a, b))
             done += w
@@ -788,12 +871,12 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
             done += pb - pa
             # right part first on the stack so that the window is swept from left to right
             if pb < b:
-                work.append((pb, b))
+                work.append((pb, b, words))
             if a < pa:
-                work.append((a, pa))
+                work.append((a, pa, words))
         else:
-            work.append((c, b))
-            work.append((a, c))
+            work.append((c, b, words))
+            work.append((a, c, words))
         if progress:
             progress(float(done), float(total))
     undecided = _join_gaps(_merge(undecided), tol)

@@ -59,8 +59,8 @@ from __future__ import annotations
 from .numbers import clock, simplest_between
 from .matrices import compound2, difference_mask, product, subdivision_norm, to_float, transition_matrices
 from .results import GridBest, HolderResult
-from .search import propose_products
-from .polytope import dominant_eigenvectors, invariant_polytope, is_complex_dominant, l1_combination
+from .search import propose_products, word_rates
+from .polytope import Facets, dominant_eigenvectors, invariant_polytope, is_complex_dominant, l1_combination
 from .holder import best_below
 from .engine import holder_exponent
 from .curves import best_on_grid, holder_curve, refined_curve
@@ -82,6 +82,8 @@ __all__ = [
     "product",
     "to_float",
     "propose_products",
+    "word_rates",
+    "Facets",
     "dominant_eigenvectors",
     "invariant_polytope",
     "is_complex_dominant",
