@@ -44,6 +44,7 @@ import numpy as np
 from flint import fmpq, fmpq_mat, fmpq_poly
 
 from ..errors import InputError
+from .differences import divide_sigma
 from .memo import Memo
 from .regularity import (
     Facets,
@@ -169,24 +170,6 @@ def _lcm(a: fmpq_poly, b: fmpq_poly) -> fmpq_poly:
     return (a * b) // g
 
 
-def _divide_sigma(coeffs: list[fmpq_poly], m: int) -> tuple[list[fmpq_poly], bool]:
-    """Long division of Σ coeffs[i] z^i (coefficients in Q[p]) by σ_m(z) = 1 + … + z^(m−1), which is monic
-    with integer coefficients: (quotient, remainder is identically zero). Exact."""
-    c = list(coeffs)
-    n = len(c) - 1
-    if n < m - 1:
-        return [], all(x.is_zero() for x in c)
-    q = [fmpq_poly([])] * (n - (m - 1) + 1)
-    for top in range(n, m - 2, -1):
-        lead = c[top]
-        j = top - (m - 1)
-        q[j] = lead
-        if not lead.is_zero():
-            for t in range(m):
-                c[j + t] = c[j + t] - lead
-    return q, all(x.is_zero() for x in c[: m - 1])
-
-
 def line_family(scheme, param: str | None = None, at: Mapping[str, Any] | None = None) -> LineFamily:
     """The family restricted to one free parameter: ``at`` fixes the others (exact rationals), ``param``
     names the free one (default: the only one left). InputError (one line, naming what to fix) for a
@@ -234,12 +217,7 @@ def line_family(scheme, param: str | None = None, at: Mapping[str, Any] | None =
         total = total + a
     if total != q * m:
         raise InputError(f"a(1) is not {m} for every {param}: the family does not preserve constants", file=file)
-    k, cur = 0, A
-    while True:
-        quot, exact = _divide_sigma(cur, m)
-        if not exact or not quot:
-            break
-        cur, k = quot, k + 1
+    cur, k = divide_sigma(A, m)
     if k == 0:
         raise InputError(f"sigma_{m}(z) does not divide a(z) for generic {param}: no sum rules", file=file)
     d = [x * fmpq(m) ** (k - 1) for x in cur]
