@@ -167,7 +167,7 @@ def test_literature_claims_file_true_and_planted():
 
 
 def test_regularity_decides_beyond_the_norm_criterion(he):
-    """At the criterion's witnesses the Hölder engine says more (issue #5): the printed C^1 and C^2 regions of
+    """At the criterion's witnesses the Hölder engine says more: the printed C^1 and C^2 regions of
     Theorem 3.1 are false at their witnesses, while the Section 3.3 intervals are true at theirs."""
     for cid, n in (("thm-3.1-C1", 1), ("thm-3.1-C2", 2)):
         h = v(he, cid).evidence["holder_at_counterexample"]

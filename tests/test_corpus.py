@@ -1,7 +1,7 @@
 """Every published fact of the literature corpus, checked against the exact engine.
 
 Each fact is its own test: it fails if the engine's answer changes. Facts on quantities whose engine is
-not built yet (Hölder exponents: issue #5) are skipped with that reason, never passed.
+not built yet are skipped with that reason, never passed.
 """
 
 import os

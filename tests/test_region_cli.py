@@ -79,7 +79,7 @@ def test_two_free_parameters_need_boxes_or_at(capsys):
 
 @pytest.mark.parametrize("n", [0, 2])
 def test_two_parameter_exact_and_boxes_agree_on_the_paper_family(capsys, n):
-    """The exact decomposition and the independent box search report the same region (issue #4)."""
+    """The exact decomposition and the independent box search report the same region."""
     code, out, _ = run(capsys, "region", HE, "--smoothness", str(n), "--box", "omega=-10:10", "--box", "mu3=-10:10",
                        "--method", "both", "--json", "--max-seconds", "60")
     d = json.loads(out)
