@@ -3,8 +3,11 @@
 Method (no enumeration of sign patterns): the real roots of every coefficient numerator N_j and of the
 denominator D cut the window into open cells on which every sign is constant (read off exactly at a
 rational sample point). On a cell, each residue-class sum is one rational function Σ_j s_j N_j / (s_D D),
-and the class condition is G_c = s_D D − Σ_j s_j N_j > 0. A cell is decided at once when arb enclosures of
-|D| and of every |N_j| over it settle every class (inside) or one class (outside); then enclosures of the
+and the class condition is G_c = s_D D − Σ_j s_j N_j > 0. A run of consecutive cells is decided at once when
+arb enclosures of |D| and of every |N_j| over it (Taylor forms at the run's midpoint: the coefficients cancel
+heavily at the points that matter, so Horner on a ball would be far too wide) settle every class (inside:
+no pole and every critical point in the run inside too) or one class (outside); else each half of the run,
+down to single cells. A single cell left open is decided by the same enclosures, then enclosures of the
 remaining G_c over the cell and over its eighths; otherwise the real roots of the undecided G_c cut it
 further (a class with no sign variation after the Möbius map of the cell has no root there: Descartes),
 and each piece is decided exactly at a rational point. Every endpoint is a real algebraic number
@@ -64,29 +67,49 @@ class _Formula:
         self.D = _fmpz_poly(form.den)
         distinct = [_fmpz_poly(t) for t in form.numerators]
         self.classes = [[distinct[i] for i in row] for row in form.classes]
-        # the same polynomials as arb polynomials, for cheap rigorous enclosures over a cell
+        # the same polynomials as arb polynomials, for cheap rigorous enclosures over a cell; each distinct
+        # numerator once (the classes index into them)
         self.D_arb = arb_poly(self.D)
-        self.classes_arb = [[arb_poly(nj) for nj in nums] for nums in self.classes]
+        self.distinct_arb = [arb_poly(nj) for nj in distinct]
+        self.class_rows = [tuple(row) for row in form.classes]
 
-    def quick_decision(self, ball: arb) -> tuple[bool | None, list[int]]:
-        """From enclosures of |D| and every |N_j| over ``ball``: (True, []) if every class sum is < |D| on it,
-        (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|)."""
-        d = self.D_arb(ball)
+    def quick_decision(self, lo: fmpq, hi: fmpq) -> tuple[bool | None, list[int]]:
+        """From enclosures of |D| and every |N_j| over [lo, hi]: (True, []) if every class sum is < |D| on it,
+        (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|).
+        Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|)."""
+        ball = _cell_enclosure(lo, hi)
+        d = _centered(self.D_arb, ball)
         if d.contains(0):
             return None, list(range(len(self.classes)))
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
+        # one enclosure per distinct numerator: its upper and lower bound of |N_j| on the cell
+        ups, lows = [], []
+        for nj in self.distinct_arb:
+            v = _centered(nj, ball)
+            ups.append(abs(v).upper())
+            lows.append(_ZERO if v.contains(0) else abs(v).lower())
         open_classes = []
-        for c, nums in enumerate(self.classes_arb):
-            hi = lo = arb(0)
-            for nj in nums:
-                v = nj(ball)
-                hi = hi + abs(v).upper()
-                lo = lo + (arb(0) if v.contains(0) else abs(v).lower())
-            if lo > d_hi:
+        for c, row in enumerate(self.class_rows):
+            hi_s = lo_s = _ZERO
+            for i in row:
+                hi_s += ups[i]
+                lo_s += lows[i]
+            if lo_s > d_hi:
                 return False, []
-            if not hi < d_lo:
+            if not hi_s < d_lo:
                 open_classes.append(c)
         return (True, []) if not open_classes else (None, open_classes)
+
+
+_ZERO = arb(0)
+_UNIT = arb(0, 1)  # the ball [-1, 1]
+
+
+def _centered(p: arb_poly, ball: arb) -> arb:
+    """A ball containing p(y) for every y in ``ball``: the Taylor form at the ball's midpoint (p(m + h) expanded
+    in h, then evaluated at h in [-r, r]), far tighter than Horner on the ball when the coefficients of p
+    cancel at the point."""
+    return p(arb_poly([ball.mid(), 1]))(_UNIT * ball.rad())
 
 
 def integer_poly(ring, poly, scale: int | None = None) -> fmpz_poly:
@@ -147,8 +170,15 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
     # each piece carries the class polynomials still open on its cell: at the piece's right end r the norm
     # is < 1 iff none of them vanishes at r (continuity; the other classes are proved below 1 up to r)
     pieces: list[tuple[RealAlgebraic | None, RealAlgebraic | None, bool, list]] = []
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        pieces.extend(_decide_cell(F, a, b))
+    last = len(bounds) - 1
+    first_bounded = 0 if bounds[0] is not None else 1
+    last_bounded = last if bounds[-1] is not None else last - 1
+    if first_bounded == 1:
+        pieces.extend(_decide_cell(F, bounds[0], bounds[1]))
+    if first_bounded < last_bounded:
+        pieces.extend(_decide_run(F, bounds, first_bounded, last_bounded))
+    if last_bounded == last - 1 and last - 1 >= first_bounded:
+        pieces.extend(_decide_cell(F, bounds[-2], bounds[-1]))
     # 3. merge adjacent inside pieces through a common point that is itself inside (and not a pole)
     region = Region1D(F.param, formula.n, formula.L, (lo_w, hi_w), poles=poles, cells=len(bounds) - 1)
     pole_set = poles
@@ -202,6 +232,19 @@ def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[f
     return out
 
 
+def _decide_run(F: _Formula, bounds: list, i: int, k: int) -> list[tuple]:
+    """Pieces covering the cells between the bounded ends bounds[i] < bounds[k]: the whole run at once when
+    enclosures over [bounds[i], bounds[k]] settle it (every class below |D|: inside, with no pole and every
+    critical point in it inside; one class above |D|: outside), else each half in turn, down to single cells."""
+    if k - i == 1:
+        return _decide_cell(F, bounds[i], bounds[k])
+    quick, _ = F.quick_decision(bounds[i].lo, bounds[k].hi)
+    if quick is not None:
+        return [(bounds[i], bounds[k], quick, [])]
+    mid = (i + k) // 2
+    return _decide_run(F, bounds, i, mid) + _decide_run(F, bounds, mid, k)
+
+
 def _decide_cell(F: _Formula, a, b) -> list[tuple]:
     """[(lo, hi, inside)] covering the open cell (a, b), on which every N_j and D has constant sign."""
     q = _sample(a, b)
@@ -209,7 +252,7 @@ def _decide_cell(F: _Formula, a, b) -> list[tuple]:
     if a is not None and b is not None:
         # cheapest first: enclosures of |D| and of every |N_j| over the cell; only the classes this leaves open
         # are built as polynomials (classes proved below 1 on the whole cell need no further look)
-        quick, which = F.quick_decision(_cell_enclosure(a.lo, b.hi))
+        quick, which = F.quick_decision(a.lo, b.hi)
         if quick is not None:
             return [(a, b, quick, [])]
     G = _class_polys(F, q, which)
@@ -269,7 +312,7 @@ def _sign_on(g: fmpz_poly, lo: fmpq, hi: fmpq, pieces: int = 8) -> int:
     step = (hi - lo) / pieces
     sign = 0
     for k in range(pieces):
-        v = ga(arb(lo + k * step).union(arb(lo + (k + 1) * step)))
+        v = _centered(ga, _cell_enclosure(lo + k * step, lo + (k + 1) * step))
         s = 1 if v > 0 else -1 if v < 0 else 0
         if s == 0 or (sign and s != sign):
             return 0
@@ -303,4 +346,4 @@ def _vanishes_at(g: fmpz_poly, r: RealAlgebraic) -> bool:
 
 def _eval_arb(p: fmpz_poly, x: arb) -> arb:
     """A ball containing p(y) for every y in the ball x."""
-    return arb_poly(p)(x)
+    return _centered(arb_poly(p), x)
