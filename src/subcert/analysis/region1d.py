@@ -73,27 +73,31 @@ class _Formula:
         self.distinct_arb = [arb_poly(nj) for nj in distinct]
         self.class_rows = [tuple(row) for row in form.classes]
 
-    def quick_decision(self, lo: fmpq, hi: fmpq) -> tuple[bool | None, list[int]]:
+    def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
         """From enclosures of |D| and every |N_j| over [lo, hi]: (True, []) if every class sum is < |D| on it,
         (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|).
-        Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|)."""
+        Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|). With ``classes``,
+        only those are looked at: the others must be known to be below |D| on [lo, hi] already."""
+        classes = list(range(len(self.class_rows))) if classes is None else classes
         ball = _cell_enclosure(lo, hi)
         d = _centered(self.D_arb, ball)
         if d.contains(0):
-            return None, list(range(len(self.classes)))
+            return None, classes
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
-        # one enclosure per distinct numerator: its upper and lower bound of |N_j| on the cell
-        ups, lows = [], []
-        for nj in self.distinct_arb:
-            v = _centered(nj, ball)
-            ups.append(abs(v).upper())
-            lows.append(_ZERO if v.contains(0) else abs(v).lower())
+        # one enclosure per distinct numerator of the classes looked at: upper and lower bounds of |N_j|
+        bounds: dict[int, tuple[arb, arb]] = {}
+        for c in classes:
+            for i in self.class_rows[c]:
+                if i not in bounds:
+                    v = _centered(self.distinct_arb[i], ball)
+                    bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
         open_classes = []
-        for c, row in enumerate(self.class_rows):
+        for c in classes:
             hi_s = lo_s = _ZERO
-            for i in row:
-                hi_s += ups[i]
-                lo_s += lows[i]
+            for i in self.class_rows[c]:
+                up, low = bounds[i]
+                hi_s += up
+                lo_s += low
             if lo_s > d_hi:
                 return False, []
             if not hi_s < d_lo:
@@ -232,27 +236,29 @@ def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[f
     return out
 
 
-def _decide_run(F: _Formula, bounds: list, i: int, k: int) -> list[tuple]:
+def _decide_run(F: _Formula, bounds: list, i: int, k: int, classes: list[int] | None = None) -> list[tuple]:
     """Pieces covering the cells between the bounded ends bounds[i] < bounds[k]: the whole run at once when
     enclosures over [bounds[i], bounds[k]] settle it (every class below |D|: inside, with no pole and every
-    critical point in it inside; one class above |D|: outside), else each half in turn, down to single cells."""
+    critical point in it inside; one class above |D|: outside), else each half in turn, down to single cells.
+    ``classes``: the classes not yet proved below |D| on the run (None: all)."""
     if k - i == 1:
-        return _decide_cell(F, bounds[i], bounds[k])
-    quick, _ = F.quick_decision(bounds[i].lo, bounds[k].hi)
+        return _decide_cell(F, bounds[i], bounds[k], classes)
+    quick, still = F.quick_decision(bounds[i].lo, bounds[k].hi, classes)
     if quick is not None:
         return [(bounds[i], bounds[k], quick, [])]
     mid = (i + k) // 2
-    return _decide_run(F, bounds, i, mid) + _decide_run(F, bounds, mid, k)
+    return _decide_run(F, bounds, i, mid, still) + _decide_run(F, bounds, mid, k, still)
 
 
-def _decide_cell(F: _Formula, a, b) -> list[tuple]:
-    """[(lo, hi, inside)] covering the open cell (a, b), on which every N_j and D has constant sign."""
+def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tuple]:
+    """[(lo, hi, inside, open classes)] covering the open cell (a, b), on which every N_j and D has constant
+    sign; ``classes``: those not yet proved below |D| on the closed cell (None: all)."""
     q = _sample(a, b)
     which = None
     if a is not None and b is not None:
         # cheapest first: enclosures of |D| and of every |N_j| over the cell; only the classes this leaves open
         # are built as polynomials (classes proved below 1 on the whole cell need no further look)
-        quick, which = F.quick_decision(a.lo, b.hi)
+        quick, which = F.quick_decision(a.lo, b.hi, classes)
         if quick is not None:
             return [(a, b, quick, [])]
     G = _class_polys(F, q, which)
