@@ -250,6 +250,36 @@ def _decide_run(F: _Formula, bounds: list, i: int, k: int, classes: list[int] | 
     return _decide_run(F, bounds, i, mid, still) + _decide_run(F, bounds, mid, k, still)
 
 
+_HALVING_BUDGET = 64  # enclosures of the class polynomials on halves of one cell before roots are isolated
+
+
+def _halves(G: list[arb_poly], lo: fmpq, hi: fmpq, budget: int) -> list[tuple]:
+    """[lo, hi] cut by halving (widest pieces first) into pieces (status, open): status True when every
+    polynomial of G is > 0 on the piece, False when one of them is < 0 there (enclosures), None when
+    ``budget`` enclosures did not settle it, with ``open`` the indices into G not proved > 0 on it.
+    (Outside needs no single class above 1 on the whole cell: a different class may witness each piece.)"""
+    queue, out = [(lo, hi, list(range(len(G))))], []
+    while queue and budget > 0:
+        budget -= 1
+        x, y, idx = queue.pop(0)
+        ball = _cell_enclosure(x, y)
+        still = []
+        for i in idx:
+            v = _centered(G[i], ball)
+            if v < 0:
+                out.append((False, []))
+                break
+            if not v > 0:
+                still.append(i)
+        else:
+            if not still:
+                out.append((True, []))
+            else:
+                mid = (x + y) / 2
+                queue += [(x, mid, still), (mid, y, still)]
+    return out + [(None, idx) for _, _, idx in queue]
+
+
 def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tuple]:
     """[(lo, hi, inside, open classes)] covering the open cell (a, b), on which every N_j and D has constant
     sign; ``classes``: those not yet proved below |D| on the closed cell (None: all)."""
@@ -274,8 +304,26 @@ def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tu
                 undecided.append(g)
         if not undecided:
             return [(a, b, True, [])]
+        # the class polynomials have no pole: halves of the cell settle it, or leave small pieces near its
+        # boundary points; only the classes open on those can vanish in the cell where it matters (a root
+        # elsewhere lies where the cell is settled: inside none, outside it only splits an outside piece)
+        pieces = _halves([arb_poly(g) for g in undecided], a.lo, b.hi, _HALVING_BUDGET)
+        status = {st for st, _ in pieces}
+        if len(status) == 1 and None not in status:
+            return [(a, b, status.pop(), [])]
+        if None in status:
+            keep = sorted({i for st, idx in pieces if st is None for i in idx})
+            undecided = [undecided[i] for i in keep]
     else:
-        undecided = G
+        # an unbounded cell: a class polynomial without a root there (Descartes on the ray) keeps its sign at q
+        undecided = []
+        for g in G:
+            if _ray_variations(g, a, b) > 0:
+                undecided.append(g)
+            elif eval_q(g, q) < 0:
+                return [(a, b, False, [])]
+        if not undecided:
+            return [(a, b, True, [])]
     if a is not None and b is not None:
         # a class whose polynomial keeps one sign on every eighth of the cell has no root there
         still = []
@@ -340,6 +388,17 @@ def _descartes_bound(g: fmpz_poly, lo: fmpq, hi: fmpq) -> int:
     cs = shifted.coeffs() + [fmpq(0)] * (d + 1 - len(shifted.coeffs()))
     total = cs[::-1]
     signs = [x > 0 for x in total if x != 0]
+    return sum(1 for u, v in zip(signs, signs[1:]) if u != v)
+
+
+def _ray_variations(g: fmpz_poly, a: RealAlgebraic | None, b: RealAlgebraic | None) -> int:
+    """An upper bound (Descartes' rule of signs) on the number of roots of g on the ray (a, +inf) (b None) or
+    (-inf, b) (a None), exact; 0 proves that g has no root there. The whole line (both None): the degree."""
+    if a is None and b is None:
+        return g.degree()
+    # roots x of g on the ray are roots t > 0 of g(a.lo + t), or of g(b.hi - t)
+    shift = fmpq_poly([a.lo, 1]) if b is None else fmpq_poly([b.hi, -1])
+    signs = [x > 0 for x in fmpq_poly(g)(shift).coeffs() if x != 0]
     return sum(1 for u, v in zip(signs, signs[1:]) if u != v)
 
 
