@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 
 from ..errors import InputError
-from ..exact.algebraic import RealAlgebraic, eval_q, real_roots
+from ..exact.algebraic import RealAlgebraic, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
@@ -72,6 +72,7 @@ class _Formula:
         self.D_arb = arb_poly(self.D)
         self.distinct_arb = [arb_poly(nj) for nj in distinct]
         self.class_rows = [tuple(row) for row in form.classes]
+        self.witness = -1  # the last class found above |D| on a whole piece
 
     def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
         """From enclosures of |D| and every |N_j| over [lo, hi]: (True, []) if every class sum is < |D| on it,
@@ -84,21 +85,27 @@ class _Formula:
         if d.contains(0):
             return None, classes
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
-        # one enclosure per distinct numerator of the classes looked at: upper and lower bounds of |N_j|
+        # one enclosure per distinct numerator, on demand: upper and lower bounds of |N_j|
         bounds: dict[int, tuple[arb, arb]] = {}
-        for c in classes:
+
+        def sums(c: int) -> tuple[arb, arb]:
+            hi_s = lo_s = _ZERO
             for i in self.class_rows[c]:
                 if i not in bounds:
                     v = _centered(self.distinct_arb[i], ball)
                     bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
+                hi_s += bounds[i][0]
+                lo_s += bounds[i][1]
+            return hi_s, lo_s
+
+        # the class that last proved a piece outside is tried first (neighbouring pieces share it)
+        if self.witness in classes and sums(self.witness)[1] > d_hi:
+            return False, []
         open_classes = []
         for c in classes:
-            hi_s = lo_s = _ZERO
-            for i in self.class_rows[c]:
-                up, low = bounds[i]
-                hi_s += up
-                lo_s += low
+            hi_s, lo_s = sums(c)
             if lo_s > d_hi:
+                self.witness = c
                 return False, []
             if not hi_s < d_lo:
                 open_classes.append(c)
@@ -161,10 +168,10 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
                 pole_keys.add(key)
     crit: list[tuple[RealAlgebraic, bool]] = []
     for key, f in factors.items():
-        for r in real_roots(f):
+        for r in irreducible_real_roots(f):
             if _in_open_window(r, lo_w, hi_w):
                 crit.append((r, key in pole_keys))
-    crit.sort(key=lambda x: x[0])
+    _sort_roots(crit)
     points = [r for r, _ in crit]
     poles = [r for r, is_pole in crit if is_pole]
 
@@ -206,6 +213,14 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
         iv.edge_lower = iv.lower is not None and lo_w is not None and iv.lower.is_rational() and iv.lower.lo == lo_w
         iv.edge_upper = iv.upper is not None and hi_w is not None and iv.upper.is_rational() and iv.upper.lo == hi_w
     return region
+
+
+def _sort_roots(crit: list[tuple[RealAlgebraic, bool]]) -> None:
+    """Sort by the root, in place: by the isolating intervals' lower ends when these are pairwise disjoint
+    (the order is then that of the roots, and no comparison refines them), else by exact comparisons."""
+    crit.sort(key=lambda x: x[0].lo)
+    if any(not x[0].hi < y[0].lo for x, y in zip(crit, crit[1:])):
+        crit.sort(key=lambda x: x[0])
 
 
 def _in_open_window(r: RealAlgebraic, lo, hi) -> bool:

@@ -33,12 +33,14 @@ def real_roots(p: fmpz_poly) -> list["RealAlgebraic"]:
         return out
     _, factors = p.factor()
     for f, _e in factors:
-        out.extend(_roots_irreducible(f))
+        out.extend(irreducible_real_roots(f))
     out.sort()
     return out
 
 
-def _roots_irreducible(f: fmpz_poly) -> list["RealAlgebraic"]:
+def irreducible_real_roots(f: fmpz_poly) -> list["RealAlgebraic"]:
+    """All real roots of the irreducible integer polynomial ``f``, sorted, with pairwise disjoint isolating
+    intervals (what ``real_roots`` gives for each irreducible factor)."""
     if f.degree() == 1:
         a, b = f.coeffs()[1], f.coeffs()[0]
         r = fmpq(-b, a)
