@@ -51,6 +51,7 @@ class Context:
         self._eff: dict = {}
         self._reg: dict = {}
         self._holder: dict = {}
+        self._an_reduced: dict = {}
 
     def scheme(self, claim: Claim) -> Scheme:
         if claim.scheme is None:
@@ -88,10 +89,21 @@ class Context:
         """The exact criterion region ‖(1/m S_n)^L‖ < 1 in the invariant t of a rank-1 pencil family."""
         key = (sid, n, L)
         if key not in self._reg:
-            eff = self.effective(sid)
-            an = analyze(eff.reduced, max_L=L, max_n=n)
-            self._reg[key] = (criterion_region(an.norm(n, L)), an.norm(n, L))
+            f = self._reduced_analysis(sid, n, L).norm(n, L)
+            self._reg[key] = (criterion_region(f), f)
         return self._reg[key]
+
+    def _reduced_analysis(self, sid: str, n: int, L: int):
+        """An analysis of the reduced family (in t) with norms up to (n, L): a cached one when it has them, else
+        a new one up to L and the largest n asked so far (the orders of one claims file come in rows)."""
+        have = self._an_reduced.setdefault(sid, [])
+        for an_n, an_L, an in have:
+            if an_n >= n and an_L >= L:
+                return an
+        top = max([n] + [an_n for an_n, _, _ in have])
+        an = analyze(self.effective(sid).reduced, max_L=L, max_n=top)
+        have.append((top, L, an))
+        return an
 
 
 def claim_point(ring, table, cid: str) -> dict[str, Fraction]:
