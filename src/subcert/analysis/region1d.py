@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 
 from ..errors import InputError
-from ..exact.algebraic import RealAlgebraic, eval_q, irreducible_real_roots, real_roots
+from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
@@ -166,32 +166,32 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
             factors.setdefault(key, f)
             if is_den:
                 pole_keys.add(key)
-    crit: list[tuple[RealAlgebraic, bool]] = []
-    for key, f in factors.items():
-        for r in irreducible_real_roots(f):
-            if _in_open_window(r, lo_w, hi_w):
-                crit.append((r, key in pole_keys))
-    _sort_roots(crit)
-    points = [r for r, _ in crit]
-    poles = [r for r, is_pole in crit if is_pole]
+    # the cells are counted exactly (Sturm); only the poles and the roots near points that enclosures do not
+    # settle are isolated
+    count = 1 + sum(count_real_roots(f, lo_w, hi_w) for f in factors.values())
+    crit = _Critical(factors)
+    poles = [r for key in pole_keys for r in crit.roots(key) if _in_open_window(r, lo_w, hi_w)]
+    poles = [r for r, _ in _sorted_roots([(r, True) for r in poles])]
 
-    # 2. decide every cell between consecutive critical points
-    bounds: list[RealAlgebraic | None] = [None if lo_w is None else RealAlgebraic.rational(lo_w)] + points + \
-        [None if hi_w is None else RealAlgebraic.rational(hi_w)]
+    # 2. decide the window: beyond a bound on every critical point, one cell on each side; between, halves
+    # of the bounded part settled at once by enclosures, down to runs of cells between few critical points
+    B = _root_bound(factors.values())
+    ends: list[RealAlgebraic | None] = [None if lo_w is None else RealAlgebraic.rational(lo_w)]
+    if lo_w is None and (hi_w is None or -B < hi_w):
+        ends.append(RealAlgebraic.rational(-B))
+    if hi_w is None and (lo_w is None or B > lo_w):
+        ends.append(RealAlgebraic.rational(B))
+    ends.append(None if hi_w is None else RealAlgebraic.rational(hi_w))
     # each piece carries the class polynomials still open on its cell: at the piece's right end r the norm
     # is < 1 iff none of them vanishes at r (continuity; the other classes are proved below 1 up to r)
     pieces: list[tuple[RealAlgebraic | None, RealAlgebraic | None, bool, list]] = []
-    last = len(bounds) - 1
-    first_bounded = 0 if bounds[0] is not None else 1
-    last_bounded = last if bounds[-1] is not None else last - 1
-    if first_bounded == 1:
-        pieces.extend(_decide_cell(F, bounds[0], bounds[1]))
-    if first_bounded < last_bounded:
-        pieces.extend(_decide_run(F, bounds, first_bounded, last_bounded))
-    if last_bounded == last - 1 and last - 1 >= first_bounded:
-        pieces.extend(_decide_cell(F, bounds[-2], bounds[-1]))
+    for a, b in zip(ends[:-1], ends[1:]):
+        if a is None or b is None:
+            pieces.extend(_decide_cell(F, a, b))  # no critical point beyond the bound
+        else:
+            pieces.extend(_decide_span(F, crit, a, b, None, list(crit.factors), 0))
     # 3. merge adjacent inside pieces through a common point that is itself inside (and not a pole)
-    region = Region1D(F.param, formula.n, formula.L, (lo_w, hi_w), poles=poles, cells=len(bounds) - 1)
+    region = Region1D(F.param, formula.n, formula.L, (lo_w, hi_w), poles=poles, cells=count)
     pole_set = poles
     cur, cur_open = None, []
     for a, b, inside, open_g in pieces:
@@ -215,12 +215,66 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
     return region
 
 
-def _sort_roots(crit: list[tuple[RealAlgebraic, bool]]) -> None:
-    """Sort by the root, in place: by the isolating intervals' lower ends when these are pairwise disjoint
-    (the order is then that of the roots, and no comparison refines them), else by exact comparisons."""
-    crit.sort(key=lambda x: x[0].lo)
+def _sorted_roots(crit: list[tuple[RealAlgebraic, bool]]) -> list[tuple[RealAlgebraic, bool]]:
+    """Sorted by the root: by the isolating intervals' lower ends when these are pairwise disjoint (the order
+    is then that of the roots, and no comparison refines them), else by exact comparisons."""
+    crit = sorted(crit, key=lambda x: x[0].lo)
     if any(not x[0].hi < y[0].lo for x, y in zip(crit, crit[1:])):
         crit.sort(key=lambda x: x[0])
+    return crit
+
+
+def _root_bound(polys) -> fmpq:
+    """An integer B with |r| < B for every complex root r of every polynomial: Fujiwara's bound
+    2 max_i |c_(d-i)/c_d|^(1/i) (with c_0/2 for i = d), its arb enclosure rounded up, plus one."""
+    B = arb(1)
+    for f in polys:
+        c = f.coeffs()
+        d = len(c) - 1
+        for i in range(1, d + 1):
+            if c[d - i] != 0:
+                ratio = arb(fmpq(abs(c[d - i]), abs(c[d]) * (2 if i == d else 1)))
+                B = max(B, 2 * ratio ** (arb(1) / i), key=lambda x: x.upper())
+    return fmpq(int(B.upper().ceil().unique_fmpz()) + 1)
+
+
+class _Critical:
+    """The irreducible factors of the N_j and of D, their real roots isolated on demand (once each)."""
+
+    def __init__(self, factors: dict[str, fmpz_poly]):
+        self.factors = list(factors)
+        self.polys = factors
+        self.arb = {k: arb_poly(f) for k, f in factors.items()}
+        self._roots: dict[str, list[RealAlgebraic]] = {}
+
+    def roots(self, key: str) -> list[RealAlgebraic]:
+        if key not in self._roots:
+            self._roots[key] = irreducible_real_roots(self.polys[key])
+        return self._roots[key]
+
+
+_FEW_FACTORS = 4  # a span whose critical points come from at most this many factors is cut into its cells
+_MAX_HALVINGS = 48
+
+
+def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebraic, classes: list[int] | None,
+                 keys: list[str], depth: int) -> list[tuple]:
+    """Pieces covering the open span (u, v) between rational points u < v: at once when enclosures over [u, v]
+    settle it (every class below |D|: inside, no pole; one class above |D|: outside), else its halves; a
+    span with critical points of few factors only (``keys``: the factors that may vanish on it) is cut at
+    them into cells, decided as runs. ``classes``: those not yet proved below |D| on [u, v] (None: all)."""
+    quick, still = F.quick_decision(u.lo, v.hi, classes)
+    if quick is not None:
+        return [(u, v, quick, [])]
+    ball = _cell_enclosure(u.lo, v.hi)
+    keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign on [u, v]
+    if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
+        m = RealAlgebraic.rational((u.lo + v.lo) / 2)
+        return (_decide_span(F, crit, u, m, still, keys, depth + 1)
+                + _decide_span(F, crit, m, v, still, keys, depth + 1))
+    inner = [(r, True) for k in keys for r in crit.roots(k) if r.cmp_rational(u.lo) > 0 and r.cmp_rational(v.lo) < 0]
+    bounds = [u] + [r for r, _ in _sorted_roots(inner)] + [v]
+    return _decide_run(F, bounds, 0, len(bounds) - 1, still)
 
 
 def _in_open_window(r: RealAlgebraic, lo, hi) -> bool:

@@ -38,6 +38,30 @@ def real_roots(p: fmpz_poly) -> list["RealAlgebraic"]:
     return out
 
 
+def count_real_roots(f: fmpz_poly, lo: fmpq | None = None, hi: fmpq | None = None) -> int:
+    """The number of real roots of the irreducible integer polynomial ``f`` in the open interval (lo, hi)
+    (None: unbounded), exactly (Sturm's theorem; f is squarefree and, of degree >= 2, has no rational root,
+    so neither end is a root)."""
+    if f.degree() <= 0:
+        return 0
+    if f.degree() == 1:
+        r = fmpq(-f.coeffs()[0], f.coeffs()[1])
+        return int((lo is None or lo < r) and (hi is None or r < hi))
+    seq = [fmpq_poly(f), fmpq_poly(f).derivative()]
+    while seq[-1].degree() > 0:
+        seq.append(-(seq[-2] % seq[-1]))
+
+    def variations(x, at_minus_infinity=False) -> int:
+        if x is None:
+            vals = [p.coeffs()[-1] * (-1 if at_minus_infinity and p.degree() % 2 else 1) for p in seq]
+        else:
+            vals = [p(x) for p in seq]
+        signs = [v > 0 for v in vals if v != 0]
+        return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+    return variations(lo, True) - variations(hi)
+
+
 def irreducible_real_roots(f: fmpz_poly) -> list["RealAlgebraic"]:
     """All real roots of the irreducible integer polynomial ``f``, sorted, with pairwise disjoint isolating
     intervals (what ``real_roots`` gives for each irreducible factor)."""
