@@ -116,3 +116,121 @@ def test_descartes_bound_is_an_upper_bound(coeffs, lo, width):
     from subcert.exact.algebraic import eval_q
     if eval_q(p, a) != 0 and eval_q(p, b) != 0:
         assert (bound - inside) % 2 == 0  # Descartes: the excess is even (no roots at the ends)
+
+
+@given(st.lists(st.integers(-40, 40), min_size=2, max_size=8),
+       st.one_of(st.none(), st.fractions(min_value=-4, max_value=4, max_denominator=12)),
+       st.one_of(st.none(), st.fractions(min_value=-4, max_value=4, max_denominator=12)))
+def test_sturm_count_equals_isolated_roots(coeffs, lo, hi):
+    from subcert.exact.algebraic import count_real_roots
+
+    p = fmpz_poly(coeffs)
+    if p.degree() < 1:
+        return
+    lo = None if lo is None else fmpq(lo.numerator, lo.denominator)
+    hi = None if hi is None else fmpq(hi.numerator, hi.denominator)
+    for f, _ in p.factor()[1]:
+        want = sum(1 for r in real_roots(f)
+                   if (lo is None or r.cmp_rational(lo) > 0) and (hi is None or r.cmp_rational(hi) < 0))
+        assert count_real_roots(f, lo, hi) == want
+
+
+@given(st.lists(st.integers(-10**6, 10**6), min_size=2, max_size=8))
+def test_root_bound_holds_every_complex_root(coeffs):
+    from flint import arb
+
+    from subcert.analysis.region1d import _root_bound
+
+    p = fmpz_poly(coeffs)
+    if p.degree() < 1:
+        return
+    B = arb(_root_bound([p]))
+    assert all(abs(c).upper() < B for c, _ in p.complex_roots())
+
+
+@given(st.lists(st.integers(-30, 30), min_size=2, max_size=8), st.fractions(min_value=-3, max_value=3, max_denominator=20),
+       st.booleans())
+def test_ray_variations_bound_the_roots_on_the_ray(coeffs, x0, right):
+    from subcert.analysis.region1d import _ray_variations
+
+    p = fmpz_poly(coeffs)
+    if p.degree() < 1:
+        return
+    e = RealAlgebraic.rational(Fraction(x0))
+    a, b = (e, None) if right else (None, e)
+    on_ray = sum(m for f, m in p.factor()[1] for r in real_roots(f)
+                 if (r.cmp_rational(e.lo) > 0) == right and r.cmp_rational(e.lo) != 0)
+    assert _ray_variations(p, a, b) >= on_ray
+
+
+@given(st.lists(st.integers(-10**9, 10**9), min_size=2, max_size=8),
+       st.fractions(min_value=-2, max_value=2, max_denominator=1000), st.fractions(min_value=0, max_value=1, max_denominator=1000))
+def test_taylor_enclosure_contains_the_values(coeffs, lo, width):
+    from flint import arb_poly
+
+    from subcert.analysis.region1d import _cell_enclosure, _centered
+    from subcert.exact.algebraic import eval_q
+
+    p = fmpz_poly(coeffs)
+    a, b = fmpq(lo.numerator, lo.denominator), fmpq((lo + width).numerator, (lo + width).denominator)
+    ball = _centered(arb_poly(p), _cell_enclosure(a, b))
+    for t in (0, fmpq(1, 3), fmpq(1, 2), 1):
+        assert ball.contains(eval_q(p, a + t * (b - a)))
+
+
+def _he_line_formula(n, L):
+    s = load_scheme(os.path.join(PROOFS, "he2025", "scheme-normalised.toml")).at({"omega": Fraction(3, 1000)})
+    return analyze(s, max_L=L, max_n=n).norm(n, L)
+
+
+def test_quick_decisions_are_sound_both_ways():
+    """An interval the enclosures call inside has norm < 1 at its rational points, one they call outside has
+    norm > 1 there: both answers occur, and each is checked against the exact norm."""
+    from subcert.analysis.region1d import _Formula
+
+    f = _he_line_formula(2, 2)
+    F = _Formula(f)
+    (iv,) = criterion_region(f).intervals
+    a = iv.lower.rational_between(iv.upper)
+    b = RealAlgebraic.rational(a).rational_between(iv.upper)  # a < b, both inside
+    inner = [(a + (b - a) * fmpq(k, 40), a + (b - a) * fmpq(k + 1, 40)) for k in range(40)]
+    outer = [(fmpq(k, 100) - fmpq(1, 400), fmpq(k, 100) + fmpq(1, 400)) for k in range(-60, 60)]
+    seen = set()
+    for lo, hi in inner + outer:
+        quick, _ = F.quick_decision(lo, hi)
+        if quick is None:
+            continue
+        seen.add(quick)
+        for t in (0, fmpq(1, 3), 1):
+            q = lo + t * (hi - lo)
+            v = f.value({"mu3": Fraction(int(q.p), int(q.q))})
+            assert (v < 1) == quick, (q, v, quick)
+    assert seen == {True, False}
+
+
+def test_cells_counted_as_the_critical_points():
+    """cells = 1 + the number of distinct real roots of the N_j and D in the window (isolated one by one)."""
+    from subcert.analysis.region1d import _Formula, _factor_key
+
+    for f, window in ((_he_line_formula(2, 2), (None, None)), (_he_line_formula(1, 2), (fmpq(-1, 2), fmpq(1, 2)))):
+        F = _Formula(f)
+        factors = {_factor_key(g): g for p in [F.D] + [nj for c in F.classes for nj in c] if p.degree() > 0
+                   for g, _ in p.factor()[1]}
+        lo, hi = window
+        n_roots = sum(1 for g in factors.values() for r in real_roots(g)
+                      if (lo is None or r.cmp_rational(lo) > 0) and (hi is None or r.cmp_rational(hi) < 0))
+        assert criterion_region(f, window).cells == n_roots + 1
+
+
+def test_endpoints_checked_from_both_sides_he_line_L2_and_window():
+    for n in (1, 2, 3):
+        f = _he_line_formula(n, 2)
+        reg = criterion_region(f)
+        assert len(reg.intervals) == 1
+        _check_endpoints(reg, f, "mu3")
+        # a window cutting the interval: the same ends inside it, the window's edge where it cuts
+        iv = reg.intervals[0]
+        mid = iv.lower.rational_between(iv.upper)
+        cut = criterion_region(f, (mid, None))
+        (civ,) = cut.intervals
+        assert civ.edge_lower and civ.lower.lo == mid and civ.upper == iv.upper

@@ -1,16 +1,23 @@
 """Exact one-parameter regions of the norm criterion: {p : ‖(1/m S_n)^L‖∞(p) < 1} as open intervals.
 
 Method (no enumeration of sign patterns): the real roots of every coefficient numerator N_j and of the
-denominator D cut the window into open cells on which every sign is constant (read off exactly at a
-rational sample point). On a cell, each residue-class sum is one rational function Σ_j s_j N_j / (s_D D),
-and the class condition is G_c = s_D D − Σ_j s_j N_j > 0. A run of consecutive cells is decided at once when
-arb enclosures of |D| and of every |N_j| over it (Taylor forms at the run's midpoint: the coefficients cancel
-heavily at the points that matter, so Horner on a ball would be far too wide) settle every class (inside:
-no pole and every critical point in the run inside too) or one class (outside); else each half of the run,
-down to single cells. A single cell left open is decided by the same enclosures, then enclosures of the
-remaining G_c over the cell and over its eighths; otherwise the real roots of the undecided G_c cut it
-further (a class with no sign variation after the Möbius map of the cell has no root there: Descartes),
-and each piece is decided exactly at a rational point. Every endpoint is a real algebraic number
+denominator D (the critical points) cut the window into open cells on which every sign is constant (read
+off exactly at a rational sample point). On a cell, each residue-class sum is one rational function
+Σ_j s_j N_j / (s_D D), and the class condition is G_c = s_D D − Σ_j s_j N_j > 0.
+
+Most of the window is settled without its critical points: beyond Fujiwara's bound on all of them there
+is one cell on each side; in between, a span [u, v] (rational ends) is settled at once when arb enclosures
+of |D| and of every |N_j| over it (Taylor forms at the span's midpoint: the coefficients cancel heavily at
+the points that matter, so Horner on a ball would be far too wide) prove every class below |D| (inside: no
+pole, and the span's points inside) or one class above |D| (outside); else it is halved. Only a span left
+open whose enclosures leave at most a few factors that may vanish on it has those factors' roots isolated;
+it is cut at them into cells, decided as runs (all at once by the same enclosures, else halved down to
+single cells). The number of cells is counted exactly (Sturm) all the same.
+
+A single cell left open: enclosures of the remaining G_c over it, then over halves of it (widest first:
+a different class may prove each piece outside); what stays open lies near a boundary point, and only the
+classes open there have their roots isolated (on an unbounded cell: Descartes on the ray). The pieces
+between those cuts are decided exactly at rational points. Every endpoint is a real algebraic number
 (minimal polynomial and isolating interval). A cut point between two inside pieces is inside iff no class
 polynomial still open there vanishes at it (an exact gcd with its minimal polynomial).
 """

@@ -41,8 +41,8 @@ def real_roots(p: fmpz_poly) -> list["RealAlgebraic"]:
 def count_real_roots(f: fmpz_poly, lo: fmpq | None = None, hi: fmpq | None = None) -> int:
     """The number of real roots of the irreducible integer polynomial ``f`` in the open interval (lo, hi)
     (None: unbounded), exactly (Sturm's theorem; f is squarefree and, of degree >= 2, has no rational root,
-    so neither end is a root)."""
-    if f.degree() <= 0:
+    so neither end is a root); 0 for an empty interval."""
+    if f.degree() <= 0 or (lo is not None and hi is not None and not lo < hi):
         return 0
     if f.degree() == 1:
         r = fmpq(-f.coeffs()[0], f.coeffs()[1])
