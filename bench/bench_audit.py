@@ -12,7 +12,10 @@ machine's load hits both alike:
 The JSON outputs of the two codes are compared claim by claim (every verdict and every evidence key except
 area_on_window and the seconds a search took must be identical; the areas are printed for both).
 
-    .venv/bin/python bench/bench_audit.py --old /work/main/src [--repeat 5]
+With --skip-smoothness the audit runs only the claims that are not of kind "smoothness" (`--only` with their
+ids): the regions, boundaries, example intervals, Hölder bounds at witnesses and the rest.
+
+    .venv/bin/python bench/bench_audit.py --old /work/main/src [--repeat 5] [--skip-smoothness]
 """
 
 from __future__ import annotations
@@ -65,12 +68,21 @@ def _env(src: str) -> dict:
     return env
 
 
-def _audit(src: str, out: str) -> tuple[float, float]:
+def _not_smoothness() -> list[str]:
+    """The --only arguments selecting every claim of the claims file whose kind is not "smoothness"."""
+    import tomllib
+
+    with open(CLAIMS, "rb") as f:
+        claims = tomllib.load(f).get("claim", [])
+    return ["--only", ",".join(c["id"] for c in claims if c.get("kind") != "smoothness")]
+
+
+def _audit(src: str, out: str, only: list[str]) -> tuple[float, float]:
     """(wall, cpu) seconds of one audit; the CPU time (user + system of the child) is less sensitive to
     other jobs on a shared machine than the wall time."""
     t, r = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run([sys.executable, "-m", "subcert", "audit", CLAIMS, "--json", out], env=_env(src), check=True,
-                   stdout=subprocess.DEVNULL, cwd=ROOT)
+    subprocess.run([sys.executable, "-m", "subcert", "audit", CLAIMS, "--json", out, *only], env=_env(src),
+                   check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
     r2 = resource.getrusage(resource.RUSAGE_CHILDREN)
     return time.perf_counter() - t, (r2.ru_utime - r.ru_utime) + (r2.ru_stime - r.ru_stime)
 
@@ -116,7 +128,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--old", help="a source tree with the old code (its src directory)")
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--skip-smoothness", action="store_true", help="audit only the claims not of kind smoothness")
     args = ap.parse_args(argv)
+    only = _not_smoothness() if args.skip_smoothness else []
     versions = {"new": NEW_SRC} | ({"old": args.old} if args.old else {})
     for name, src in versions.items():
         print(f"{name}: {src} at {_commit(src)}")
@@ -126,7 +140,7 @@ def main(argv=None) -> int:
     audit = {name: [] for name in versions}
     for _ in range(args.repeat):
         for name, src in versions.items():
-            audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json")))
+            audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json"), only))
     areas = {name: _areas(src, args.repeat) for name, src in versions.items()}
     print(f"{'':<6} {'audit wall [s]':>15} {'min':>7} {'max':>7} | {'audit cpu [s]':>14} {'min':>7} {'max':>7} |"
           f" {'areas [s]':>10} {'min':>8} {'max':>8}   (medians)")

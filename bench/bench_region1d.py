@@ -1,10 +1,11 @@
 """Benchmark: exact one-parameter criterion regions on the paper's family along omega = 3/1000 (mu3 free).
 
-For n = 1, 2, 3 (C^0..C^2 by ||(1/6 S_n)^L|| < 1) and L = 1, 2, 3: the time of `criterion_region` (exact
-algebraic endpoints), median of --repeat runs, next to the plain-SymPy way (solve_univariate_inequality on
-the max of sums of Abs), run once with a time limit, where it finishes at all.
+For n = 1, 2, 3 (C^0..C^2 by ||(1/6 S_n)^L|| < 1) and L = 1, 2, 3: the CPU time of `criterion_region`
+(exact algebraic endpoints), median of --repeat runs, next to the plain-SymPy way (solve_univariate_inequality
+on the max of sums of Abs; wall time), run once with a time limit, where it finishes at all. The subcert
+imported is the one on sys.path: PYTHONPATH=<other tree>/src times another version side by side.
 
-    .venv/bin/python bench/bench_region1d.py [--repeat 3] [--max-L 3] [--sympy-seconds 120]
+    .venv/bin/python bench/bench_region1d.py [--repeat 3] [--max-L 3] [--sympy-seconds 120] [--skip-sympy]
 """
 
 from __future__ import annotations
@@ -68,21 +69,24 @@ def main() -> int:
     args = ap.parse_args()
     from subcert.analysis.region1d import criterion_region
 
-    print(f"{'n':>2} {'L':>2} {'subcert median s':>17} {'cells':>6}  region  | SymPy")
+    total = 0.0
+    print(f"{'n':>2} {'L':>2} {'subcert CPU s':>14} {'cells':>6}  region  | SymPy")
     for L in range(1, args.max_L + 1):
         for n in (1, 2, 3):
             f = formula(n, L)
             times, reg = [], None
-            for _ in range(args.repeat if L < 3 else 1):
-                t = time.perf_counter()
+            for _ in range(args.repeat):
+                t = time.process_time()
                 reg = criterion_region(f)
-                times.append(time.perf_counter() - t)
+                times.append(time.process_time() - t)
             ivs = ", ".join(f"({float(iv.lower):.7f}, {float(iv.upper):.7f})" for iv in reg.intervals)
             sym = ""
             if not args.skip_sympy and L == 1:
                 status, secs, what = sympy_attempt(n, L, args.sympy_seconds)
                 sym = f"{status} after {secs:.2f} s {what}"
-            print(f"{n:>2} {L:>2} {statistics.median(times):>17.3f} {reg.cells:>6}  {ivs} | {sym}", flush=True)
+            total += statistics.median(times)
+            print(f"{n:>2} {L:>2} {statistics.median(times):>14.3f} {reg.cells:>6}  {ivs} | {sym}", flush=True)
+    print(f"total (medians): {total:.3f} CPU s")
     return 0
 
 

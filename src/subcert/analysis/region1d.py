@@ -262,6 +262,7 @@ class _Critical:
 
 _FEW_FACTORS = 4  # a span whose critical points come from at most this many factors is cut into its cells
 _MAX_HALVINGS = 48
+_FILTER_EVERY = 8
 
 
 def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebraic, classes: list[int] | None,
@@ -273,8 +274,10 @@ def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebrai
     quick, still = F.quick_decision(u.lo, v.hi, classes)
     if quick is not None:
         return [(u, v, quick, [])]
-    ball = _cell_enclosure(u.lo, v.hi)
-    keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign on [u, v]
+    if depth % _FILTER_EVERY == 0 or len(keys) <= _FEW_FACTORS:
+        # (every few halvings only: the factors that may vanish on the parent span are a valid superset)
+        ball = _cell_enclosure(u.lo, v.hi)
+        keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign here
     if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
         m = RealAlgebraic.rational((u.lo + v.lo) / 2)
         return (_decide_span(F, crit, u, m, still, keys, depth + 1)
