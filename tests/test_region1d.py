@@ -173,9 +173,9 @@ def test_taylor_enclosure_contains_the_values(coeffs, lo, width):
 
     p = fmpz_poly(coeffs)
     a, b = fmpq(lo.numerator, lo.denominator), fmpq((lo + width).numerator, (lo + width).denominator)
-    ball = _centered(arb_poly(p), _cell_enclosure(a, b))
+    lo_v, hi_v = rational_bounds(_centered(arb_poly(p), _cell_enclosure(a, b)))  # the ball's exact ends
     for t in (0, fmpq(1, 3), fmpq(1, 2), 1):
-        assert ball.contains(eval_q(p, a + t * (b - a)))
+        assert lo_v <= eval_q(p, a + t * (b - a)) <= hi_v
 
 
 def _he_line_formula(n, L):
