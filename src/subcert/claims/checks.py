@@ -95,7 +95,8 @@ class Context:
 
     def _reduced_analysis(self, sid: str, n: int, L: int):
         """An analysis of the reduced family (in t) with norms up to (n, L): a cached one when it has them, else
-        a new one up to L and the largest n asked so far (the orders of one claims file come in rows)."""
+        a new one up to L and up to the largest n asked so far for this family (a claims file asks for the
+        orders at L = 1 first, then each order at larger L: one analysis per larger L serves them all)."""
         have = self._an_reduced.setdefault(sid, [])
         for an_n, an_L, an in have:
             if an_n >= n and an_L >= L:
