@@ -234,3 +234,21 @@ def test_endpoints_checked_from_both_sides_he_line_L2_and_window():
         cut = criterion_region(f, (mid, None))
         (civ,) = cut.intervals
         assert civ.edge_lower and civ.lower.lo == mid and civ.upper == iv.upper
+
+
+def test_a_class_equal_to_one_on_a_whole_cell_is_outside():
+    """Class sums |w| + |1 + w^2 - w| and (1 + w^2)/2 over D = 1 + w^2: the norm is exactly 1 for w > 0 and
+    above 1 for w < 0, so the region is empty, on bounded and unbounded windows alike."""
+    from subcert.analysis.norms import NormFormula, ResidueClass
+    from subcert.exact.ratfunc import Ring
+
+    ring = Ring(["w"])
+    w = ring.gen("w")
+    one = w ** 0
+    f = NormFormula(1, 1, 2, ring, one + w ** 2, (ResidueClass((0,), (w, one + w ** 2 - w)),
+                                                  ResidueClass((1,), ((one + w ** 2) / 2,))))
+    for window in ((None, None), (fmpq(-1), fmpq(1)), (fmpq(0), None), (fmpq(1, 3), fmpq(5))):
+        reg = criterion_region(f, window)
+        assert reg.intervals == []
+        for q in (fmpq(-1, 2), fmpq(1, 2), fmpq(3)):
+            assert not reg.contains(q) and f.value({"w": Fraction(int(q.p), int(q.q))}) >= 1

@@ -371,6 +371,8 @@ def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tu
         if quick is not None:
             return [(a, b, quick, [])]
     G = _class_polys(F, q, which)
+    if any(g.is_zero() for g in G):
+        return [(a, b, False, [])]  # a class sum equal to |D| all over the cell: the norm is 1 there, not < 1
     # rigorous enclosures over the cell first (bounded cells only)
     if a is not None and b is not None:
         ball = _cell_enclosure(a.lo, b.hi)
