@@ -1,13 +1,23 @@
 """Exact one-parameter regions of the norm criterion: {p : ‖(1/m S_n)^L‖∞(p) < 1} as open intervals.
 
 Method (no enumeration of sign patterns): the real roots of every coefficient numerator N_j and of the
-denominator D cut the window into open cells on which every sign is constant (read off exactly at a
-rational sample point). On a cell, each residue-class sum is one rational function Σ_j s_j N_j / (s_D D),
-and the class condition is G_c = s_D D − Σ_j s_j N_j > 0. A cell is decided at once when arb enclosures of
-|D| and of every |N_j| over it settle every class (inside) or one class (outside); then enclosures of the
-remaining G_c over the cell and over its eighths; otherwise the real roots of the undecided G_c cut it
-further (a class with no sign variation after the Möbius map of the cell has no root there: Descartes),
-and each piece is decided exactly at a rational point. Every endpoint is a real algebraic number
+denominator D (the critical points) cut the window into open cells on which every sign is constant (read
+off exactly at a rational sample point). On a cell, each residue-class sum is one rational function
+Σ_j s_j N_j / (s_D D), and the class condition is G_c = s_D D − Σ_j s_j N_j > 0.
+
+Most of the window is settled without its critical points: beyond Fujiwara's bound on all of them there
+is one cell on each side; in between, a span [u, v] (rational ends) is settled at once when arb enclosures
+of |D| and of every |N_j| over it (Taylor forms at the span's midpoint: the coefficients cancel heavily at
+the points that matter, so Horner on a ball would be far too wide) prove every class below |D| (inside: no
+pole, and the span's points inside) or one class above |D| (outside); else it is halved. Only a span left
+open whose enclosures leave at most a few factors that may vanish on it has those factors' roots isolated;
+it is cut at them into cells, decided as runs (all at once by the same enclosures, else halved down to
+single cells). The number of cells is counted exactly (Sturm) all the same.
+
+A single cell left open: enclosures of the remaining G_c over it, then over halves of it (widest first:
+a different class may prove each piece outside); what stays open lies near a boundary point, and only the
+classes open there have their roots isolated (on an unbounded cell: Descartes on the ray). The pieces
+between those cuts are decided exactly at rational points. Every endpoint is a real algebraic number
 (minimal polynomial and isolating interval). A cut point between two inside pieces is inside iff no class
 polynomial still open there vanishes at it (an exact gcd with its minimal polynomial).
 """
@@ -19,7 +29,7 @@ from dataclasses import dataclass, field
 from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 
 from ..errors import InputError
-from ..exact.algebraic import RealAlgebraic, eval_q, real_roots
+from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
@@ -64,29 +74,60 @@ class _Formula:
         self.D = _fmpz_poly(form.den)
         distinct = [_fmpz_poly(t) for t in form.numerators]
         self.classes = [[distinct[i] for i in row] for row in form.classes]
-        # the same polynomials as arb polynomials, for cheap rigorous enclosures over a cell
+        # the same polynomials as arb polynomials, for cheap rigorous enclosures over a cell; each distinct
+        # numerator once (the classes index into them)
         self.D_arb = arb_poly(self.D)
-        self.classes_arb = [[arb_poly(nj) for nj in nums] for nums in self.classes]
+        self.distinct_arb = [arb_poly(nj) for nj in distinct]
+        self.class_rows = [tuple(row) for row in form.classes]
+        self.witness = -1  # the last class found above |D| on a whole piece
 
-    def quick_decision(self, ball: arb) -> tuple[bool | None, list[int]]:
-        """From enclosures of |D| and every |N_j| over ``ball``: (True, []) if every class sum is < |D| on it,
-        (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|)."""
-        d = self.D_arb(ball)
+    def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
+        """From enclosures of |D| and every |N_j| over [lo, hi]: (True, []) if every class sum is < |D| on it,
+        (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|).
+        Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|). With ``classes``,
+        only those are looked at: the others must be known to be below |D| on [lo, hi] already."""
+        classes = list(range(len(self.class_rows))) if classes is None else classes
+        ball = _cell_enclosure(lo, hi)
+        d = _centered(self.D_arb, ball)
         if d.contains(0):
-            return None, list(range(len(self.classes)))
+            return None, classes
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
+        # one enclosure per distinct numerator, on demand: upper and lower bounds of |N_j|
+        bounds: dict[int, tuple[arb, arb]] = {}
+
+        def sums(c: int) -> tuple[arb, arb]:
+            hi_s = lo_s = _ZERO
+            for i in self.class_rows[c]:
+                if i not in bounds:
+                    v = _centered(self.distinct_arb[i], ball)
+                    bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
+                hi_s += bounds[i][0]
+                lo_s += bounds[i][1]
+            return hi_s, lo_s
+
+        # the class that last proved a piece outside is tried first (neighbouring pieces share it)
+        if self.witness in classes and sums(self.witness)[1] > d_hi:
+            return False, []
         open_classes = []
-        for c, nums in enumerate(self.classes_arb):
-            hi = lo = arb(0)
-            for nj in nums:
-                v = nj(ball)
-                hi = hi + abs(v).upper()
-                lo = lo + (arb(0) if v.contains(0) else abs(v).lower())
-            if lo > d_hi:
+        for c in classes:
+            hi_s, lo_s = sums(c)
+            if lo_s > d_hi:
+                self.witness = c
                 return False, []
-            if not hi < d_lo:
+            if not hi_s < d_lo:
                 open_classes.append(c)
         return (True, []) if not open_classes else (None, open_classes)
+
+
+_ZERO = arb(0)
+_UNIT = arb(0, 1)  # the ball [-1, 1]
+
+
+def _centered(p: arb_poly, ball: arb) -> arb:
+    """A ball containing p(y) for every y in ``ball``: the Taylor form at the ball's midpoint (p(m + h) expanded
+    in h, then evaluated at h in [-r, r]), far tighter than Horner on the ball when the coefficients of p
+    cancel at the point."""
+    return p(arb_poly([ball.mid(), 1]))(_UNIT * ball.rad())
 
 
 def integer_poly(ring, poly, scale: int | None = None) -> fmpz_poly:
@@ -132,25 +173,32 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
             factors.setdefault(key, f)
             if is_den:
                 pole_keys.add(key)
-    crit: list[tuple[RealAlgebraic, bool]] = []
-    for key, f in factors.items():
-        for r in real_roots(f):
-            if _in_open_window(r, lo_w, hi_w):
-                crit.append((r, key in pole_keys))
-    crit.sort(key=lambda x: x[0])
-    points = [r for r, _ in crit]
-    poles = [r for r, is_pole in crit if is_pole]
+    # the cells are counted exactly (Sturm); only the poles and the roots near points that enclosures do not
+    # settle are isolated
+    count = 1 + sum(count_real_roots(f, lo_w, hi_w) for f in factors.values())
+    crit = _Critical(factors)
+    poles = [r for key in pole_keys for r in crit.roots(key) if _in_open_window(r, lo_w, hi_w)]
+    poles = [r for r, _ in _sorted_roots([(r, True) for r in poles])]
 
-    # 2. decide every cell between consecutive critical points
-    bounds: list[RealAlgebraic | None] = [None if lo_w is None else RealAlgebraic.rational(lo_w)] + points + \
-        [None if hi_w is None else RealAlgebraic.rational(hi_w)]
+    # 2. decide the window: beyond a bound on every critical point, one cell on each side; between, halves
+    # of the bounded part settled at once by enclosures, down to runs of cells between few critical points
+    B = _root_bound(factors.values())
+    ends: list[RealAlgebraic | None] = [None if lo_w is None else RealAlgebraic.rational(lo_w)]
+    if lo_w is None and (hi_w is None or -B < hi_w):
+        ends.append(RealAlgebraic.rational(-B))
+    if hi_w is None and (lo_w is None or B > lo_w):
+        ends.append(RealAlgebraic.rational(B))
+    ends.append(None if hi_w is None else RealAlgebraic.rational(hi_w))
     # each piece carries the class polynomials still open on its cell: at the piece's right end r the norm
     # is < 1 iff none of them vanishes at r (continuity; the other classes are proved below 1 up to r)
     pieces: list[tuple[RealAlgebraic | None, RealAlgebraic | None, bool, list]] = []
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        pieces.extend(_decide_cell(F, a, b))
+    for a, b in zip(ends[:-1], ends[1:]):
+        if a is None or b is None:
+            pieces.extend(_decide_cell(F, a, b))  # no critical point beyond the bound
+        else:
+            pieces.extend(_decide_span(F, crit, a, b, None, list(crit.factors), 0))
     # 3. merge adjacent inside pieces through a common point that is itself inside (and not a pole)
-    region = Region1D(F.param, formula.n, formula.L, (lo_w, hi_w), poles=poles, cells=len(bounds) - 1)
+    region = Region1D(F.param, formula.n, formula.L, (lo_w, hi_w), poles=poles, cells=count)
     pole_set = poles
     cur, cur_open = None, []
     for a, b, inside, open_g in pieces:
@@ -172,6 +220,71 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
         iv.edge_lower = iv.lower is not None and lo_w is not None and iv.lower.is_rational() and iv.lower.lo == lo_w
         iv.edge_upper = iv.upper is not None and hi_w is not None and iv.upper.is_rational() and iv.upper.lo == hi_w
     return region
+
+
+def _sorted_roots(crit: list[tuple[RealAlgebraic, bool]]) -> list[tuple[RealAlgebraic, bool]]:
+    """Sorted by the root: by the isolating intervals' lower ends when these are pairwise disjoint (the order
+    is then that of the roots, and no comparison refines them), else by exact comparisons."""
+    crit = sorted(crit, key=lambda x: x[0].lo)
+    if any(not x[0].hi < y[0].lo for x, y in zip(crit, crit[1:])):
+        crit.sort(key=lambda x: x[0])
+    return crit
+
+
+def _root_bound(polys) -> fmpq:
+    """An integer B with |r| < B for every complex root r of every polynomial: Fujiwara's bound
+    2 max_i |c_(d-i)/c_d|^(1/i) (with c_0/2 for i = d), its arb enclosure rounded up, plus one."""
+    B = arb(1)
+    for f in polys:
+        c = f.coeffs()
+        d = len(c) - 1
+        for i in range(1, d + 1):
+            if c[d - i] != 0:
+                ratio = arb(fmpq(abs(c[d - i]), abs(c[d]) * (2 if i == d else 1)))
+                B = max(B, 2 * ratio ** (arb(1) / i), key=lambda x: x.upper())
+    return fmpq(int(B.upper().ceil().unique_fmpz()) + 1)
+
+
+class _Critical:
+    """The irreducible factors of the N_j and of D, their real roots isolated on demand (once each)."""
+
+    def __init__(self, factors: dict[str, fmpz_poly]):
+        self.factors = list(factors)
+        self.polys = factors
+        self.arb = {k: arb_poly(f) for k, f in factors.items()}
+        self._roots: dict[str, list[RealAlgebraic]] = {}
+
+    def roots(self, key: str) -> list[RealAlgebraic]:
+        if key not in self._roots:
+            self._roots[key] = irreducible_real_roots(self.polys[key])
+        return self._roots[key]
+
+
+_FEW_FACTORS = 4  # a span whose critical points come from at most this many factors is cut into its cells
+_MAX_HALVINGS = 48
+_FILTER_EVERY = 8
+
+
+def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebraic, classes: list[int] | None,
+                 keys: list[str], depth: int) -> list[tuple]:
+    """Pieces covering the open span (u, v) between rational points u < v: at once when enclosures over [u, v]
+    settle it (every class below |D|: inside, no pole; one class above |D|: outside), else its halves; a
+    span with critical points of few factors only (``keys``: the factors that may vanish on it) is cut at
+    them into cells, decided as runs. ``classes``: those not yet proved below |D| on [u, v] (None: all)."""
+    quick, still = F.quick_decision(u.lo, v.hi, classes)
+    if quick is not None:
+        return [(u, v, quick, [])]
+    if depth % _FILTER_EVERY == 0 or len(keys) <= _FEW_FACTORS:
+        # (every few halvings only: the factors that may vanish on the parent span are a valid superset)
+        ball = _cell_enclosure(u.lo, v.hi)
+        keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign here
+    if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
+        m = RealAlgebraic.rational((u.lo + v.lo) / 2)
+        return (_decide_span(F, crit, u, m, still, keys, depth + 1)
+                + _decide_span(F, crit, m, v, still, keys, depth + 1))
+    inner = [(r, True) for k in keys for r in crit.roots(k) if r.cmp_rational(u.lo) > 0 and r.cmp_rational(v.lo) < 0]
+    bounds = [u] + [r for r, _ in _sorted_roots(inner)] + [v]
+    return _decide_run(F, bounds, 0, len(bounds) - 1, still)
 
 
 def _in_open_window(r: RealAlgebraic, lo, hi) -> bool:
@@ -202,17 +315,64 @@ def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[f
     return out
 
 
-def _decide_cell(F: _Formula, a, b) -> list[tuple]:
-    """[(lo, hi, inside)] covering the open cell (a, b), on which every N_j and D has constant sign."""
+def _decide_run(F: _Formula, bounds: list, i: int, k: int, classes: list[int] | None = None) -> list[tuple]:
+    """Pieces covering the cells between the bounded ends bounds[i] < bounds[k]: the whole run at once when
+    enclosures over [bounds[i], bounds[k]] settle it (every class below |D|: inside, with no pole and every
+    critical point in it inside; one class above |D|: outside), else each half in turn, down to single cells.
+    ``classes``: the classes not yet proved below |D| on the run (None: all)."""
+    if k - i == 1:
+        return _decide_cell(F, bounds[i], bounds[k], classes)
+    quick, still = F.quick_decision(bounds[i].lo, bounds[k].hi, classes)
+    if quick is not None:
+        return [(bounds[i], bounds[k], quick, [])]
+    mid = (i + k) // 2
+    return _decide_run(F, bounds, i, mid, still) + _decide_run(F, bounds, mid, k, still)
+
+
+_HALVING_BUDGET = 64  # enclosures of the class polynomials on halves of one cell before roots are isolated
+
+
+def _halves(G: list[arb_poly], lo: fmpq, hi: fmpq, budget: int) -> list[tuple]:
+    """[lo, hi] cut by halving (widest pieces first) into pieces (status, open): status True when every
+    polynomial of G is > 0 on the piece, False when one of them is < 0 there (enclosures), None when
+    ``budget`` enclosures did not settle it, with ``open`` the indices into G not proved > 0 on it.
+    (Outside needs no single class above 1 on the whole cell: a different class may witness each piece.)"""
+    queue, out = [(lo, hi, list(range(len(G))))], []
+    while queue and budget > 0:
+        budget -= 1
+        x, y, idx = queue.pop(0)
+        ball = _cell_enclosure(x, y)
+        still = []
+        for i in idx:
+            v = _centered(G[i], ball)
+            if v < 0:
+                out.append((False, []))
+                break
+            if not v > 0:
+                still.append(i)
+        else:
+            if not still:
+                out.append((True, []))
+            else:
+                mid = (x + y) / 2
+                queue += [(x, mid, still), (mid, y, still)]
+    return out + [(None, idx) for _, _, idx in queue]
+
+
+def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tuple]:
+    """[(lo, hi, inside, open classes)] covering the open cell (a, b), on which every N_j and D has constant
+    sign; ``classes``: those not yet proved below |D| on the closed cell (None: all)."""
     q = _sample(a, b)
     which = None
     if a is not None and b is not None:
         # cheapest first: enclosures of |D| and of every |N_j| over the cell; only the classes this leaves open
         # are built as polynomials (classes proved below 1 on the whole cell need no further look)
-        quick, which = F.quick_decision(_cell_enclosure(a.lo, b.hi))
+        quick, which = F.quick_decision(a.lo, b.hi, classes)
         if quick is not None:
             return [(a, b, quick, [])]
     G = _class_polys(F, q, which)
+    if any(g.is_zero() for g in G):
+        return [(a, b, False, [])]  # a class sum equal to |D| all over the cell: the norm is 1 there, not < 1
     # rigorous enclosures over the cell first (bounded cells only)
     if a is not None and b is not None:
         ball = _cell_enclosure(a.lo, b.hi)
@@ -225,8 +385,26 @@ def _decide_cell(F: _Formula, a, b) -> list[tuple]:
                 undecided.append(g)
         if not undecided:
             return [(a, b, True, [])]
+        # the class polynomials have no pole: halves of the cell settle it, or leave small pieces near its
+        # boundary points; only the classes open on those can vanish in the cell where it matters (a root
+        # elsewhere lies where the cell is settled: inside none, outside it only splits an outside piece)
+        pieces = _halves([arb_poly(g) for g in undecided], a.lo, b.hi, _HALVING_BUDGET)
+        status = {st for st, _ in pieces}
+        if len(status) == 1 and None not in status:
+            return [(a, b, status.pop(), [])]
+        if None in status:
+            keep = sorted({i for st, idx in pieces if st is None for i in idx})
+            undecided = [undecided[i] for i in keep]
     else:
-        undecided = G
+        # an unbounded cell: a class polynomial without a root there (Descartes on the ray) keeps its sign at q
+        undecided = []
+        for g in G:
+            if _ray_variations(g, a, b) > 0:
+                undecided.append(g)
+            elif eval_q(g, q) < 0:
+                return [(a, b, False, [])]
+        if not undecided:
+            return [(a, b, True, [])]
     if a is not None and b is not None:
         # a class whose polynomial keeps one sign on every eighth of the cell has no root there
         still = []
@@ -269,7 +447,7 @@ def _sign_on(g: fmpz_poly, lo: fmpq, hi: fmpq, pieces: int = 8) -> int:
     step = (hi - lo) / pieces
     sign = 0
     for k in range(pieces):
-        v = ga(arb(lo + k * step).union(arb(lo + (k + 1) * step)))
+        v = _centered(ga, _cell_enclosure(lo + k * step, lo + (k + 1) * step))
         s = 1 if v > 0 else -1 if v < 0 else 0
         if s == 0 or (sign and s != sign):
             return 0
@@ -294,6 +472,17 @@ def _descartes_bound(g: fmpz_poly, lo: fmpq, hi: fmpq) -> int:
     return sum(1 for u, v in zip(signs, signs[1:]) if u != v)
 
 
+def _ray_variations(g: fmpz_poly, a: RealAlgebraic | None, b: RealAlgebraic | None) -> int:
+    """An upper bound (Descartes' rule of signs) on the number of roots of g on the ray (a, +inf) (b None) or
+    (-inf, b) (a None), exact; 0 proves that g has no root there. The whole line (both None): the degree."""
+    if a is None and b is None:
+        return g.degree()
+    # roots x of g on the ray are roots t > 0 of g(a.lo + t), or of g(b.hi - t)
+    shift = fmpq_poly([a.lo, 1]) if b is None else fmpq_poly([b.hi, -1])
+    signs = [x > 0 for x in fmpq_poly(g)(shift).coeffs() if x != 0]
+    return sum(1 for u, v in zip(signs, signs[1:]) if u != v)
+
+
 def _vanishes_at(g: fmpz_poly, r: RealAlgebraic) -> bool:
     """g(r) == 0, exactly: a rational evaluation, or a common factor with r's irreducible polynomial."""
     if r.is_rational():
@@ -303,4 +492,4 @@ def _vanishes_at(g: fmpz_poly, r: RealAlgebraic) -> bool:
 
 def _eval_arb(p: fmpz_poly, x: arb) -> arb:
     """A ball containing p(y) for every y in the ball x."""
-    return arb_poly(p)(x)
+    return _centered(arb_poly(p), x)
