@@ -173,11 +173,7 @@ def analyze(scheme: Scheme, max_L: int = DEFAULT_MAX_L, max_n: int | None = None
 
     # norms of the difference schemes
     top = k if max_n is None else min(k, max_n)
-    norms: list[NormFormula] = []
-    for n in range(1, top + 1):
-        b = D.difference_symbol(sym, m, n).scale(fmpq(1, m))
-        for L, B in enumerate(D.iterated_symbols(b, m, max_L), start=1):
-            norms.append(norm_formula(B, n, L, m))
+    norms: list[NormFormula] = [f for n in range(1, top + 1) for f in difference_norms(sym, m, n, max_L)]
 
     cont, witness = None, None
     if not scheme.is_parametric:
@@ -190,6 +186,13 @@ def analyze(scheme: Scheme, max_L: int = DEFAULT_MAX_L, max_n: int | None = None
     lattice, interp, reason = _interpolation(scheme, sum_rules, tau, cont)
     return Analysis(scheme, max_L, support, a1, subsymbol_sums(scheme), cyc, k, sum_rules, tau, gen, rep, conds, _symmetry(scheme),
                     norms, cont, witness, lattice, interp, reason, exceptional, poles)
+
+
+def difference_norms(sym, m: int, n: int, max_L: int) -> list[NormFormula]:
+    """[the exact norm formula of (1/m S_n)^L for L = 1..max_L] (σ_m^n must divide the symbol); ResourceError
+    before an iterated mask would exceed its term limit."""
+    b = D.difference_symbol(sym, m, n).scale(fmpq(1, m))
+    return [norm_formula(B, n, L, m) for L, B in enumerate(D.iterated_symbols(b, m, max_L), start=1)]
 
 
 def _interpolation(scheme: Scheme, sum_rules: bool, tau: RatFunc, cont: int | None):

@@ -13,7 +13,7 @@ from fractions import Fraction
 from ..errors import InputError
 from ..scheme.model import Scheme
 from . import differences as D
-from .analyze import analyze
+from .analyze import difference_norms
 from .region1d import Region1D, criterion_region
 from .region_boxes import branch_and_bound
 from .region2d_exact import exact_region
@@ -24,7 +24,7 @@ def norm_formula_for(scheme: Scheme, n: int, L: int):
     if isinstance(L, bool) or not isinstance(L, int) or L < 1:
         raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
     _check_smoothness(scheme, n)
-    return analyze(scheme, max_L=L, max_n=n + 1).norm(n + 1, L)
+    return difference_norms(scheme.symbol, scheme.arity, n + 1, L)[-1]  # the norms only, not a whole analysis
 
 
 def _check_smoothness(scheme: Scheme, n: int) -> None:
