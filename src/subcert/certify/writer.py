@@ -423,6 +423,18 @@ def family_quantity(quantity: str, family: Family, m: int, k: int | None = None,
     return top / lc, den / lc
 
 
+def _quantity_step(kind: str, quantity: str, family: Family, m: int, shift: int, vn, vd, k, residue) -> dict:
+    """The fields a family_value or no_solution step shares: the quantity of the family and the stated value
+    vn/vd (k for derivative_at_one, the residue for sum_rule)."""
+    step = {"kind": kind, "quantity": quantity, "family": family.json(), "m": m, "shift": shift,
+            "value": {"numerator": mpoly_json(vn), "denominator": mpoly_json(vd)}}
+    if quantity == "derivative_at_one":
+        step["k"] = k
+    if quantity == "sum_rule":
+        step["residue"] = residue
+    return step
+
+
 def family_value_step(quantity: str, family: Family, m: int, value=None, *, k: int | None = None,
                       residue: int | None = None, shift: int = 0, expect: str = "holds") -> dict:
     """The quantity ('mask_at_one', 'derivative_at_one' (k), 'tau', 'sum_rule' (residue r: the sum of the a_i
@@ -439,12 +451,7 @@ def family_value_step(quantity: str, family: Family, m: int, value=None, *, k: i
         vn, vd = _ratfunc(value, family.vars, family.ctx)
     if (N * vd == vn * D) != (expect == "holds"):
         raise ValueError(f"{quantity} is {N}/({D}), {'not' if expect == 'holds' else 'equal to'} the stated value")
-    step = {"kind": "family_value", "quantity": quantity, "family": family.json(), "m": m, "shift": shift,
-            "value": {"numerator": mpoly_json(vn), "denominator": mpoly_json(vd)}}
-    if quantity == "derivative_at_one":
-        step["k"] = k
-    if quantity == "sum_rule":
-        step["residue"] = residue
+    step = _quantity_step("family_value", quantity, family, m, shift, vn, vd, k, residue)
     return step if expect == "holds" else {**step, "expect": "fails"}
 
 
@@ -1376,12 +1383,7 @@ def no_solution_step(quantity: str, family: Family, m: int, value, *, k=None, re
     Fq = top * vd - vn * B
     if Fq == 0:
         raise ValueError("the equation holds identically")
-    step = {"kind": "no_solution", "quantity": quantity, "family": family.json(), "m": m, "shift": shift,
-            "value": {"numerator": mpoly_json(vn), "denominator": mpoly_json(vd)}}
-    if quantity == "derivative_at_one":
-        step["k"] = k
-    if quantity == "sum_rule":
-        step["residue"] = residue
+    step = _quantity_step("no_solution", quantity, family, m, shift, vn, vd, k, residue)
     if expect == "holds":
         from ..exact.algebraic import real_roots
 
