@@ -121,14 +121,16 @@ def _ydeg(p: fmpz_mpoly) -> int:
 
 def _x_univariate(p: fmpz_mpoly) -> fmpz_poly:
     """p (free of y) as an integer polynomial in x."""
-    d: dict[int, int] = {}
-    for (a, b), c in p.to_dict().items():
+    # monoms/coeffs keep the coefficients as fmpz (no conversion to Python ints): several times faster
+    ms = p.monoms()
+    if not ms:
+        return fmpz_poly([])
+    out: list = [0] * (max(m[0] for m in ms) + 1)
+    for (a, b), c in zip(ms, p.coeffs()):
         if b:
             raise ValueError("polynomial involves y")
-        d[int(a)] = int(c)
-    if not d:
-        return fmpz_poly([])
-    return fmpz_poly([d.get(i, 0) for i in range(max(d) + 1)])
+        out[a] = c
+    return fmpz_poly(out)
 
 
 def _lc_y(p: fmpz_mpoly) -> fmpz_poly:
