@@ -379,17 +379,23 @@ class Column:
     sections: list[Section]
     sectors: list[bool]
     samples: list[tuple[fmpq, fmpq]]
+    # (id of a section polynomial, x) -> its real roots over x: points queried on one vertical line (the grid of
+    # an agreement check) share them; the polynomials live as long as the column, so their ids stay theirs
+    _roots: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __getstate__(self):  # a copy (pickle, deepcopy) has new polynomial objects: the ids would not be theirs
+        return {**self.__dict__, "_roots": {}}
 
     def locate(self, xq: fmpq, yq: fmpq) -> tuple[str, int]:
         """("sector", k) or ("section", k) for a rational point of the column's closed window strip."""
         # binary search: the sections are ordered in y over the whole column
-        cache: dict[int, list[RealAlgebraic]] = {}
+        cache = self._roots
 
         def cmp(k: int) -> int:  # sign(section_k(xq) − yq)
             s = self.sections[k]
             if s.qpoly is None:
                 s.qpoly = _Q(s.poly)
-            key = id(s.qpoly)  # sections of one polynomial share one _Q
+            key = (id(s.qpoly), int(xq.p), int(xq.q))  # sections of one polynomial share one _Q
             if key not in cache:
                 cache[key] = real_roots(_to_fmpz(s.qpoly.at_x(xq)))
             return cache[key][s.index].cmp_rational(yq)
