@@ -329,3 +329,27 @@ def test_refuted_structural_values_have_certificates_stating_the_true_value(caps
             assert code == 1 and not res[0]["ok"], (cid, name, res)
             if name != "confirmed":
                 assert "step" in res[0]["reason"] and "true" in res[0]["reason"], (cid, name, res)
+
+
+# ---------------------------------------------------------------------------------------- interpolatory, a point scheme
+DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
+CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory
+INTERP = (
+    'id = "dd4-primal"\nkind = "interpolatory"\nscheme = "dd4"\nexpected = "primal"\n',
+    'id = "dd4-dual"\nkind = "interpolatory"\nscheme = "dd4"\nexpected = "dual"\n',
+    'id = "cubic-primal"\nkind = "interpolatory"\nscheme = "cubic"\nexpected = "primal"\n',
+)
+
+
+def test_interpolatory_claims_on_point_schemes_are_decided(capsys, tmp_path):
+    """A scheme without parameters is decided, not left undetermined: C^0 comes from Dyn's criterion at some
+    L <= 3, then the lattice values of phi decide. The confirmed verdict's certificate checks."""
+    files = {"dd4.toml": scheme_toml(DD4_SYMBOL, params=(), name="dd4").replace("parameters = []\n", ""),
+             "cubic.toml": scheme_toml(CUBIC_SYMBOL, params=(), name="cubic").replace("parameters = []\n", "")}
+    root = make_root(tmp_path, claims_toml(*INTERP, schemes=(("dd4", "dd4.toml"), ("cubic", "cubic.toml"))), files)
+    code, rows = audit(capsys, root, "--certificates", str(root / "certs"))
+    assert code == 0
+    assert {k: r["verdict"] for k, r in rows.items()} == {"dd4-primal": "confirmed", "dd4-dual": "refuted",
+                                                        "cubic-primal": "refuted"}
+    code, out = check(capsys, root, root / "certs" / "dd4-primal.cert.json")
+    assert code == 0 and out[0]["ok"] and out[0]["verdict"] == "confirmed", out

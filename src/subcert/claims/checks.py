@@ -286,7 +286,13 @@ def check_divides(claim: Claim, ctx: Context) -> Verdict:
 # ------------------------------------------------------------------------------------------ interpolatory
 @kind("interpolatory", required={"expected"})
 def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    s = ctx.schemes[claim.scheme]
+    # a point scheme: C^0 is proved by ||(1/m S_1)^L|| < 1 for some L <= 3 with m^L <= 256 (the powers a
+    # certificate's norm step is written for); a family's lattice values are stated where it converges
+    L = 1
+    while not s.is_parametric and L < 3 and s.arity ** (L + 1) <= 256:
+        L += 1
+    an = ctx.analysis(claim.scheme, max_L=L, max_n=0 if s.is_parametric else 1)
     exp = claim.fields["expected"]
     ev: dict[str, Any] = {"computed": an.interpolatory}
     if an.lattice is not None and an.lattice.values is not None:
