@@ -836,7 +836,7 @@ def _claim_structure(claim, verdict, s):
     (``_structure_refuted``)."""
     q = claim.fields["quantity"]
     if verdict.verdict == "refuted":
-        return _structure_refuted(claim, s)
+        return _structure_refuted(claim, verdict, s)
     if verdict.verdict != "confirmed":
         return NoCertificate(f"a {verdict.verdict} {q} has no certificate form (the checker decides it)")
     return _structure_steps(claim, s, claim.fields["expected"])
@@ -851,15 +851,13 @@ def _encoded(q, v) -> dict:
     return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
 
 
-def _structure_refuted(claim, s):
+def _structure_refuted(claim, verdict, s):
     """A refuted sigma_multiplicity / support / symmetry: the steps of the true value (as for a confirmed print of
     it, where it has a holding form) and a witness 'printed = true' (a polynomial identity in x of the encoded
-    values, expecting fails), which the checker binds to the printed value and to the value it computes."""
-    from ..analysis import analyze
-
+    values, expecting fails), which the checker binds to the printed value and to the value it computes. The
+    true value is the one the verdict computed (its evidence)."""
     q = claim.fields["quantity"]
-    an = analyze(s, max_L=1, max_n=0)
-    true = {"sigma_multiplicity": an.sigma_multiplicity, "support": list(an.support), "symmetry": an.symmetry}[q]
+    true = verdict.evidence["computed"]
     printed = claim.fields["expected"]
     if q == "symmetry" and printed not in _SYMMETRY_CODE:
         return NoCertificate(f"the printed symmetry {printed!r} is none of {sorted(_SYMMETRY_CODE)}")
@@ -1267,7 +1265,7 @@ def _claim_interpolatory(claim, verdict, ctx):
     point, so that member is proved interpolatory and, generically, every member that converges."""
     if verdict.verdict != "confirmed":
         return NoCertificate("a refuted interpolation claim has no certificate form yet")
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
+    an = ctx.interpolation_analysis(claim.scheme)  # the analysis the verdict came from
     steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
     return (steps, [claim.scheme]) if steps else steps
 

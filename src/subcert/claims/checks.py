@@ -65,6 +65,16 @@ class Context:
             self._an[key] = analyze(s.at(at) if at else s, max_L=max_L, max_n=max_n)
         return self._an[key]
 
+    def interpolation_analysis(self, sid: str):
+        """The analysis an interpolatory claim rests on: the lattice values of phi and, for a scheme without
+        parameters, C^0 by ||(1/m S_1)^L|| < 1 for some L <= 3 with m^L <= 256 (the powers a certificate's norm
+        step is written for); a family's lattice values are stated where it converges."""
+        s = self.schemes[sid]
+        L = 1
+        while not s.is_parametric and L < 3 and s.arity ** (L + 1) <= 256:
+            L += 1
+        return self.analysis(sid, max_L=L, max_n=0 if s.is_parametric else 1)
+
     def effective(self, sid: str):
         if sid not in self._eff:
             self._eff[sid] = effective_parameters(self.schemes[sid])
@@ -286,13 +296,7 @@ def check_divides(claim: Claim, ctx: Context) -> Verdict:
 # ------------------------------------------------------------------------------------------ interpolatory
 @kind("interpolatory", required={"expected"})
 def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
-    s = ctx.schemes[claim.scheme]
-    # a point scheme: C^0 is proved by ||(1/m S_1)^L|| < 1 for some L <= 3 with m^L <= 256 (the powers a
-    # certificate's norm step is written for); a family's lattice values are stated where it converges
-    L = 1
-    while not s.is_parametric and L < 3 and s.arity ** (L + 1) <= 256:
-        L += 1
-    an = ctx.analysis(claim.scheme, max_L=L, max_n=0 if s.is_parametric else 1)
+    an = ctx.interpolation_analysis(claim.scheme)
     exp = claim.fields["expected"]
     ev: dict[str, Any] = {"computed": an.interpolatory}
     if an.lattice is not None and an.lattice.values is not None:
