@@ -810,6 +810,7 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
     # the beam (to 3 times this length) finds the longer maximisers; the regions of the paper's six-ary
     # families are the same with length 5, 6 or 7, and length 7 costs six times as much as 6
     scan_length = max([L for L in range(2, SCAN_LENGTH + 1) if fam.m ** L <= SCAN_PRODUCTS], default=1)
+    short = _short_words(fam.m)  # rated beside the warm words at every centre
     work: list[tuple[Fraction, Fraction, tuple]] = [(lo, hi, ())]  # (a, b, the words proposed nearby)
     pieces: list[Piece] = []
     undecided: list[tuple[Fraction, Fraction]] = []
@@ -832,7 +833,7 @@ def _search(fam: LineFamily, smoothness: int, lo: Fraction, hi: Fraction, tol: F
         if hint and warm:
             # warm start: the words that maximised the spectrum at the centre this interval came from, rated
             # at c (a few products); the full scan only when they decide nothing here
-            cands = word_rates(Tf, hint + _short_words(fam.m))
+            cands = word_rates(Tf, hint + short)
             piece = _decide(fam, c, T, cands, theta, need, deadline, a, b, min_width, warm=True)
             words = _top_words(cands)
         if piece is None:
