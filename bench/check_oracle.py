@@ -170,6 +170,12 @@ def generate(args) -> int:
     genuine = genuine_list(args.certs)
     os.makedirs(args.out, exist_ok=True)
     made, log = [], {}
+
+    def keep(out: str, obj, what: str) -> None:  # a mutant written, listed and described
+        with open(out, "w", encoding="utf-8") as fh:
+            json.dump(obj, fh, indent=1)
+        made.append(out)
+        log[out] = what
     for path in genuine:
         with open(path, encoding="utf-8") as fh:
             obj = json.load(fh)
@@ -181,11 +187,7 @@ def generate(args) -> int:
             got = mutate(obj, rng)
             if got is None:
                 continue
-            out = os.path.join(args.out, f"{name}.m{count:02d}.cert.json")
-            with open(out, "w", encoding="utf-8") as fh:
-                json.dump(got[1], fh, indent=1)
-            made.append(out)
-            log[out] = got[0]
+            keep(os.path.join(args.out, f"{name}.m{count:02d}.cert.json"), got[1], got[0])
             count += 1
     # then every top-level step kind: per_kind mutants inside steps of that kind (rare kinds are hit too)
     by_kind: dict = {}
@@ -202,11 +204,8 @@ def generate(args) -> int:
                 got = mutate(json.load(fh), rng, i)
             if got is None:
                 continue
-            out = os.path.join(args.out, f"kind-{kind}.m{count:02d}.cert.json")
-            with open(out, "w", encoding="utf-8") as fh:
-                json.dump(got[1], fh, indent=1)
-            made.append(out)
-            log[out] = f"{os.path.basename(path)} {got[0]}"
+            keep(os.path.join(args.out, f"kind-{kind}.m{count:02d}.cert.json"), got[1],
+                 f"{os.path.basename(path)} {got[0]}")
             count += 1
     res = ask(args.src, args.certs, genuine + made, genuine)
     with open(os.path.join(args.out, "baseline.json"), "w", encoding="utf-8") as fh:
