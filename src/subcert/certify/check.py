@@ -28,9 +28,9 @@ from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
     add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
     field, gcd_poly, holds, integer, iterate, iterated_degree, join, keys, LIMIT, limit, lst, lstrip0, Malformed,
     matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
-    MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mpoly, mul, num, pair, point,
-    positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted, relation,
-    reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables, zdiv_sigma)
+    MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mp_sum_of_products, mpoly, mul,
+    num, pair, point, positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted,
+    relation, reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables, zdiv_sigma)
 from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged
 from .obligations_kinds import derive
@@ -129,16 +129,6 @@ def check_norm(s, key):
         raise Fails(f"the norm is {got}, not {value}")
     if not holds(value, rel, bound):
         raise Refuted(f"not {value} {rel} {bound}")
-
-
-def mp_sum_of_products(x, key, nv) -> dict:
-    total: dict = {}
-    for i, prod_ in enumerate(lst(x, key)):
-        acc = {(0,) * nv: Fraction(1)}
-        for j, p in enumerate(lst(prod_, f"{key}[{i}]")):
-            acc = mp_mul(acc, mpoly(p, f"{key}[{i}][{j}]", nv))
-        total = mp_add(total, acc)
-    return total
 
 
 def check_polynomial_identity(s, key):

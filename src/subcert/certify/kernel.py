@@ -323,6 +323,18 @@ def mp_mul(p: dict, q: dict) -> dict:
     return {e: c for e, c in out.items() if c}
 
 
+def mp_sum_of_products(x, key: str, nv: int) -> dict:
+    """Σ_i Π_j x[i][j] for a certificate's list of products of polynomials in nv variables (each read by
+    ``mpoly``, so within the limits)."""
+    total: dict = {}
+    for i, prod_ in enumerate(lst(x, key)):
+        acc = {(0,) * nv: Fraction(1)}
+        for j, p in enumerate(lst(prod_, f"{key}[{i}]")):
+            acc = mp_mul(acc, mpoly(p, f"{key}[{i}][{j}]", nv))
+        total = mp_add(total, acc)
+    return total
+
+
 def mp_scale(p: dict, c) -> dict:
     return {e: c * x for e, x in p.items() if c * x}
 

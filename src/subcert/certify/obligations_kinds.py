@@ -16,6 +16,7 @@ import re
 from fractions import Fraction
 
 from . import obligations as O
+from .kernel import mp_sum_of_products
 from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
 
 # ---- small exact helpers: polynomials {exponents: Fraction} over the parameters, (N, D) rational functions ----
@@ -228,16 +229,9 @@ def _encode(q, v, key) -> dict:
 
 def _stated(steps, printed: dict, true: dict) -> int | None:
     """A polynomial_identity step in one variable expecting fails, its lhs ``printed`` and rhs ``true``."""
-    def expand(side):
-        tot: dict = {}
-        for prod in side:
-            t = {(0,): Fraction(1)}
-            for f in prod:
-                t = p_mul(t, _mp(f))
-            tot = p_add(tot, t)
-        return tot
     return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
-                 and [expand(s["lhs"]), expand(s["rhs"])] == [printed, true]), None)
+                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")]
+                 == [printed, true]), None)
 
 
 def _refuted(steps, printed, why):
