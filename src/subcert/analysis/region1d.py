@@ -130,10 +130,10 @@ def _centered(p: arb_poly, ball: arb) -> arb:
     return p(arb_poly([ball.mid(), 1]))(_UNIT * ball.rad())
 
 
-def integer_poly(ring, poly, scale: int | None = None) -> fmpz_poly:
-    """scale·poly (a one-parameter polynomial free of z) as an integer polynomial in the parameter; the
-    scale defaults to the lcm of poly's coefficient denominators."""
-    return _fmpz_poly(integer_terms(poly, common_denominator([poly]) if scale is None else scale))
+def integer_poly(poly) -> fmpz_poly:
+    """d·poly (a one-parameter polynomial free of z, d the lcm of its coefficient denominators) as an integer
+    polynomial in the parameter: the same roots and signs."""
+    return _fmpz_poly(integer_terms(poly, common_denominator([poly])))
 
 
 def _fmpz_poly(terms: Terms) -> fmpz_poly:

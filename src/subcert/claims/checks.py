@@ -1090,7 +1090,7 @@ def check_max_reproduction(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("undetermined", "jump conditions in several parameters need elimination (not built)", ev)
     # σ^(d+2) | a needs every Φ_e with multiplicity < d+2 to jump: common real zeros of all their conditions
     from ..exact.algebraic import real_roots
-    from ..analysis.region1d import common_denominator, integer_poly
+    from ..analysis.region1d import integer_poly
 
     common = None
     for e, mu in an.cyclotomic.items():
@@ -1101,7 +1101,7 @@ def check_max_reproduction(claim: Claim, ctx: Context) -> Verdict:
             common = "never"
             break
         for p in mu.jump:
-            ip = integer_poly(fam.ring, p, common_denominator([p]))
+            ip = integer_poly(p)
             common = ip if common is None else common.gcd(ip)
     roots = [] if common in (None, "never") else [r for r in real_roots(common)]
     ev["common_jump_polynomial"] = None if common in (None, "never") else str(common)
@@ -1139,7 +1139,7 @@ def check_no_solution(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("undetermined", "needs a one-parameter reduction", ev)
     x, y = s.params
     from ..analysis.effective import INVARIANT_NAME
-    from ..analysis.region1d import common_denominator, integer_poly
+    from ..analysis.region1d import integer_poly
     from ..exact.algebraic import real_roots
     from ..exact.ratfunc import Ring
 
@@ -1149,14 +1149,14 @@ def check_no_solution(claim: Claim, ctx: Context) -> Verdict:
     from ..analysis.effective import drop_to_ring
 
     dt1 = drop_to_ring(dt, mid, Ring((INVARIANT_NAME,)))
-    num = integer_poly(dt1.ring, dt1.num, common_denominator([dt1.num]))
-    den = integer_poly(dt1.ring, dt1.den, common_denominator([dt1.den]))
+    num = integer_poly(dt1.num)
+    den = integer_poly(dt1.den)
     roots = [r for r in real_roots(num) if not any(r == q for q in real_roots(den))]
     ev["equation_in_t"] = f"{num} = 0"
     ev["real_solutions_t"] = [r.as_dict() for r in roots]
     # admissible: not a pole of the family
     fam = analyze(eff.reduced, max_L=1, max_n=0)
-    pole_roots = [r for p in fam.poles for r in real_roots(integer_poly(fam.scheme.ring, p, common_denominator([p])))]
+    pole_roots = [r for p in fam.poles for r in real_roots(integer_poly(p))]
     roots = [r for r in roots if not any(r == q for q in pole_roots)]
     if not roots:
         return Verdict("confirmed", "no real admissible solution (exact root isolation in t)", ev)
