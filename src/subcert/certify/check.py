@@ -1,13 +1,9 @@
 """Independent checker of subcert certificates (``*.cert.json``): ``python -m subcert.certify.check FILE...``
 
-Standard library only, and nothing shared with the code that writes certificates: every step is recomputed
-here from the data written in the step, with Python's exact ``Fraction`` arithmetic. A certificate holds iff
-every one of its steps holds. docs/certificates.md states what each step kind means.
-
-Exit status: 0 every certificate holds; 1 some step fails (the file, the first failing step's index and the
-reason are printed); 2 a file is not a certificate (bad JSON or wrong schema; one line naming the key).
-A step with "expect": "fails" holds iff its own relation is false and everything else it states is true;
-the subject's verdict must agree with the expectations and roles of the steps (``verdict_problem``).
+Standard library only, sharing nothing with the writer: every step is recomputed from its own data in exact
+``Fraction`` arithmetic, and a certificate holds iff every step behaves as it expects and the steps support the
+verdict. docs/certificates.md states the format, each step kind and the exit status (0 holds, 1 fails, 2 not a
+certificate).
 """
 
 from __future__ import annotations
@@ -24,7 +20,7 @@ from fractions import Fraction
 from functools import reduce
 from itertools import accumulate, product
 
-from .kernel import (  # noqa: F401 (re-exported: the checker's public names)
+from .kernel import (
     add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
     field, gcd_poly, holds, integer, iterate, iterated_degree, join, keys, LIMIT, limit, lst, lstrip0, Malformed,
     matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
@@ -44,27 +40,66 @@ EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
              "no_solution", "effective_parameters", "class_sum", "design_solution")
-
-# ---- masks (the resource limits, errors and arithmetic are kernel.py's) ------------------------------------
-
 MASK = ("mask", "family", "point")  # a step's mask: "mask", or "family" evaluated at "point"
+ARITY, ORDER = (2, 64), (0, 200)  # the ranges of m and n
+SIGNS = {"+": 1, "-": -1}
+
+# ---- field readers (the resource limits, errors and arithmetic are kernel.py's) -----------------------------
+
+
+def ints(s, key, **ranges) -> list:
+    """The integer fields of ``s`` named in ``ranges``, each in its range [lo, hi] (in the order given)."""
+    return [integer(s[f], f"{key}.{f}", lo, hi) for f, (lo, hi) in ranges.items()]
+
+
+def integers(x, key, lo, hi, min_len=0) -> list:
+    """The list ``x`` of integers in [lo, hi] (at least ``min_len`` of them)."""
+    return [integer(v, f"{key}[{i}]", lo, hi) for i, v in enumerate(lst(x, key, min_len))]
+
+
+def rationals(x, key, min_len=0, n=None) -> list:
+    """The list ``x`` of exact rationals (at least ``min_len`` of them; exactly ``n`` when n is given)."""
+    v = [num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key, min_len))]
+    if n is not None and len(v) != n:
+        raise Malformed(key, f"expected {n} entries")
+    return v
+
+
+def mnL(s, key, top_L=30) -> tuple:
+    """(m, n, L) of a norm criterion step, with at most MAX_CLASSES residue classes m^L."""
+    m, n, L = ints(s, key, m=ARITY, n=ORDER, L=(1, top_L))
+    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    return m, n, L
+
+
+def coefficient_polys(s, key) -> tuple:
+    """(vars, [N_0..N_s], D) of a numeric "mask" (no variables) or a "family"."""
+    if "family" in s:
+        if "mask" in s:
+            raise Malformed(f"{key}.mask", "give either a mask or a family")
+        return family(s["family"], f"{key}.family")
+    a = upoly(field(s, "mask", key), f"{key}.mask")
+    return [], [{(): c} if c else {} for c in a], {(): Fraction(1)}
 
 
 def mask_of(step, key):
     """The mask a_0..a_s: the list "mask", or the "family" evaluated exactly at the rational "point"."""
     if "point" in step and "family" not in step:
         raise Malformed(f"{key}.point", "a point without a family")
-    _, nums, den, vs = coefficient_polys(step, key)
+    vs, nums, den = coefficient_polys(step, key)
     x = point(field(step, "point", key), f"{key}.point", vs) if "family" in step else []
     d = mp_eval(den, x)
     if not d:
         raise Fails("the family's denominator vanishes at the point")
     a = trim([mp_eval(p, x) / d for p in nums])
-    if not a and "family" in step:
-        raise Fails("the family is the zero mask at the point")
     if not a:
-        raise Malformed(f"{key}.mask", "the zero mask")
+        raise (Fails("the family is the zero mask at the point") if "family" in step
+               else Malformed(f"{key}.mask", "the zero mask"))
     return a
+
+
+def _fmt(x):
+    return "[" + ", ".join(map(str, x)) + "]" if isinstance(x, list) else str(x)
 
 
 # ---- the step kinds -------------------------------------------------------------------------------------------
@@ -74,7 +109,7 @@ def check_divides(s, key):
     below n(m − 1)."""
     rem = ("remainder",) if s["kind"] == "not_divides" else ()
     keys(s, key, ("kind", "m", "n", "quotient") + rem, MASK + ("shift", "note"))
-    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", len(rem), 200)
+    m, n = ints(s, key, m=ARITY, n=(len(rem), 200))
     a, q = mask_of(s, key), upoly(s["quotient"], f"{key}.quotient")
     r = upoly(s["remainder"], f"{key}.remainder") if rem else []
     if rem and not r:
@@ -88,28 +123,21 @@ def check_divides(s, key):
 
 def check_value(s, key):
     keys(s, key, ("kind", "quantity", "m", "value"), MASK + ("shift", "k", "actual", "note"))
-    a, m, qty = mask_of(s, key), integer(s["m"], f"{key}.m", 2, 64), s["quantity"]
+    a, m, qty = mask_of(s, key), integer(s["m"], f"{key}.m", *ARITY), s["quantity"]
 
     def got_(r=None):  # the numeric mask as a family without variables
         top, bot = family_quantity(s, key, [{(): c} for c in a], {(): Fraction(1)}, r)
         return top.get((), Fraction(0)) / bot[()]
-    if qty == "sum_rule":
-        got = [got_(r) for r in range(m)]
-        want, act = ([num(v, f"{key}.{f}[{i}]") for i, v in enumerate(lst(s[f], f"{key}.{f}", m))]
-                     if f in s else None for f in ("value", "actual"))
-        if len(want) != m or act is not None and len(act) != m:
-            raise Malformed(f"{key}.value", f"expected {m} sums")
-    else:
-        got = got_()
-        want, act = (num(s[f], f"{key}.{f}") if f in s else None for f in ("value", "actual"))
+    sums = qty == "sum_rule"  # one value per residue
+    got = [got_(r) for r in range(m)] if sums else got_()
+    want, act = ((rationals(s[f], f"{key}.{f}", m) if sums else num(s[f], f"{key}.{f}")) if f in s else None
+                 for f in ("value", "actual"))
+    if sums and (len(want) != m or act is not None and len(act) != m):
+        raise Malformed(f"{key}.value", f"expected {m} sums")
     if act is not None and act != got:  # "actual" (optional, with a failing value): the true quantity
         raise Fails(f"{qty} is {_fmt(got)}, not the stated actual value {_fmt(act)}")
     if got != want:
         raise Refuted(f"{qty} is {_fmt(got)}, not {_fmt(want)}")
-
-
-def _fmt(x):
-    return "[" + ", ".join(map(str, x)) + "]" if isinstance(x, list) else str(x)
 
 
 def norm_value(a, m: int, n: int, L: int) -> Fraction:
@@ -119,9 +147,7 @@ def norm_value(a, m: int, n: int, L: int) -> Fraction:
 
 def check_norm(s, key):
     keys(s, key, ("kind", "m", "n", "L", "value", "relation", "bound"), MASK + ("shift", "note"))
-    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
-    L = integer(s["L"], f"{key}.L", 1, 30)
-    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    m, n, L = mnL(s, key)
     a, value, bound = mask_of(s, key), num(s["value"], f"{key}.value"), num(s["bound"], f"{key}.bound")
     rel = relation(s["relation"], f"{key}.relation")
     got = norm_value(a, m, n, L)
@@ -141,7 +167,7 @@ def check_polynomial_identity(s, key):
 def check_point_in_set(s, key):
     keys(s, key, ("kind", "vars", "point", "conditions"), ("note",))
     nv = len(variables(s, key))
-    pt = [num(x, f"{key}.point[{i}]") for i, x in enumerate(lst(s["point"], f"{key}.point"))]
+    pt = rationals(s["point"], f"{key}.point")
     if len(pt) != nv:
         raise Malformed(f"{key}.point", f"expected {nv} coordinates")
     for i, c in enumerate(lst(s["conditions"], f"{key}.conditions", 1)):
@@ -158,10 +184,9 @@ def check_point_in_set(s, key):
 
 
 def criterion_terms(s, key):
-    """(D, {residue: [N_e, ...]}) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m."""
-    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
-    L = integer(s["L"], f"{key}.L", 1, 30)
-    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    """(D, {residue: [N_e, ...]}, lo, hi) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m on
+    the step's interval [lo, hi]."""
+    m, n, L = mnL(s, key)
     A = [upoly(c, f"{key}.mask[{i}]") for i, c in enumerate(lst(s["mask"], f"{key}.mask", 1))]
     den = upoly(s["den"], f"{key}.den")
     if not den:
@@ -173,10 +198,7 @@ def criterion_terms(s, key):
     iterated_degree(len(A) - 1, m, L, key)
     C = iterate([scale(c, Fraction(m) ** n) for c in A], m, L, [Fraction(1)], add, mul)
     M = m**L
-    classes: dict = {r: [] for r in range(M)}
-    for e, c in enumerate(C):
-        if c:
-            classes[e % M].append(c)
+    classes = {r: [c for c in C[r::M] if c] for r in range(M)}
     iv = pair(s["interval"], f"{key}.interval")
     lo, hi = quad(iv[0], f"{key}.interval[0]"), quad(iv[1], f"{key}.interval[1]")
     return scale(power(den, L), Fraction(M)), classes, lo, hi
@@ -199,12 +221,11 @@ def check_criterion_on_interval(s, key):
     if not isinstance(s.get("reparametrisation_of", ""), str):
         raise Malformed(f"{key}.reparametrisation_of", "expected a string (a note)")
     D, classes, lo, hi = criterion_terms(s, key)
-    bps = [num(x, f"{key}.breakpoints[{i}]") for i, x in enumerate(lst(s["breakpoints"], f"{key}.breakpoints"))]
+    bps = rationals(s["breakpoints"], f"{key}.breakpoints")
     cells = lst(s["cells"], f"{key}.cells")
     if len(cells) != len(bps) + 1:
         raise Malformed(f"{key}.cells", f"expected {len(bps) + 1} cells for {len(bps)} breakpoints")
     ends = [lo] + [rational(x) for x in bps] + [hi]
-    M = len(classes)
     tests = 0  # counted before any sign test: fixed terms once, free terms 2^free times
     for i, cell in enumerate(cells):
         for r, sig in enumerate(cell.get("signs", []) if isinstance(cell, dict) else []):
@@ -220,21 +241,18 @@ def check_criterion_on_interval(s, key):
         a, b = ends[i], ends[i + 1]
         sD = sample_in(D, a, b, x, f"cell {i}: ")
         signs = lst(cell["signs"], f"{k}.signs")
-        if len(signs) != M:
-            raise Malformed(f"{k}.signs", f"expected {M} sign strings (one per residue)")
+        if len(signs) != len(classes):
+            raise Malformed(f"{k}.signs", f"expected {len(classes)} sign strings (one per residue)")
         for r, terms in classes.items():
             sig = signs[r]
             if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-?"):
                 raise Malformed(f"{k}.signs[{r}]", f"expected a string of {len(terms)} of '+', '-', '?'")
-            base, free = scale(D, sD), []
             for j, (t, ch) in enumerate(zip(terms, sig)):
-                if ch == "?":
-                    free.append(t)
-                    continue
-                sj = 1 if ch == "+" else -1
-                if not positive_on(scale(t, sj), a, b, x):
+                if ch != "?" and not positive_on(scale(t, SIGNS[ch]), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: term {j} does not have sign {ch} on the cell")
-                base = add(base, scale(t, -sj))
+            # |D| − Σ s_j N_j over the fixed terms, then every sign choice of the free ones
+            base = reduce(add, (scale(t, -SIGNS[ch]) for t, ch in zip(terms, sig) if ch != "?"), scale(D, sD))
+            free = [t for t, ch in zip(terms, sig) if ch == "?"]
             for ts in product((1, -1), repeat=len(free)):
                 if not positive_on(reduce(add, (scale(t, -tj) for t, tj in zip(free, ts)), base), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
@@ -250,7 +268,7 @@ def check_criterion_on_interval(s, key):
 
 def check_family_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("note",))
-    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200)
+    m, n = ints(s, key, m=ARITY, n=ORDER)
     _, nums, _ = family(s["family"], f"{key}.family")
     zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))
 
@@ -277,10 +295,7 @@ def check_reparametrisation(s, key):
     PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]
 
     def hom(c):  # Q^deg · c(P/Q)
-        out: dict = {}
-        for (k,), a in c.items():
-            out = mp_add(out, PQ[k], a)
-        return out
+        return reduce(mp_add, (mp_scale(PQ[k], a) for (k,), a in c.items()), {})
 
     Eh = hom(E)
     if not Eh:
@@ -325,7 +340,7 @@ def check_criterion_fails_on_interval(s, key):
     if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
         raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
     # h = Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
-    h = reduce(add, (t if ch == "+" else scale(t, -1) for t, ch in zip(terms, sig)), scale(D, -sD))
+    h = reduce(add, (scale(t, SIGNS[ch]) for t, ch in zip(terms, sig)), scale(D, -sD))
     if not positive_on(h, a, b, x):
         raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
 
@@ -401,20 +416,18 @@ def check_boundary_line(s, key):
 
 def family_quantity(s, key, nums, den, residue=None) -> tuple:
     """(T, B) with quantity = T/B for the mask N_i/D (sum_rule: of ``residue``, else of the step's)."""
-    m, qty = integer(s["m"], f"{key}.m", 2, 64), s["quantity"]
+    m, qty = integer(s["m"], f"{key}.m", *ARITY), s["quantity"]
     shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
-    top, bot = {}, den
     if qty == "sum_rule":
         r = integer(field(s, "residue", key), f"{key}.residue", 0, m - 1) if residue is None else residue
-        top = reduce(mp_add, (p for i, p in enumerate(nums) if (i + shift) % m == r), {})
-    elif qty in ("mask_at_one", "derivative_at_one", "tau"):
-        k = integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one" else int(qty == "tau")
-        for i, p in enumerate(nums):  # Σ_i (i + shift)_k N_i, the falling factorial of order k
-            top = mp_add(top, p, math.prod(i + shift - t for t in range(k)))
-        bot = {e: m * c for e, c in den.items()} if qty == "tau" else den
-    else:
+        return reduce(mp_add, (p for i, p in enumerate(nums) if (i + shift) % m == r), {}), den
+    if qty not in ("mask_at_one", "derivative_at_one", "tau"):
         raise Malformed(f"{key}.quantity", "expected mask_at_one, derivative_at_one, sum_rule or tau")
-    return top, bot
+    k = (integer(field(s, "k", key), f"{key}.k", 0, MAX_ROOT_DEGREE) if qty == "derivative_at_one"
+         else int(qty == "tau"))
+    # Σ_i (i + shift)_k N_i, the falling factorial of order k
+    top = reduce(mp_add, (mp_scale(p, math.prod(i + shift - t for t in range(k))) for i, p in enumerate(nums)), {})
+    return top, ({e: m * c for e, c in den.items()} if qty == "tau" else den)
 
 
 def quantity_equation(s, key) -> tuple:
@@ -469,7 +482,7 @@ def divmod_sigma(A: list, m: int, n: int) -> list:
 
 def check_nowhere_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("fix", "note"))
-    m, n = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 1, 200)
+    m, n = ints(s, key, m=ARITY, n=(1, 200))
     vs, nums, den = family(s["family"], f"{key}.family")
     fix = s.get("fix", {})
     if not isinstance(fix, dict) or set(fix) - set(vs) or len(vs) - len(fix) != 1:
@@ -491,16 +504,6 @@ def check_nowhere_divides(s, key):
         raise Fails("the remainder's coefficients have a common real zero where D does not vanish")
 
 
-def jacobian_minor(vs, nums, den, rows, cols, x) -> Fraction:
-    """det (∂a_i/∂v_j) at x over the given rows and columns, a_i = N_i/D (quotient rule, exact)."""
-    def d(p, j):
-        return {tuple(c - (t == j) for t, c in enumerate(e)): a * e[j] for e, a in p.items() if e[j]}
-    Dx = mp_eval(den, x)
-    M = [[(mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x)) / Dx**2
-          for j in cols] for i in rows]
-    return echelon(M)[0] == len(M)
-
-
 def check_effective_parameters(s, key):
     keys(s, key, ("kind", "family", "count"), ("point", "rows", "cols", "reduced", "t", "note"))
     vs, nums, den = family(s["family"], f"{key}.family")
@@ -508,13 +511,20 @@ def check_effective_parameters(s, key):
     proved = refuted = False
     if "point" in s:
         x = point(s["point"], f"{key}.point", vs)
-        rows = [integer(i, f"{key}.rows[{j}]", 0, len(nums) - 1) for j, i in enumerate(lst(s["rows"], f"{key}.rows"))]
-        cols = [integer(i, f"{key}.cols[{j}]", 0, len(vs) - 1) for j, i in enumerate(lst(s["cols"], f"{key}.cols"))]
+        rows = integers(s["rows"], f"{key}.rows", 0, len(nums) - 1)
+        cols = integers(s["cols"], f"{key}.cols", 0, len(vs) - 1)
         if len(rows) != k or len(cols) != k or len(set(cols)) != k:
             raise Malformed(f"{key}.rows", f"expected {k} rows and {k} distinct columns")
-        if not mp_eval(den, x):
+        Dx = mp_eval(den, x)
+        if not Dx:
             raise Fails("the denominator vanishes at the point")
-        proved = jacobian_minor(vs, nums, den, rows, cols, x)
+
+        def d(p, j):  # ∂p/∂v_j
+            return {tuple(c - (t == j) for t, c in enumerate(e)): a * e[j] for e, a in p.items() if e[j]}
+        # the minor of the Jacobian (∂a_i/∂v_j) of a_i = N_i/D at x (the quotient rule, exact) is nonzero
+        J = [[(mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x)) / Dx**2
+              for j in cols] for i in rows]
+        proved = echelon(J)[0] == k
         if not proved:
             raise Fails("the Jacobian minor vanishes at the point")
     if "reduced" in s:
@@ -532,18 +542,14 @@ def class_sums(a, m: int, n: int, L: int) -> list:
     an = scale(divide_sigma(a, m, n), Fraction(m) ** n)
     iterated_degree(len(an) - 1, m, L, "L")
     c = iterate(an, m, L, Fraction(1), lambda x, y: x + y, lambda x, y: x * y)
-    sums = [Fraction(0)] * m**L
-    for i, x in enumerate(c):
-        sums[i % m**L] += abs(x) / m**L
-    return sums
+    return [sum((abs(x) for x in c[r::m**L]), Fraction(0)) / m**L for r in range(m**L)]
 
 
 def check_class_sum(s, key):
     keys(s, key, ("kind", "family", "m", "n", "L", "terms"), ("residue", "match", "point", "note"))
     vs, nums, den = family(s["family"], f"{key}.family")
     nv = len(vs)
-    m, n, L = integer(s["m"], f"{key}.m", 2, 64), integer(s["n"], f"{key}.n", 0, 200), integer(s["L"], f"{key}.L", 1, 3)
-    limit(m**L, MAX_CLASSES, "MAX_CLASSES", f"{key}.L", "m^L")
+    m, n, L = mnL(s, key, 3)
     terms = []
     for i, t in enumerate(lst(s["terms"], f"{key}.terms", 1)):
         k = f"{key}.terms[{i}]"
@@ -584,25 +590,21 @@ def check_class_sum(s, key):
         raise Fails("the weights of the printed terms are not the sums of the matched |lambda|")
 
 
-def sum_rules(a: list, m: int, key: str) -> None:
-    """The hypotheses of every convergence and Hölder theorem used here: a(1) = m and σ_m | a, i.e. every
-    residue sum Σ_j a_{mj+r} is 1 (the sum rules). Fails otherwise."""
-    if sum(a, Fraction(0)) != m:
+# ---- the joint spectral radius of the transition matrices, and the Hölder exponent --------------------------
+
+TRANSITION = ("kind", "m", "k", "mask", "size", "offset", "matrices")  # the keys of a step on T_0..T_{m-1}
+
+
+def transition_matrices(s, key):
+    """(m, k, N, T_0..T_{m-1}): the canonical transition matrices of d = m^(k−1) a/σ_m^k, derived here from
+    the mask alone; the step's size, offset and matrices must be exactly these (docs/certificates.md)."""
+    m, k = ints(s, key, m=ARITY, k=(1, 200))
+    a = lstrip0(mask_of(s, key))
+    if sum(a, Fraction(0)) != m:  # the sum rules, hypotheses of every convergence and Hölder theorem used here
         raise Fails(f"a(1) = {sum(a, Fraction(0))}, not m = {m}: the scheme is not normalised (no sum rules), "
                     "so no smoothness theorem applies")
     if div_sigma(list(a), m) is None:
         raise Fails(f"sigma_{m} does not divide the mask: the sum rules fail")
-
-
-def transition_matrices(s, key):
-    """(m, k, N, the canonical T_0..T_{m-1}), derived here from the mask alone: a from its first nonzero
-    coefficient, a(1) = m and the sum rules (``sum_rules``), k the exact multiplicity of σ_m in a,
-    d = m^(k−1) a/σ_m^k of degree s, N = max(1, ceil(s/(m−1))), (T_e)_{ij} = d_{m i − j + e} for i, j < N.
-    The step's ``size`` must be N and its ``offset`` 0 (they are not trusted: a window of another size or
-    place bounds the spectral radius of other matrices), and its ``matrices`` must be these exactly."""
-    m, k = integer(s["m"], f"{key}.m", 2, 64), integer(s["k"], f"{key}.k", 1, 200)
-    a = lstrip0(mask_of(s, key))
-    sum_rules(a, m, key)
     d = difference_mask(a, m, k)
     N = max(1, -(-(len(d) - 1) // (m - 1)))
     limit(N, MAX_DIM, "MAX_DIM", f"{key}.mask", "transition-matrix dimension")
@@ -612,9 +614,7 @@ def transition_matrices(s, key):
     T = transition(d, m, N)
     given = lst(s["matrices"], f"{key}.matrices")
     for e, g in enumerate(given):
-        rows = lst(g, f"{key}.matrices[{e}]")
-        got = [[num(x, f"{key}.matrices[{e}][{i}][{j}]") for j, x in enumerate(lst(row, f"{key}.matrices[{e}][{i}]"))]
-               for i, row in enumerate(rows)]
+        got = [rationals(row, f"{key}.matrices[{e}][{i}]") for i, row in enumerate(lst(g, f"{key}.matrices[{e}]"))]
         if e >= m or got != T[e]:
             raise Fails(f"matrices[{e}] is not T_{e} rebuilt from the mask")
     if len(given) != m:
@@ -623,7 +623,7 @@ def transition_matrices(s, key):
 
 
 def alpha_bound(s, key, m, k, rho, upper: bool):
-    """α ≤ a/b (upper) from ρ ≥ rho:  m^((k−1)b − a) ≤ rho^b;  α ≥ a/b (lower) from ρ ≤ rho:  rho^b ≤ m^(...)."""
+    """α ≤ a/b (upper) from ρ ≥ rho: m^((k−1)b − a) ≤ rho^b; α ≥ a/b (lower) from ρ ≤ rho: rho^b ≤ m^(...)."""
     name = "alpha_upper" if upper else "alpha_lower"
     if name not in s:
         return
@@ -636,10 +636,9 @@ def alpha_bound(s, key, m, k, rho, upper: bool):
 
 
 def check_spectral_lower(s, key):
-    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "product", "bracket", "rho"),
-         ("alpha_upper", "shift", "note"))
+    keys(s, key, TRANSITION + ("product", "bracket", "rho"), ("alpha_upper", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
-    prod_ = [integer(e, f"{key}.product[{i}]", 0, m - 1) for i, e in enumerate(lst(s["product"], f"{key}.product", 1))]
+    prod_ = integers(s["product"], f"{key}.product", 0, m - 1, 1)
     limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
     limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
     P = reduce(matmul, [T[e] for e in prod_])
@@ -656,25 +655,17 @@ def check_spectral_lower(s, key):
     alpha_bound(s, key, m, k, rho, upper=True)
 
 
-def vector(x, key, N):
-    v = [num(c, f"{key}[{i}]") for i, c in enumerate(lst(x, key))]
-    if len(v) != N:
-        raise Malformed(key, f"expected {N} entries")
-    return v
-
-
 def check_polytope_upper(s, key):
-    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "rho", "vertices", "basis", "beta",
-                  "coefficients"), ("alpha_lower", "shift", "note"))
+    keys(s, key, TRANSITION + ("rho", "vertices", "basis", "beta", "coefficients"), ("alpha_lower", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     rho = num(s["rho"], f"{key}.rho")
     if rho <= 0:
         raise Fails("rho must be > 0")
-    V = [vector(v, f"{key}.vertices[{i}]", N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
+    V = [rationals(v, f"{key}.vertices[{i}]", n=N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
     K = len(V)
     limit(m * K * N * (N + K), MAX_WORK, "MAX_WORK", f"{key}.vertices", "polytope work m K N (N + K)")
-    basis = [integer(b, f"{key}.basis[{i}]", 0, K - 1) for i, b in enumerate(lst(s["basis"], f"{key}.basis"))]
-    beta = [vector(r, f"{key}.beta[{i}]", N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
+    basis = integers(s["basis"], f"{key}.basis", 0, K - 1)
+    beta = [rationals(r, f"{key}.beta[{i}]", n=N) for i, r in enumerate(lst(s["beta"], f"{key}.beta"))]
     if len(basis) != N or len(beta) != N:
         raise Malformed(f"{key}.basis", f"expected {N} basis indices and {N} rows of beta")
     for i, row in enumerate(matmul(beta, [V[t] for t in basis])):  # e_i = Σ_k beta_ik v_{basis_k}
@@ -688,7 +679,7 @@ def check_polytope_upper(s, key):
         if len(ce) != K:
             raise Malformed(f"{key}.coefficients[{e}]", f"expected {K} coefficient vectors")
         for j in range(K):
-            c = vector(ce[j], f"{key}.coefficients[{e}][{j}]", K)
+            c = rationals(ce[j], f"{key}.coefficients[{e}][{j}]", n=K)
             img = matvec(T[e], V[j])
             res = [img[i] - rho * sum((c[t] * V[t][i] for t in range(K)), Fraction(0)) for i in range(N)]
             w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
@@ -701,8 +692,7 @@ def check_polytope_upper(s, key):
 
 
 def check_norms_upper(s, key):
-    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices", "length", "value", "rho"),
-         ("alpha_lower", "shift", "note"))
+    keys(s, key, TRANSITION + ("length", "value", "rho"), ("alpha_lower", "shift", "note"))
     m, k, N, T = transition_matrices(s, key)
     ell = integer(s["length"], f"{key}.length", 1, 64)
     limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
@@ -719,23 +709,17 @@ def check_norms_upper(s, key):
     alpha_bound(s, key, m, k, rho, upper=False)
 
 
-# ---- statements about the Hölder exponent (negatable: they may be refuted by their own data) ---------------
-
-# An upper bound of the joint spectral radius bounds the Hölder exponent of phi from below unconditionally; a
-# lower bound of it bounds the exponent from above only when the integer shifts of phi are stable. Stability
-# is not tested here (the exact criterion needs more than the "no symmetric zeros" condition: the mask
-# 1 + z^3 of arity 2 has none, yet phi = chi_[0,3)/3 has unstable shifts), so every refutation that rests on
-# an upper bound of alpha says so in its verdict.
+# An upper bound of the joint spectral radius bounds the Hölder exponent from below unconditionally; a lower bound
+# bounds it from above only when the integer shifts of phi are stable, which these steps do not test (no symmetric
+# zeros is not enough: 1 + z^3 of arity 2 has unstable shifts), so every refutation resting on it says so.
 STABILITY = "(assuming the integer shifts of phi are stable; stability is not verified)"
 ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
 HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
 
 
 def alpha_interval(s, key, m: int) -> tuple:
-    """(lo, hi): the bounds lo <= α <= hi (None: not bounded on that side) that the steps in ``s["bounds"]``
-    prove for the mask of ``s`` (its "mask", or its "family" at its "point"). Each bound is a spectral_lower
-    (with alpha_upper), polytope_upper or norms_upper (with alpha_lower) object, checked in full, whose mask
-    must be the same one up to leading zeros (a power of z does not change α)."""
+    """(lo, hi): the bounds lo <= α <= hi (None: unbounded) that the steps in ``s["bounds"]``, each checked in
+    full and about the mask of ``s`` up to leading zeros, prove."""
     a = lstrip0(mask_of(s, key))
     lo = hi = None
     for i, b in enumerate(lst(field(s, "bounds", key), f"{key}.bounds", 1)):
@@ -749,7 +733,7 @@ def alpha_interval(s, key, m: int) -> tuple:
             STEPS[kind](b, k)
         except Fails as exc:
             raise Fails(f"bounds[{i}] ({kind}): {exc}") from None
-        if integer(b["m"], f"{k}.m", 2, 64) != m or lstrip0(upoly(b["mask"], f"{k}.mask")) != a:
+        if integer(b["m"], f"{k}.m", *ARITY) != m or lstrip0(upoly(b["mask"], f"{k}.mask")) != a:
             raise Fails(f"bounds[{i}] is about another mask or arity than the step")
         if name == "alpha_upper":
             hi = v if hi is None else min(hi, v)
@@ -760,7 +744,7 @@ def alpha_interval(s, key, m: int) -> tuple:
 
 def check_holder_claim(s, key):
     keys(s, key, ("kind", "m", "claim", "bound", "bounds"), MASK + ("shift", "note"))
-    m, claim, b = integer(s["m"], f"{key}.m", 2, 64), s["claim"], num(s["bound"], f"{key}.bound")
+    m, claim, b = integer(s["m"], f"{key}.m", *ARITY), s["claim"], num(s["bound"], f"{key}.bound")
     if claim not in HOLDER_CLAIMS:
         raise Malformed(f"{key}.claim", f"expected one of {HOLDER_CLAIMS}")
     if claim == "C^n" and (b.denominator != 1 or b < 0):
@@ -775,7 +759,7 @@ def check_holder_claim(s, key):
 
 def check_holder_order(s, key):
     keys(s, key, ("kind", "m", "relation", "first", "second"), ("note",))
-    m, rel = integer(s["m"], f"{key}.m", 2, 64), s["relation"]
+    m, rel = integer(s["m"], f"{key}.m", *ARITY), s["relation"]
     if rel not in (">", ">="):
         raise Malformed(f"{key}.relation", "expected '>' or '>='")
     sides = []
@@ -789,20 +773,16 @@ def check_holder_order(s, key):
            f"alpha(second) {STABILITY}", "the certified bounds decide nothing about the claim")
 
 
+def check_holder_step(s, key) -> None:
+    """A "holder_interval" step: C^n proved (ρ < θ) or refuted (ρ > θ) on a whole parameter interval, by the
+    rule of holder_interval.py."""
+    try:
+        check_holder_interval(s)
+    except HolderIntervalError as exc:
+        raise Fails(str(exc)) from None
+
+
 # ---- the basic limit function on the lattice, and refinement rules ------------------------------------------
-
-def coefficient_polys(s, key) -> tuple:
-    """(number of variables, [N_0..N_s], D, vars) of a numeric "mask" (no variables) or a "family"."""
-    if "family" in s:
-        if "mask" in s:
-            raise Malformed(f"{key}.mask", "give either a mask or a family")
-        vs, nums, den = family(s["family"], f"{key}.family")
-        return len(vs), nums, den, vs
-    a = upoly(field(s, "mask", key), f"{key}.mask")
-    return 0, [{(): c} if c else {} for c in a], {(): Fraction(1)}, []
-
-
-
 
 def lattice_window(first: int, last: int, m: int, tau: Fraction) -> tuple:
     """(T, W): T = the denominator of τ, W = the j with (first − τ)T/(m − 1) < j < (last − τ)T/(m − 1)."""
@@ -815,9 +795,7 @@ def eigen_residuals(a: dict, v: dict, D: dict, m: int, tau: Fraction, window: li
     """[(j, D v_j − Σ_k a_k v_(m j + τT − kT))], T = den(τ), v_i = 0 where not given: v = M v iff all vanish."""
     T, out = tau.denominator, []
     for j in window:
-        rhs: dict = {}
-        for k, p in a.items():
-            rhs = mp_add(rhs, mp_mul(p, v.get(m * j + int(tau * T) - k * T, {})))
+        rhs = reduce(mp_add, (mp_mul(p, v.get(m * j + int(tau * T) - k * T, {})) for k, p in a.items()), {})
         out.append((j, mp_add(mp_mul(v.get(j, {}), D), rhs, -1)))
     return out
 
@@ -825,15 +803,13 @@ def eigen_residuals(a: dict, v: dict, D: dict, m: int, tau: Fraction, window: li
 def check_limit_values(s, key):
     keys(s, key, ("kind", "m", "tau", "values"),
          ("mask", "family", "shift", "denominator", "rank_point", "interpolatory", "note"))
-    m, tau = integer(s["m"], f"{key}.m", 2, 64), num(s["tau"], f"{key}.tau")
+    m, tau = integer(s["m"], f"{key}.m", *ARITY), num(s["tau"], f"{key}.tau")
     shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
-    nv, N, D, vs = coefficient_polys(s, key)
+    vs, N, D = coefficient_polys(s, key)
+    nv = len(vs)
     if not N[0] or not N[-1]:
         raise Fails("the first and the last coefficient must not vanish (identically)")
-    top: dict = {}
-    for i, p in enumerate(N):
-        top = mp_add(top, p, i + shift)
-    if mp_add(top, D, -m * tau):
+    if mp_add(reduce(mp_add, (mp_scale(p, i + shift) for i, p in enumerate(N)), {}), D, -m * tau):  # a'(1) = m tau
         raise Fails(f"tau = a'(1)/m is not {tau}")
     if tau.denominator > 64:
         raise Malformed(f"{key}.tau", "a denominator above 64")
@@ -855,15 +831,12 @@ def check_limit_values(s, key):
             raise Fails(f"values[{i}]: {x} is not a point of (1/{T})Z strictly inside the support")
         if int(j) in P:
             raise Malformed(f"{k}[0]", "a point given twice")
-        P[int(j)] = mpoly(item[1], f"{k}[1]", nv) if nv else {(): num(item[1], f"{k}[1]")}
-        P[int(j)] = {e: c for e, c in P[int(j)].items() if c}
-    at = lambda j: P.get(j, {})  # noqa: E731
-    tT = int(tau * T)
+        P[int(j)] = mpoly(item[1], f"{k}[1]", nv) if nv else {(): c for c in [num(item[1], f"{k}[1]")] if c}
     for j, res in eigen_residuals({shift + i: Nk for i, Nk in enumerate(N) if Nk}, P, D, m, tau, window):
         if res:  # v = M v: P_j D = Σ_k N_k P_(m j + τT − kT)
             raise Fails(f"the refinement equation fails at x = {Fraction(j, T)}")
     for r in range(T):  # partition of unity: Σ_n v((r + nT)/T) = 1
-        if mp_add(reduce(mp_add, (at(j) for j in window if j % T == r), {}), E, -1):
+        if mp_add(reduce(mp_add, (P.get(j, {}) for j in window if j % T == r), {}), E, -1):
             raise Fails(f"the values at x = {Fraction(r, T)} + Z do not sum to 1")
     if not nv and "rank_point" in s:
         raise Malformed(f"{key}.rank_point", "only a family has a rank point")
@@ -871,12 +844,11 @@ def check_limit_values(s, key):
     d, e = mp_eval(D, pt), mp_eval(E, pt)
     if not d or not e:
         raise Fails("a denominator vanishes at the rank point")
-    a = [mp_eval(p, pt) / d for p in N]
-    pos = {j: c for c, j in enumerate(window)}
+    a, pos = [mp_eval(p, pt) / d for p in N], {j: c for c, j in enumerate(window)}
     M = [[-Fraction(int(r == c)) for c in range(len(window))] for r in range(len(window))]
-    for r, j in enumerate(window):
+    for r, j in enumerate(window):  # the lattice matrix at the rank point, minus the identity
         for idx, c in enumerate(a):
-            i = m * j + tT - (shift + idx) * T
+            i = m * j + int(tau * T) - (shift + idx) * T
             if i in pos:
                 M[r][pos[i]] += c
     if echelon(M)[0] != len(window) - 1:
@@ -890,15 +862,15 @@ def check_limit_values(s, key):
         if 0 not in pos:
             raise Fails("0 is not inside the support")
         for j in window:
-            if j % T == 0 and mp_add(at(j), E if j == 0 else {}, -1):
+            if j % T == 0 and mp_add(P.get(j, {}), E if j == 0 else {}, -1):
                 raise Fails(f"phi({j // T}) is not {int(j == 0)}")
 
 
 def check_refinement_rules(s, key):
     keys(s, key, ("kind", "m", "rules"), ("mask", "family", "shift", "note"))
-    m = integer(s["m"], f"{key}.m", 2, 64)
+    m = integer(s["m"], f"{key}.m", *ARITY)
     shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
-    _, N, _, _ = coefficient_polys(s, key)
+    N = coefficient_polys(s, key)[1]
     if not N[0] or not N[-1]:
         raise Fails("the first and the last coefficient must not vanish (identically)")
     residues, used = [], []
@@ -910,7 +882,7 @@ def check_refinement_rules(s, key):
         for t, term in enumerate(lst(rule["terms"], f"{k}.terms")):
             if not isinstance(term, list) or len(term) != 2:
                 raise Malformed(f"{k}.terms[{t}]", "expected [index, offset]")
-            idx, off = (integer(x, f"{k}.terms[{t}][{c}]", -LIMIT, LIMIT) for c, x in enumerate(term))
+            idx, off = integers(term, f"{k}.terms[{t}]", -LIMIT, LIMIT)
             if idx != r - m * off:
                 raise Fails(f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), the convention puts a_{r - m * off}")
             used.append(idx)
@@ -949,7 +921,7 @@ def assignments(s, name, key, vs, banned: set) -> dict:
 def check_design_solution(s, key):
     keys(s, key, ("kind", "vars", "m", "tau", "shift", "ansatz", "values", "relations"), ("eliminate", "note"))
     vs = variables(s, key)
-    nv, m, tau = len(vs), integer(s["m"], f"{key}.m", 2, 64), num(s["tau"], f"{key}.tau")
+    nv, m, tau = len(vs), integer(s["m"], f"{key}.m", *ARITY), num(s["tau"], f"{key}.tau")
     shift, one = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT), {(0,) * len(vs): Fraction(1)}
     if "z" in vs or tau.denominator > 64:
         raise Malformed(key, "z is the ansatz's variable (not one of vars); tau needs a denominator <= 64")
@@ -983,15 +955,6 @@ def check_design_solution(s, key):
     bad = [label for label, p in eqs if substitute(p, rels)]
     if bad:
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
-
-
-def check_holder_step(s, key) -> None:
-    """A "holder_interval" step: C^n proved (ρ < θ) or refuted (ρ > θ) on a whole parameter interval; the
-    rule and its soundness argument are in holder_interval.py (standard library only, like this module)."""
-    try:
-        check_holder_interval(s)
-    except HolderIntervalError as exc:
-        raise Fails(str(exc)) from None
 
 
 STEPS = {
@@ -1037,9 +1000,8 @@ def check_header(obj) -> None:
 
 
 def read_input(root: str, rel, key: str) -> bytes:
-    """The bytes of the input file ``rel`` under ``root``. Malformed unless rel is a relative path whose real
-    path (symbolic links resolved) lies inside the real path of root and names a regular file of at most
-    MAX_BYTES bytes: nothing outside the root, no device, FIFO or directory is ever opened."""
+    """The bytes of the input file ``rel`` under ``root``: Malformed unless rel is relative, its real path lies
+    inside the real path of root and names a regular file of at most MAX_BYTES bytes (nothing else is opened)."""
     if not isinstance(rel, str) or not rel or "\0" in rel or os.path.isabs(rel):
         raise Malformed(key, "expected a relative path inside the root")
     base = os.path.realpath(root)
@@ -1063,11 +1025,9 @@ SHIFTED = ("value", "family_value", "limit_values", "refinement_rules", "no_solu
 
 
 class Problem:
-    """What a certificate is about, read from its inputs under the root: ``label`` (the claim id, or the
-    scheme's name for analysis/region/regularity results), ``claim`` (the claim's table, or None),
-    ``schemes`` (the Scheme objects the claim names: scheme, against, witnesses; or the one scheme file),
-    ``at`` ({param: Fraction} from the claim's ``at``, or None), and ``changed`` (inputs whose SHA-256
-    differs: a failure)."""
+    """What a certificate is about, read from its inputs under the root: ``label`` (the claim id or the scheme's
+    name), ``claim`` (the claim's table, or None), ``schemes`` (the Scheme objects it names), ``at`` ({param:
+    Fraction}, or None) and ``changed`` (the inputs whose SHA-256 differs: failures)."""
 
     def __init__(self, obj, root: str):
         sub, self.claim, self.schemes, self.at, self.changed = obj["subject"], None, [], None, []
@@ -1128,35 +1088,33 @@ class Problem:
 
 
 def step_family(s, key, kind):
-    """(vars, numerators, denominator, shift) of the mask a step is about, or None for a step without one.
-    A numeric mask is the family without variables; a criterion step's mask is a family in its param."""
+    """(vars, numerators, denominator, shift) of the mask a step is about, or None for a step without one."""
     shift = integer(s["shift"], f"{key}.shift", -LIMIT, LIMIT) if "shift" in s else (0 if kind in SHIFTED else None)
     if kind in ("holder_interval", "criterion_on_interval"):  # a family in its one free parameter
-        hi = kind == "holder_interval"
-        fam, (fn, fd), pre = (s["family"] if isinstance(s.get("family"), dict) else {}, ("mask_numerators",
-                              "mask_denominator"), f"{key}.family") if hi else (s, ("mask", "den"), key)
-        return [fam.get("param", "p")], [as_mp(upoly(q, f"{pre}.{fn}[{j}]")) for j, q in
-                                         enumerate(lst(fam.get(fn), f"{pre}.{fn}"))], \
-            as_mp(upoly(fam.get(fd), f"{pre}.{fd}")), None
+        fam, fn, fd, pre = (s, "mask", "den", key) if kind == "criterion_on_interval" else (
+            s["family"] if isinstance(s.get("family"), dict) else {}, "mask_numerators", "mask_denominator",
+            f"{key}.family")
+        nums = [as_mp(upoly(q, f"{pre}.{fn}[{j}]")) for j, q in enumerate(lst(fam.get(fn), f"{pre}.{fn}"))]
+        return [fam.get("param", "p")], nums, as_mp(upoly(fam.get(fd), f"{pre}.{fd}")), None
     if "family" not in s and "mask" not in s:
         return None
-    _, nums, den, vs = coefficient_polys(s, key)
-    return vs, nums, den, shift
+    return (*coefficient_polys(s, key), shift)
 
 
 def bind(obj, prob: Problem) -> list:
-    """The failures of binding every step's mask to the problem: a mask (or a family at a point) must be
-    the mask derived from a scheme file the claim names, at the claim's ``at`` point when there is one; a
-    criterion step's one-parameter family must be a scheme's family or the reduced family of one of the
-    certificate's reparametrisation steps (whose family is, in turn, a scheme's)."""
+    """The failures of binding every step's mask to the problem: it must be the mask of a scheme file the
+    claim names (at the claim's ``at``), or the reduced family of a reparametrisation step."""
     out, reduced = [], []
     arities = {S.m for S in prob.schemes}
     for i, s in enumerate(obj["steps"]):
         if s.get("kind") == "reparametrisation":
             reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
-        nested = [s] + [s["family"] for _ in (0,) if s.get("kind") == "holder_interval" and isinstance(s.get("family"), dict)] + \
-            [b for b in s.get("bounds", []) if isinstance(b, dict)] + \
-            [b for side in ("first", "second") if isinstance(s.get(side), dict) for b in [s[side]] + s[side].get("bounds", [])]
+        fam = s.get("family") if s.get("kind") == "holder_interval" else None  # every object with an arity:
+        nested = [s] + ([fam] if isinstance(fam, dict) else [])
+        nested += [b for b in s.get("bounds", []) if isinstance(b, dict)]
+        for side in ("first", "second"):
+            if isinstance(s.get(side), dict):
+                nested += [s[side]] + s[side].get("bounds", [])
         if arities and any("m" in x and x["m"] not in arities for x in nested):
             out.append(f"step {i} ({s.get('kind')}): its arity m is not the scheme's ({sorted(arities)})")
     for i, s in enumerate(obj["steps"]):
@@ -1176,16 +1134,18 @@ def bind(obj, prob: Problem) -> list:
 
 
 def wedge_links(steps) -> list:
-    """The failures of linking every wedge to what proves smoothness on it: a criterion step j whose interval
-    contains the wedge's t-interval, whose family is the reduced family of a reparametrisation step r with
-    t = (y − y*)/(x − x*) for the wedge's apex (P (x − x*) = Q (y − y*) as polynomials); every such pair is
-    tried."""
+    """The failures of linking every wedge to a criterion step whose interval contains its t-interval, on the
+    reduced family of a reparametrisation with t = (y − y*)/(x − x*) at its apex (every such pair is tried)."""
+    def unit(k, c0, nv):  # the polynomial v_k − c0 in nv variables
+        return mp_add({tuple(int(t == k) for t in range(nv)): Fraction(1)}, {(0,) * nv: Fraction(c0)}, -1)
+
     out = []
     for i, w in enumerate(steps):
         if w.get("kind") != "wedge":
             continue
         key = f"steps[{i}]"
-        (x0, y0), (lo, hi) = [num(a, f"{key}.apex") for a in w["apex"]], [quad(e, f"{key}.t_interval") for e in w["t_interval"]]
+        apex = [num(a, f"{key}.apex") for a in w["apex"]]
+        (x0, y0), (lo, hi) = apex, [quad(e, f"{key}.t_interval") for e in w["t_interval"]]
         vs, ok = list(w["vars"]), False
         for j, c in enumerate(steps):
             if c.get("kind") != "criterion_on_interval":
@@ -1202,9 +1162,7 @@ def wedge_links(steps) -> list:
                     continue
                 P, Q = ratfunc(rp["t"], f"steps[{r}].t", len(fv))
                 ix, iy = fv.index(vs[0]), fv.index(vs[1])
-                unit = lambda k, c0: mp_add({tuple(int(t == k) for t in range(len(fv))): Fraction(1)},  # noqa: E731
-                                             {(0,) * len(fv): Fraction(c0)}, -1)
-                if mp_add(mp_mul(P, unit(ix, x0)), mp_mul(Q, unit(iy, y0)), -1):
+                if mp_add(mp_mul(P, unit(ix, x0, len(fv))), mp_mul(Q, unit(iy, y0, len(fv))), -1):
                     continue
                 rv, rn, rd = family(rp["reduced"], f"steps[{r}].reduced")
                 if Scheme.of_family(rv, rn, rd).same_family(cv, cn, cd, None) is None:
@@ -1244,9 +1202,8 @@ def mask_mismatch(prob: Problem, vs, nums, den, shift, point, key) -> str | None
 
 
 def verdict_problem(verdict: str, marks: list) -> str | None:
-    """Why the steps' (expect, role) marks do not support the verdict, or None. confirmed/holds and
-    undetermined: no step expects "fails"; refuted/fails: at least one does (and, once checked, every step
-    behaves as it expects); corrected: as refuted, plus a step with role "correction" (which must hold)."""
+    """Why the steps' (expect, role) marks do not support the verdict, or None: refuted, fails and corrected
+    need a step expecting "fails" (corrected also one with role "correction"), the other verdicts none."""
     fails = any(e == "fails" for e, _ in marks)
     if verdict in ("confirmed", "holds", "undetermined") and fails:
         return "a step expects its statement to fail, which contradicts this verdict"
@@ -1258,16 +1215,14 @@ def verdict_problem(verdict: str, marks: list) -> str | None:
 
 
 def check_certificate(obj, inputs_root: str | None = None, first_only: bool = True) -> list[str]:
-    """The failures of a parsed certificate, each 'step I (KIND): reason' (empty list: it holds).
-    Raises Malformed when the object is not a certificate. With ``inputs_root``, every input file
-    (path relative to it) must exist and have the recorded SHA-256."""
+    """The failures of a parsed certificate, each 'step I (KIND): reason' (empty: it holds); Malformed when it is
+    not a certificate. With ``inputs_root``, every input must exist under it with the recorded SHA-256."""
     return verify(obj, inputs_root, first_only)[0]
 
 
 def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
-    """(failures, label, statement): the failures of a parsed certificate as in ``check_certificate``, the
-    claim id (or the scheme's name) it is about, and the statement verified. Without ``root`` nothing is
-    read: the steps are checked as stated and the statement says the obligation is not bound."""
+    """(failures, label, statement): the failures as in ``check_certificate``, the claim id (or scheme name) and
+    the statement verified. Without ``root`` nothing is read and the steps are checked as stated (unbound)."""
     check_header(obj)
     reset_work()
     if root is None:
@@ -1370,10 +1325,12 @@ def obligation_statement(obj, prob: Problem) -> str:
     if prob.claim is None and sub["kind"] == "smoothness":
         return smoothness_statement(obj, prob)
     if prob.claim is None:
-        bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} {b.get('alpha_upper', b.get('alpha_lower'))}"
-                         for b in obj["steps"] if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
+        bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} "
+                         f"{b.get('alpha_upper', b.get('alpha_lower'))}" for b in obj["steps"]
+                         if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
+        said = f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip()
         return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
-                "each states (docs/certificates.md)" + (f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip() if bounds else ""))
+                "each states (docs/certificates.md)" + (said if bounds else ""))
     got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) \
         if prob.schemes or "scheme" not in prob.claim else None  # a kind naming no scheme is bound too
     if got is None:
@@ -1385,6 +1342,8 @@ def obligation_statement(obj, prob: Problem) -> str:
                             f"verdict '{sub['verdict']}'")
     return f"{got[0]}: {got[1]}"
 
+
+# ---- reading a certificate file ---------------------------------------------------------------------------
 
 def _no_constant(x: str):
     raise Malformed("(number)", f"{x} is not a number (numbers are exact strings)")
