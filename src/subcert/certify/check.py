@@ -46,7 +46,6 @@ SIGNS = {"+": 1, "-": -1}
 
 # ---- field readers (the resource limits, errors and arithmetic are kernel.py's) -----------------------------
 
-
 def ints(s, key, **ranges) -> list:
     """The integer fields of ``s`` named in ``ranges``, each in its range [lo, hi] (in the order given)."""
     return [integer(s[f], f"{key}.{f}", lo, hi) for f, (lo, hi) in ranges.items()]
