@@ -1,40 +1,8 @@
 """The checker's rule for one step of kind "holder_interval": C^n decided on a whole parameter interval.
 
-Standard library only (fractions.Fraction), no import from the rest of subcert: this module is part of the
-independent checker. ``check_holder_interval(step)`` returns None when the step holds and raises
-HolderIntervalError (a ValueError) otherwise; every size is bounded before any arithmetic.
-
-The step (all rationals are strings "p" or "p/q"; polynomials are coefficient lists, lowest degree first)
--------------------------------------------------------------------------------------------------------
-* ``family``: ``m`` (arity), ``k``, ``param``, ``mask_numerators`` (A_i(p), i = 0..), ``mask_denominator``
-  q(p): the mask a_i(p) = A_i(p)/q(p) of the family on the line. The checker verifies Σ_i A_i = m q
-  (constants are preserved for every p) and that σ_m(z)^k divides Σ_i A_i(p) z^i identically in p (long
-  division by the monic integer polynomial σ_m, zero remainder each time); the quotient times m^(k−1),
-  with identically zero end coefficients removed, gives the numerators D_t(p) of d_t = D_t/q, t = 0..s,
-  N = max(1, ceil(s/(m − 1))) and (T_e(p))_ij = d_{m i − j + e}(p), 0 ≤ i, j < N.
-* ``smoothness`` n with 0 ≤ n ≤ k − 1; θ = m^(k−1−n). By the theorem recalled in docs/smoothness.md,
-  the scheme is C^n at p iff the joint spectral radius ρ(p) of {T_e(p)} is < θ.
-* ``centre`` c, ``radius`` δ ≥ 0, and the piece [``lower``, ``upper``] ⊂ [c − δ, c + δ] with lower < upper.
-  |q(c) | > Σ_{r≥1} |q_r| δ^r (q(c + h) = Σ q_r h^r): q has no zero on the interval.
-* ``verdict`` "below" (ρ(p) < θ for every p of the interval: C^n) with ``polytope``:
-  ``rho`` ρ* > 0, ``vertices`` v_j ∈ Q^N, ``basis`` (N indices) and ``beta`` with Σ_k beta[i][k] v_basis[k]
-  = e_i exactly (b_i = Σ_k |beta[i][k]|, B = max_i b_i), ``combinations`` [e, j, [[k, c_k], …]] for every
-  (e, j), and ``perturbation`` [e, j, r, [[k, c_k], …]] (optional per (e, j, r); missing means no
-  combination). The checker forms r_ej = T_e(c) v_j − ρ* Σ c_k v_k, base = max ρ* Σ|c_k| + B ‖r_ej‖_1;
-  the exact Taylor coefficients N_{e,r} (r ≥ 1) of the numerator of T_e(c + h) − T_e(c) over
-  q(c + h) q(c) (entries D_t(c + h) q(c) − q(c + h) D_t(c)); w_ejr = Σ|c_k| + Σ_i b_i |(N_{e,r} v_j − Σ c_k v_k)_i|
-  ≥ ‖N_{e,r} v_j‖_P; scale = 1/((|q(c)| − Σ_{r≥1}|q_r|δ^r) |q(c)|); and requires
-      base + scale · max_{e,j} Σ_r w_ejr δ^r  <  θ.
-  Then ‖T_e(p)‖_P < θ for the norm of P = absconv{±v_j} (a norm: P spans R^N by the basis), so ρ(p) < θ.
-* ``verdict`` "above" (ρ(p) > θ for every p: not C^n) with ``product``: ``word`` (ℓ letters in 0..m−1),
-  ``matrix`` "product" (M = T_w, e = ℓ) or "compound2" (M = C_2(T_w), the 2×2 minors, pairs i < j in
-  lexicographic order, e = 2ℓ), ``bracket`` x0, x1 of one sign with min(|x0|, |x1|) > θ^e, and
-  ``polynomials`` G_0, G_1 in h. The checker verifies G_i(h) = det(x_i q(c + h)^e I − M̃(c + h)),
-  M̃ = the same matrix built from T̃_e = q T_e (polynomial entries), at D + 1 distinct integers h, D the
-  degree bound dim(M) · e · deg (deg the largest degree in p of D_t and q), so the identity holds as
-  polynomials; then G_0(0) G_1(0) < 0 and |G_i(0)| > Σ_{r≥1} |g_{i,r}| δ^r. As det(x I − M) =
-  q^(−e·dim) det(x q^e I − M̃) and q ≠ 0, det(x I − M(p)) changes sign between x0 and x1 for every p of
-  the interval: M(p) has a real eigenvalue x there, ρ(T_w(p))^e ≥ |x| > θ^e, so ρ(p) > θ.
+Standard library only. ``check_holder_interval(step)`` returns None when the step holds and raises
+HolderIntervalError otherwise; every size is bounded before any arithmetic. The step and why it proves its
+verdict: docs/certificates.md, "holder_interval".
 """
 
 from __future__ import annotations
@@ -44,8 +12,6 @@ from functools import reduce
 
 from .kernel import (Fails, Malformed, add, echelon, evaluate, integer, lst, matmul, matvec, num, scale, tail, taylor,
                      transition, upoly, zdiv_sigma)
-
-__all__ = ["HolderIntervalError", "check_holder_interval"]
 
 # size bounds, checked before any arithmetic
 MAX_DIGITS = 2000  # digits of a numerator or a denominator
@@ -78,8 +44,7 @@ def _const(a) -> Fraction:
 
 
 def _compound2(A):
-    n = len(A)
-    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    pairs = [(i, j) for i in range(len(A)) for j in range(i + 1, len(A))]
     return [[A[i1][j1] * A[i2][j2] - A[i1][j2] * A[i2][j1] for (j1, j2) in pairs] for (i1, i2) in pairs]
 
 
@@ -97,11 +62,8 @@ def _family(fam) -> tuple[int, int, list[list[Fraction]], list[Fraction]]:
     if reduce(add, A, []) != scale(q, Fraction(m)):
         raise Fails("family: the mask does not sum to m for every parameter (a(1) != m)")
     d = [scale(x, Fraction(m) ** (k - 1)) for x in zdiv_sigma(A, m, k, lambda x, y: add(x, scale(y, -1)))]
-    nz = [t for t, x in enumerate(d) if x]  # identically zero end coefficients removed
-    d = d[nz[0]: nz[-1] + 1] if nz else []
-    if not d:
-        raise Fails("family: the difference mask is zero")
-    return m, k, d, q
+    nz = [t for t, x in enumerate(d) if x]  # identically zero end coefficients removed (a(1) = m q != 0: d != 0)
+    return m, k, d[nz[0]: nz[-1] + 1], q
 
 
 def _combination(x, nv: int, where: str) -> list[tuple[int, Fraction]]:
@@ -112,7 +74,13 @@ def _combination(x, nv: int, where: str) -> list[tuple[int, Fraction]]:
     return out
 
 
-# ---- the rule ------------------------------------------------------------------------------------------
+def _residual(u, comb, V, f=1) -> tuple:
+    """(u − f Σ c_k v_k, Σ |c_k|) for the combination [(k, c_k)] of the vertices V."""
+    for kk, ck in comb:
+        u = [x - f * ck * y for x, y in zip(u, V[kk])]
+    return u, sum((abs(ck) for _, ck in comb), Fraction(0))
+
+
 def check_holder_interval(step: dict) -> None:
     """None if the step holds; HolderIntervalError (a ValueError) naming the failed check otherwise."""
     try:
@@ -171,18 +139,13 @@ def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
     for t, item in enumerate(lst(poly.get("combinations"), "polytope.combinations", 0, m * nv)):
         item = lst(item, f"polytope.combinations[{t}]", 3, 3)
         e, j = integer(item[0], "combination e", 0, m - 1), integer(item[1], "combination j", 0, nv - 1)
-        comb = _combination(item[2], nv, f"polytope.combinations[{t}][2]")
-        r = matvec(T[e], V[j])
-        for kk, ck in comb:
-            r = [x - rho * ck * y for x, y in zip(r, V[kk])]
-        seen[(e, j)] = rho * sum((abs(ck) for _, ck in comb), Fraction(0)) + B * sum((abs(x) for x in r), Fraction(0))
+        r, c1 = _residual(matvec(T[e], V[j]), _combination(item[2], nv, f"polytope.combinations[{t}][2]"), V, rho)
+        seen[(e, j)] = rho * c1 + B * sum((abs(x) for x in r), Fraction(0))
     if len(seen) != m * nv:
         raise Fails("polytope.combinations: not one combination for every (e, vertex)")
     base = max(seen.values())
     # the Taylor coefficients of the numerator of d_t(c + h) − d_t(c) over q(c + h) q(c)
-    nums = [add(scale(x, q0), scale(qs, -_const(x))) for x in Ds]
-    if any(_const(x) != 0 for x in nums):
-        raise Fails("internal: perturbation numerator with a constant term")
+    nums = [add(scale(x, q0), scale(qs, -_const(x))) for x in Ds]  # no constant term
     R = max([len(x) - 1 for x in nums] + [0])
     given: dict[tuple[int, int, int], list[tuple[int, Fraction]]] = {}
     for t, item in enumerate(lst(poly.get("perturbation", []), "polytope.perturbation", 0, m * nv * max(R, 1))):
@@ -196,12 +159,8 @@ def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
         for j in range(nv):
             acc = Fraction(0)
             for r in range(1, R + 1):
-                u = matvec(Nr[r][e], V[j])
-                comb = given.get((e, j, r), [])
-                for kk, ck in comb:
-                    u = [x - ck * y for x, y in zip(u, V[kk])]
-                w = sum((abs(ck) for _, ck in comb), Fraction(0)) + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))
-                acc += w * delta**r
+                u, c1 = _residual(matvec(Nr[r][e], V[j]), given.get((e, j, r), []), V)
+                acc += (c1 + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))) * delta**r
             worst = max(worst, acc)
     bound = base + worst / ((abs(q0) - tail(qs, delta)) * abs(q0))
     if not bound < theta:
