@@ -1,12 +1,8 @@
 """The checker's arithmetic and data validation: the one copy every rule of the trusted checker uses.
 
-Standard library only (exact ``fractions.Fraction`` and Python integers; no float decides anything), nothing
-imported from the rest of subcert. Contents: resource limits and the errors ``Malformed`` (not a certificate,
-exit 2), ``Fails`` (a step does not hold) and ``Refuted`` (its own relation is false); validators that check
-type, size and range before any arithmetic; univariate polynomials over Q (dense lists, lowest degree first,
-no trailing zeros); multivariate polynomials over Q ({exponent tuple: coefficient}, no zero coefficient);
-numbers u + v·sqrt(r); real-root counting by Sturm sequences on intervals with ends in Q(sqrt r);
-division by powers of sigma_m = 1 + z + ... + z^(m-1); exact matrix products, ranks and determinants.
+Standard library only, exact (``fractions.Fraction`` and integers: no float decides anything). Validators check
+type, size and range before any arithmetic and raise ``Malformed``. Univariate polynomials are lists, lowest degree
+first, without trailing zeros; multivariate ones {exponent tuple: coefficient} without zero coefficients.
 """
 
 from __future__ import annotations
@@ -17,9 +13,8 @@ from fractions import Fraction
 from functools import reduce
 
 LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
-# ---- resource limits (docs/certificates.md, "Limits"). Each is checked before the arithmetic it bounds, so
-# the work is bounded by the certificate's size; exceeding one makes the file malformed (exit 2) and the
-# message names the limit. They are far above what subcert's own certificates need (see the docs).
+# ---- resource limits (docs/certificates.md, "Limits"), each checked before the arithmetic it bounds: exceeding
+# one makes the file malformed (exit 2), the message naming the limit.
 MAX_BYTES = 1_000_000      # a certificate file
 MAX_DEPTH = 40             # nesting of JSON arrays and objects
 MAX_DIGITS = 1000          # decimal digits of a JSON integer, of a numerator, of a denominator
@@ -51,9 +46,8 @@ class Fails(Exception):
 
 
 class Refuted(Fails):
-    """The step's own relation is false while everything else it states holds (what expect = "fails" asks:
-    a norm's relation, a value's equality, an identity's equality, a Hölder claim that its own proved bounds
-    contradict). Raised only by the NEGATABLE kinds."""
+    """The step's own relation is false while everything else it states holds (what expect = "fails" asks);
+    raised only by the NEGATABLE kinds."""
 
 
 def limit(value: int, cap: int, name: str, key: str, what: str) -> None:
@@ -186,19 +180,20 @@ def family(x, key) -> tuple:
     vs = variables(x, key)
     nums = [mpoly(p, f"{key}.numerators[{i}]", len(vs))
             for i, p in enumerate(lst(x["numerators"], f"{key}.numerators", 1))]
-    den = mpoly(x["denominator"], f"{key}.denominator", len(vs))
-    if not den:
-        raise Fails(f"{key}: the denominator is identically zero")
-    return vs, nums, den
+    return vs, nums, _denominator(x, key, len(vs))
 
 
 def ratfunc(x, key, nv: int) -> tuple:
     """(N, D) for {"numerator", "denominator"}; Fails if D is identically zero."""
     keys(x, key, ("numerator", "denominator"))
-    n, d = mpoly(x["numerator"], f"{key}.numerator", nv), mpoly(x["denominator"], f"{key}.denominator", nv)
+    return mpoly(x["numerator"], f"{key}.numerator", nv), _denominator(x, key, nv)
+
+
+def _denominator(x, key, nv: int) -> dict:
+    d = mpoly(x["denominator"], f"{key}.denominator", nv)
     if not d:
         raise Fails(f"{key}: the denominator is identically zero")
-    return n, d
+    return d
 
 
 def point(pt, key, vs) -> list:
@@ -308,9 +303,7 @@ def _bits(p: dict) -> int:
 
 
 def mp_mul(p: dict, q: dict) -> dict:
-    """p q; its len(p) len(q) term pairs, weighted by 1 + (bits of the largest coefficients of p and q) / 2000
-    (a product of 1000-digit rationals costs about seven of small ones), are counted against MAX_MPOLY_WORK for
-    the certificate before the arithmetic."""
+    """p q; its term pairs, weighted by coefficient size, are counted against MAX_MPOLY_WORK before the arithmetic."""
     if len(p) * len(q) > 1:
         _mp_work[0] += len(p) * len(q) * (1 + (_bits(p) + _bits(q)) // 2000)
         limit(_mp_work[0], MAX_MPOLY_WORK, "MAX_MPOLY_WORK", "(the certificate's polynomial products)",
@@ -324,8 +317,7 @@ def mp_mul(p: dict, q: dict) -> dict:
 
 
 def mp_sum_of_products(x, key: str, nv: int) -> dict:
-    """Σ_i Π_j x[i][j] for a certificate's list of products of polynomials in nv variables (each read by
-    ``mpoly``, so within the limits)."""
+    """Σ_i Π_j x[i][j] for a certificate's list of products of polynomials in nv variables (read by ``mpoly``)."""
     total: dict = {}
     for i, prod_ in enumerate(lst(x, key)):
         acc = {(0,) * nv: Fraction(1)}
@@ -430,9 +422,9 @@ def prem(a: list, b: list) -> list:
 
 
 def squarefree(p):
-    """p / gcd(p, p′) (the same real roots, each simple); the gcd by a primitive remainder sequence over Z,
-    whose coefficients stay small where Q's Euclid with Fraction arithmetic grows without bound."""
-    g, h = integral(p), integral(deriv(p)) if len(p) > 1 else []
+    """p / gcd(p, p′) for deg p >= 1 (the same real roots, each simple); the gcd by a primitive remainder sequence
+    over Z, whose coefficients stay small where Euclid over Q grows without bound."""
+    g, h = integral(p), integral(deriv(p))
     while h:
         g, h = h, primitive(prem(g, h))
     return divmod_poly(p, [Fraction(c) for c in g])[0]
@@ -460,13 +452,10 @@ def sturm(p):
         _root_work[0] += (len(p) - 1) ** 3 * digits**2  # the measured cost of the sequence (bench_checker)
         limit(int(_root_work[0]), MAX_ROOT_WORK, "MAX_ROOT_WORK", "(the certificate's root counting)",
               "work deg^3 * digits^2 summed over its Sturm sequences")
-        g = integral(squarefree(p))
-        seq = [g, integral(deriv(g))] if len(g) > 1 else [g]
-        while len(seq) > 1 and len(seq[-1]) > 1:
-            r = prem(seq[-2], seq[-1])
-            if not r:
-                break
-            seq.append(primitive([-c for c in r]))
+        g = integral(squarefree(p))  # nonconstant; its sequence ends with a nonzero constant
+        seq = [g, integral(deriv(g))]
+        while len(seq[-1]) > 1:
+            seq.append(primitive([-c for c in prem(seq[-2], seq[-1])]))
         _sturm_cache[key] = [[Fraction(c) for c in f] for f in seq]
     return _sturm_cache[key]
 
@@ -570,12 +559,16 @@ def difference_mask(a, m: int, k: int):
     q = divide_sigma(a, m, k)
     if not divmod_poly(q, [Fraction(1)] * m)[1]:
         raise Fails(f"sigma_{m}^{k + 1} divides the mask: k is not the exact multiplicity")
-    d = scale(q, Fraction(m) ** (k - 1))
-    # the entries of the transition matrices, bounded before their products and characteristic polynomials
-    bits = max((max(abs(x.numerator).bit_length(), x.denominator.bit_length()) for x in d), default=0)
-    limit(bits * 30103 // 100000 + 1, MAX_MATRIX_DIGITS, "MAX_MATRIX_DIGITS", "mask",
+    d = scale(q, Fraction(m) ** (k - 1))  # the transition matrices' entries, bounded before their products
+    limit(_digits(d), MAX_MATRIX_DIGITS, "MAX_MATRIX_DIGITS", "mask",
           "digits (about) of a coefficient of the difference mask")
     return d
+
+
+def _digits(xs) -> int:
+    """About the decimal digits of the largest numerator or denominator of xs (bits · log10 2, plus one)."""
+    bits = max((max(abs(x.numerator).bit_length(), x.denominator.bit_length()) for x in xs), default=0)
+    return bits * 30103 // 100000 + 1
 
 
 def iterated_degree(d: int, m: int, L: int, key: str) -> None:
@@ -634,12 +627,11 @@ def echelon(A) -> tuple:
 
 
 def charpoly(A) -> list:
-    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q). Its matrices' entries have up to about N
-    times the digits of A's: N times those digits is bounded by MAX_CHARPOLY_DIGITS before the arithmetic."""
+    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q); its matrices' entries grow to about N times
+    the digits of A's, which is bounded by MAX_CHARPOLY_DIGITS before the arithmetic."""
     N = len(A)
-    bits = max((max(abs(x.numerator).bit_length(), x.denominator.bit_length()) for row in A for x in row), default=0)
-    limit(N * (bits * 30103 // 100000 + 1), MAX_CHARPOLY_DIGITS, "MAX_CHARPOLY_DIGITS", "(a characteristic polynomial)",
-          "size N times the digits (about) of the matrix")
+    limit(N * _digits(x for row in A for x in row), MAX_CHARPOLY_DIGITS, "MAX_CHARPOLY_DIGITS",
+          "(a characteristic polynomial)", "size N times the digits (about) of the matrix")
     c = [Fraction(0)] * N + [Fraction(1)]
     Mk = [[Fraction(0)] * N for _ in range(N)]
     for k in range(1, N + 1):
