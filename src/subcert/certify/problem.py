@@ -1,10 +1,8 @@
 """The problem a certificate is about, read by the checker itself: the claims file and the scheme files.
 
-Standard library only (``tomllib`` and a small recursive-descent parser of its own), and nothing shared with
-subcert's readers. Guarantees: a file is read only through ``check.read_input`` (confined to the root, hashed);
-an expression is parsed, never evaluated as Python: integers, decimals (exact), names from an allowed list,
-``+ - * / ^ ** ( )``; a symbol must be a Laurent polynomial in z whose coefficients are rational functions of
-the parameters (a denominator may hold z only as a monomial factor). The mask derived here is exact.
+Standard library only, nothing shared with subcert's readers. An expression is parsed, never evaluated as Python
+(integers, exact decimals, allowed names, ``+ - * / ^ ** ( )``); a symbol must be a Laurent polynomial in z with
+coefficients rational in the parameters. The mask derived here is exact.
 """
 
 from __future__ import annotations
@@ -34,10 +32,8 @@ class Unreadable(Malformed):
 
 
 def claim_digest(table: dict) -> str:
-    """The SHA-256 (lowercase hex) of a claim's table as ``tomllib`` parses it from the claims file, serialised
-    canonically: JSON with sorted keys, separators ``(",", ":")``, ASCII escapes, TOML dates and times as their
-    ISO text. An audit-claim certificate carries it as ``subject.claim_sha256``: it names the table (its id and
-    every printed field), so a certificate copied to another claim of the claims file is bound to nothing."""
+    """The SHA-256 of a claim's table serialised canonically (docs/certificates.md, ``subject.claim_sha256``): it
+    binds a certificate to the claim's id and every printed field."""
     text = json.dumps(table, sort_keys=True, separators=(",", ":"), ensure_ascii=True,
                       default=lambda x: x.isoformat())
     return hashlib.sha256(text.encode("ascii")).hexdigest()
@@ -213,11 +209,11 @@ def constant(text, key: str) -> Fraction:
 
 # ---- schemes -------------------------------------------------------------------------------------------------
 
-def _strip(coeffs: list, first: int) -> tuple:
-    """(coeffs, first) without the zero coefficients at either end."""
-    while coeffs and not coeffs[0][0]:
+def _strip(coeffs: list, first: int, zero=lambda c: not c[0]) -> tuple:
+    """(coeffs, first) without the zero coefficients (numerators, by default) at either end."""
+    while coeffs and zero(coeffs[0]):
         coeffs, first = coeffs[1:], first + 1
-    while coeffs and not coeffs[-1][0]:
+    while coeffs and zero(coeffs[-1]):
         coeffs = coeffs[:-1]
     return coeffs, first
 
@@ -279,12 +275,11 @@ class Scheme:
                 f = tuple(e[i] for i in keep)
                 out = p_add(out, {f: c})
             return out
-        nums = [sub(nm) for nm, _ in self.coeffs]
-        dens = [sub(dn) for _, dn in self.coeffs]
-        if any(not d for d in dens):
+        coeffs = [(sub(nm), sub(dn)) for nm, dn in self.coeffs]
+        if any(not d for _, d in coeffs):
             raise Unreadable("at", "a denominator of the scheme vanishes at the claim's point")
         out = Scheme.of_family([self.params[i] for i in keep], [], {})
-        out.first, out.coeffs = self.first, list(zip(nums, dens))
+        out.first, out.coeffs = self.first, coeffs
         return out
 
     def at(self, point: dict) -> tuple:
@@ -296,12 +291,7 @@ class Scheme:
             if not d:
                 return None
             out.append(mp_eval(nm, xs) / d)
-        first = self.first
-        while out and out[0] == 0:
-            out, first = out[1:], first + 1
-        while out and out[-1] == 0:
-            out.pop()
-        return first, out
+        return _strip(out, self.first, lambda c: not c)[::-1]
 
     def same_family(self, vs: list, nums: list, den: dict, shift: int | None) -> str | None:
         """Why the family N_i/D over ``vs`` (a_i at exponent i + shift; shift None: up to a power of z) is
@@ -312,13 +302,8 @@ class Scheme:
 
         def re_order(p):
             return {tuple(e[j] for j in perm): c for e, c in p.items()}
-        nums, den = [re_order(p) for p in nums], re_order(den)
-        lead = 0
-        while lead < len(nums) and not nums[lead]:
-            lead += 1
-        nums = nums[lead:]
-        while nums and not nums[-1]:
-            nums = nums[:-1]
+        nums, lead = _strip([re_order(p) for p in nums], 0, lambda c: not c)
+        den = re_order(den)
         if shift is not None and shift + lead != self.first:
             return f"its first coefficient has exponent {shift + lead}, the scheme's {self.first}"
         if len(nums) != len(self.coeffs):

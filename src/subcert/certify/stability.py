@@ -1,9 +1,7 @@
 """Stable integer shifts of phi, the refinable function of a mask, decided exactly (standard library only).
 
-Theorem (Jia & Wang 1993 for m = 2, the proof holds for every m; docs/certificates.md, "Stable shifts"): for a
-finite mask with a(1) = m the shifts of phi are stable iff (i) no w with |w| = 1 has a(z) = 0 at every z with
-z^m = w, and (ii) no cycle x_1..x_p != 0 of x -> m x mod 1 has a(exp(2 pi i (x_j + r/m))) = 0 for all j and
-r = 1..m-1. No such zero is an m-th root of unity: both are tested on b = a / sigma_m^k (k maximal).
+The theorem it decides (Jia & Wang 1993, for every arity m) and why: docs/certificates.md, "Stable shifts". Both
+kinds of zero it excludes are tested on b = a / sigma_m^k (k maximal), none being an m-th root of unity.
 """
 
 from __future__ import annotations
@@ -13,7 +11,7 @@ from functools import reduce
 from itertools import chain, combinations
 from math import gcd
 
-from .kernel import divmod_poly, gcd_poly, qeval_sign
+from .kernel import divmod_poly, gcd_poly, qeval_sign, variations
 from .problem import Unreadable, p_mul
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
@@ -61,8 +59,7 @@ def _has_root(p, lo, hi) -> bool:
     chain = [p, _trim(i * c for i, c in enumerate(p))[1:]]
     while len(chain[-1]) > 1 and (r := divmod_poly(chain[-2], chain[-1])[1]):
         chain.append([-c / abs(r[-1]) for c in r])  # a positive scale keeps the signs and the numbers small
-    V = [[s for s in (qeval_sign(q, x) for q in chain) if s] for x in (lo, hi)]
-    return sum(a != b for a, b in zip(V[0], V[0][1:])) != sum(a != b for a, b in zip(V[1], V[1][1:]))
+    return variations(chain, lo) != variations(chain, hi)
 
 
 def _res(f, g) -> Fraction:
