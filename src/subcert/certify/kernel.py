@@ -11,6 +11,7 @@ import math
 import re
 from fractions import Fraction
 from functools import reduce
+from itertools import zip_longest
 
 LIMIT = 100_000  # bound on shifts and offsets (plain integers, no arithmetic is sized by them)
 # ---- resource limits (docs/certificates.md, "Limits"), each checked before the arithmetic it bounds: exceeding
@@ -128,9 +129,7 @@ def mpoly(x, key: str, nvars: int) -> dict:
     out: dict = {}
     limit(len(lst(x, key)), MAX_TERMS, "MAX_TERMS", key, "number of terms")
     for i, t in enumerate(x):
-        if not isinstance(t, list) or len(t) != 2:
-            raise Malformed(f"{key}[{i}]", "expected [coefficient, [exponents]]")
-        e = lst(t[1], f"{key}[{i}][1]")
+        e = lst(pair(t, f"{key}[{i}]", "[coefficient, [exponents]]")[1], f"{key}[{i}][1]")
         if len(e) != nvars:
             raise Malformed(f"{key}[{i}][1]", f"expected {nvars} exponents")
         e = tuple(integer(v, f"{key}[{i}][1][{j}]", 0, LIMIT) for j, v in enumerate(e))
@@ -215,8 +214,7 @@ def lstrip0(a: list) -> list:
 
 
 def add(p, q):
-    n = max(len(p), len(q))
-    return trim([(p[i] if i < len(p) else 0) + (q[i] if i < len(q) else 0) for i in range(n)])
+    return trim([a + b for a, b in zip_longest(p, q, fillvalue=0)])
 
 
 def scale(p, c):

@@ -63,9 +63,7 @@ class _Parser:
             raise Unreadable(key, f"expected an expression of at most {MAX_EXPR} characters")
         self.names, self.key, self.n = names, key, len(names)
         self.toks, pos = [], 0
-        while pos < len(text):
-            if not text[pos:].strip():
-                break
+        while text[pos:].strip():
             mt = _TOKEN.match(text, pos)
             if not mt:
                 raise Unreadable(key, f"unexpected character {text[pos:].strip()[0]!r} in an expression")
@@ -134,6 +132,9 @@ class _Parser:
             return self.const(Fraction(int(whole + frac), 10 ** len(frac)))
         return self.name(t)
 
+    def one(self):
+        return self.const(Fraction(1))
+
     def unknown(self, t):
         raise Unreadable(self.key, f"unknown name {t!r} in an expression (allowed: {', '.join(self.names)})")
 
@@ -164,9 +165,6 @@ class _PolyParser(_Parser):
 
     def neg(self, v, c):
         return ({e: c * a for e, a in v[0].items()}, v[1])
-
-    def one(self):
-        return self.const(1)
 
     def const(self, x):
         return const(x, self.n), const(1, self.n)
@@ -338,9 +336,6 @@ class _QParser(_Parser):
 
     def neg(self, v, c):
         return (c * v[0], c * v[1])
-
-    def one(self):
-        return (Fraction(1), Fraction(0))
 
     def const(self, x):
         return (x, Fraction(0))
