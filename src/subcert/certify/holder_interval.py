@@ -153,15 +153,12 @@ def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
         e, j = integer(item[0], "perturbation e", 0, m - 1), integer(item[1], "perturbation j", 0, nv - 1)
         r = integer(item[2], "perturbation r", 1, max(R, 1))
         given[(e, j, r)] = _combination(item[3], nv, f"polytope.perturbation[{t}][3]")
-    worst = Fraction(0)
     Nr = [transition([x[r] if r < len(x) else Fraction(0) for x in nums], m, N) for r in range(R + 1)]
-    for e in range(m):
-        for j in range(nv):
-            acc = Fraction(0)
-            for r in range(1, R + 1):
-                u, c1 = _residual(matvec(Nr[r][e], V[j]), given.get((e, j, r), []), V)
-                acc += (c1 + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))) * delta**r
-            worst = max(worst, acc)
+
+    def w(e, j, r) -> Fraction:  # w_ejr δ^r
+        u, c1 = _residual(matvec(Nr[r][e], V[j]), given.get((e, j, r), []), V)
+        return (c1 + sum((bi * abs(x) for bi, x in zip(b, u)), Fraction(0))) * delta**r
+    worst = max(sum((w(e, j, r) for r in range(1, R + 1)), Fraction(0)) for e in range(m) for j in range(nv))
     bound = base + worst / ((abs(q0) - tail(qs, delta)) * abs(q0))
     if not bound < theta:
         raise Fails(f"the polytope bound {bound} is not below the threshold {theta}")
