@@ -63,8 +63,7 @@ _NUM = re.compile(r"-?[0-9]+(/[0-9]+)?\Z")
 
 
 def num(x, key: str, digits: int = MAX_DIGITS, ints: bool = False) -> Fraction:
-    """An exact rational string 'p' or 'p/q' (q != 0; with ``ints`` also a JSON integer), each part of at
-    most ``digits`` digits, counted before conversion."""
+    """An exact rational string 'p' or 'p/q' (q != 0; with ``ints`` a JSON integer too), <= ``digits`` digits each."""
     if ints and isinstance(x, int) and not isinstance(x, bool):
         x = str(x)
     if isinstance(x, str) and len(x) > 2 * digits + 2:
@@ -433,8 +432,7 @@ _root_work = [0]  # reset for every certificate (reset_work)
 
 
 def reset_work() -> None:
-    """Start a new certificate: its root-counting work (MAX_ROOT_WORK) and its multivariate products
-    (MAX_MPOLY_WORK) are counted from zero."""
+    """Start a new certificate: its MAX_ROOT_WORK and MAX_MPOLY_WORK are counted from zero."""
     _root_work[0] = 0
     _mp_work[0] = 0
     _sturm_cache.clear()

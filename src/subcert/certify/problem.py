@@ -23,8 +23,7 @@ _TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|[-+*/
 
 
 class Unreadable(Malformed):
-    """An input the checker cannot read as a claims or scheme file (so not a certificate of it, exit 2):
-    ``key`` says where."""
+    """A claims or scheme file the checker cannot read (so not a certificate of it, exit 2): ``key`` says where."""
 
     def __init__(self, key: str, why: str):
         self.key, self.why = key, why
@@ -393,9 +392,7 @@ def condition_holds(text, point: dict, key: str) -> bool:
 
 def interval_of(conditions: list, param: str, key: str, relations: tuple = ("<", ">")) -> tuple | None:
     """(lo, hi) as (u, v, r) triples when the conditions are exactly one lower and one upper bound on ``param``
-    (chains allowed, ends free of the parameter), each with one of ``relations``; None otherwise (then the printed
-    set is not read as an interval). With the default, bounds lo < param < hi (strict); with non-strict relations
-    allowed the ends are read without their strictness, and the caller says how it uses them."""
+    (chains allowed, ends free of it), each with one of ``relations`` (their strictness is the caller's), else None."""
     lo = hi = None
     for c in conditions:
         parts = [p.strip() for p in _REL.split(str(c))]
