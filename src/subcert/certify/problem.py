@@ -370,7 +370,6 @@ def qvalue(text, point: dict, key: str) -> tuple:
     return u, v, p.r
 
 
-RELS = ("<=", ">=", "!=", "<", ">", "=")
 _REL = re.compile(r"(<=|>=|!=|<|>|=)")
 
 
