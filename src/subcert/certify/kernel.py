@@ -404,8 +404,7 @@ def integral(p: list) -> list:
 
 
 def prem(a: list, b: list) -> list:
-    """A positive multiple of the remainder of a by b over Z (pseudo-division by |lc b|: positive factors
-    only, so the signs a Sturm sequence counts are those of the true remainders)."""
+    """A positive multiple of the remainder of a by b over Z (pseudo-division by |lc b|: the true signs)."""
     a, lb = list(a), b[-1]
     sb = 1 if lb > 0 else -1
     while a and len(a) >= len(b):
@@ -439,8 +438,7 @@ def reset_work() -> None:
 
 
 def sturm(p):
-    """The Sturm sequence of the squarefree part of p, each term a positive multiple of the classical one
-    (integer coefficients, primitive): sign variations are unchanged."""
+    """The Sturm sequence of p's squarefree part, each term a positive primitive integer multiple of the classical."""
     limit(len(p) - 1, MAX_ROOT_DEGREE, "MAX_ROOT_DEGREE", "(a polynomial whose roots are counted)", "degree")
     key = tuple(p)
     if key not in _sturm_cache:
@@ -462,8 +460,7 @@ def variations(seq, x: tuple) -> int:
 
 
 def roots_in(p, a: tuple, b: tuple) -> int:
-    """The number of distinct real roots of p != 0 in the open interval (a, b), a < b.
-    Sturm: with zeros dropped, V(a) − V(b) is the number of roots in (a, b] (p squarefree)."""
+    """The number of distinct real roots of p != 0 in the open interval (a, b), a < b (V(a) − V(b) counts (a, b])."""
     if len(p) <= 1:
         return 0
     seq = sturm(p)

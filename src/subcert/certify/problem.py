@@ -139,8 +139,7 @@ class _Parser:
 
 
 class _PolyParser(_Parser):
-    """Values (N, D), polynomials over the names with D free of z: a division by z^k P(params) multiplies N
-    by z^-k."""
+    """Values (N, D), polynomials over the names, D free of z (a division by z^k P(params) multiplies N by z^-k)."""
 
     def add(self, v, w, c):
         return (p_add(v[0], w[0], c), v[1]) if v[1] == w[1] else \
@@ -267,11 +266,9 @@ class Scheme:
         def sub(p):
             out: dict = {}
             for e, c in p.items():
-                for i, x in enumerate(xs):
-                    c = c * x ** e[i] if x is not None else c
                 f = tuple(e[i] for i in keep)
-                out = p_add(out, {f: c})
-            return out
+                out[f] = out.get(f, 0) + c * math.prod(x ** e[i] for i, x in enumerate(xs) if x is not None)
+            return {f: c for f, c in out.items() if c}
         coeffs = [(sub(nm), sub(dn)) for nm, dn in self.coeffs]
         if any(not d for _, d in coeffs):
             raise Unreadable("at", "a denominator of the scheme vanishes at the claim's point")
@@ -314,8 +311,7 @@ class Scheme:
 # ---- numbers of Q(sqrt r) and printed conditions -------------------------------------------------------------
 
 class _QParser(_Parser):
-    """The grammar plus sqrt(constant), evaluated at a rational point: values (u, v) meaning u + v·sqrt(r) with
-    one radicand r per expression (``self.r``)."""
+    """The grammar plus sqrt(constant) at a rational point: values (u, v) = u + v·sqrt(r), one radicand ``self.r``."""
 
     def __init__(self, text, point: dict, key: str):
         super().__init__(text, list(point) + ["sqrt"], key)
