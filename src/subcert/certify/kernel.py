@@ -47,8 +47,7 @@ class Fails(Exception):
 
 
 class Refuted(Fails):
-    """The step's own relation is false while everything else it states holds (what expect = "fails" asks);
-    raised only by the NEGATABLE kinds."""
+    """The step's own relation is false while all else it states holds (what expect = "fails" asks; NEGATABLE kinds)."""
 
 
 def limit(value: int, cap: int, name: str, key: str, what: str) -> None:
@@ -418,8 +417,7 @@ def prem(a: list, b: list) -> list:
 
 
 def squarefree(p):
-    """p / gcd(p, p′) for deg p >= 1 (the same real roots, each simple); the gcd by a primitive remainder sequence
-    over Z, whose coefficients stay small where Euclid over Q grows without bound."""
+    """p / gcd(p, p′) for deg p >= 1 (the same real roots, simple), the gcd by a primitive remainder sequence."""
     g, h = integral(p), integral(deriv(p))
     while h:
         g, h = h, primitive(prem(g, h))

@@ -31,8 +31,7 @@ class Unreadable(Malformed):
 
 
 def claim_digest(table: dict) -> str:
-    """The SHA-256 of a claim's table serialised canonically (docs/certificates.md, ``subject.claim_sha256``): it
-    binds a certificate to the claim's id and every printed field."""
+    """The SHA-256 of a claim's table serialised canonically (docs/certificates.md): binds its id and every field."""
     text = json.dumps(table, sort_keys=True, separators=(",", ":"), ensure_ascii=True,
                       default=lambda x: x.isoformat())
     return hashlib.sha256(text.encode("ascii")).hexdigest()
