@@ -1,10 +1,8 @@
 """The problem a certificate is about, read by the checker itself: the claims file and the scheme files.
 
-Standard library only (``tomllib`` and a small recursive-descent parser of its own), and nothing shared with
-subcert's readers. Guarantees: a file is read only through ``check.read_input`` (confined to the root, hashed);
-an expression is parsed, never evaluated as Python: integers, decimals (exact), names from an allowed list,
-``+ - * / ^ ** ( )``; a symbol must be a Laurent polynomial in z whose coefficients are rational functions of
-the parameters (a denominator may hold z only as a monomial factor). The mask derived here is exact.
+Standard library only, nothing shared with subcert's readers. An expression is parsed, never evaluated as Python
+(integers, exact decimals, allowed names, ``+ - * / ^ ** ( )``); a symbol must be a Laurent polynomial in z with
+coefficients rational in the parameters. The mask derived here is exact.
 """
 
 from __future__ import annotations
@@ -25,8 +23,7 @@ _TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d+)?)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|[-+*/
 
 
 class Unreadable(Malformed):
-    """An input the checker cannot read as a claims or scheme file (so not a certificate of it, exit 2):
-    ``key`` says where."""
+    """A claims or scheme file the checker cannot read (so not a certificate of it, exit 2): ``key`` says where."""
 
     def __init__(self, key: str, why: str):
         self.key, self.why = key, why
@@ -34,10 +31,7 @@ class Unreadable(Malformed):
 
 
 def claim_digest(table: dict) -> str:
-    """The SHA-256 (lowercase hex) of a claim's table as ``tomllib`` parses it from the claims file, serialised
-    canonically: JSON with sorted keys, separators ``(",", ":")``, ASCII escapes, TOML dates and times as their
-    ISO text. An audit-claim certificate carries it as ``subject.claim_sha256``: it names the table (its id and
-    every printed field), so a certificate copied to another claim of the claims file is bound to nothing."""
+    """The SHA-256 of a claim's table serialised canonically (docs/certificates.md): binds its id and every field."""
     text = json.dumps(table, sort_keys=True, separators=(",", ":"), ensure_ascii=True,
                       default=lambda x: x.isoformat())
     return hashlib.sha256(text.encode("ascii")).hexdigest()
@@ -67,9 +61,7 @@ class _Parser:
             raise Unreadable(key, f"expected an expression of at most {MAX_EXPR} characters")
         self.names, self.key, self.n = names, key, len(names)
         self.toks, pos = [], 0
-        while pos < len(text):
-            if not text[pos:].strip():
-                break
+        while text[pos:].strip():
             mt = _TOKEN.match(text, pos)
             if not mt:
                 raise Unreadable(key, f"unexpected character {text[pos:].strip()[0]!r} in an expression")
@@ -138,13 +130,15 @@ class _Parser:
             return self.const(Fraction(int(whole + frac), 10 ** len(frac)))
         return self.name(t)
 
+    def one(self):
+        return self.const(Fraction(1))
+
     def unknown(self, t):
         raise Unreadable(self.key, f"unknown name {t!r} in an expression (allowed: {', '.join(self.names)})")
 
 
 class _PolyParser(_Parser):
-    """Values (N, D), polynomials over the names with D free of z: a division by z^k P(params) multiplies N
-    by z^-k."""
+    """Values (N, D), polynomials over the names, D free of z (a division by z^k P(params) multiplies N by z^-k)."""
 
     def add(self, v, w, c):
         return (p_add(v[0], w[0], c), v[1]) if v[1] == w[1] else \
@@ -168,9 +162,6 @@ class _PolyParser(_Parser):
 
     def neg(self, v, c):
         return ({e: c * a for e, a in v[0].items()}, v[1])
-
-    def one(self):
-        return self.const(1)
 
     def const(self, x):
         return const(x, self.n), const(1, self.n)
@@ -213,11 +204,11 @@ def constant(text, key: str) -> Fraction:
 
 # ---- schemes -------------------------------------------------------------------------------------------------
 
-def _strip(coeffs: list, first: int) -> tuple:
-    """(coeffs, first) without the zero coefficients at either end."""
-    while coeffs and not coeffs[0][0]:
+def _strip(coeffs: list, first: int, zero=lambda c: not c[0]) -> tuple:
+    """(coeffs, first) without the zero coefficients (numerators, by default) at either end."""
+    while coeffs and zero(coeffs[0]):
         coeffs, first = coeffs[1:], first + 1
-    while coeffs and not coeffs[-1][0]:
+    while coeffs and zero(coeffs[-1]):
         coeffs = coeffs[:-1]
     return coeffs, first
 
@@ -274,17 +265,14 @@ class Scheme:
         def sub(p):
             out: dict = {}
             for e, c in p.items():
-                for i, x in enumerate(xs):
-                    c = c * x ** e[i] if x is not None else c
                 f = tuple(e[i] for i in keep)
-                out = p_add(out, {f: c})
-            return out
-        nums = [sub(nm) for nm, _ in self.coeffs]
-        dens = [sub(dn) for _, dn in self.coeffs]
-        if any(not d for d in dens):
+                out[f] = out.get(f, 0) + c * math.prod(x ** e[i] for i, x in enumerate(xs) if x is not None)
+            return {f: c for f, c in out.items() if c}
+        coeffs = [(sub(nm), sub(dn)) for nm, dn in self.coeffs]
+        if any(not d for _, d in coeffs):
             raise Unreadable("at", "a denominator of the scheme vanishes at the claim's point")
         out = Scheme.of_family([self.params[i] for i in keep], [], {})
-        out.first, out.coeffs = self.first, list(zip(nums, dens))
+        out.first, out.coeffs = self.first, coeffs
         return out
 
     def at(self, point: dict) -> tuple:
@@ -296,12 +284,7 @@ class Scheme:
             if not d:
                 return None
             out.append(mp_eval(nm, xs) / d)
-        first = self.first
-        while out and out[0] == 0:
-            out, first = out[1:], first + 1
-        while out and out[-1] == 0:
-            out.pop()
-        return first, out
+        return _strip(out, self.first, lambda c: not c)[::-1]
 
     def same_family(self, vs: list, nums: list, den: dict, shift: int | None) -> str | None:
         """Why the family N_i/D over ``vs`` (a_i at exponent i + shift; shift None: up to a power of z) is
@@ -312,13 +295,8 @@ class Scheme:
 
         def re_order(p):
             return {tuple(e[j] for j in perm): c for e, c in p.items()}
-        nums, den = [re_order(p) for p in nums], re_order(den)
-        lead = 0
-        while lead < len(nums) and not nums[lead]:
-            lead += 1
-        nums = nums[lead:]
-        while nums and not nums[-1]:
-            nums = nums[:-1]
+        nums, lead = _strip([re_order(p) for p in nums], 0, lambda c: not c)
+        den = re_order(den)
         if shift is not None and shift + lead != self.first:
             return f"its first coefficient has exponent {shift + lead}, the scheme's {self.first}"
         if len(nums) != len(self.coeffs):
@@ -332,8 +310,7 @@ class Scheme:
 # ---- numbers of Q(sqrt r) and printed conditions -------------------------------------------------------------
 
 class _QParser(_Parser):
-    """The grammar plus sqrt(constant), evaluated at a rational point: values (u, v) meaning u + v·sqrt(r) with
-    one radicand r per expression (``self.r``)."""
+    """The grammar plus sqrt(constant) at a rational point: values (u, v) = u + v·sqrt(r), one radicand ``self.r``."""
 
     def __init__(self, text, point: dict, key: str):
         super().__init__(text, list(point) + ["sqrt"], key)
@@ -353,9 +330,6 @@ class _QParser(_Parser):
 
     def neg(self, v, c):
         return (c * v[0], c * v[1])
-
-    def one(self):
-        return (Fraction(1), Fraction(0))
 
     def const(self, x):
         return (x, Fraction(0))
@@ -391,7 +365,6 @@ def qvalue(text, point: dict, key: str) -> tuple:
     return u, v, p.r
 
 
-RELS = ("<=", ">=", "!=", "<", ">", "=")
 _REL = re.compile(r"(<=|>=|!=|<|>|=)")
 
 
@@ -413,9 +386,7 @@ def condition_holds(text, point: dict, key: str) -> bool:
 
 def interval_of(conditions: list, param: str, key: str, relations: tuple = ("<", ">")) -> tuple | None:
     """(lo, hi) as (u, v, r) triples when the conditions are exactly one lower and one upper bound on ``param``
-    (chains allowed, ends free of the parameter), each with one of ``relations``; None otherwise (then the printed
-    set is not read as an interval). With the default, bounds lo < param < hi (strict); with non-strict relations
-    allowed the ends are read without their strictness, and the caller says how it uses them."""
+    (chains allowed, ends free of it), each with one of ``relations`` (their strictness is the caller's), else None."""
     lo = hi = None
     for c in conditions:
         parts = [p.strip() for p in _REL.split(str(c))]
