@@ -1,13 +1,10 @@
-"""The obligation layer: from a claim's machine-readable fields, what a certificate must prove for each verdict.
+"""The obligation layer's primitives and the claim kinds regularity, holder_order, divides, region (one parameter),
+example_interval, interpolatory and smoothness (standard library only).
 
-Standard library only. ``derive`` reads the claim (kind, smoothness, L, condition, at, interval, expected,
-factor, nearer/farther) and the certificate's steps, and returns the verdict the steps prove *about the
-printed claim* with the statement verified; the steps themselves are checked by check.py (each must hold, or
-fail, as it expects), so here a step counts only for what its data say. Guarantees: a refutation counts only
-when it is a canonical instance of the printed claim (the printed point set evaluated here at the witness,
-the printed value, the printed smoothness and L); `confirmed` only when the whole printed statement is
-discharged; a kind not listed in BOUND returns None (the caller says the obligation is not bound).
-docs/certificates.md states each obligation and the theorem it rests on.
+A rule maps (claim, at, schemes, steps, printed) to the (verdict, statement) the steps prove about the *printed*
+claim (a step counts only for what its data say; check.py checks it), raises NotDischarged when they prove no
+verdict where one is printed, and returns None for a form not bound. A refutation counts only as a canonical
+instance of the printed claim; docs/certificates.md states each obligation and the theorem it rests on.
 """
 
 from __future__ import annotations
@@ -15,9 +12,8 @@ from __future__ import annotations
 from fractions import Fraction
 
 from .kernel import join, quad
-from .problem import Unreadable, condition_holds, constant, interval_of, p_add, p_mul, parse_expr, qsign
+from .problem import Unreadable, condition_holds, constant, interval_of, p_add, parse_expr, qsign
 from .stability import scheme_stable, stable_on
-
 
 
 class NotDischarged(Exception):
@@ -32,6 +28,11 @@ def _int(x, key):
     return x
 
 
+def _cint(claim, name, *default) -> int:
+    """The claim's integer field ``name``."""
+    return _int(claim.get(name, *default), f"claim {claim.get('id')}: {name}")
+
+
 def _point(d, key) -> dict:
     if not isinstance(d, dict):
         raise Unreadable(key, "expected a table {param = value}")
@@ -43,13 +44,18 @@ def _step_point(s) -> dict | None:
     return {k: Fraction(v) for k, v in p.items()} if isinstance(p, dict) else None
 
 
-def _steps(steps, kind, **want):
-    return [(i, s) for i, s in enumerate(steps) if s.get("kind") == kind
-            and all(s.get(k) == v for k, v in want.items())]
+def _of(steps, kind, **want) -> list:
+    """(index, step) for each step of ``kind`` whose fields are ``want``."""
+    return [(i, s) for i, s in enumerate(steps)
+            if s.get("kind") == kind and all(s.get(k) == v for k, v in want.items())]
 
 
 def _fails(s) -> bool:
     return s.get("expect") == "fails"
+
+
+def _correction(s) -> bool:
+    return s.get("role") == "correction"
 
 
 def qle(a, b) -> bool:
@@ -57,58 +63,61 @@ def qle(a, b) -> bool:
     return qsign(a[0] - b[0], (a[1] if a[2] else 0) - (b[1] if b[2] else 0), a[2] if a[1] else b[2]) <= 0
 
 
-def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
-    """(verdict, statement) proved about ``claim`` by ``steps`` (assumed checked), or None for a kind whose
-    obligation is not bound here. Raises NotDischarged when the claim's fields admit no verified verdict
-    by these steps where one is printed (the caller compares the verdict with the printed one)."""
-    # dispatch on the claim kind (RULES below); obligations_kinds.derive looks up its own kinds first
-    rule = RULES.get(claim.get("kind"))
-    return None if rule is None else rule(claim, at, schemes, steps, printed)
+def _pdiv(A, f) -> tuple:
+    """(quotient, remainder) of sum A_i z^i (A_i in Q[params]) by sum f_j z^j (rationals, f[-1] != 0), exactly."""
+    A, q = list(A), []
+    for i in range(len(A) - len(f), -1, -1):
+        c = {e: x / f[-1] for e, x in A[i + len(f) - 1].items()}
+        q.append(c)
+        for j, fj in enumerate(f):
+            if fj:
+                A[i + j] = p_add(A[i + j], c, -fj)
+    return q[::-1], A[: len(f) - 1]
+
+
+def _stable(S, pt, who, bound) -> None:
+    """NotDischarged unless the integer shifts of phi at ``pt`` are stable (stability.py's exact test)."""
+    if not scheme_stable(S, pt):
+        raise NotDischarged(f"the integer shifts of phi at {who} are not proved stable (exact test on the symbol): "
+                            f"{bound} upper bound of alpha refutes nothing")
 
 
 def _regularity(claim, at, schemes, steps, printed):
-    cid = claim.get("id")
     if "smoothness" in claim:
-        want, b = "C^n", Fraction(_int(claim["smoothness"], f"claim {cid}: smoothness"))
+        b = Fraction(_cint(claim, "smoothness"))
+        want, what = "C^n", f"C^{b}"
     else:
-        want, b = "alpha >=", constant(claim.get("holder_at_least"), f"claim {cid}: holder_at_least")
-    what = f"C^{b}" if want == "C^n" else f"alpha >= {b}"
-    for _, s in _steps(steps, "holder_claim", claim=want):
+        b = constant(claim.get("holder_at_least"), f"claim {claim.get('id')}: holder_at_least")
+        want, what = "alpha >=", f"alpha >= {b}"
+    where = claim.get("at")
+    for _, s in _of(steps, "holder_claim", claim=want):
         if Fraction(s["bound"]) == b and (at is None or _step_point(s) in (None, at)):
-            if _fails(s):
-                if not scheme_stable(schemes[0], at):
-                    raise NotDischarged(f"the integer shifts of phi at {claim.get('at')} are not proved stable "
-                                        "(exact test on the symbol): an upper bound of alpha refutes nothing")
-                return "refuted", (f"phi at {claim.get('at')} is not {what}: a certified upper bound of alpha "
-                                   "below it (the integer shifts of phi are stable: exact test on the symbol)")
-            return "confirmed", f"phi at {claim.get('at')} is {what}: a certified lower bound of alpha"
-    return "undetermined", f"no holder_claim step for {what} at {claim.get('at')}: nothing is decided"
+            if not _fails(s):
+                return "confirmed", f"phi at {where} is {what}: a certified lower bound of alpha"
+            _stable(schemes[0], at, where, "an")
+            return "refuted", (f"phi at {where} is not {what}: a certified upper bound of alpha below it (the "
+                               "integer shifts of phi are stable: exact test on the symbol)")
+    return "undetermined", f"no holder_claim step for {what} at {where}: nothing is decided"
 
 
 def _holder_order(claim, at, schemes, steps, printed):
-    cid = claim.get("id")
-    near, far = _point(claim.get("nearer"), f"claim {cid}: nearer"), _point(claim.get("farther"), f"claim {cid}: farther")
-    for _, s in _steps(steps, "holder_order", relation=">="):
+    near, far = (_point(claim.get(w), f"claim {claim.get('id')}: {w}") for w in ("nearer", "farther"))
+    for _, s in _of(steps, "holder_order", relation=">="):
         if _step_point(s["first"]) == near and _step_point(s["second"]) == far:
-            if _fails(s):
-                if not scheme_stable(schemes[0], {**(at or {}), **near}):
-                    raise NotDischarged(f"the integer shifts of phi at nearer {claim['nearer']} are not proved "
-                                        "stable (exact test on the symbol): its upper bound of alpha refutes nothing")
-                return "refuted", (f"alpha(nearer {claim['nearer']}) < alpha(farther {claim['farther']}): "
-                                   "certified bounds (the integer shifts of phi at nearer are stable: exact test "
-                                   "on the symbol)")
-            return "confirmed", "alpha(nearer) >= alpha(farther): certified bounds"
+            if not _fails(s):
+                return "confirmed", "alpha(nearer) >= alpha(farther): certified bounds"
+            _stable(schemes[0], {**(at or {}), **near}, f"nearer {claim['nearer']}", "its")
+            return "refuted", (f"alpha(nearer {claim['nearer']}) < alpha(farther {claim['farther']}): certified "
+                               "bounds (the integer shifts of phi at nearer are stable: exact test on the symbol)")
     raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
 
 
 def convergence_proof(S, at, steps, lv) -> tuple | None:
-    """(index, L, point) of a C^0 convergence proof for the limit_values step ``lv`` (Dyn's criterion): a holding
-    norm step n = 1, '<' 1 (it divides by sigma_m exactly) on the scheme file's mask (bound by check.py) where
-    the checker finds a(1) = m; for a family at a rational member equal to ``lv``'s rank point (where the lattice
-    eigenvalue 1 is simple, so that member's phi is ``lv``'s values). None without one."""
+    """(index, L, point) of a holding norm step n = 1, '<' 1 (Dyn's C^0 criterion) on the scheme file's mask where
+    a(1) = m, for a family at ``lv``'s rank point (the limit_values step's member); None without one."""
     free = [p for p in S.params if p not in (at or {})]
     rank = _step_point({"point": lv.get("rank_point")}) or {}
-    for c, s in _steps(steps, "norm", n=1, relation="<", bound="1"):
+    for c, s in _of(steps, "norm", n=1, relation="<", bound="1"):
         pt = _step_point(s) or {}
         full = {**(at or {}), **pt}
         got = S.at(full) if set(full) == set(S.params) else None  # a(1) = m at the member (None: a pole)
@@ -132,12 +141,11 @@ NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) 
 
 
 def _interpolatory(claim, at, schemes, steps, printed):
-    """interpolatory (confirmed): a limit_values step of the printed kind (phi(n) = delta_(n,0) on the lattice
-    eigenvector, identically in the parameters) and a C^0 convergence proof (``convergence_proof``)."""
+    """Confirmed: a limit_values step of the printed kind and a C^0 convergence proof (``convergence_proof``)."""
     want = claim.get("expected")
     if printed != "confirmed" or want not in ("primal", "dual"):
         return None  # a refutation of interpolation has no step form yet
-    lvs = [(i, s) for i, s in _steps(steps, "limit_values") if s.get("interpolatory") == want]
+    lvs = [(i, s) for i, s in _of(steps, "limit_values") if s.get("interpolatory") == want]
     if not lvs:
         raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
     for i, lv in lvs:
@@ -151,18 +159,16 @@ def _interpolatory(claim, at, schemes, steps, printed):
 
 
 def _divides(claim, at, schemes, steps, printed):
-    """The checker divides the scheme's numerator by the printed factor itself (exact, over Q[params]); with
-    the claim's ``at``, the numerator of the scheme file's mask with those parameters fixed exactly (so a
-    certificate of another point proves nothing here)."""
-    S = schemes[0]
-    where = "identically in the parameters"
+    """The checker divides the scheme file's numerator (with ``at`` fixed exactly) by the printed factor itself."""
+    S, where = schemes[0], "identically in the parameters"
     if at:
         S = S.restrict(at)
         where = "at " + ", ".join(f"{k} = {v}" for k, v in at.items()) + \
             (f", identically in {', '.join(S.params)}" if S.params else "")
-    num, den = parse_expr(claim.get("factor"), ["z"], f"claim {claim.get('id')}: factor")
+    key = f"claim {claim.get('id')}: factor"
+    num, den = parse_expr(claim.get("factor"), ["z"], key)
     if set(den) != {(0,)}:
-        raise Unreadable(f"claim {claim.get('id')}: factor", "expected a polynomial in z")
+        raise Unreadable(key, "expected a polynomial in z")
     lo = min(e[0] for e in num)
     f = [num.get((lo + i,), Fraction(0)) for i in range(max(e[0] for e in num) - lo + 1)]
     zero = (0,) * len(S.params)
@@ -173,78 +179,31 @@ def _divides(claim, at, schemes, steps, printed):
     else:
         return None
     # A is a(z) without its power of z (a unit of the Laurent ring, as is the factor's z^lo)
-    for i in range(len(A) - len(f), -1, -1):
-        c = {e: x / f[-1] for e, x in A[i + len(f) - 1].items()}
-        for j, fj in enumerate(f):
-            if fj:
-                A[i + j] = p_add(A[i + j], c, -fj)
-    rem = [p for p in A[: len(f) - 1] if p]
-    if rem:
+    if any(_pdiv(A, f)[1]):
         return "refuted", (f"{claim['factor']} does not divide a(z)" + (f" {where}" if at else "") +
                            ": a nonzero remainder (exact division by the checker)")
     return "confirmed", f"{claim['factor']} divides a(z) {where} (exact division by the checker)"
 
 
-def _value(claim, at, schemes, steps, printed):
-    qty, cid = claim.get("quantity"), claim.get("id")
-    S = schemes[0]
-    if qty == "tau":
-        kind_, k = "tau", None
-    elif qty == "derivative":
-        kind_, k = "derivative_at_one", _int(claim.get("order"), f"claim {cid}: order")
-    else:
-        return None
-    names = ["z"] + S.params
-    en, ed = parse_expr(claim.get("expected"), names, f"claim {cid}: expected")
-    if any(e[0] for e in list(en) + list(ed)):
-        raise Unreadable(f"claim {cid}: expected", "z in a value")
-    en, ed = ({e[1:]: c for e, c in en.items()}, {e[1:]: c for e, c in ed.items()})
-    if qty == "derivative":  # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
-        en = {e: c * S.m for e, c in en.items()}
-    for _, s in _steps(steps, "family_value", quantity=kind_):
-        if k is not None and s.get("k") != k:
-            continue
-        vs = s["family"]["vars"]
-        if sorted(vs) != sorted(S.params):
-            continue
-        perm = [vs.index(p) for p in S.params]
-
-        def poly(x):
-            out = {}
-            for c, e in x:
-                out = p_add(out, {tuple(e[j] for j in perm): Fraction(c)})
-            return out
-        vn, vd = poly(s["value"]["numerator"]), poly(s["value"]["denominator"])
-        if p_add(p_mul(vn, ed), p_mul(en, vd), -1):
-            continue  # a step about another value
-        if _fails(s):
-            return "refuted", f"{qty} differs from the printed {claim['expected']} as a rational function of the parameters"
-        return "confirmed", f"{qty} = {claim['expected']} identically in the parameters"
-    raise NotDischarged(f"no family_value step states the printed {qty}")
-
-
 def _region(claim, at, schemes, steps, printed):
-    """region (one parameter: confirmed by a criterion step covering the printed interval; refuted by a norm
-    step failing at a point of the printed set) and example_interval (the same along ``param`` at ``at``)."""
-    cid = claim.get("id")
-    n = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1
-    if claim.get("L") == "auto" and claim["kind"] == "region":
-        # L = "auto": confirmed by a criterion step covering the printed set at some L <= max_L (each such L
-        # tried); any other verdict is the one at L = max_L
-        max_L = _int(claim.get("max_L", 8), f"claim {cid}: max_L")
-        if printed == "confirmed":
-            for L in sorted({s["L"] for _, s in _steps(steps, "criterion_on_interval", n=n)
-                             if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
-                try:
-                    got = _region_L(claim, at, schemes, steps, printed, n, L)
-                except NotDischarged:
-                    continue
-                if got and got[0] == "confirmed":
-                    return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
-        got = _region_L(claim, at, schemes, steps, printed, n, max_L)
-        return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
-                                "are not bound here): " + got[1])
-    return _region_L(claim, at, schemes, steps, printed, n, _int(claim.get("L"), f"claim {cid}: L"))
+    """region in one parameter and example_interval (along ``param`` at ``at``); L = "auto": confirmed by a
+    criterion step at some L <= max_L, every other verdict the one at L = max_L."""
+    n = _cint(claim, "smoothness") + 1
+    if claim.get("L") != "auto" or claim["kind"] != "region":
+        return _region_L(claim, at, schemes, steps, printed, n, _cint(claim, "L"))
+    max_L = _cint(claim, "max_L", 8)
+    if printed == "confirmed":
+        for L in sorted({s["L"] for _, s in _of(steps, "criterion_on_interval", n=n)
+                         if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
+            try:
+                got = _region_L(claim, at, schemes, steps, printed, n, L)
+            except NotDischarged:
+                continue
+            if got and got[0] == "confirmed":
+                return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
+    got = _region_L(claim, at, schemes, steps, printed, n, max_L)
+    return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
+                            "are not bound here): " + got[1])
 
 
 def _region_L(claim, at, schemes, steps, printed, n, L):
@@ -258,7 +217,7 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
         params = schemes[0].params
         param = params[0] if len(params) == 1 else None
     witness = None
-    for i, s in _steps(steps, "norm", n=n, L=L, relation="<", bound="1"):
+    for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
         pt = _step_point(s)
         if _fails(s) and pt is not None and (at is None or all(pt.get(k) == v for k, v in at.items())) and \
                 any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches):
@@ -267,19 +226,19 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
     covered = correction = None
     if param is not None and len(branches) == 1:
         iv = interval_of(branches[0], param, f"claim {cid}: condition")
-        for i, s in _steps(steps, "criterion_on_interval", n=n, L=L):
+        for i, s in _of(steps, "criterion_on_interval", n=n, L=L):
             if s.get("param", "p") != param or iv is None:
                 continue
             lo, hi = quad(s["interval"][0], "interval"), quad(s["interval"][1], "interval")
             if qle(lo, iv[0]) and qle(iv[1], hi):
                 covered = i
-            elif s.get("role") == "correction":
+            elif _correction(s):
                 correction = (i, s["interval"])
     if witness and correction:
         return "corrected", (f"the printed set contains {witness[1]} where the L = {L} criterion for C^{n - 1} "
                              f"fails (step {witness[0]}); the criterion holds on the interval {correction[1]} "
                              f"(step {correction[0]}), the correction")
-    if witness and any(s.get("role") == "correction" for s in steps):
+    if witness and any(_correction(s) for s in steps):
         return "corrected", (f"the printed set contains {witness[1]} where ||(1/m S_{n})^{L}|| >= 1 "
                              f"(step {witness[0]}), verified; the correction's steps hold as stated, but the "
                              "correction's obligation is not bound yet")
@@ -298,41 +257,28 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
 
 
 def _smoothness(claim, at, schemes, steps, printed):
-    """smoothness: C^n on the printed intervals, against the holder_interval steps (each checked by
-    holder_interval.py: "below" = C^n at every point of its closed piece, "above" = not C^n there).
-
-    confirmed: every printed interval, taken closed, lies in one union of adjacent or overlapping "below"
-    pieces; refuted: an "above" piece meets the interior of a printed interval (an open overlap: a point of the
-    printed set, whether its ends are strict or not, where the scheme is not C^n); corrected: refuted, with
-    every "below" piece marked as the correction (they hold; that they are the whole true region is not bound);
-    undetermined: neither. Only steps of the printed n whose family's parameter is the claim's free one count:
-    with ``at`` the scheme's one parameter left free (the steps' family is bound to the scheme at ``at``), with
-    ``invariant = true`` t, the steps' family then being a reparametrisation step's reduced family."""
-    cid = claim.get("id")
-    n = _int(claim.get("smoothness"), f"claim {cid}: smoothness")
-    if claim.get("invariant") is True:
+    """C^n on the printed intervals (their bounds read without strictness) against the holder_interval pieces of the
+    claim's free parameter ("below": C^n on the closed piece, "above": not C^n there; t with ``invariant``)."""
+    cid, n, invariant = claim.get("id"), _cint(claim, "smoothness"), claim.get("invariant") is True
+    if invariant:
         param = "t"
-        reps = [s for _, s in _steps(steps, "reparametrisation")]
-        if not reps:
+        if not _of(steps, "reparametrisation"):
             raise NotDischarged("a claim in the invariant t needs a reparametrisation step (t = P/Q)")
     else:
-        if _steps(steps, "reparametrisation"):  # the pieces' family must be the scheme's own, not a reduced one
+        if _of(steps, "reparametrisation"):  # the pieces' family must be the scheme's own, not a reduced one
             raise NotDischarged("a claim in the scheme's own parameter has no reparametrisation step")
         free = [p for p in schemes[0].params if p not in (at or {})]
         if len(free) != 1:
             raise Unreadable(f"claim {cid}", "a smoothness claim leaves exactly one parameter free")
         param = free[0]
-    branches = claim.get("any_of") or [claim.get("condition", [])]
     ivs = []
-    for b in branches:
-        # one lower and one upper bound (<, <=, >, >=) read without their strictness: the closed interval
-        # [lo, hi] is compared for a confirmation, its interior for a refutation
+    for b in claim.get("any_of") or [claim.get("condition", [])]:
         iv = interval_of(b if isinstance(b, list) else [b], param, f"claim {cid}: condition", ("<", "<=", ">", ">="))
         if iv is None:
             raise NotDischarged(f"the printed set is not read as intervals in {param}")
         ivs.append(iv)
     pieces = {"below": [], "above": []}
-    for i, s in _steps(steps, "holder_interval", smoothness=n):
+    for i, s in _of(steps, "holder_interval", smoothness=n):
         fam = s.get("family") if isinstance(s.get("family"), dict) else {}
         if fam.get("param", "p") == param and s.get("verdict") in pieces:
             pieces[s["verdict"]].append((Fraction(s["lower"]), Fraction(s["upper"]), i))
@@ -341,14 +287,13 @@ def _smoothness(claim, at, schemes, steps, printed):
     for lo, hi in ivs:
         for a, b, i in pieces["above"]:
             if not qle(hi, F3(a)) and not qle(F3(b), lo):  # a < hi and lo < b: an open overlap
-                # "above" is about the scheme (no convergence to C^n limits: no hypothesis); with stable shifts
-                # on the piece (Jia-Wang, checked here) the same bound is phi's own, so phi is not C^n either
+                # "above" is about the scheme; with stable shifts on the piece (Jia-Wang) it is phi's own
                 phi = ("phi itself is not C^n either: its integer shifts are stable there (exact test on the symbol)"
-                       if _stable_piece(schemes, at, steps[i], claim.get("invariant") is True, F3(a), F3(b)) else
+                       if _stable_piece(schemes, at, steps[i], invariant, F3(a), F3(b)) else
                        "a statement about the scheme: stable shifts of phi, which would make it phi's, not proved")
                 what = (f"not C^{n} on [{a}, {b}] (step {i}; {phi}), which meets the printed interval in {param}")
-                below = _steps(steps, "holder_interval", verdict="below")
-                if below and all(s.get("role") == "correction" for _, s in below):
+                below = _of(steps, "holder_interval", verdict="below")
+                if below and all(_correction(s) for _, s in below):
                     return "corrected", (what + "; the correction's pieces prove C^" + str(n) + " on "
                                          + ", ".join(f"[{x}, {y}]" for x, y in joined)
                                          + " (that this is the whole true region is not bound)")
@@ -357,14 +302,13 @@ def _smoothness(claim, at, schemes, steps, printed):
         return "confirmed", (f"C^{n} (the scheme converges to C^{n} limits) at every {param} of each printed "
                              "interval, taken closed: it lies in the union of certified pieces "
                              + ", ".join(f"[{x}, {y}]" for x, y in joined)
-                             + (" (t as in the reparametrisation step)" if claim.get("invariant") is True else ""))
+                             + (" (t as in the reparametrisation step)" if invariant else ""))
     return "undetermined", (f"the certified pieces neither cover a printed interval by C^{n} pieces nor refute "
                             f"C^{n} inside one: they certify only what was tried")
 
 
 def _stable_piece(schemes, at, s, invariant, lo, hi) -> bool:
-    """Stable shifts on [lo, hi]: of the scheme file's family at ``at``, or (in the invariant t) of the step's
-    family, which bind() has tied to a reparametrisation of the scheme's."""
+    """Stable shifts on [lo, hi]: of the scheme file's family at ``at``, or in t of the step's (bound) family."""
     if not invariant:
         return scheme_stable(schemes[0], at, (lo, hi))
     fam = s["family"]
@@ -373,6 +317,7 @@ def _stable_piece(schemes, at, s, invariant, lo, hi) -> bool:
                          [Fraction(c) for c in fam["mask_denominator"]], schemes[0].m, lo, hi)
     except (ValueError, ArithmeticError):
         return False
-RULES = {"regularity": _regularity, "holder_order": _holder_order, "divides": _divides, "value": _value,
-         "region": _region, "example_interval": _region, "interpolatory": _interpolatory, "smoothness": _smoothness}
-BOUND = tuple(RULES)  # the claim kinds bound here (obligations_kinds.BOUND: all of them)
+
+
+RULES = {"regularity": _regularity, "holder_order": _holder_order, "divides": _divides, "region": _region,
+         "example_interval": _region, "interpolatory": _interpolatory, "smoothness": _smoothness}

@@ -1,25 +1,25 @@
-"""Obligations of the claim kinds that obligations.py does not derive itself (standard library only).
+"""The obligations of the claim kinds obligations.py does not bind, and ``derive`` over all of them (standard
+library only).
 
-``DERIVE[kind](claim, at, schemes, steps, printed)`` has derive's contract: it returns (verdict, statement)
-proved about the *printed* claim by the (checked) steps, raises NotDischarged when the steps prove no verdict
-where one is printed, and returns None for a form of the claim that is not bound here (the caller says so).
-A refutation is a canonical instance of the printed claim: the printed value, line, class, family or equation
-is read from the claims file here and compared with what the step states, or the checker computes the value
-itself from the scheme file (exact arithmetic over Q(params)). Every step's mask or family is bound to the
-scheme file by check.py (``bind``); steps nested in a boundary_line are bound here. docs/certificates.md
-states each obligation and the theorem it rests on.
+Where it can, the checker computes the printed quantity itself from the scheme file (exact arithmetic over
+Q(params)) and the steps are supporting evidence; the printed value, line, class, family or equation is read
+from the claims file here. Every step's mask or family is bound to the scheme file by check.py (``bind``), the
+steps nested in a boundary_line here. docs/certificates.md states each obligation and the theorem it rests on.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
+from functools import reduce
 
-from . import obligations as O
 from .kernel import mp_sum_of_products
+from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, _cint, _correction, _fails, _int, _of, _pdiv,
+                          _region as _region1, _step_point, convergence_proof, convergence_text)
 from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
 
-# ---- small exact helpers: polynomials {exponents: Fraction} over the parameters, (N, D) rational functions ----
+# ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
 
 def _rf(text, names, key) -> tuple:
@@ -51,6 +51,10 @@ def _perm(vs, names):
     return [list(vs).index(p) for p in names] if sorted(vs) == sorted(names) else None
 
 
+def _fam(x) -> tuple:
+    return list(x["vars"]), [_mp(p) for p in x["numerators"]], _mp(x["denominator"])
+
+
 def _subst(text, rels: dict) -> str:
     """The printed expression with each name of ``rels`` replaced by its parenthesised printed expression."""
     out, pos, text = [], 0, str(text)
@@ -72,14 +76,8 @@ def _mask(S, at) -> tuple:
     for _, d in S.coeffs:
         if d not in dens:
             dens.append(d)
-    D = {(0,) * len(S.params): Fraction(1)}
-    for d in dens:
-        D = p_mul(D, d)
-    N = []
-    for n, d in S.coeffs:
-        for x in dens:
-            n = p_mul(n, x) if x != d else n
-        N.append(n)
+    D = reduce(p_mul, dens, {(0,) * len(S.params): Fraction(1)})
+    N = [reduce(p_mul, [x for x in dens if x != d], n) for n, d in S.coeffs]
     first = S.first
     while N and not N[0]:
         N, first = N[1:], first + 1
@@ -92,45 +90,29 @@ def _moment(first, N, k) -> dict:
     """Σ_j (first+j)(first+j−1)…(first+j−k+1) N_j: D times a^(k)(1)."""
     out: dict = {}
     for j, p in enumerate(N):
-        f = 1
-        for t in range(k):
-            f *= first + j - t
-        out = p_add(out, p, f) if f else out
+        out = p_add(out, p, math.prod(range(first + j - k + 1, first + j + 1)))
     return out
-
-
-def _sigma_mult(N, m) -> int:
-    """k with σ_m^k ‖ Σ N_j z^j over Q[params] (σ_m is monic: exact division)."""
-    k, A = 0, [dict(p) for p in N]
-    while len(A) >= m:
-        A, q = [dict(p) for p in A], []
-        for i in range(len(A) - m, -1, -1):
-            c = A[i + m - 1]
-            q.append(c)
-            for j in range(m):
-                A[i + j] = p_add(A[i + j], c, -1)
-        if any(A[: m - 1]):
-            break
-        k, A = k + 1, q[::-1]
-    return k
 
 
 def _quantities(S, at) -> dict:
     """The scheme's exact quantities (at ``at``), as analyze defines them (generically for a family)."""
     m = S.m
     first, N, D, params = _mask(S, at)
-    one = {(0,) * len(params): Fraction(1)}
-    k = _sigma_mult(N, m)
-    a1 = (_moment(first, N, 0), D)
-    t1 = _moment(first, N, 1)  # tau = t1/(m D)
-    mD = {e: m * c for e, c in D.items()}
-    rep, fall = -1, {e: Fraction(m) * c for e, c in one.items()}  # m τ(τ−1)…(τ−j+1) · (mD)^j
-    for j in range(k):
-        if not _eq((_moment(first, N, j), D), (fall, _pow(mD, j, one))):
+    one, m_ = {(0,) * len(params): Fraction(1)}, {(0,) * len(params): Fraction(m)}
+    k, A = 0, N  # sigma_m^k || sum N_j z^j (sigma_m is monic: exact division)
+    while len(A) >= m:
+        q, rem = _pdiv(A, [Fraction(1)] * m)
+        if any(rem):
             break
-        rep = j
-        fall = p_mul(fall, p_add(t1, mD, -j))
-    sum_rules = k >= 1 and _eq(a1, ({e: m * c for e, c in one.items()}, one))
+        k, A = k + 1, q
+    a1, t1 = (_moment(first, N, 0), D), _moment(first, N, 1)  # tau = t1/(m D)
+    mD = {e: m * c for e, c in D.items()}
+    rep, fall = -1, m_  # m τ(τ−1)…(τ−j+1) · (mD)^j
+    for j in range(k):
+        if not _eq((_moment(first, N, j), D), (fall, reduce(p_mul, [mD] * j, one))):
+            break
+        rep, fall = j, p_mul(fall, p_add(t1, mD, -j))
+    sum_rules = k >= 1 and _eq(a1, (m_, one))
     rep = rep if sum_rules else -1
     sym = all(_eq((N[j], one), (N[-1 - j], one)) for j in range(len(N)))
     return {"params": params, "first": first, "N": N, "D": D, "sigma_multiplicity": k, "generation_degree": k - 1,
@@ -139,65 +121,46 @@ def _quantities(S, at) -> dict:
             "symmetry": ("primal" if len(N) % 2 else "dual") if sym else "none"}
 
 
-def _pow(p, j, one):
-    out = one
-    for _ in range(j):
-        out = p_mul(out, p)
-    return out
-
-
 def _where(at) -> str:
     return (" at " + ", ".join(f"{k} = {v}" for k, v in at.items())) if at else " identically in the parameters"
 
 
-def _int(x, key):
-    return O._int(x, key)
-
-
-def _fails(s) -> bool:
-    return s.get("expect") == "fails"
-
-
-def _role(s, r) -> bool:
-    return s.get("role") == r
-
-
-def _of(steps, kind, **want):
-    return [(i, s) for i, s in enumerate(steps) if s.get("kind") == kind and all(s.get(k) == v for k, v in want.items())]
+def _refuted(steps, printed, why, tail="; the correction's steps hold as stated"):
+    """A refutation; corrected when the certificate prints it with a correction step among ``steps``."""
+    if printed == "corrected" and any(_correction(s) for s in steps):
+        return "corrected", why + tail
+    return "refuted", why
 
 
 # ---- value: every quantity, computed by the checker from the scheme file ---------------------------------------
 
+STATED = ("sigma_multiplicity", "support", "symmetry")  # refuted by a step stating the true value
+SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
+
+
 def _value(claim, at, schemes, steps, printed):
     """The printed quantity against the checker's own exact value (at ``at``; a family: generically)."""
-    q, cid, S = claim.get("quantity"), claim.get("id"), schemes[0]
-    key = f"claim {cid}: expected"
+    q, S, key = claim.get("quantity"), schemes[0], f"claim {claim.get('id')}: expected"
     if q in ("tau", "derivative") and not at:
-        return O._value(claim, at, schemes, steps, printed)
+        return _family_value(claim, S, steps)
     if q == "norm":
         return _norm_value(claim, at, steps)
     if q == "symbol":
         return _symbol(claim, at, schemes, steps, printed)
-    Q = _quantities(S, at)
-    exp = claim.get("expected")
+    Q, exp = _quantities(S, at), claim.get("expected")
+    got = Q.get(q)
     if q in ("tau", "a_at_1", "derivative"):
-        got = Q["tau"] if q == "tau" else Q["a_at_1"]
         if q == "derivative":
-            k = _int(claim.get("order"), f"claim {cid}: order")
-            got = (_moment(Q["first"], Q["N"], k), {e: S.m * c for e, c in Q["D"].items()})
+            got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), {e: S.m * c for e, c in Q["D"].items()})
         same = _eq(got, _rf(exp, Q["params"], key))
     elif q in ("sigma_multiplicity", "generation_degree", "reproduction_degree", "approximation_order"):
-        got, same = Q[q], Q[q] == _int(exp, key)
-    elif q == "sum_rules":
-        if not isinstance(exp, bool):
-            raise Unreadable(key, "expected a boolean")
-        got, same = Q[q], Q[q] == exp
-    elif q == "support":
-        if not isinstance(exp, list) or len(exp) != 2:
-            raise Unreadable(key, "expected [first, last]")
-        got, same = Q[q], Q[q] == [_int(x, key) for x in exp]
-    elif q == "symmetry":
-        got, same = Q[q], Q[q] == exp
+        same = got == _int(exp, key)
+    elif q == "sum_rules" and not isinstance(exp, bool):
+        raise Unreadable(key, "expected a boolean")
+    elif q == "support" and (not isinstance(exp, list) or len(exp) != 2):
+        raise Unreadable(key, "expected [first, last]")
+    elif q in ("sum_rules", "support", "symmetry"):
+        same = got == ([_int(x, key) for x in exp] if q == "support" else exp)
     else:
         return None
     what = f"{q}{_where(at)}" + (" (generically)" if Q["params"] and q in ("support", "symmetry") else "")
@@ -208,14 +171,28 @@ def _value(claim, at, schemes, steps, printed):
     if q in STATED:  # the refutation states the true value, and the checker confirms it
         i = _stated(steps, _encode(q, exp, key), _encode(q, got, key))
         if i is None:
-            raise O.NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
-                                  "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
+            raise NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
+                                "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
         why += f"; step {i} states the true value, which the checker confirms"
     return _refuted(steps, printed, why)
 
 
-STATED = ("sigma_multiplicity", "support", "symmetry")  # refuted by a step stating the true value
-SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
+def _family_value(claim, S, steps):
+    """tau or a^(k)(1)/m of a family without ``at``: a family_value step stating the printed rational function."""
+    qty = claim["quantity"]
+    kind_, k = ("tau", None) if qty == "tau" else ("derivative_at_one", _cint(claim, "order"))
+    en, ed = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected")
+    if qty == "derivative":  # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
+        en = {e: c * S.m for e, c in en.items()}
+    for _, s in _of(steps, "family_value", quantity=kind_):
+        v = _qstep(s, kind_, k, S.params)
+        if v is None or not _eq(v, (en, ed)):
+            continue  # a step about another value
+        if _fails(s):
+            return "refuted", (f"{qty} differs from the printed {claim['expected']} as a rational function of the "
+                               "parameters")
+        return "confirmed", f"{qty} = {claim['expected']} identically in the parameters"
+    raise NotDischarged(f"no family_value step states the printed {qty}")
 
 
 def _encode(q, v, key) -> dict:
@@ -234,25 +211,18 @@ def _stated(steps, printed: dict, true: dict) -> int | None:
                  == [printed, true]), None)
 
 
-def _refuted(steps, printed, why):
-    """A refutation the checker decided itself; corrected when the certificate prints it with a correction step
-    (the correction's steps hold as stated; that they state the true value is what the reason says)."""
-    if printed == "corrected" and any(_role(s, "correction") for s in steps):
-        return "corrected", why + "; the correction's steps hold as stated"
-    return "refuted", why
-
-
 def _symbol(claim, at, schemes, steps, printed):
     """The printed symbol against the `against` scheme's (default the claim's, at ``at``), exactly."""
-    cid, S = claim.get("id"), schemes[0]
+    S = schemes[0]
     if claim.get("against") not in (None, claim.get("scheme")):  # the claims format: against, not at
         if len(schemes) < 2:
-            raise O.NotDischarged("the `against` scheme is not among the certificate's inputs")
+            raise NotDischarged("the `against` scheme is not among the certificate's inputs")
         S, at = schemes[1], None
     first, N, D, params = _mask(S, at)
-    pn, pd = parse_expr(claim.get("expected"), ["z"] + params, f"claim {cid}: expected")
+    key = f"claim {claim.get('id')}: expected"
+    pn, pd = parse_expr(claim.get("expected"), ["z"] + params, key)
     if any(e[0] for e in pd):
-        raise Unreadable(f"claim {cid}: expected", "z in the denominator")
+        raise Unreadable(key, "z in the denominator")
     A: dict = {}
     for j, p in enumerate(N):
         A = p_add(A, {(first + j,) + e: c for e, c in p.items()})
@@ -264,21 +234,20 @@ def _symbol(claim, at, schemes, steps, printed):
 
 
 def _norm_value(claim, at, steps):
-    cid = claim.get("id")
-    n, L = _int(claim.get("n"), f"claim {cid}: n"), _int(claim.get("L"), f"claim {cid}: L")
-    exp = constant(claim.get("expected"), f"claim {cid}: expected")
+    n, L = _cint(claim, "n"), _cint(claim, "L")
+    exp = constant(claim.get("expected"), f"claim {claim.get('id')}: expected")
     for i, s in _of(steps, "norm", n=n, L=L):
-        if isinstance(s.get("value"), str) and O._step_point(s) in (None, at):
+        if isinstance(s.get("value"), str) and _step_point(s) in (None, at):
             v = Fraction(s["value"])
             return ("confirmed", f"||(1/m S_{n})^{L}|| = {exp} at the claim's point (step {i}, recomputed)") \
                 if v == exp else ("refuted", f"||(1/m S_{n})^{L}|| = {v}, not the printed {exp} (step {i}, recomputed)")
-    raise O.NotDischarged(f"no norm step (n = {n}, L = {L}) at the claim's point")
+    raise NotDischarged(f"no norm step (n = {n}, L = {L}) at the claim's point")
 
 
 # ---- rules, derivatives, point_in_regions, no_solution, reproduction_rule ---------------------------------------
 
 def _rules(claim, at, schemes, steps, printed):
-    """The printed rules and support against the scheme file's mask (convention p_(mi+r) = Σ a_(r−m·off) p_(i+off))."""
+    """The printed rules and support against the scheme file's mask (p_(mi+r) = Σ a_(r−m·off) p_(i+off))."""
     S = schemes[0]
     first, N, _, _ = _mask(S, at)
     lo, hi = (_int(x, f"claim {claim.get('id')}: support") for x in claim.get("support", [None, None]))
@@ -299,7 +268,7 @@ def _rules(claim, at, schemes, steps, printed):
         why = f"the mask's support is [{first}, {first + len(N) - 1}], not [{lo}, {hi}]"
     if why is None:
         if not _of(steps, "refinement_rules"):
-            raise O.NotDischarged("no refinement_rules step")
+            raise NotDischarged("no refinement_rules step")
         return "confirmed", (f"the printed rules are the scheme file's: support [{lo}, {hi}] = the mask's, each index "
                              "once, where the convention puts it (checked by the checker)")
     return _refuted(steps, printed, why + " (checked by the checker against the scheme file)")
@@ -310,14 +279,15 @@ def _qstep(s, quantity, k, names):
     if s.get("quantity") != quantity or (k is not None and s.get("k") != k):
         return None
     if s.get("kind") == "value":
-        return {(0,) * len(names): Fraction(s["value"])} if Fraction(s["value"]) else {}, {(0,) * len(names): Fraction(1)}
+        zero = (0,) * len(names)
+        return {zero: Fraction(s["value"])} if Fraction(s["value"]) else {}, {zero: Fraction(1)}
     perm = _perm(s["family"]["vars"], names)
     return None if perm is None else _ratfunc(s["value"], perm)
 
 
 def _derivatives(claim, at, schemes, steps, printed):
-    """Every printed a^(k)(1)/m against the checker's exact value; corrected: each wrong one has a correction step
-    stating the exact value."""
+    """Every printed a^(k)(1)/m against the checker's exact value; corrected: a correction step states each wrong
+    one's exact value."""
     S, cid = schemes[0], claim.get("id")
     Q = _quantities(S, at)
     mD = {e: S.m * c for e, c in Q["D"].items()}
@@ -332,25 +302,23 @@ def _derivatives(claim, at, schemes, steps, printed):
     why = f"a^(k)(1)/m differs from the print for k = {[k for k, _ in bad]} (computed by the checker)"
     if printed == "corrected":
         for k, got in bad:
-            if not any(_role(s, "correction") and (v := _qstep(s, "derivative_at_one", k, Q["params"])) and
+            if not any(_correction(s) and (v := _qstep(s, "derivative_at_one", k, Q["params"])) and
                        _eq(v, (got[0], Q["D"])) for s in steps):
-                raise O.NotDischarged(f"no correction step states the exact a^({k})(1)")
+                raise NotDischarged(f"no correction step states the exact a^({k})(1)")
         return "corrected", why + "; the correction steps state the exact values"
     return "refuted", why
 
 
 def _point_in_regions(claim, at, schemes, steps, printed):
     """At ``at``, ||(1/m S_(n+1))^L|| < 1 for every printed n: one norm step each (relation '<', bound 1)."""
-    cid = claim.get("id")
-    L = _int(claim.get("L"), f"claim {cid}: L")
-    got = {}
+    L, got = _cint(claim, "L"), {}
     for lev in claim.get("smoothness", []):
-        n = _int(lev, f"claim {cid}: smoothness") + 1
+        n = _int(lev, f"claim {claim.get('id')}: smoothness") + 1
         for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
-            if O._step_point(s) in (None, at):
+            if _step_point(s) in (None, at):
                 got[n - 1] = (i, _fails(s))
         if n - 1 not in got:
-            raise O.NotDischarged(f"no norm step (n = {n}, L = {L}, '<' 1) at the claim's point")
+            raise NotDischarged(f"no norm step (n = {n}, L = {L}, '<' 1) at the claim's point")
     bad = [lev for lev, (_, f) in got.items() if f]
     if bad:
         return "refuted", f"at the claim's point ||(1/m S_(n+1))^{L}|| >= 1 for n = {bad} (recomputed norms)"
@@ -358,15 +326,14 @@ def _point_in_regions(claim, at, schemes, steps, printed):
 
 
 def _no_solution(claim, at, schemes, steps, printed):
-    """The printed equation dk = RHS (a^(k)(1)/m = RHS): a no_solution step stating exactly it (derivative k, value
-    m·RHS); holding: no real solution (one parameter); failing: an exact solution (a point), the refutation."""
-    cid = claim.get("id")
+    """The printed equation dk = RHS (a^(k)(1)/m = RHS): a no_solution step stating it (derivative k, value m·RHS);
+    holding: no real solution (one parameter); failing: an exact solution, the refutation."""
     lhs, _, rhs = str(claim.get("equation", "")).partition("=")
     mt = re.fullmatch(r"\s*d(\d{1,2})\s*", lhs)
     if not mt:  # an equation in the parameters has no step form here
-        raise O.NotDischarged("an equation other than dk = RHS has no bound step form")
+        raise NotDischarged("an equation other than dk = RHS has no bound step form")
     S, k = schemes[0], int(mt.group(1))
-    want = _rf(rhs, S.params, f"claim {cid}: equation")
+    want = _rf(rhs, S.params, f"claim {claim.get('id')}: equation")
     want = ({e: S.m * c for e, c in want[0].items()}, want[1])
     for i, s in _of(steps, "no_solution", quantity="derivative_at_one", k=k):
         v = _qstep({**s, "kind": "family_value"}, "derivative_at_one", k, S.params)
@@ -377,16 +344,14 @@ def _no_solution(claim, at, schemes, steps, printed):
         if S.same_family(*_fam(s["family"]), None) is not None:
             continue  # no real root of a reduced family says nothing where its t is undefined
         return "confirmed", f"d{k} = {rhs.strip()} has no real solution in the family's parameter (step {i})"
-    raise O.NotDischarged(f"no no_solution step states a^({k})(1)/m = {rhs.strip()}")
+    raise NotDischarged(f"no no_solution step states a^({k})(1)/m = {rhs.strip()}")
 
 
 def _reproduction_rule(claim, at, schemes, steps, printed):
-    """Refuted: a witness scheme (one of the claim's) that reproduces degree d (σ_m^(d+1) | a, a^(j)(1) = m τ(τ−1)…
-    (τ−j+1) for j <= d, all computed by the checker) where a^(k)(1) differs from the printed m Π_(l<k) factor(τ, l)
-    for some k <= d. A confirmed rule is a theorem about all schemes: not bound here."""
+    """Refuted: a witness scheme reproducing degree d (computed by the checker) whose a^(k)(1) differs from the
+    printed m Π_(l<k) factor(τ, l) for some k <= d. A confirmed rule (about all schemes) is not bound."""
     if printed in ("confirmed", "undetermined"):
-        raise O.NotDischarged(f"a {printed} reproduction rule (about all schemes) has no certificate form")
-    cid = claim.get("id")
+        raise NotDischarged(f"a {printed} reproduction rule (about all schemes) has no certificate form")
     for S in schemes:
         Q = _quantities(S, None)
         if Q["params"]:
@@ -395,13 +360,14 @@ def _reproduction_rule(claim, at, schemes, steps, printed):
         for k in range(d + 1):
             rhs = Fraction(S.m)
             for l_ in range(k):
-                rhs *= constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}), f"claim {cid}: factor")
+                rhs *= constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}),
+                                f"claim {claim.get('id')}: factor")
             got = Fraction(_moment(Q["first"], Q["N"], k).get((), 0)) / Q["D"][()]
             if got != rhs:
                 return _refuted(steps, printed, (
                     f"the witness {S.name or 'scheme'} reproduces degree {d} (tau = {tau}) and has a^({k})(1) = {got}, "
                     f"not the printed {rhs} (computed by the checker from the scheme file)"))
-    raise O.NotDischarged("no witness scheme among the inputs reproduces a degree where the printed rule fails")
+    raise NotDischarged("no witness scheme among the inputs reproduces a degree where the printed rule fails")
 
 
 # ---- the design kinds: the claims file's [[design]] table (check.py puts it under the claim's `design`) ------------
@@ -409,7 +375,7 @@ def _reproduction_rule(claim, at, schemes, steps, printed):
 def _design(claim):
     d = claim.get("design")
     if not isinstance(d, dict):
-        raise O.NotDischarged("the claim's design is not a [[design]] table of the claims file")
+        raise NotDischarged("the claim's design is not a [[design]] table of the claims file")
     names = [str(x) for x in d.get("unknowns", [])] + [str(x) for x in d.get("parameters", [])]
     vals = {}
     for x, e in d.get("values", {}).items():  # the symmetric prescription: phi(-x) = phi(x)
@@ -419,8 +385,7 @@ def _design(claim):
 
 
 def _lemma24_lhs(claim, at, schemes, steps, printed):
-    """The printed left-hand side against (1/T) Σ_x φ(x) z^(m T x), the sum built by the checker from the design's
-    prescribed values (φ(−x) = φ(x), φ = 0 at the other lattice points), exactly."""
+    """The printed left-hand side against (1/T) Σ_x φ(x) z^(m T x), built by the checker from the design's values."""
     d, names, vals = _design(claim)
     key, m, T = f"claim {claim.get('id')}: expected", _int(d.get("arity"), "design.arity"), _int(d.get("T"), "design.T")
     pn, pd = parse_expr(claim.get("expected"), ["z"] + names, key)
@@ -436,12 +401,13 @@ def _lemma24_lhs(claim, at, schemes, steps, printed):
         raise Unreadable(key, "z in a denominator")
     if not p_add(p_mul(pn, rd), p_mul(rn, pd), -1):
         return "confirmed", f"the printed left-hand side = (1/{T}) sum_x phi(x) z^({m}*{T}x) with the design's values"
-    return "refuted", f"the printed left-hand side differs from (1/{T}) sum_x phi(x) z^({m}*{T}x) (exact, by the checker)"
+    return "refuted", (f"the printed left-hand side differs from (1/{T}) sum_x phi(x) z^({m}*{T}x) (exact, by the "
+                       "checker)")
 
 
 def _prescribed_values(claim, at, schemes, steps, printed):
     """The design's values with the printed relations substituted, against φ on the lattice as a limit_values step
-    states it (its family bound to the scheme file; refinement, partition of unity, simplicity checked)."""
+    of a convergent scheme states it."""
     d, names, vals = _design(claim)
     S, rels = schemes[0], claim.get("relations", {})
     for i, s in _of(steps, "limit_values"):
@@ -452,27 +418,26 @@ def _prescribed_values(claim, at, schemes, steps, printed):
         phi = {Fraction(x): (_mp(P, perm) if fam else ({(): Fraction(P)} if Fraction(P) else {}), E)
                for x, P in s["values"]}
         zero = ({}, {(0,) * len(S.params): Fraction(1)})
-        proof = O.convergence_proof(S, at, steps, s)
+        proof = convergence_proof(S, at, steps, s)
         if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
             continue
-        conv = O.convergence_text(proof)
+        conv = convergence_text(proof)
         for x in sorted(set(phi) | set(vals)):
             try:
                 want = _rf(_subst(vals[x], rels), S.params, "relations") if x in vals else zero
             except Unreadable:
-                raise O.NotDischarged("the relations leave names the scheme does not have") from None
+                raise NotDischarged("the relations leave names the scheme does not have") from None
             if not _eq(want, phi.get(x, zero)):
                 return "refuted", (f"at x = {x} the prescribed value differs from phi (step {i}, phi the simple "
                                    f"eigenvector of the lattice map with partition of unity, identically): {conv}")
         return "confirmed", f"the prescribed values are phi on the lattice (step {i}): {conv}"
     if _of(steps, "limit_values"):
-        raise O.NotDischarged(O.NO_CONVERGENCE)
-    raise O.NotDischarged("no limit_values step on the scheme's family")
+        raise NotDischarged(NO_CONVERGENCE)
+    raise NotDischarged("no limit_values step on the scheme's family")
 
 
 def _design_why(s, d, vals):
-    """Why a design_solution step is not about the design table ``d`` (its ansatz, elimination, values, m, tau), or
-    None."""
+    """Why a design_solution step is not about the design table ``d`` (ansatz, elimination, values, m, tau), or None."""
     vs = list(s["vars"])
     if sorted(vs) != sorted(str(x) for x in d.get("unknowns", []) + d.get("parameters", [])):
         return "its variables are not the design's"
@@ -487,10 +452,7 @@ def _design_why(s, d, vals):
         return "its values are not the design's"
     A, one = {}, {(0,) * (len(vs) + 1): Fraction(1)}
     for prod in s["ansatz"]:
-        t = one
-        for f in prod:
-            t = p_mul(t, _mp(f))
-        A = p_add(A, {(e[0] + s["shift"],) + e[1:]: c for e, c in t.items()})
+        A = p_add(A, {(e[0] + s["shift"],) + e[1:]: c for e, c in reduce(p_mul, map(_mp, prod), one).items()})
     pn, pd = parse_expr(d.get("ansatz"), ["z"] + vs, "design.ansatz")
     return "its ansatz is not the design's" if p_add(p_mul(A, pd), pn, -1) else None
 
@@ -503,24 +465,21 @@ def _design_families(claim, at, schemes, steps, printed):
     for i, s in _of(steps, "design_solution"):
         why = _design_why(s, d, vals)
         if why:
-            raise O.NotDischarged(f"step {i} (design_solution): {why}")
-        sols.append((i, s))
-    verdicts = []
+            raise NotDischarged(f"step {i} (design_solution): {why}")
+        sols.append(s)
+    bad = []
     for fam in claim.get("families", []):
         rel = fam.get("relations", {})
-        hit = [(i, s) for i, s in sols if not _role(s, "correction") and {v for v, _ in s["relations"]} == set(rel)
+        hit = [s for s in sols if not _correction(s) and {v for v, _ in s["relations"]} == set(rel)
                and all(_eq(_ratfunc(r), _rf(rel[v], s["vars"], "families.relations")) for v, r in s["relations"])]
         if not hit:
-            raise O.NotDischarged(f"no design_solution step states family {fam.get('name')} as printed")
-        verdicts.append((fam.get("name"), _fails(hit[0][1])))
-    bad = [n for n, f in verdicts if f]
-    tail = "; that the list holds every solution is not certified"
+            raise NotDischarged(f"no design_solution step states family {fam.get('name')} as printed")
+        bad += [fam.get("name")] if _fails(hit[0]) else []
     if not bad:
-        return "confirmed", f"every printed family solves the design equations (recomputed by the checker){tail}"
-    why = f"families {bad} as printed do not solve the design equations (recomputed by the checker)"
-    if printed == "corrected" and any(_role(s, "correction") for _, s in sols):
-        return "corrected", why + "; the correction families solve them (that a repair is the only one is not certified)"
-    return "refuted", why
+        return "confirmed", ("every printed family solves the design equations (recomputed by the checker); that the "
+                             "list holds every solution is not certified")
+    return _refuted(sols, printed, f"families {bad} as printed do not solve the design equations (recomputed by the "
+                    "checker)", "; the correction families solve them (that a repair is the only one is not certified)")
 
 
 # ---- effective_parameters, max_reproduction ---------------------------------------------------------------------
@@ -528,8 +487,7 @@ def _design_families(claim, at, schemes, steps, printed):
 def _effective_parameters(claim, at, schemes, steps, printed):
     """count k: at least k by a nonzero k×k Jacobian minor at a point, at most k when k is the number of parameters
     or k = 1 with a reparametrisation through one combination t; refuted (k >= 2) by such a reparametrisation."""
-    S, cid = schemes[0], claim.get("id")
-    k = _int(claim.get("count"), f"claim {cid}: count")
+    S, k = schemes[0], _cint(claim, "count")
     mine = _of(steps, "effective_parameters", count=k)
     if any(_fails(s) and "reduced" in s for _, s in mine):
         why = f"the family is a function of one combination t, so it has fewer than {k} parameters"
@@ -541,30 +499,25 @@ def _effective_parameters(claim, at, schemes, steps, printed):
         if k == len(S.params) or (k == 1 and (_of(steps, "reparametrisation") or any("reduced" in s for _, s in mine))):
             return "confirmed", f"exactly {k} effective parameters: a nonzero Jacobian minor of size {k}" + \
                 ("" if k == len(S.params) else " and a reparametrisation through one combination")
-        raise O.NotDischarged(f"a nonzero minor gives at least {k}; nothing bounds the count from above")
-    raise O.NotDischarged(f"no effective_parameters step of count {k}")
-
-
-def _fam(x) -> tuple:
-    return list(x["vars"]), [_mp(p) for p in x["numerators"]], _mp(x["denominator"])
+        raise NotDischarged(f"a nonzero minor gives at least {k}; nothing bounds the count from above")
+    raise NotDischarged(f"no effective_parameters step of count {k}")
 
 
 def _max_reproduction(claim, at, schemes, steps, printed):
     """degree d: σ_m^(d+2) divides a(z) at no admissible point (nowhere_divides steps covering the parameter space),
     so the generation degree, and with it the reproduction degree, is at most d."""
     if printed in ("refuted", "corrected"):
-        raise O.NotDischarged("a refutation of max_reproduction has no step form")
+        raise NotDischarged("a refutation of max_reproduction has no step form")
     try:
         return _max_reproduction_proof(claim, schemes, steps)
-    except O.NotDischarged:
+    except NotDischarged:
         if printed == "undetermined" and _of(steps, "nowhere_divides"):  # what was tried
             return "undetermined", "the nowhere_divides steps do not cover the parameter space"
         raise
 
 
 def _max_reproduction_proof(claim, schemes, steps):
-    S, cid = schemes[0], claim.get("id")
-    n = _int(claim.get("degree"), f"claim {cid}: degree") + 2
+    S, n = schemes[0], _cint(claim, "degree") + 2
     nd = [s for _, s in _of(steps, "nowhere_divides", n=n)]
     full = [s for s in nd if S.same_family(*_fam(s["family"]), None) is None]
     if len(S.params) == 1 and any(not s.get("fix") for s in full):
@@ -577,7 +530,8 @@ def _max_reproduction_proof(claim, schemes, steps):
         P, Q = _ratfunc(r["t"])
         lin = [i for i in range(len(fv)) if any(e[i] for e in Q)]
         if not lin:  # Q a nonzero constant: t is defined everywhere
-            return "confirmed", f"sigma_m^{n} divides a(z) nowhere (through the reparametrisation): reproduction degree <= {n - 2}"
+            return "confirmed", (f"sigma_m^{n} divides a(z) nowhere (through the reparametrisation): reproduction "
+                                 f"degree <= {n - 2}")
         if len(lin) != 1 or any(sum(e) > 1 for e in Q):
             continue
         i = lin[0]  # Q = c (x_i − x0): its zero set is covered by a step with x_i fixed at x0
@@ -585,8 +539,9 @@ def _max_reproduction_proof(claim, schemes, steps):
         x0 = -Q.get((0,) * len(fv), Fraction(0)) / c
         if any({k: Fraction(v) for k, v in s.get("fix", {}).items()} == {fv[i]: x0} for s in full):
             return "confirmed", (f"sigma_m^{n} divides a(z) nowhere: for t = P/Q (every point with {fv[i]} != {x0}, "
-                                 f"through the reparametrisation) and on {fv[i]} = {x0}: reproduction degree <= {n - 2}")
-    raise O.NotDischarged(f"the nowhere_divides steps (n = {n}) do not cover every point of the parameter space")
+                                 f"through the reparametrisation) and on {fv[i]} = {x0}: reproduction degree "
+                                 f"<= {n - 2}")
+    raise NotDischarged(f"the nowhere_divides steps (n = {n}) do not cover every point of the parameter space")
 
 
 # ---- lines of a pencil: boundary, and the wedges of a confirmed two-parameter region -----------------------------
@@ -610,24 +565,28 @@ def _line(text, x) -> tuple | None:
         if i < 0 or j > 1:
             return None
         c[2 * (i % 2) + j] += v * r ** (i // 2) / d[(0, 0)]
-    return (c[0], c[1], c[2], c[3], r) if any(c[2:]) else (c[0], c[1], Fraction(0), Fraction(0), Fraction(0))
+    return (*c, r) if any(c[2:]) else (c[0], c[1], Fraction(0), Fraction(0), Fraction(0))
 
 
 def _same_line(a, b) -> bool:
     """Equal lines (a sound test: equal parts over one radicand)."""
-    if not (a[2] or a[3]) and not (b[2] or b[3]):
-        return a[:2] == b[:2]
-    return a == b
+    return a[:2] == b[:2] if not (a[2] or a[3]) and not (b[2] or b[3]) else a == b
 
 
 def _step_line(ln) -> tuple:
     return tuple(Fraction(ln[c]) for c in ("a0", "a1", "b0", "b1", "r"))
 
 
+def _strict(cond) -> list | None:
+    """[a, rel, b] for a printed 'a < b' or 'a > b'; None else."""
+    parts = [p.strip() for p in re.split(r"(<=|>=|<|>|=)", str(cond))]
+    return parts if len(parts) == 3 and parts[1] in ("<", ">") else None
+
+
 def _side(cond, x, apex_x) -> int | None:
     """-1 or 1 for a printed 'x < apex_x' or 'x > apex_x' (either way round); None else."""
-    parts = [p.strip() for p in re.split(r"(<=|>=|<|>|=)", str(cond))]
-    if len(parts) != 3 or parts[1] not in ("<", ">"):
+    parts = _strict(cond)
+    if parts is None:
         return None
     a, rel, b = parts
     s = -1 if rel == "<" else 1
@@ -667,40 +626,34 @@ def _criterion_bound(s, reds, n, L) -> bool:
 def _boundary(claim, at, schemes, steps, printed):
     """Each printed branch (curve y = f(x) on the side `where` of the apex): a boundary_line step on that side with
     the printed line, its nested criterion steps (n = smoothness + 1, L) on the reduced family of a reparametrisation
-    at its apex. confirmed: every branch's step holds (the line bounds the criterion region there); refuted: one
-    fails (a point of the printed line inside an interval of constant status); corrected: plus a correction step
-    on that side."""
-    cid = claim.get("id")
-    n, L = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1, _int(claim.get("L"), f"claim {cid}: L")
+    at its apex. confirmed: every branch's step holds; refuted: one fails; corrected: plus a correction step on that
+    side."""
+    n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
     bls = []
     for i, s in _of(steps, "boundary_line"):
         x, y = s["vars"]
         apex = [Fraction(a) for a in s["apex"]]
         reds = _reduced_at(steps, [x, y], apex)
         if not all(_criterion_bound(c, reds, n, L) for c in s["steps"]):
-            raise O.NotDischarged(f"step {i} (boundary_line): a nested criterion step is not of n = {n}, L = {L} on "
-                                  "the reduced family of a reparametrisation at its apex")
+            raise NotDischarged(f"step {i} (boundary_line): a nested criterion step is not of n = {n}, L = {L} on "
+                                "the reduced family of a reparametrisation at its apex")
         bls.append((i, s, x, y, apex))
     verdicts = []
     for b in claim.get("branches", []):
         lhs, _, rhs = str(b.get("curve", "")).partition("=")
-        hit = None
-        for i, s, x, y, apex in bls:
-            where = b.get("where", [])
-            ln = _line(rhs, x) if lhs.strip() == y else None
-            if ln and len(where) == 1 and _side(where[0], x, apex[0]) == s["side"] and not _role(s, "correction") \
-                    and _same_line(ln, _step_line(s["line"])):
-                hit = (i, s)
-                break
+        where = b.get("where", [])
+        hit = next(((i, s) for i, s, x, y, apex in bls if (ln := _line(rhs, x) if lhs.strip() == y else None)
+                    and len(where) == 1 and _side(where[0], x, apex[0]) == s["side"] and not _correction(s)
+                    and _same_line(ln, _step_line(s["line"]))), None)
         if hit is None:
-            raise O.NotDischarged(f"no boundary_line step states the printed branch {b.get('curve')} on its side")
+            raise NotDischarged(f"no boundary_line step states the printed branch {b.get('curve')} on its side")
         verdicts.append((hit, b))
     bad = [(i, s, b) for (i, s), b in verdicts if _fails(s)]
     if not bad:
         return "confirmed", (f"every printed branch is where the L = {L} criterion for C^{n - 1} changes status "
                              f"(steps {[i for (i, _), _ in verdicts]})")
     why = f"the printed branch {bad[0][2].get('where')} is not the boundary (step {bad[0][0]})"
-    if printed == "corrected" and all(any(_role(s, "correction") and s["side"] == bs["side"] for _, s, *_ in bls)
+    if printed == "corrected" and all(any(_correction(s) and s["side"] == bs["side"] for _, s, *_ in bls)
                                       for _, bs, _ in bad):
         return "corrected", why + "; the correction's boundary_line steps on that side hold"
     return "refuted", why
@@ -711,60 +664,61 @@ def _region(claim, at, schemes, steps, printed):
     (side of the apex, lower < y < upper with lines through it) is a wedge step with exactly those lines, whose
     t-interval check.py links to a criterion step on the reparametrisation's reduced family (every criterion step
     of the printed n = smoothness + 1 and L)."""
-    S, cid = schemes[0], claim.get("id")
+    S = schemes[0]
     if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":
         try:  # an undetermined print is accepted only when the wedges do not confirm the region
             return _region(claim, at, schemes, steps, "confirmed")
-        except O.NotDischarged:
-            got = O._region(claim, at, schemes, steps, printed)
+        except NotDischarged:
+            got = _region1(claim, at, schemes, steps, printed)
             if got is None and not _of(steps, "wedge"):
-                raise O.NotDischarged("no wedge step: nothing was tried on the printed region") from None
+                raise NotDischarged("no wedge step: nothing was tried on the printed region") from None
             return got or ("undetermined", "the wedges do not cover the printed region")
     if len(S.params) != 2 or printed not in ("confirmed", "corrected") or claim.get("L") == "auto":
-        return O._region(claim, at, schemes, steps, printed)
-    n, L = _int(claim.get("smoothness"), f"claim {cid}: smoothness") + 1, _int(claim.get("L"), f"claim {cid}: L")
+        return _region1(claim, at, schemes, steps, printed)
+    n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
     crit = _of(steps, "criterion_on_interval")
     if not crit or any(s.get("n") != n or s.get("L") != L for _, s in crit):
-        raise O.NotDischarged(f"the criterion steps are not all of n = {n}, L = {L}")
+        raise NotDischarged(f"the criterion steps are not all of n = {n}, L = {L}")
     if printed == "corrected":  # the refutation as obligations.py binds it; the correction: its wedges' smoothness
-        got = O._region(claim, at, schemes, steps, printed)
-        wedges = [i for i, w in _of(steps, "wedge") if _role(w, "correction")]
+        got = _region1(claim, at, schemes, steps, printed)
+        wedges = [i for i, w in _of(steps, "wedge") if _correction(w)]
         tail = "the correction's steps hold as stated, but the correction's obligation is not bound yet"
         if got and got[0] == "corrected" and wedges and tail in got[1]:
             return "corrected", got[1].replace(tail, (
-                f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion step "
-                f"(n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not bound)"))
+                f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion "
+                f"step (n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not "
+                "bound)"))
         return got
     used = []
     for br in claim.get("any_of") or [claim.get("condition", [])]:
-        hit = None
-        for i, w in _of(steps, "wedge"):
-            x, y = w["vars"]
-            want, side = set(), None
-            for c in br:
-                parts = [p.strip() for p in re.split(r"(<=|>=|<|>|=)", str(c))]
-                if len(parts) != 3 or parts[1] not in ("<", ">"):
-                    break
-                a, rel, b = parts if parts[1] == "<" else (parts[2], "<", parts[0])
-                sd = _side(c, x, Fraction(w["apex"][0]))
-                ln = _line(a if b == y else b, x) if y in (a, b) else None
-                if sd is not None:
-                    side = sd
-                elif ln is not None:
-                    want.add(("lower" if b == y else "upper", ln))
-                else:
-                    break
-            else:
-                got = {(bd["kind"], _step_line(bd["line"])) for bd in w["bounds"]}
-                if side == w["side"] and len(got) == len(want) == 2 and all(
-                        any(k == k2 and _same_line(ln, l2) for k2, l2 in got) for k, ln in want):
-                    hit = i
-                    break
+        hit = next((i for i, w in _of(steps, "wedge") if _is_wedge(br, w)), None)
         if hit is None:
-            raise O.NotDischarged(f"no wedge step is the printed branch {br}")
+            raise NotDischarged(f"no wedge step is the printed branch {br}")
         used.append(hit)
-    return "confirmed", (f"every printed branch is a wedge (steps {used}) on which ||(1/m S_{n})^{L}|| < 1 (a criterion "
-                         f"step on the reduced family in t): C^{n - 1} by Dyn's criterion")
+    return "confirmed", (f"every printed branch is a wedge (steps {used}) on which ||(1/m S_{n})^{L}|| < 1 (a "
+                         f"criterion step on the reduced family in t): C^{n - 1} by Dyn's criterion")
+
+
+def _is_wedge(br, w) -> bool:
+    """The printed branch ``br`` (one side of the apex, lower < y < upper) is the wedge step ``w``: side and lines."""
+    x, y = w["vars"]
+    want, side = set(), None
+    for c in br:
+        parts = _strict(c)
+        if parts is None:
+            return False
+        a, rel, b = parts if parts[1] == "<" else (parts[2], "<", parts[0])
+        sd = _side(c, x, Fraction(w["apex"][0]))
+        ln = _line(a if b == y else b, x) if y in (a, b) else None
+        if sd is not None:
+            side = sd
+        elif ln is not None:
+            want.add(("lower" if b == y else "upper", ln))
+        else:
+            return False
+    got = {(bd["kind"], _step_line(bd["line"])) for bd in w["bounds"]}
+    return side == w["side"] and len(got) == len(want) == 2 and all(
+        any(k == k2 and _same_line(ln, l2) for k2, l2 in got) for k, ln in want)
 
 
 # ---- norm_classes -----------------------------------------------------------------------------------------------
@@ -773,10 +727,9 @@ def _norm_classes(claim, at, schemes, steps, printed):
     """Each legible printed class (scale · Σ w |numerator / denominator|, or a constant) against the class_sum steps
     (n, L as printed) whose terms are exactly it: a holding step makes it one residue-class sum (its residue), a
     failing one refutes it at a point. corrected: a refutation plus correction steps (they hold as stated)."""
-    S, cid = schemes[0], claim.get("id")
-    n, L = _int(claim.get("n"), f"claim {cid}: n"), _int(claim.get("L"), f"claim {cid}: L")
+    S, n, L = schemes[0], _cint(claim, "n"), _cint(claim, "L")
     one = {(0,) * len(S.params): Fraction(1)}
-    den = _rf(claim.get("denominator", "1"), S.params, f"claim {cid}: denominator")
+    den = _rf(claim.get("denominator", "1"), S.params, f"claim {claim.get('id')}: denominator")
     ok, bad, open_ = [], [], []
     for ci, spec in enumerate(claim.get("classes", [])):
         if "illegible" in spec:
@@ -793,36 +746,40 @@ def _norm_classes(claim, at, schemes, steps, printed):
         hit = None
         for i, s in _of(steps, "class_sum", n=n, L=L):
             perm = _perm(s["family"]["vars"], S.params)
-            if perm is None or _role(s, "correction") or len(s["terms"]) != len(want):
+            if perm is None or _correction(s) or len(s["terms"]) != len(want):
                 continue
             terms = [(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]]
-            if all(any(not p_add(p_mul({e: w * c for e, c in P.items()}, Q2), p_mul({e: w2 * c for e, c in P2.items()}, Q),
-                                 sg) for sg in (1, -1)) for (w, P, Q), (w2, P2, Q2) in zip(terms, want)):
+            if all(_same_term(a, b) for a, b in zip(terms, want)):
                 hit = (i, s)
                 break
         (bad if hit and _fails(hit[1]) else ok if hit else open_).append(ci)
     if bad:
-        why = f"the printed classes {bad} are at a point none of the residue-class sums (n = {n}, L = {L})"
-        if printed == "corrected" and any(_role(s, "correction") for s in steps):
-            return "corrected", why + "; the correction's class sums hold as stated"
-        return "refuted", why
+        return _refuted(steps, printed, f"the printed classes {bad} are at a point none of the residue-class sums "
+                        f"(n = {n}, L = {L})", "; the correction's class sums hold as stated")
     if not open_:
         return "confirmed", (f"every printed class is an exact residue-class sum of ||(1/m S_{n})^{L}|| (that the list "
                              "holds every class is not bound)")
     if not ok:  # an undetermined certificate certifies what was tried: some printed class
-        raise O.NotDischarged(f"no class_sum step (n = {n}, L = {L}) is about a printed class")
+        raise NotDischarged(f"no class_sum step (n = {n}, L = {L}) is about a printed class")
     return "undetermined", f"printed classes {ok} are exact residue-class sums; {open_} are illegible or not decided"
 
 
-DERIVE = {"value": _value, "rules": _rules, "derivatives": _derivatives, "point_in_regions": _point_in_regions,
+def _same_term(a, b) -> bool:
+    """w |P/Q| = w' |P'/Q'|: w P Q' = ± w' P' Q."""
+    (w, P, Q), (w2, P2, Q2) = a, b
+    wP, wP2 = {e: w * c for e, c in P.items()}, {e: w2 * c for e, c in P2.items()}
+    return any(not p_add(p_mul(wP, Q2), p_mul(wP2, Q), sg) for sg in (1, -1))
+
+
+DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives, "point_in_regions": _point_in_regions,
           "no_solution": _no_solution, "reproduction_rule": _reproduction_rule, "lemma24_lhs": _lemma24_lhs,
           "prescribed_values": _prescribed_values, "design_families": _design_families,
           "effective_parameters": _effective_parameters, "max_reproduction": _max_reproduction,
           "boundary": _boundary, "region": _region, "norm_classes": _norm_classes}
-BOUND = tuple(DERIVE) + tuple(k for k in O.BOUND if k not in DERIVE)  # every claim kind whose obligation is bound
 
 
 def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
-    """obligations.derive for every claim kind: the kinds of DERIVE here, the others there (same contract)."""
+    """(verdict, statement) proved about the printed ``claim`` by ``steps``, or None for a kind (or form) whose
+    obligation is not bound; NotDischarged when the steps prove no verdict where one is printed."""
     rule = DERIVE.get(claim.get("kind"))
-    return O.derive(claim, at, schemes, steps, printed) if rule is None else rule(claim, at, schemes, steps, printed)
+    return None if rule is None else rule(claim, at, schemes, steps, printed)
