@@ -1,10 +1,8 @@
-"""The obligation layer's primitives and the claim kinds regularity, holder_order, divides, region (one parameter),
-example_interval, interpolatory and smoothness (standard library only).
+"""The obligation layer's primitives and its first claim kinds (standard library only).
 
 A rule maps (claim, at, schemes, steps, printed) to the (verdict, statement) the steps prove about the *printed*
-claim (a step counts only for what its data say; check.py checks it), raises NotDischarged when they prove no
-verdict where one is printed, and returns None for a form not bound. A refutation counts only as a canonical
-instance of the printed claim; docs/certificates.md states each obligation and the theorem it rests on.
+claim, raises NotDischarged when they prove no verdict where one is printed, and returns None for a form not bound;
+a refutation counts only as a canonical instance of the printed claim. docs/certificates.md states each obligation.
 """
 
 from __future__ import annotations
@@ -186,8 +184,7 @@ def _divides(claim, at, schemes, steps, printed):
 
 
 def _region(claim, at, schemes, steps, printed):
-    """region in one parameter and example_interval (along ``param`` at ``at``); L = "auto": confirmed by a
-    criterion step at some L <= max_L, every other verdict the one at L = max_L."""
+    """region in one parameter, example_interval; L = "auto": confirmed at some L <= max_L, else the L = max_L one."""
     n = _cint(claim, "smoothness") + 1
     if claim.get("L") != "auto" or claim["kind"] != "region":
         return _region_L(claim, at, schemes, steps, printed, n, _cint(claim, "L"))
@@ -257,8 +254,7 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
 
 
 def _smoothness(claim, at, schemes, steps, printed):
-    """C^n on the printed intervals (their bounds read without strictness) against the holder_interval pieces of the
-    claim's free parameter ("below": C^n on the closed piece, "above": not C^n there; t with ``invariant``)."""
+    """C^n on the printed intervals against the holder_interval pieces ("below": C^n, "above": not C^n there)."""
     cid, n, invariant = claim.get("id"), _cint(claim, "smoothness"), claim.get("invariant") is True
     if invariant:
         param = "t"

@@ -1,10 +1,8 @@
-"""The obligations of the claim kinds obligations.py does not bind, and ``derive`` over all of them (standard
-library only).
+"""The obligations of the other claim kinds, and ``derive`` over all of them (standard library only).
 
-Where it can, the checker computes the printed quantity itself from the scheme file (exact arithmetic over
-Q(params)) and the steps are supporting evidence; the printed value, line, class, family or equation is read
-from the claims file here. Every step's mask or family is bound to the scheme file by check.py (``bind``), the
-steps nested in a boundary_line here. docs/certificates.md states each obligation and the theorem it rests on.
+Where it can, the checker computes the printed quantity itself from the scheme file (exact, over Q(params)); the
+steps' masks and families are bound to the scheme file by check.py (``bind``), those nested in a boundary_line
+here. docs/certificates.md states each obligation and the theorem it rests on.
 """
 
 from __future__ import annotations
@@ -22,12 +20,12 @@ from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_e
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
 
-def _rf(text, names, key) -> tuple:
-    """(N, D) over ``names`` of a printed expression free of z."""
+def _rf(text, names, key, scale=1) -> tuple:
+    """(scale N, D) over ``names`` of a printed expression N/D free of z."""
     n, d = parse_expr(text, ["z"] + list(names), key)
     if any(e[0] for e in list(n) + list(d)):
         raise Unreadable(key, "z in a value")
-    return {e[1:]: c for e, c in n.items()}, {e[1:]: c for e, c in d.items()}
+    return {e[1:]: c * scale for e, c in n.items()}, {e[1:]: c for e, c in d.items()}
 
 
 def _eq(a, b) -> bool:
@@ -143,15 +141,13 @@ def _value(claim, at, schemes, steps, printed):
     q, S, key = claim.get("quantity"), schemes[0], f"claim {claim.get('id')}: expected"
     if q in ("tau", "derivative") and not at:
         return _family_value(claim, S, steps)
-    if q == "norm":
-        return _norm_value(claim, at, steps)
-    if q == "symbol":
-        return _symbol(claim, at, schemes, steps, printed)
+    if q in ("norm", "symbol"):
+        return (_norm_value if q == "norm" else _symbol)(claim, at, schemes, steps, printed)
     Q, exp = _quantities(S, at), claim.get("expected")
     got = Q.get(q)
     if q in ("tau", "a_at_1", "derivative"):
         if q == "derivative":
-            got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), {e: S.m * c for e, c in Q["D"].items()})
+            got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), Q["tau"][1])  # over m D
         same = _eq(got, _rf(exp, Q["params"], key))
     elif q in ("sigma_multiplicity", "generation_degree", "reproduction_degree", "approximation_order"):
         same = got == _int(exp, key)
@@ -181,9 +177,8 @@ def _family_value(claim, S, steps):
     """tau or a^(k)(1)/m of a family without ``at``: a family_value step stating the printed rational function."""
     qty = claim["quantity"]
     kind_, k = ("tau", None) if qty == "tau" else ("derivative_at_one", _cint(claim, "order"))
-    en, ed = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected")
-    if qty == "derivative":  # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
-        en = {e: c * S.m for e, c in en.items()}
+    # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
+    en, ed = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
     for _, s in _of(steps, "family_value", quantity=kind_):
         v = _qstep(s, kind_, k, S.params)
         if v is None or not _eq(v, (en, ed)):
@@ -196,8 +191,7 @@ def _family_value(claim, S, steps):
 
 
 def _encode(q, v, key) -> dict:
-    """A STATED value as a polynomial in one variable: sigma_multiplicity k: k; support [f, l]: f + l x;
-    symmetry none/primal/dual: 0/1/2."""
+    """A STATED value as a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
     if q == "symmetry" and v not in SYMMETRY_CODE:
         raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
     vals = [SYMMETRY_CODE[v]] if q == "symmetry" else [_int(x, key) for x in (v if q == "support" else [v])]
@@ -233,7 +227,7 @@ def _symbol(claim, at, schemes, steps, printed):
     return _refuted(steps, printed, f"the printed symbol differs from {what} (exact, by the checker)")
 
 
-def _norm_value(claim, at, steps):
+def _norm_value(claim, at, schemes, steps, printed):
     n, L = _cint(claim, "n"), _cint(claim, "L")
     exp = constant(claim.get("expected"), f"claim {claim.get('id')}: expected")
     for i, s in _of(steps, "norm", n=n, L=L):
@@ -286,15 +280,11 @@ def _qstep(s, quantity, k, names):
 
 
 def _derivatives(claim, at, schemes, steps, printed):
-    """Every printed a^(k)(1)/m against the checker's exact value; corrected: a correction step states each wrong
-    one's exact value."""
-    S, cid = schemes[0], claim.get("id")
-    Q = _quantities(S, at)
-    mD = {e: S.m * c for e, c in Q["D"].items()}
-    bad = []
+    """Every printed a^(k)(1)/m against the checker's exact value (corrected: correction steps state the exact ones)."""
+    cid, Q, bad = claim.get("id"), _quantities(schemes[0], at), []
     for k, v in claim.get("values", []):
         k = _int(k, f"claim {cid}: values")
-        got = (_moment(Q["first"], Q["N"], k), mD)
+        got = (_moment(Q["first"], Q["N"], k), Q["tau"][1])
         if not _eq(got, _rf(v, Q["params"], f"claim {cid}: values")):
             bad.append((k, got))
     if not bad:
@@ -326,15 +316,13 @@ def _point_in_regions(claim, at, schemes, steps, printed):
 
 
 def _no_solution(claim, at, schemes, steps, printed):
-    """The printed equation dk = RHS (a^(k)(1)/m = RHS): a no_solution step stating it (derivative k, value m·RHS);
-    holding: no real solution (one parameter); failing: an exact solution, the refutation."""
+    """dk = RHS (a^(k)(1)/m = RHS): a no_solution step of value m·RHS, holding (no real root) or failing (a root)."""
     lhs, _, rhs = str(claim.get("equation", "")).partition("=")
     mt = re.fullmatch(r"\s*d(\d{1,2})\s*", lhs)
     if not mt:  # an equation in the parameters has no step form here
         raise NotDischarged("an equation other than dk = RHS has no bound step form")
     S, k = schemes[0], int(mt.group(1))
-    want = _rf(rhs, S.params, f"claim {claim.get('id')}: equation")
-    want = ({e: S.m * c for e, c in want[0].items()}, want[1])
+    want = _rf(rhs, S.params, f"claim {claim.get('id')}: equation", S.m)
     for i, s in _of(steps, "no_solution", quantity="derivative_at_one", k=k):
         v = _qstep({**s, "kind": "family_value"}, "derivative_at_one", k, S.params)
         if v is None or not _eq(v, want):
@@ -348,8 +336,7 @@ def _no_solution(claim, at, schemes, steps, printed):
 
 
 def _reproduction_rule(claim, at, schemes, steps, printed):
-    """Refuted: a witness scheme reproducing degree d (computed by the checker) whose a^(k)(1) differs from the
-    printed m Π_(l<k) factor(τ, l) for some k <= d. A confirmed rule (about all schemes) is not bound."""
+    """Refuted: a witness scheme reproducing degree d with a^(k)(1) != m Π_(l<k) factor(τ, l) for some k <= d."""
     if printed in ("confirmed", "undetermined"):
         raise NotDischarged(f"a {printed} reproduction rule (about all schemes) has no certificate form")
     for S in schemes:
@@ -406,8 +393,7 @@ def _lemma24_lhs(claim, at, schemes, steps, printed):
 
 
 def _prescribed_values(claim, at, schemes, steps, printed):
-    """The design's values with the printed relations substituted, against φ on the lattice as a limit_values step
-    of a convergent scheme states it."""
+    """The design's values (the printed relations substituted) against φ on the lattice of a convergent scheme."""
     d, names, vals = _design(claim)
     S, rels = schemes[0], claim.get("relations", {})
     for i, s in _of(steps, "limit_values"):
@@ -458,8 +444,7 @@ def _design_why(s, d, vals):
 
 
 def _design_families(claim, at, schemes, steps, printed):
-    """Each printed family: a design_solution step bound to the design with exactly the printed relations (holding:
-    a solution; failing: not one). corrected: a refutation plus correction steps bound to the design."""
+    """Each printed family: a design_solution step of the design with exactly its relations, holding or failing."""
     d, names, vals = _design(claim)
     sols = []
     for i, s in _of(steps, "design_solution"):
@@ -485,8 +470,7 @@ def _design_families(claim, at, schemes, steps, printed):
 # ---- effective_parameters, max_reproduction ---------------------------------------------------------------------
 
 def _effective_parameters(claim, at, schemes, steps, printed):
-    """count k: at least k by a nonzero k×k Jacobian minor at a point, at most k when k is the number of parameters
-    or k = 1 with a reparametrisation through one combination t; refuted (k >= 2) by such a reparametrisation."""
+    """count k: >= k by a nonzero k×k Jacobian minor, <= k as the number of parameters or by a reparametrisation."""
     S, k = schemes[0], _cint(claim, "count")
     mine = _of(steps, "effective_parameters", count=k)
     if any(_fails(s) and "reduced" in s for _, s in mine):
@@ -504,8 +488,7 @@ def _effective_parameters(claim, at, schemes, steps, printed):
 
 
 def _max_reproduction(claim, at, schemes, steps, printed):
-    """degree d: σ_m^(d+2) divides a(z) at no admissible point (nowhere_divides steps covering the parameter space),
-    so the generation degree, and with it the reproduction degree, is at most d."""
+    """degree d: nowhere_divides steps (σ_m^(d+2)) covering the parameter space: reproduction degree <= d."""
     if printed in ("refuted", "corrected"):
         raise NotDischarged("a refutation of max_reproduction has no step form")
     try:
@@ -550,8 +533,7 @@ _SQRT = r"sqrt\(\s*([0-9]+(?:/[0-9]+)?)\s*\)"
 
 
 def _line(text, x) -> tuple | None:
-    """(a0, a1, b0, b1, r) with the printed expression = (a0 + a1 x) + (b0 + b1 x)·sqrt(r), or None when it is not
-    of that form (one radicand, a constant denominator)."""
+    """(a0, a1, b0, b1, r) with the printed expression = (a0 + a1 x) + (b0 + b1 x)·sqrt(r), or None."""
     text = str(text)
     rads = set(re.findall(_SQRT, text))
     if len(rads) > 1 or text.count("sqrt") != len(re.findall(_SQRT, text)):
@@ -599,8 +581,7 @@ def _side(cond, x, apex_x) -> int | None:
 
 
 def _reduced_at(steps, vs, apex) -> list:
-    """The reduced families (as Schemes) of reparametrisation steps over ``vs`` with t = (y − y*)/(x − x*) at
-    ``apex`` (P (x − x*) = Q (y − y*) as polynomials; each step's own family is bound by check.py)."""
+    """The reduced families of the reparametrisation steps over ``vs`` with t = (y − y*)/(x − x*) at ``apex``."""
     out = []
     for _, r in _of(steps, "reparametrisation"):
         fv = list(r["family"]["vars"])
@@ -624,10 +605,7 @@ def _criterion_bound(s, reds, n, L) -> bool:
 
 
 def _boundary(claim, at, schemes, steps, printed):
-    """Each printed branch (curve y = f(x) on the side `where` of the apex): a boundary_line step on that side with
-    the printed line, its nested criterion steps (n = smoothness + 1, L) on the reduced family of a reparametrisation
-    at its apex. confirmed: every branch's step holds; refuted: one fails; corrected: plus a correction step on that
-    side."""
+    """Each printed branch y = f(x) on its side of the apex: a boundary_line step of that line and side, holding."""
     n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
     bls = []
     for i, s in _of(steps, "boundary_line"):
@@ -660,10 +638,7 @@ def _boundary(claim, at, schemes, steps, printed):
 
 
 def _region(claim, at, schemes, steps, printed):
-    """region: obligations.py's, and for a confirmed region in two parameters the wedges: every printed branch
-    (side of the apex, lower < y < upper with lines through it) is a wedge step with exactly those lines, whose
-    t-interval check.py links to a criterion step on the reparametrisation's reduced family (every criterion step
-    of the printed n = smoothness + 1 and L)."""
+    """region: obligations.py's, and in two parameters confirmed when every printed branch is a wedge step."""
     S = schemes[0]
     if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":
         try:  # an undetermined print is accepted only when the wedges do not confirm the region
@@ -724,9 +699,7 @@ def _is_wedge(br, w) -> bool:
 # ---- norm_classes -----------------------------------------------------------------------------------------------
 
 def _norm_classes(claim, at, schemes, steps, printed):
-    """Each legible printed class (scale · Σ w |numerator / denominator|, or a constant) against the class_sum steps
-    (n, L as printed) whose terms are exactly it: a holding step makes it one residue-class sum (its residue), a
-    failing one refutes it at a point. corrected: a refutation plus correction steps (they hold as stated)."""
+    """Each legible printed class against the class_sum steps whose terms are exactly it, holding or failing."""
     S, n, L = schemes[0], _cint(claim, "n"), _cint(claim, "L")
     one = {(0,) * len(S.params): Fraction(1)}
     den = _rf(claim.get("denominator", "1"), S.params, f"claim {claim.get('id')}: denominator")
