@@ -256,17 +256,13 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
 def _smoothness(claim, at, schemes, steps, printed):
     """C^n on the printed intervals against the holder_interval pieces ("below": C^n, "above": not C^n there)."""
     cid, n, invariant = claim.get("id"), _cint(claim, "smoothness"), claim.get("invariant") is True
-    if invariant:
-        param = "t"
-        if not _of(steps, "reparametrisation"):
-            raise NotDischarged("a claim in the invariant t needs a reparametrisation step (t = P/Q)")
-    else:
-        if _of(steps, "reparametrisation"):  # the pieces' family must be the scheme's own, not a reduced one
-            raise NotDischarged("a claim in the scheme's own parameter has no reparametrisation step")
-        free = [p for p in schemes[0].params if p not in (at or {})]
-        if len(free) != 1:
-            raise Unreadable(f"claim {cid}", "a smoothness claim leaves exactly one parameter free")
-        param = free[0]
+    if invariant != bool(_of(steps, "reparametrisation")):  # in t the pieces' family is a reduced one, else not
+        raise NotDischarged("a claim in the invariant t needs a reparametrisation step (t = P/Q)" if invariant else
+                            "a claim in the scheme's own parameter has no reparametrisation step")
+    free = ["t"] if invariant else [p for p in schemes[0].params if p not in (at or {})]
+    if len(free) != 1:
+        raise Unreadable(f"claim {cid}", "a smoothness claim leaves exactly one parameter free")
+    param = free[0]
     ivs = []
     for b in claim.get("any_of") or [claim.get("condition", [])]:
         iv = interval_of(b if isinstance(b, list) else [b], param, f"claim {cid}: condition", ("<", "<=", ">", ">="))

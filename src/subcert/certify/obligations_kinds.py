@@ -446,12 +446,10 @@ def _design_why(s, d, vals):
 def _design_families(claim, at, schemes, steps, printed):
     """Each printed family: a design_solution step of the design with exactly its relations, holding or failing."""
     d, names, vals = _design(claim)
-    sols = []
+    sols = [s for _, s in _of(steps, "design_solution")]
     for i, s in _of(steps, "design_solution"):
-        why = _design_why(s, d, vals)
-        if why:
+        if why := _design_why(s, d, vals):
             raise NotDischarged(f"step {i} (design_solution): {why}")
-        sols.append(s)
     bad = []
     for fam in claim.get("families", []):
         rel = fam.get("relations", {})
