@@ -286,7 +286,7 @@ def test_checker_imports_only_the_standard_library():
     # and obligations_kinds.py (every claim kind bound), holder_interval.py and stability.py (the exact
     # stable-shift test): 4,237 lines with the claim binding, the convergence obligation, the stated true values
     # and the measured resource limits; the bound is not met.
-    assert total <= 4102, total
+    assert total <= 4099, total
 
 
 def test_schema_rejects_what_the_checker_rejects():

@@ -714,16 +714,8 @@ def _norm_classes(claim, at, schemes, steps, printed):
             for w, e in spec.get("terms", []):
                 N, D = _rf(e, S.params, "classes.terms")
                 want.append((abs(sc * Fraction(w)), p_mul(N, den[1]), p_mul(D, den[0])))
-        hit = None
-        for i, s in _of(steps, "class_sum", n=n, L=L):
-            perm = _perm(s["family"]["vars"], S.params)
-            if perm is None or _correction(s) or len(s["terms"]) != len(want):
-                continue
-            terms = [(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]]
-            if all(_same_term(a, b) for a, b in zip(terms, want)):
-                hit = (i, s)
-                break
-        (bad if hit and _fails(hit[1]) else ok if hit else open_).append(ci)
+        hit = next((s for _, s in _of(steps, "class_sum", n=n, L=L) if _is_class(s, want, S.params)), None)
+        (bad if hit and _fails(hit) else ok if hit else open_).append(ci)
     if bad:
         return _refuted(steps, printed, f"the printed classes {bad} are at a point none of the residue-class sums "
                         f"(n = {n}, L = {L})", "; the correction's class sums hold as stated")
@@ -735,11 +727,16 @@ def _norm_classes(claim, at, schemes, steps, printed):
     return "undetermined", f"printed classes {ok} are exact residue-class sums; {open_} are illegible or not decided"
 
 
-def _same_term(a, b) -> bool:
-    """w |P/Q| = w' |P'/Q'|: w P Q' = ± w' P' Q."""
-    (w, P, Q), (w2, P2, Q2) = a, b
-    wP, wP2 = {e: w * c for e, c in P.items()}, {e: w2 * c for e, c in P2.items()}
-    return any(not p_add(p_mul(wP, Q2), p_mul(wP2, Q), sg) for sg in (1, -1))
+def _is_class(s, want, params) -> bool:
+    """A class_sum step, not a correction, whose terms w |P/Q| are ``want``'s: w P Q' = ± w' P' Q each."""
+    perm = _perm(s["family"]["vars"], params)
+    if perm is None or _correction(s) or len(s["terms"]) != len(want):
+        return False
+    for (w, P, Q), (w2, P2, Q2) in zip([(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]], want):
+        wP, wP2 = {e: w * c for e, c in P.items()}, {e: w2 * c for e, c in P2.items()}
+        if not any(not p_add(p_mul(wP, Q2), p_mul(wP2, Q), sg) for sg in (1, -1)):
+            return False
+    return True
 
 
 DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives, "point_in_regions": _point_in_regions,
