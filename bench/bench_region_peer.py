@@ -1,0 +1,137 @@
+"""Benchmark: `subcert region` for C^0, C^1, C^2 at L = 1 along omega = 3/1000, against its plain-SymPy peer.
+
+Both sides are whole processes, run alternately (ours, peer, ours, peer, ...) after one untimed run of each:
+
+  ours  python -c 'from subcert.cli import main; ...' region proofs/he2025/scheme-normalised.toml
+            --smoothness 0,1,2 --L 1 --at omega=3/1000       (what the `subcert` console script runs)
+  peer  python bench/sympy_region_peer.py                     (the same three regions, SymPy alone)
+
+Each run's wall time (perf_counter around the process) and CPU time (user + system of the child, from
+getrusage) are recorded; the medians and the ratios peer / ours are printed. The untimed runs also check
+that the peer's regions are subcert's, exactly (sympy_region_peer.py --check on subcert's --json output).
+
+Python writes its bytecode caches by default, and the children run so (PYTHONDONTWRITEBYTECODE is removed
+from their environment; the untimed runs write the caches): `--no-bytecode-cache` keeps every child compiling
+its sources instead (both sides; SymPy's site-packages caches exist anyway). `--breakdown` also prints the
+CPU time of our process by phase (interpreter start, python-flint import, subcert imports, the command),
+medians over fresh processes. The subcert timed is the one under --src (default: this checkout's src/).
+
+    .venv/bin/python bench/bench_region_peer.py [--repeat 7] [--breakdown] [--src DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PEER = os.path.join(ROOT, "bench", "sympy_region_peer.py")
+ARGS = ["region", "proofs/he2025/scheme-normalised.toml", "--smoothness", "0,1,2", "--L", "1", "--at", "omega=3/1000"]
+OURS = "import sys; from subcert.cli import main; sys.exit(main())"
+
+PHASES = r"""
+import sys, time, io, contextlib, json
+t0 = time.process_time()
+import flint
+t1 = time.process_time()
+import subcert.cli, subcert.commands.region
+t2 = time.process_time()
+with contextlib.redirect_stdout(io.StringIO()):
+    code = subcert.cli.main(sys.argv[1:])
+t3 = time.process_time()
+print(json.dumps([t0, t1 - t0, t2 - t1, t3 - t2, code]))
+"""
+
+
+def child_env(src: str, bytecode_cache: bool) -> dict:
+    env = {**os.environ, "PYTHONPATH": src}
+    if bytecode_cache:
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+    else:
+        env["PYTHONDONTWRITEBYTECODE"] = "1"
+    return env
+
+
+def timed(cmd: list[str], env: dict) -> tuple[float, float, str]:
+    """(wall seconds, CPU seconds of the child, stdout) of one whole process; exits on a failure."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if done.returncode != 0:
+        sys.exit(f"{' '.join(cmd[:3])} ... failed ({done.returncode}): {done.stderr.strip()[-500:]}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, done.stdout
+
+
+def breakdown(src: str, env: dict, repeat: int) -> None:
+    rows = []
+    for _ in range(repeat):
+        _, cpu, out = timed([sys.executable, "-c", PHASES, *ARGS], env)
+        rows.append(json.loads(out.strip().splitlines()[-1])[:4] + [cpu])
+    bare = [timed([sys.executable, "-c", "pass"], env)[1] for _ in range(repeat)]
+    med = [statistics.median(r[i] for r in rows) for i in range(5)]
+    print(f"our process by phase (CPU ms, medians of {repeat} fresh processes):")
+    print(f"  whole process (getrusage)              {1000 * med[4]:7.1f}")
+    print(f"  python -c pass (interpreter + site)     {1000 * statistics.median(bare):7.1f}")
+    print(f"  up to the first line of the probe      {1000 * med[0]:7.1f}")
+    print(f"  import flint                           {1000 * med[1]:7.1f}")
+    print(f"  import subcert.cli, commands.region    {1000 * med[2]:7.1f}")
+    print(f"  the command (parse, load, 3 regions)   {1000 * med[3]:7.1f}")
+    print(f"  the rest (exit, teardown)              {1000 * (med[4] - med[0] - med[1] - med[2] - med[3]):7.1f}")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--repeat", type=int, default=7, help="timed runs of each side (at least 5)")
+    ap.add_argument("--src", default=os.path.join(ROOT, "src"), help="the subcert source tree to time")
+    ap.add_argument("--no-bytecode-cache", action="store_true", help="children compile their sources (no .pyc)")
+    ap.add_argument("--breakdown", action="store_true", help="also our process's CPU time by phase")
+    args = ap.parse_args()
+    if args.repeat < 5:
+        ap.error("--repeat must be at least 5")
+    env = child_env(os.path.abspath(args.src), not args.no_bytecode_cache)
+    ours = [sys.executable, "-c", OURS, *ARGS]
+    peer = [sys.executable, PEER]
+
+    # untimed: caches written, and the peer's regions compared with subcert's exactly
+    _, _, js = timed(ours + ["--json"], env)
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as fh:
+        fh.write(js)
+    try:
+        done = subprocess.run(peer + ["--check", fh.name], cwd=ROOT, env=env, capture_output=True, text=True)
+    finally:
+        os.unlink(fh.name)
+    same = done.returncode == 0
+    print("exact comparison of the three regions:", "the same ends" if same else "DIFFERENT")
+    print("\n".join("  " + line for line in done.stdout.strip().splitlines()[-3:]))
+
+    walls = {"ours": [], "peer": []}
+    cpus = {"ours": [], "peer": []}
+    for _ in range(args.repeat):
+        for name, cmd in (("ours", ours), ("peer", peer)):
+            w, c, _ = timed(cmd, env)
+            walls[name].append(w)
+            cpus[name].append(c)
+    med = {k: (statistics.median(walls[k]), statistics.median(cpus[k])) for k in walls}
+    cache = "no bytecode cache" if args.no_bytecode_cache else "bytecode cache (Python's default)"
+    print(f"whole processes, medians of {args.repeat} alternate runs, {cache}:")
+    for k, label in (("ours", "subcert region"), ("peer", "SymPy peer")):
+        print(f"  {label:15s} wall {med[k][0]:7.3f} s   CPU {med[k][1]:7.3f} s"
+              f"   (CPU runs: {', '.join(f'{c:.3f}' for c in cpus[k])})")
+    print(f"  ratio peer / ours: wall {med['peer'][0] / med['ours'][0]:5.1f}x   CPU {med['peer'][1] / med['ours'][1]:5.1f}x")
+    if args.breakdown:
+        breakdown(args.src, env, max(args.repeat, 9))
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
