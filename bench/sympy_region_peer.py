@@ -128,7 +128,7 @@ def region_split(mu, D: sp.Poly, classes) -> tuple[list, list]:
     """(intervals, poles): the region as maximal open intervals (a, b) of SymPy numbers (-oo / oo when
     unbounded), and the real poles, by the piecewise split at the real roots of D and of the coefficients."""
     crit = {}
-    for p in [D] + [c for cl in classes for c in cl]:
+    for p in {D, *(c for cl in classes for c in cl)}:  # each distinct polynomial once
         for r in _roots(p):
             crit.setdefault(_key(r), r)
     points = sorted(crit.values())

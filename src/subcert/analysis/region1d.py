@@ -31,6 +31,7 @@ from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
+from ..exact.ratfunc import to_fmpq
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
 
@@ -87,8 +88,8 @@ class _Formula:
         Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|). With ``classes``,
         only those are looked at: the others must be known to be below |D| on [lo, hi] already."""
         classes = list(range(len(self.class_rows))) if classes is None else classes
-        ball = _cell_enclosure(lo, hi)
-        d = _centered(self.D_arb, ball)
+        at = _taylor_point(_cell_enclosure(lo, hi))
+        d = self.D_arb(at[0])(at[1])
         if d.contains(0):
             return None, classes
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
@@ -99,7 +100,7 @@ class _Formula:
             hi_s = lo_s = _ZERO
             for i in self.class_rows[c]:
                 if i not in bounds:
-                    v = _centered(self.distinct_arb[i], ball)
+                    v = self.distinct_arb[i](at[0])(at[1])
                     bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
                 hi_s += bounds[i][0]
                 lo_s += bounds[i][1]
@@ -127,7 +128,14 @@ def _centered(p: arb_poly, ball: arb) -> arb:
     """A ball containing p(y) for every y in ``ball``: the Taylor form at the ball's midpoint (p(m + h) expanded
     in h, then evaluated at h in [-r, r]), far tighter than Horner on the ball when the coefficients of p
     cancel at the point."""
-    return p(arb_poly([ball.mid(), 1]))(_UNIT * ball.rad())
+    shift, h = _taylor_point(ball)
+    return p(shift)(h)
+
+
+def _taylor_point(ball: arb) -> tuple[arb_poly, arb]:
+    """(m + h as a polynomial in h, the ball [-r, r]) for the ball m ± r: ``p(shift)(h)`` is ``_centered(p, ball)``
+    (the same operations), with the two built once for the many polynomials enclosed over one ball."""
+    return arb_poly([ball.mid(), 1]), _UNIT * ball.rad()
 
 
 def integer_poly(poly) -> fmpz_poly:
@@ -156,8 +164,6 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
     point lies in the returned set iff the exact norm there is < 1 (and it is not a pole).
     """
     F = _Formula(formula)
-    from ..exact.ratfunc import to_fmpq
-
     lo_w, hi_w = (None if window[0] is None else to_fmpq(window[0]), None if window[1] is None else to_fmpq(window[1]))
     if lo_w is not None and hi_w is not None and not lo_w < hi_w:
         raise InputError(f"empty window [{lo_w}, {hi_w}]")
@@ -276,8 +282,8 @@ def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebrai
         return [(u, v, quick, [])]
     if depth % _FILTER_EVERY == 0 or len(keys) <= _FEW_FACTORS:
         # (every few halvings only: the factors that may vanish on the parent span are a valid superset)
-        ball = _cell_enclosure(u.lo, v.hi)
-        keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign here
+        shift, h = _taylor_point(_cell_enclosure(u.lo, v.hi))
+        keys = [k for k in keys if crit.arb[k](shift)(h).contains(0)]  # the others keep their sign here
     if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
         m = RealAlgebraic.rational((u.lo + v.lo) / 2)
         return (_decide_span(F, crit, u, m, still, keys, depth + 1)
@@ -292,13 +298,22 @@ def _in_open_window(r: RealAlgebraic, lo, hi) -> bool:
 
 
 def _sample(a: RealAlgebraic | None, b: RealAlgebraic | None) -> fmpq:
+    """A rational strictly inside (a, b), a < b. Between two isolating intervals: the intervals are refined
+    exactly as ``a.rational_between(b)`` refines them (until a.hi < b.lo), then their gap's midpoint is taken,
+    a rational in (a.hi, b.lo) like the simplest one but without the continued-fraction search (which of them
+    it is cannot matter: every sign read at the sample is constant on the cell)."""
     if a is None and b is None:
         return fmpq(0)
     if a is None:
         return b.lo - 1
     if b is None:
         return a.hi + 1
-    return a.rational_between(b) if not (a.is_rational() and b.is_rational()) else (a.lo + b.lo) / 2
+    if a.is_rational() and b.is_rational():
+        return (a.lo + b.lo) / 2
+    while not a.hi < b.lo:
+        a.refine()
+        b.refine()
+    return (a.hi + b.lo) / 2
 
 
 def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[fmpz_poly]:
@@ -341,10 +356,10 @@ def _halves(G: list[arb_poly], lo: fmpq, hi: fmpq, budget: int) -> list[tuple]:
     while queue and budget > 0:
         budget -= 1
         x, y, idx = queue.pop(0)
-        ball = _cell_enclosure(x, y)
+        shift, h = _taylor_point(_cell_enclosure(x, y))
         still = []
         for i in idx:
-            v = _centered(G[i], ball)
+            v = G[i](shift)(h)
             if v < 0:
                 out.append((False, []))
                 break
@@ -375,10 +390,10 @@ def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tu
         return [(a, b, False, [])]  # a class sum equal to |D| all over the cell: the norm is 1 there, not < 1
     # rigorous enclosures over the cell first (bounded cells only)
     if a is not None and b is not None:
-        ball = _cell_enclosure(a.lo, b.hi)
+        shift, h = _taylor_point(_cell_enclosure(a.lo, b.hi))
         undecided = []
         for g in G:
-            v = _eval_arb(g, ball)
+            v = arb_poly(g)(shift)(h)  # _eval_arb(g, ball), the Taylor point built once
             if v < 0:
                 return [(a, b, False, [])]
             if not v > 0:
