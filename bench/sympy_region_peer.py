@@ -1,22 +1,23 @@
 """Plain-SymPy peer of `subcert region proofs/he2025/scheme-normalised.toml --smoothness 0,1,2 --L 1 --at omega=3/1000`.
 
 What a researcher would write with SymPy alone (no python-flint, no subcert) for the same three regions: the
-six-ary family of the paper (the symbol of bench/sympy_baseline.py, which is the one of the scheme file) at
-omega = 3/1000, divided n times by sigma_6(z) = 1 + z + ... + z^5 (n = 1, 2, 3 for C^0, C^1, C^2), the L = 1
-residue classes of the coefficients of (1/6) a^(n)(z) = 6^(n-1) z^(s+n) Q_n(z) / D(mu3), and the set
+scheme file read with tomllib and its symbol with ``parse_expr`` (``--builtin``: the same symbol as
+bench/sympy_baseline.py types it in), omega = 3/1000 substituted, the numerator divided n times by
+sigma_m(z) = 1 + z + ... + z^(m-1) (n = 1, 2, 3 for C^0, C^1, C^2), the L = 1 residue classes of the
+coefficients of (1/m) a^(n)(z) = m^(n-1) z^(s+n) Q_n(z) / D(mu3), and the set
 
-    { mu3 real : D(mu3) != 0 and max_r sum_j |c_(r,j)(mu3)| < 1 },   c_(r,j) = 6^(n-1) q_(r,j)(mu3) / D(mu3),
+    { mu3 real : D(mu3) != 0 and max_r sum_j |c_(r,j)(mu3)| < 1 },   c_(r,j) = m^(n-1) q_(r,j)(mu3) / D(mu3),
 
 as maximal open intervals with exact ends, by one of SymPy's own ways:
 
   --method split (default): the piecewise split. The real roots of D and of every q_(r,j), found by
       ``Poly.real_roots`` (exact CRootOf / Rational objects), cut the line into cells on which every sign is
       constant (read at a rational sample point). On a cell, class r is below 1 iff the polynomial
-      G_r = s_D D - 6^(n-1) sum_j s_j q_(r,j) is > 0; the real roots of the G_r in the cell cut it further,
+      G_r = s_D D - m^(n-1) sum_j s_j q_(r,j) is > 0; the real roots of the G_r in the cell cut it further,
       and each piece is decided at a rational point. Adjacent inside pieces are joined through their common
       point unless it is a pole or a root of a G_r (exact division by the point's minimal polynomial).
   --method inequality: ``solve_univariate_inequality(sum_j Abs(c_(r,j)) < 1)`` for each class, and the
-      intersection of the six sets (the same regions; about two orders of magnitude slower).
+      intersection of the m sets (the same regions; about two orders of magnitude slower).
 
 Ordering the algebraic numbers (``sorted``, ``<``) is SymPy's own comparison (numerical evaluation to a
 precision at which the sign is certain); equality of ends is never decided by it.
@@ -29,7 +30,8 @@ closed form (d x - a)^2 = k^2 r gives the polynomial, the sign of the radical th
 +); ``root of P in [lo, hi]`` counts P's real roots below lo (Sturm, exact). The peer's ends are CRootOf
 objects, which carry both. The poles are compared the same way. Exit 0 iff every region and pole agrees.
 
-    .venv/bin/python bench/sympy_region_peer.py [--method split|inequality] [--check subcert-region.json]
+    .venv/bin/python bench/sympy_region_peer.py [SCHEME.toml] [--at omega=3/1000] [--builtin]
+        [--method split|inequality] [--check subcert-region.json] [--time]
 """
 
 from __future__ import annotations
@@ -41,23 +43,54 @@ import re
 import sys
 import time
 
+import tomllib
+
 import sympy as sp
+from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sympy_baseline import _laurent_normal_form, six_ary_family  # noqa: E402  (the same symbol, plain SymPy)
+from sympy_baseline import _laurent_normal_form, six_ary_family  # noqa: E402  (plain SymPy helpers)
 
-OMEGA = sp.Rational(3, 1000)
-ORDERS = (1, 2, 3)  # n: C^(n-1) by ||(1/6 S_n)^1|| < 1
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCHEME = os.path.join(ROOT, "proofs", "he2025", "scheme-normalised.toml")
+ORDERS = (1, 2, 3)  # n: C^(n-1) by ||(1/m S_n)^1|| < 1
 
 
 # ---------------------------------------------------------------------------------------------- the classes
 
-def residue_classes(orders=ORDERS):
-    """(mu, D, {n: [class_0, ..., class_5]}): each class the list of the Polys 6^(n-1) q_(r,j) in mu, the
-    coefficients of (1/6) a^(n)(z) times D(mu), grouped by their true Laurent index mod 6."""
+def read_symbol(path: str, at: dict[str, str]):
+    """(a(z) with the --at values substituted, z, the free parameter as a real Symbol, the arity), read from
+    a scheme file the way a SymPy user would: tomllib, and parse_expr on the symbol string (^ as power)."""
+    with open(path, "rb") as fh:
+        d = tomllib.load(fh)
+    z = sp.Symbol("z")
+    params = {p: sp.Symbol(p) for p in d.get("parameters", [])}
+    free = [p for p in params if p not in at]
+    if len(free) != 1 or set(at) - set(params):
+        raise SystemExit(f"fix all parameters but one with --at (parameters: {', '.join(params)})")
+    names = {**params, "z": z}
+    tr = standard_transformations + (convert_xor,)
+    if "symbol" in d:
+        expr = parse_expr(d["symbol"], local_dict=names, transformations=tr)
+    else:  # a [mask] table: the symbol sum_i a_i z^(first + i)
+        first = int(d["mask"]["first"])
+        expr = sum(parse_expr(str(c), local_dict=names, transformations=tr) * z ** (first + i)
+                   for i, c in enumerate(d["mask"]["coefficients"]))
+    mu = sp.Symbol(free[0], real=True)
+    expr = expr.subs({**{params[k]: sp.Rational(v) for k, v in at.items()}, params[free[0]]: mu})
+    return expr, z, mu, int(d["arity"])
+
+
+def builtin_symbol(at: dict[str, str]):
+    """The same family as bench/sympy_baseline.py types it in (--builtin), at omega = --at's value."""
     expr, z, (w, u), m = six_ary_family()
     mu = sp.Symbol("mu3", real=True)
-    expr = expr.subs({w: OMEGA, u: mu})
+    return expr.subs({w: sp.Rational(at["omega"]), u: mu}), z, mu, m
+
+
+def residue_classes(expr, z, mu, m, orders=ORDERS):
+    """(D, {n: [class_0, ..., class_(m-1)]}): each class the list of the Polys m^(n-1) q_(r,j) in mu, the
+    coefficients of (1/m) a^(n)(z) times D(mu), grouped by their true Laurent index mod m."""
     s, N, D = _laurent_normal_form(expr, z)  # a(z) = z^s N(z) / D(mu), N in ZZ[mu][z]
     sigma = sp.Poly([1] * m, z, domain=N.domain)
     out = {}
@@ -71,7 +104,7 @@ def residue_classes(orders=ORDERS):
             if c != 0:
                 classes[(s + n + i) % m].append(sp.Poly(scale * c.as_expr(), mu))
         out[n] = classes
-    return mu, sp.Poly(D, mu), out
+    return sp.Poly(D, mu), out
 
 
 # ---------------------------------------------------------------------------------------- the split method
@@ -271,21 +304,33 @@ def check(regions: dict, path: str) -> int:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("scheme", nargs="?", default=SCHEME, help="scheme file (default: the paper's, normalised)")
+    ap.add_argument("--at", action="append", default=None, metavar="NAME=VALUE",
+                    help="fix a parameter to an exact rational (default for the default scheme: omega=3/1000)")
+    ap.add_argument("--builtin", action="store_true",
+                    help="the symbol as bench/sympy_baseline.py types it in, instead of reading the scheme file")
+    ap.add_argument("--smoothness", default="0,1,2", metavar="N,...", help="the orders C^N (default 0,1,2)")
     ap.add_argument("--method", choices=("split", "inequality"), default="split")
     ap.add_argument("--check", metavar="FILE.json", help="compare with `subcert region ... --json` output exactly")
     ap.add_argument("--time", action="store_true", help="print the CPU seconds of each step")
     args = ap.parse_args(argv)
+    default_at = ["omega=3/1000"] if args.scheme == SCHEME else []
+    at = dict(a.split("=", 1) for a in (default_at if args.at is None else args.at))
     t0 = time.process_time()
-    mu, D, classes = residue_classes()
+    expr, z, mu, m = builtin_symbol(at) if args.builtin else read_symbol(args.scheme, at)
+    t1 = time.process_time()
+    orders = tuple(int(k) + 1 for k in args.smoothness.split(","))
+    D, classes = residue_classes(expr, z, mu, m, orders)
     if args.time:
-        print(f"symbol, divisions, classes: {time.process_time() - t0:.3f} CPU s")
+        print(f"import sympy: {t0:.3f} CPU s (from the process start), symbol: {t1 - t0:.3f} CPU s, "
+              f"divisions and classes: {time.process_time() - t1:.3f} CPU s")
     solve = region_split if args.method == "split" else region_inequality
     regions, blocks = {}, []
-    for n in ORDERS:
+    for n in orders:
         t = time.process_time()
         intervals, poles = solve(mu, D, classes[n])
         regions[n] = (intervals, poles)
-        lines = [f"C^{n - 1} by ||(1/m S_{n})^1||_inf < 1 (SymPy, {args.method}), for mu3 in:"]
+        lines = [f"C^{n - 1} by ||(1/m S_{n})^1||_inf < 1 (SymPy, {args.method}), for {mu} in:"]
         lines += [f"  ({show(a)},\n   {show(b)})" for a, b in intervals] or ["  (nowhere)"]
         if poles:
             lines.append("poles: " + ", ".join(show(p) for p in poles))
