@@ -20,10 +20,12 @@ COMMANDS = ("analyze", "audit", "region", "regularity", "report", "check", "veri
 
 
 def run_command(args) -> int:
-    """Run ``args.command`` by its module subcert.commands.<command> (the one place that imports them)."""
+    """Run ``args.command`` by its module subcert.commands.<command> (the one place that imports them); `region`
+    with --box by subcert.commands.region2d, so that a one-parameter region does not import the 2-D engines."""
     if args.command not in COMMANDS:
         raise SubcertError(f"unknown command {args.command!r}")
-    return importlib.import_module(f"subcert.commands.{args.command}").run(args)
+    module = "region2d" if args.command == "region" and args.box else args.command
+    return importlib.import_module(f"subcert.commands.{module}").run(args)
 
 
 class _Parser(argparse.ArgumentParser):

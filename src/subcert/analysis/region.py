@@ -1,45 +1,23 @@
 """The certified region of the norm criterion ‖(1/m S_(n+1))^L‖∞ < 1 (a proof of C^n where it holds).
 
-One parameter: the exact region (analysis.region1d). Two parameters: certified boxes (analysis.region_boxes) or
-the exact cylindrical decomposition (analysis.region2d_exact), and a check that the two agree. Every function
-first checks that C^n can be asked of the scheme (σ_m(z)^(n+1) divides a(z)) and that L >= 1; the views are in
-views/region_text.py and views/region_json.py, the figures in report/region_figures.py.
+One parameter: the exact region, ``region_1d`` (analysis.region1d, where it lives, with ``norm_formula_for``:
+`subcert region` without --box imports that module only, not the 2-D engines). Two parameters: certified boxes
+(analysis.region_boxes) or the exact cylindrical decomposition (analysis.region2d_exact), and a check that the
+two agree. Every function first checks that C^n can be asked of the scheme (σ_m(z)^(n+1) divides a(z)) and
+that L >= 1; the views are in views/region_text.py and views/region_json.py, the figures in
+report/region_figures.py.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from ..errors import InputError
 from ..scheme.model import Scheme
-from . import differences as D
-from .analyze import difference_norms
-from .region1d import Region1D, criterion_region
+from .region1d import norm_formula_for, region_1d
 from .region_boxes import branch_and_bound
 from .region2d_exact import exact_region
 
-
-def norm_formula_for(scheme: Scheme, n: int, L: int):
-    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1."""
-    if isinstance(L, bool) or not isinstance(L, int) or L < 1:
-        raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
-    _check_smoothness(scheme, n)
-    return difference_norms(scheme.symbol, scheme.arity, n + 1, L)[-1]  # the norms only, not a whole analysis
-
-
-def _check_smoothness(scheme: Scheme, n: int) -> None:
-    if n < 0:
-        raise InputError("--smoothness must be at least 0", key="--smoothness")
-    k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
-    if k < n + 1:
-        raise InputError(f"C^{n} needs sigma_{scheme.arity}(z)^{n + 1} | a(z), but sigma_{scheme.arity}^{k} is the "
-                         f"highest power dividing a(z) (generically); use --smoothness {max(k - 1, 0)} or less")
-
-
-def region_1d(scheme: Scheme, n: int, L: int, window) -> tuple[Region1D, object]:
-    """The exact region {p in window : ‖(1/m S_(n+1))^L‖∞ < 1} of a one-parameter family, with its formula."""
-    f = norm_formula_for(scheme, n, L)
-    return criterion_region(f, window), f
+__all__ = ["norm_formula_for", "region_1d", "region_2d", "region_2d_exact", "agreement"]
 
 
 def region_2d(scheme: Scheme, n: int, L: int, box, *, workers=1, max_seconds=60.0, progress=None):

@@ -32,6 +32,9 @@ from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
 from ..exact.ratfunc import to_fmpq
+from ..scheme.model import Scheme
+from . import differences as D
+from .analyze import difference_norms
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
 
 
@@ -155,6 +158,29 @@ def _factor_key(f: fmpz_poly) -> str:
 
 def _cell_enclosure(lo: fmpq, hi: fmpq) -> arb:
     return arb(lo).union(arb(hi))
+
+
+def norm_formula_for(scheme: Scheme, n: int, L: int) -> NormFormula:
+    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1."""
+    if isinstance(L, bool) or not isinstance(L, int) or L < 1:
+        raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
+    _check_smoothness(scheme, n)
+    return difference_norms(scheme.symbol, scheme.arity, n + 1, L)[-1]  # the norms only, not a whole analysis
+
+
+def _check_smoothness(scheme: Scheme, n: int) -> None:
+    if n < 0:
+        raise InputError("--smoothness must be at least 0", key="--smoothness")
+    k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
+    if k < n + 1:
+        raise InputError(f"C^{n} needs sigma_{scheme.arity}(z)^{n + 1} | a(z), but sigma_{scheme.arity}^{k} is the "
+                         f"highest power dividing a(z) (generically); use --smoothness {max(k - 1, 0)} or less")
+
+
+def region_1d(scheme: Scheme, n: int, L: int, window) -> tuple[Region1D, NormFormula]:
+    """The exact region {p in window : ‖(1/m S_(n+1))^L‖∞ < 1} of a one-parameter family, with its formula."""
+    f = norm_formula_for(scheme, n, L)
+    return criterion_region(f, window), f
 
 
 def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | None] = (None, None)) -> Region1D:
