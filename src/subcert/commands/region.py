@@ -79,7 +79,8 @@ def run(args) -> int:
         window = options.parse_window(args.window, file=args.file)
         for n in orders:
             reg, formula = region_1d(scheme, n, args.L, window)
-            out = region_1d_dict(reg)
+            # only the view that is printed (text_1d reads each decimal before the exact end, as after the JSON view)
+            out, text = (region_1d_dict(reg), "") if args.json else ({}, text_1d(reg))
             plot = suffixed(args.plot, n, several)
             if plot is not None:
                 from ..report.region_figures import plot_1d  # only with --plot: matplotlib
@@ -91,6 +92,6 @@ def run(args) -> int:
 
                 write_cert(region_certificate(scheme, reg, args.file, n, args.L),
                            suffixed(args.cert, n, several, ".cert.json"), "region")
-            results.append((out, text_1d(reg)))
+            results.append((out, text))
     emit(args, results, several)
     return EXIT_OK

@@ -5,17 +5,25 @@ from __future__ import annotations
 from ..analysis.region1d import Region1D
 
 
+def _shown(e, digits: int, gap: str) -> str:
+    """An end (or pole) exactly, then ≈ its decimal. The decimal is computed first: an end given by an isolating
+    interval is printed with the interval its decimal refined (the same text whether or not the JSON view, which
+    takes the decimals too, was made before)."""
+    approx = float(e)
+    return f"{e}{gap}(≈ {approx:.{digits}g})"
+
+
 def text_1d(reg: Region1D) -> str:
     lines = [f"C^{reg.n - 1} by ||(1/m S_{reg.n})^{reg.L}||_inf < 1, exactly, for {reg.param} in:"]
     if not reg.intervals:
         lines.append("  (nowhere in the window)")
     for iv in reg.intervals:
-        lo = "-inf" if iv.lower is None else f"{iv.lower}  (≈ {float(iv.lower):.12g})"
-        hi = "+inf" if iv.upper is None else f"{iv.upper}  (≈ {float(iv.upper):.12g})"
+        lo = "-inf" if iv.lower is None else _shown(iv.lower, 12, "  ")
+        hi = "+inf" if iv.upper is None else _shown(iv.upper, 12, "  ")
         lines.append(f"  ({lo},\n   {hi})")
     if reg.poles:
         lines.append("the window contains poles of the family, where it is split: "
-                     + ", ".join(f"{p} (≈ {float(p):.6g})" for p in reg.poles))
+                     + ", ".join(_shown(p, 6, " ") for p in reg.poles))
     return "\n".join(lines)
 
 
