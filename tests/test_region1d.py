@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from subcert.analysis import analyze
-from subcert.analysis.region1d import criterion_region
+from subcert.analysis.region1d import Differences, criterion_region, norm_formula_for, region_1d, regions_1d
 from subcert.exact.algebraic import RealAlgebraic, real_roots, simplest_between
 from subcert.exact.balls import enclose, rational_bounds
 from subcert.scheme import load_scheme
@@ -252,3 +252,20 @@ def test_a_class_equal_to_one_on_a_whole_cell_is_outside():
         assert reg.intervals == []
         for q in (fmpq(-1, 2), fmpq(1, 2), fmpq(3)):
             assert not reg.contains(q) and f.value({"w": Fraction(int(q.p), int(q.q))}) >= 1
+
+
+def test_orders_sharing_their_difference_symbols_give_the_formulas_and_regions_made_alone():
+    """regions_1d (the difference symbols and sigma_m's multiplicity shared between the orders, in any order) gives
+    exactly what region_1d gives for each order alone, and analyze's formula for that n and L."""
+    he = load_scheme(os.path.join(PROOFS, "he2025", "scheme-normalised.toml")).at({"omega": Fraction(3, 1000)})
+    for s, orders, L in ((he, [2, 0, 1], 1), (DLG, [1, 0], 2), (HIDS, [0, 2, 1], 1)):
+        d = Differences(s)
+        for n in orders:
+            assert norm_formula_for(s, n, L, d) == norm_formula_for(s, n, L) == analyze(s, max_L=L).norm(n + 1, L)
+        shared = list(regions_1d(s, orders, L, (None, None)))
+        assert [n for n, _, _ in shared] == orders
+        for n, reg, f in shared:
+            alone, g = region_1d(s, n, L, (None, None))
+            assert f == g and reg.cells == alone.cells and reg.poles == alone.poles
+            assert [(str(a.lower), str(a.upper)) for a in reg.intervals] == \
+                [(str(b.lower), str(b.upper)) for b in alone.intervals]

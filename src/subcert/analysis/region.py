@@ -13,11 +13,11 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..scheme.model import Scheme
-from .region1d import norm_formula_for, region_1d
+from .region1d import norm_formula_for, region_1d, regions_1d
 from .region_boxes import branch_and_bound
 from .region2d_exact import exact_region
 
-__all__ = ["norm_formula_for", "region_1d", "region_2d", "region_2d_exact", "agreement"]
+__all__ = ["norm_formula_for", "region_1d", "regions_1d", "region_2d", "region_2d_exact", "agreement"]
 
 
 def region_2d(scheme: Scheme, n: int, L: int, box, *, workers=1, max_seconds=60.0, progress=None):

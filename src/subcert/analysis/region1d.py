@@ -32,10 +32,10 @@ from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
 from ..exact.ratfunc import to_fmpq
+from ..exact.laurent import Laurent
 from ..scheme.model import Scheme
 from . import differences as D
-from .analyze import difference_norms
-from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
+from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms, norm_formula
 
 
 @dataclass
@@ -160,18 +160,48 @@ def _cell_enclosure(lo: fmpq, hi: fmpq) -> arb:
     return arb(lo).union(arb(hi))
 
 
-def norm_formula_for(scheme: Scheme, n: int, L: int) -> NormFormula:
-    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1."""
+class Differences:
+    """The difference symbols a^(n) of one scheme, each made from the highest one below it made already
+    (a^(n) = (m z / σ_m(z))^(n−j) a^(j): the same exact symbol as from a(z) itself), and the multiplicity of
+    σ_m in a(z), found once: what the norm formulas of several orders share."""
+
+    def __init__(self, scheme: Scheme):
+        self.scheme = scheme
+        self._symbols: dict[int, Laurent] = {0: scheme.symbol}
+        self._k: int | None = None
+
+    def sigma_multiplicity(self) -> int:
+        """k with σ_m^k ‖ a(z) generically."""
+        if self._k is None:
+            s = self.scheme
+            self._k = D.sigma_multiplicity(D.cyclotomic_multiplicities(s.symbol, s.arity))
+        return self._k
+
+    def symbol(self, n: int) -> Laurent:
+        """a^(n)(z) (DomainError when σ_m^n does not divide a(z))."""
+        if n not in self._symbols:
+            j = max(i for i in self._symbols if i < n)
+            self._symbols[n] = D.difference_symbol(self._symbols[j], self.scheme.arity, n - j)
+        return self._symbols[n]
+
+
+def norm_formula_for(scheme: Scheme, n: int, L: int, differences: Differences | None = None) -> NormFormula:
+    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1 (the formula of
+    analyze.difference_norms for that L, without those of the smaller L). ``differences``: shared with the other
+    orders of the same scheme (default: made for this call)."""
     if isinstance(L, bool) or not isinstance(L, int) or L < 1:
         raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
-    _check_smoothness(scheme, n)
-    return difference_norms(scheme.symbol, scheme.arity, n + 1, L)[-1]  # the norms only, not a whole analysis
+    d = Differences(scheme) if differences is None else differences
+    _check_smoothness(scheme, n, d)
+    m = scheme.arity
+    b = d.symbol(n + 1).scale(fmpq(1, m))
+    return norm_formula(D.iterated_symbols(b, m, L)[-1], n + 1, L, m)
 
 
-def _check_smoothness(scheme: Scheme, n: int) -> None:
+def _check_smoothness(scheme: Scheme, n: int, d: Differences) -> None:
     if n < 0:
         raise InputError("--smoothness must be at least 0", key="--smoothness")
-    k = D.sigma_multiplicity(D.cyclotomic_multiplicities(scheme.symbol, scheme.arity))
+    k = d.sigma_multiplicity()
     if k < n + 1:
         raise InputError(f"C^{n} needs sigma_{scheme.arity}(z)^{n + 1} | a(z), but sigma_{scheme.arity}^{k} is the "
                          f"highest power dividing a(z) (generically); use --smoothness {max(k - 1, 0)} or less")
@@ -181,6 +211,15 @@ def region_1d(scheme: Scheme, n: int, L: int, window) -> tuple[Region1D, NormFor
     """The exact region {p in window : ‖(1/m S_(n+1))^L‖∞ < 1} of a one-parameter family, with its formula."""
     f = norm_formula_for(scheme, n, L)
     return criterion_region(f, window), f
+
+
+def regions_1d(scheme: Scheme, orders, L: int, window):
+    """(n, region, formula) for each order n in turn, as ``region_1d`` gives them, lazily (an error at one order
+    comes after the results of the orders before it), the difference symbols shared between the orders."""
+    d = Differences(scheme)
+    for n in orders:
+        f = norm_formula_for(scheme, n, L, d)
+        yield n, criterion_region(f, window), f
 
 
 def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | None] = (None, None)) -> Region1D:

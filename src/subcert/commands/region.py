@@ -14,7 +14,7 @@ import json
 from fractions import Fraction
 
 from .. import options
-from ..analysis.region1d import region_1d
+from ..analysis.region1d import regions_1d
 from ..errors import DomainError, InputError, ResourceError
 from ..scheme import Scheme, load_scheme
 from ..views.region_json import region_1d_dict
@@ -77,8 +77,7 @@ def run(args) -> int:
                              f"{', '.join(free) or 'none'}); fix the others with --at, or give two --box ranges",
                              file=args.file, key="--param")
         window = options.parse_window(args.window, file=args.file)
-        for n in orders:
-            reg, formula = region_1d(scheme, n, args.L, window)
+        for n, reg, formula in regions_1d(scheme, orders, args.L, window):
             # only the view that is printed (text_1d reads each decimal before the exact end, as after the JSON view)
             out, text = (region_1d_dict(reg), "") if args.json else ({}, text_1d(reg))
             plot = suffixed(args.plot, n, several)
