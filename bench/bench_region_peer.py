@@ -4,11 +4,14 @@ Both sides are whole processes, run alternately (ours, peer, ours, peer, ...) af
 
   ours  python -c 'from subcert.cli import main; ...' region proofs/he2025/scheme-normalised.toml
             --smoothness 0,1,2 --L 1 --at omega=3/1000       (what the `subcert` console script runs)
-  peer  python bench/sympy_region_peer.py                     (the same three regions, SymPy alone)
+  peer  python bench/sympy_region_peer.py                     (the same three regions, SymPy alone: the
+                                                              piecewise split; --peer-method inequality times
+                                                              solve_univariate_inequality instead, minutes)
 
 Each run's wall time (perf_counter around the process) and CPU time (user + system of the child, from
 getrusage) are recorded; the medians and the ratios peer / ours are printed. The untimed runs also check
-that the peer's regions are subcert's, exactly (sympy_region_peer.py --check on subcert's --json output).
+that the peer's regions are subcert's, exactly (sympy_region_peer.py --check on subcert's --json output), and
+print where the peer's time goes (--time).
 
 Python writes its bytecode caches by default, and the children run so (PYTHONDONTWRITEBYTECODE is removed
 from their environment; the untimed runs write the caches): `--no-bytecode-cache` keeps every child compiling
@@ -16,7 +19,7 @@ its sources instead (both sides; SymPy's site-packages caches exist anyway). `--
 CPU time of our process by phase (interpreter start, python-flint import, subcert imports, the command),
 medians over fresh processes. The subcert timed is the one under --src (default: this checkout's src/).
 
-    .venv/bin/python bench/bench_region_peer.py [--repeat 7] [--breakdown] [--src DIR]
+    .venv/bin/python bench/bench_region_peer.py [--repeat 7] [--breakdown] [--src DIR] [--peer-method M]
 """
 
 from __future__ import annotations
@@ -95,24 +98,30 @@ def main() -> int:
     ap.add_argument("--src", default=os.path.join(ROOT, "src"), help="the subcert source tree to time")
     ap.add_argument("--no-bytecode-cache", action="store_true", help="children compile their sources (no .pyc)")
     ap.add_argument("--breakdown", action="store_true", help="also our process's CPU time by phase")
+    ap.add_argument("--peer-method", choices=("split", "inequality"), default="split",
+                    help="the peer's way to solve the inequalities (default: split, the faster)")
     args = ap.parse_args()
     if args.repeat < 5:
         ap.error("--repeat must be at least 5")
     env = child_env(os.path.abspath(args.src), not args.no_bytecode_cache)
     ours = [sys.executable, "-c", OURS, *ARGS]
-    peer = [sys.executable, PEER]
+    peer = [sys.executable, PEER, "--method", args.peer_method]
 
     # untimed: caches written, and the peer's regions compared with subcert's exactly
     _, _, js = timed(ours + ["--json"], env)
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as fh:
         fh.write(js)
     try:
-        done = subprocess.run(peer + ["--check", fh.name], cwd=ROOT, env=env, capture_output=True, text=True)
+        done = subprocess.run(peer + ["--check", fh.name, "--time"], cwd=ROOT, env=env, capture_output=True,
+                              text=True)
     finally:
         os.unlink(fh.name)
     same = done.returncode == 0
+    lines = done.stdout.strip().splitlines()
     print("exact comparison of the three regions:", "the same ends" if same else "DIFFERENT")
-    print("\n".join("  " + line for line in done.stdout.strip().splitlines()[-3:]))
+    print("\n".join("  " + line for line in lines[-3:]))
+    print("the peer's CPU time (one untimed run, --time):")
+    print("\n".join("  " + line.strip("[]") for line in lines if "CPU s" in line))
 
     walls = {"ours": [], "peer": []}
     cpus = {"ours": [], "peer": []}

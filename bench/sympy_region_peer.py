@@ -335,7 +335,7 @@ def main(argv=None) -> int:
         if poles:
             lines.append("poles: " + ", ".join(show(p) for p in poles))
         if args.time:
-            lines.append(f"[{time.process_time() - t:.3f} CPU s]")
+            lines.append(f"[C^{n - 1} region: {time.process_time() - t:.3f} CPU s]")
         blocks.append("\n".join(lines))
     print("\n\n".join(blocks))
     return check(regions, args.check) if args.check else 0

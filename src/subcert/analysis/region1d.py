@@ -83,6 +83,9 @@ class _Formula:
         self.D_arb = arb_poly(self.D)
         self.distinct_arb = [arb_poly(nj) for nj in distinct]
         self.class_rows = [tuple(row) for row in form.classes]
+        # and over Q, for the exact signs at sample points (eval_q would convert them at every call)
+        self.D_q = fmpq_poly(self.D)
+        self.distinct_q = [fmpq_poly(nj) for nj in distinct]
         self.witness = -1  # the last class found above |D| on a whole piece
 
     def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
@@ -104,7 +107,8 @@ class _Formula:
             for i in self.class_rows[c]:
                 if i not in bounds:
                     v = self.distinct_arb[i](at[0])(at[1])
-                    bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
+                    a = abs(v)
+                    bounds[i] = (a.upper(), _ZERO if v.contains(0) else a.lower())
                 hi_s += bounds[i][0]
                 lo_s += bounds[i][1]
             return hi_s, lo_s
@@ -383,14 +387,16 @@ def _sample(a: RealAlgebraic | None, b: RealAlgebraic | None) -> fmpq:
 
 def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[fmpz_poly]:
     """G_c = s_D D − Σ_j s_j N_j for each class (or the classes in ``which``), signs read exactly at q."""
-    sD = _sign(eval_q(F.D, q))
+    sD = _sign(F.D_q(q))
+    signs: dict[int, int] = {}  # sign of each distinct numerator at q, read once
     out = []
-    for nums in (F.classes if which is None else [F.classes[c] for c in which]):
+    for c in (range(len(F.classes)) if which is None else which):
         g = F.D * sD
-        for nj in nums:
-            s = _sign(eval_q(nj, q))
-            if s:
-                g = g - nj * s
+        for nj, i in zip(F.classes[c], F.class_rows[c]):
+            if i not in signs:
+                signs[i] = _sign(F.distinct_q[i](q))
+            if signs[i]:
+                g = g - nj * signs[i]
         out.append(g)
     return out
 
