@@ -225,7 +225,7 @@ def _as_root(e, mu):
         return e
     P = sp.Poly(sp.minimal_polynomial(e, mu), mu)
     roots = P.real_roots(radicals=False)
-    hits = [r for r, (lo, hi) in zip(roots, P.intervals()) if lo < e < hi]
+    hits = [r for r, ((lo, hi), _) in zip(roots, P.intervals()) if lo < e < hi]  # both in increasing order
     assert len(hits) == 1, e
     return hits[0]
 

@@ -20,6 +20,10 @@ classes open there have their roots isolated (on an unbounded cell: Descartes on
 between those cuts are decided exactly at rational points. Every endpoint is a real algebraic number
 (minimal polynomial and isolating interval). A cut point between two inside pieces is inside iff no class
 polynomial still open there vanishes at it (an exact gcd with its minimal polynomial).
+
+For a scheme: ``region_1d`` (one order), ``regions_1d`` (several, sharing the difference symbols) and
+``norm_formula_for`` check that S_(n+1) exists and L >= 1, then build the formula; `subcert region` without
+--box imports this module, not the 2-D engines of analysis.region.
 """
 
 from __future__ import annotations
@@ -31,8 +35,8 @@ from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
-from ..exact.ratfunc import to_fmpq
 from ..exact.laurent import Laurent
+from ..exact.ratfunc import to_fmpq
 from ..scheme.model import Scheme
 from . import differences as D
 from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms, norm_formula
