@@ -9,17 +9,20 @@ Both sides are whole processes, run alternately (ours, peer, ours, peer, ...) af
                                                               solve_univariate_inequality instead, minutes)
 
 Each run's wall time (perf_counter around the process) and CPU time (user + system of the child, from
-getrusage) are recorded; the medians and the ratios peer / ours are printed. The untimed runs also check
-that the peer's regions are subcert's, exactly (sympy_region_peer.py --check on subcert's --json output), and
-print where the peer's time goes (--time).
+getrusage) are recorded; the medians (and the least CPU time, the least disturbed by other load) and the
+ratios peer / ours of the medians are printed. The untimed runs also check that the peer's regions are
+subcert's, exactly (sympy_region_peer.py --check on subcert's --json output), and print where the peer's
+time goes (--time).
 
 Python writes its bytecode caches by default, and the children run so (PYTHONDONTWRITEBYTECODE is removed
 from their environment; the untimed runs write the caches): `--no-bytecode-cache` keeps every child compiling
 its sources instead (both sides; SymPy's site-packages caches exist anyway). `--breakdown` also prints the
 CPU time of our process by phase (interpreter start, python-flint import, subcert imports, the command),
-medians over fresh processes. The subcert timed is the one under --src (default: this checkout's src/).
+medians over fresh processes. The subcert timed is the one under --src (default: this checkout's src/);
+`--baseline-src DIR` times another one too, in the same alternation (before/after under the same load).
 
-    .venv/bin/python bench/bench_region_peer.py [--repeat 7] [--breakdown] [--src DIR] [--peer-method M]
+    .venv/bin/python bench/bench_region_peer.py [--repeat 7] [--breakdown] [--src DIR] [--baseline-src DIR]
+        [--peer-method M]
 """
 
 from __future__ import annotations
@@ -96,6 +99,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=7, help="timed runs of each side (at least 5)")
     ap.add_argument("--src", default=os.path.join(ROOT, "src"), help="the subcert source tree to time")
+    ap.add_argument("--baseline-src", help="another subcert source tree, timed in the same alternation")
     ap.add_argument("--no-bytecode-cache", action="store_true", help="children compile their sources (no .pyc)")
     ap.add_argument("--breakdown", action="store_true", help="also our process's CPU time by phase")
     ap.add_argument("--peer-method", choices=("split", "inequality"), default="split",
@@ -123,20 +127,29 @@ def main() -> int:
     print("the peer's CPU time (one untimed run, --time):")
     print("\n".join("  " + line.strip("[]") for line in lines if "CPU s" in line))
 
-    walls = {"ours": [], "peer": []}
-    cpus = {"ours": [], "peer": []}
+    sides = [("ours", ours, env), ("peer", peer, env)]
+    names = {"ours": "subcert region", "peer": "SymPy peer", "base": "baseline src"}
+    if args.baseline_src:
+        base_env = child_env(os.path.abspath(args.baseline_src), not args.no_bytecode_cache)
+        timed(ours, base_env)  # untimed: its caches written
+        sides.insert(1, ("base", ours, base_env))
+    labels = {name: names[name] for name, _, _ in sides}
+    walls = {name: [] for name, _, _ in sides}
+    cpus = {name: [] for name, _, _ in sides}
     for _ in range(args.repeat):
-        for name, cmd in (("ours", ours), ("peer", peer)):
-            w, c, _ = timed(cmd, env)
+        for name, cmd, e in sides:
+            w, c, _ = timed(cmd, e)
             walls[name].append(w)
             cpus[name].append(c)
     med = {k: (statistics.median(walls[k]), statistics.median(cpus[k])) for k in walls}
     cache = "no bytecode cache" if args.no_bytecode_cache else "bytecode cache (Python's default)"
     print(f"whole processes, medians of {args.repeat} alternate runs, {cache}:")
-    for k, label in (("ours", "subcert region"), ("peer", "SymPy peer")):
-        print(f"  {label:15s} wall {med[k][0]:7.3f} s   CPU {med[k][1]:7.3f} s"
-              f"   (CPU runs: {', '.join(f'{c:.3f}' for c in cpus[k])})")
-    print(f"  ratio peer / ours: wall {med['peer'][0] / med['ours'][0]:5.1f}x   CPU {med['peer'][1] / med['ours'][1]:5.1f}x")
+    for k, label in labels.items():
+        print(f"  {label:15s} wall {med[k][0]:7.3f} s   CPU {med[k][1]:7.3f} s   (least CPU {min(cpus[k]):.3f} s;"
+              f" runs: {', '.join(f'{c:.3f}' for c in cpus[k])})")
+    for k in [k for k in ("ours", "base") if k in med]:
+        print(f"  ratio peer / {labels[k]}: wall {med['peer'][0] / med[k][0]:5.1f}x   "
+              f"CPU {med['peer'][1] / med[k][1]:5.1f}x")
     if args.breakdown:
         breakdown(args.src, env, max(args.repeat, 9))
     return 0 if same else 1
