@@ -78,7 +78,7 @@ def timed(cmd: list[str], env: dict) -> tuple[float, float, str]:
     return wall, cpu, done.stdout
 
 
-def breakdown(src: str, env: dict, repeat: int) -> None:
+def breakdown(env: dict, repeat: int) -> None:
     rows = []
     for _ in range(repeat):
         _, cpu, out = timed([sys.executable, "-c", PHASES, *ARGS], env)
@@ -151,7 +151,7 @@ def main() -> int:
         print(f"  ratio peer / {labels[k]}: wall {med['peer'][0] / med[k][0]:5.1f}x   "
               f"CPU {med['peer'][1] / med[k][1]:5.1f}x")
     if args.breakdown:
-        breakdown(args.src, env, max(args.repeat, 9))
+        breakdown(env, max(args.repeat, 9))
     return 0 if same else 1
 
 
