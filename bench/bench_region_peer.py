@@ -15,8 +15,10 @@ subcert's, exactly (sympy_region_peer.py --check on subcert's --json output), an
 time goes (--time).
 
 Python writes its bytecode caches by default, and the children run so (PYTHONDONTWRITEBYTECODE is removed
-from their environment; the untimed runs write the caches): `--no-bytecode-cache` keeps every child compiling
-its sources instead (both sides; SymPy's site-packages caches exist anyway). `--breakdown` also prints the
+from their environment; the untimed runs write the caches): `--no-bytecode-cache` makes our side compile
+subcert's sources at every run instead (a copy of the source tree without caches, PYTHONDONTWRITEBYTECODE=1:
+a fresh checkout where caches are not written), while the standard library's, python-flint's and SymPy's
+installed caches are read as always. `--breakdown` also prints the
 CPU time of our process by phase (interpreter start, python-flint import, subcert imports, the command),
 medians over fresh processes. The subcert timed is the one under --src (default: this checkout's src/);
 `--baseline-src DIR` times another one too, in the same alternation (before/after under the same load).
@@ -31,6 +33,7 @@ import argparse
 import json
 import os
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -56,12 +59,18 @@ print(json.dumps([t0, t1 - t0, t2 - t1, t3 - t2, code]))
 """
 
 
-def child_env(src: str, bytecode_cache: bool) -> dict:
-    env = {**os.environ, "PYTHONPATH": src}
+def child_env(src: str, bytecode_cache: bool, scratch: str) -> dict:
+    """The children's environment with ``src`` first on the path; without the bytecode cache, ``src`` is copied
+    (without its __pycache__ folders) into the folder ``scratch`` and no cache is written."""
+    env = dict(os.environ)
     if bytecode_cache:
         env.pop("PYTHONDONTWRITEBYTECODE", None)
     else:
         env["PYTHONDONTWRITEBYTECODE"] = "1"
+        copy = os.path.join(scratch, f"src{len(os.listdir(scratch))}")
+        shutil.copytree(src, copy, ignore=shutil.ignore_patterns("__pycache__"))
+        src = copy
+    env["PYTHONPATH"] = src
     return env
 
 
@@ -100,14 +109,22 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=7, help="timed runs of each side (at least 5)")
     ap.add_argument("--src", default=os.path.join(ROOT, "src"), help="the subcert source tree to time")
     ap.add_argument("--baseline-src", help="another subcert source tree, timed in the same alternation")
-    ap.add_argument("--no-bytecode-cache", action="store_true", help="children compile their sources (no .pyc)")
+    ap.add_argument("--no-bytecode-cache", action="store_true", help="our side compiles subcert's sources every run")
     ap.add_argument("--breakdown", action="store_true", help="also our process's CPU time by phase")
     ap.add_argument("--peer-method", choices=("split", "inequality"), default="split",
                     help="the peer's way to solve the inequalities (default: split, the faster)")
     args = ap.parse_args()
     if args.repeat < 5:
         ap.error("--repeat must be at least 5")
-    env = child_env(os.path.abspath(args.src), not args.no_bytecode_cache)
+    scratch = tempfile.mkdtemp(prefix="bench-region-peer-")
+    try:
+        return _run(args, scratch)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _run(args, scratch: str) -> int:
+    env = child_env(os.path.abspath(args.src), not args.no_bytecode_cache, scratch)
     ours = [sys.executable, "-c", OURS, *ARGS]
     peer = [sys.executable, PEER, "--method", args.peer_method]
 
@@ -130,7 +147,7 @@ def main() -> int:
     sides = [("ours", ours, env), ("peer", peer, env)]
     names = {"ours": "subcert region", "peer": "SymPy peer", "base": "baseline src"}
     if args.baseline_src:
-        base_env = child_env(os.path.abspath(args.baseline_src), not args.no_bytecode_cache)
+        base_env = child_env(os.path.abspath(args.baseline_src), not args.no_bytecode_cache, scratch)
         timed(ours, base_env)  # untimed: its caches written
         sides.insert(1, ("base", ours, base_env))
     labels = {name: names[name] for name, _, _ in sides}
@@ -142,7 +159,7 @@ def main() -> int:
             walls[name].append(w)
             cpus[name].append(c)
     med = {k: (statistics.median(walls[k]), statistics.median(cpus[k])) for k in walls}
-    cache = "no bytecode cache" if args.no_bytecode_cache else "bytecode cache (Python's default)"
+    cache = "subcert compiled at every run" if args.no_bytecode_cache else "bytecode cache (Python's default)"
     print(f"whole processes, medians of {args.repeat} alternate runs, {cache}:")
     for k, label in labels.items():
         print(f"  {label:15s} wall {med[k][0]:7.3f} s   CPU {med[k][1]:7.3f} s   (least CPU {min(cpus[k]):.3f} s;"
