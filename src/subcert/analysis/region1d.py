@@ -20,6 +20,10 @@ classes open there have their roots isolated (on an unbounded cell: Descartes on
 between those cuts are decided exactly at rational points. Every endpoint is a real algebraic number
 (minimal polynomial and isolating interval). A cut point between two inside pieces is inside iff no class
 polynomial still open there vanishes at it (an exact gcd with its minimal polynomial).
+
+For a scheme: ``region_1d`` (one order), ``regions_1d`` (several, sharing the difference symbols) and
+``norm_formula_for`` check that S_(n+1) exists and L >= 1, then build the formula; `subcert region` without
+--box imports this module, not the 2-D engines of analysis.region.
 """
 
 from __future__ import annotations
@@ -31,7 +35,11 @@ from flint import arb, arb_poly, fmpq, fmpq_poly, fmpz_poly
 from ..errors import InputError
 from ..exact.algebraic import RealAlgebraic, count_real_roots, eval_q, irreducible_real_roots, real_roots
 from ..exact.algebraic import sign as _sign
-from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms
+from ..exact.laurent import Laurent
+from ..exact.ratfunc import to_fmpq
+from ..scheme.model import Scheme
+from . import differences as D
+from .norms import NormFormula, Terms, common_denominator, integer_form, integer_terms, norm_formula
 
 
 @dataclass
@@ -79,6 +87,9 @@ class _Formula:
         self.D_arb = arb_poly(self.D)
         self.distinct_arb = [arb_poly(nj) for nj in distinct]
         self.class_rows = [tuple(row) for row in form.classes]
+        # and over Q, for the exact signs at sample points (eval_q would convert them at every call)
+        self.D_q = fmpq_poly(self.D)
+        self.distinct_q = [fmpq_poly(nj) for nj in distinct]
         self.witness = -1  # the last class found above |D| on a whole piece
 
     def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
@@ -87,8 +98,8 @@ class _Formula:
         Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|). With ``classes``,
         only those are looked at: the others must be known to be below |D| on [lo, hi] already."""
         classes = list(range(len(self.class_rows))) if classes is None else classes
-        ball = _cell_enclosure(lo, hi)
-        d = _centered(self.D_arb, ball)
+        at = _taylor_point(_cell_enclosure(lo, hi))
+        d = self.D_arb(at[0])(at[1])
         if d.contains(0):
             return None, classes
         d_lo, d_hi = abs(d).lower(), abs(d).upper()
@@ -99,8 +110,9 @@ class _Formula:
             hi_s = lo_s = _ZERO
             for i in self.class_rows[c]:
                 if i not in bounds:
-                    v = _centered(self.distinct_arb[i], ball)
-                    bounds[i] = (abs(v).upper(), _ZERO if v.contains(0) else abs(v).lower())
+                    v = self.distinct_arb[i](at[0])(at[1])
+                    a = abs(v)
+                    bounds[i] = (a.upper(), _ZERO if v.contains(0) else a.lower())
                 hi_s += bounds[i][0]
                 lo_s += bounds[i][1]
             return hi_s, lo_s
@@ -127,7 +139,14 @@ def _centered(p: arb_poly, ball: arb) -> arb:
     """A ball containing p(y) for every y in ``ball``: the Taylor form at the ball's midpoint (p(m + h) expanded
     in h, then evaluated at h in [-r, r]), far tighter than Horner on the ball when the coefficients of p
     cancel at the point."""
-    return p(arb_poly([ball.mid(), 1]))(_UNIT * ball.rad())
+    shift, h = _taylor_point(ball)
+    return p(shift)(h)
+
+
+def _taylor_point(ball: arb) -> tuple[arb_poly, arb]:
+    """(m + h as a polynomial in h, the ball [-r, r]) for the ball m ± r: ``p(shift)(h)`` is ``_centered(p, ball)``
+    (the same operations), with the two built once for the many polynomials enclosed over one ball."""
+    return arb_poly([ball.mid(), 1]), _UNIT * ball.rad()
 
 
 def integer_poly(poly) -> fmpz_poly:
@@ -149,6 +168,68 @@ def _cell_enclosure(lo: fmpq, hi: fmpq) -> arb:
     return arb(lo).union(arb(hi))
 
 
+class Differences:
+    """The difference symbols a^(n) of one scheme, each made from the highest one below it made already
+    (a^(n) = (m z / σ_m(z))^(n−j) a^(j): the same exact symbol as from a(z) itself), and the multiplicity of
+    σ_m in a(z), found once: what the norm formulas of several orders share."""
+
+    def __init__(self, scheme: Scheme):
+        self.scheme = scheme
+        self._symbols: dict[int, Laurent] = {0: scheme.symbol}
+        self._k: int | None = None
+
+    def sigma_multiplicity(self) -> int:
+        """k with σ_m^k ‖ a(z) generically."""
+        if self._k is None:
+            s = self.scheme
+            self._k = D.sigma_multiplicity(D.cyclotomic_multiplicities(s.symbol, s.arity))
+        return self._k
+
+    def symbol(self, n: int) -> Laurent:
+        """a^(n)(z) (DomainError when σ_m^n does not divide a(z))."""
+        if n not in self._symbols:
+            j = max(i for i in self._symbols if i < n)
+            self._symbols[n] = D.difference_symbol(self._symbols[j], self.scheme.arity, n - j)
+        return self._symbols[n]
+
+
+def norm_formula_for(scheme: Scheme, n: int, L: int, differences: Differences | None = None) -> NormFormula:
+    """The exact norm formula of (1/m S_(n+1))^L, after checking that S_(n+1) exists and L >= 1 (the formula of
+    analyze.difference_norms for that L, without those of the smaller L). ``differences``: shared with the other
+    orders of the same scheme (default: made for this call)."""
+    if isinstance(L, bool) or not isinstance(L, int) or L < 1:
+        raise InputError(f"L must be an integer of at least 1, got {L!r}", key="--L")
+    d = Differences(scheme) if differences is None else differences
+    _check_smoothness(scheme, n, d)
+    m = scheme.arity
+    b = d.symbol(n + 1).scale(fmpq(1, m))
+    return norm_formula(D.iterated_symbols(b, m, L)[-1], n + 1, L, m)
+
+
+def _check_smoothness(scheme: Scheme, n: int, d: Differences) -> None:
+    if n < 0:
+        raise InputError("--smoothness must be at least 0", key="--smoothness")
+    k = d.sigma_multiplicity()
+    if k < n + 1:
+        raise InputError(f"C^{n} needs sigma_{scheme.arity}(z)^{n + 1} | a(z), but sigma_{scheme.arity}^{k} is the "
+                         f"highest power dividing a(z) (generically); use --smoothness {max(k - 1, 0)} or less")
+
+
+def region_1d(scheme: Scheme, n: int, L: int, window) -> tuple[Region1D, NormFormula]:
+    """The exact region {p in window : ‖(1/m S_(n+1))^L‖∞ < 1} of a one-parameter family, with its formula."""
+    f = norm_formula_for(scheme, n, L)
+    return criterion_region(f, window), f
+
+
+def regions_1d(scheme: Scheme, orders, L: int, window):
+    """(n, region, formula) for each order n in turn, as ``region_1d`` gives them, lazily (an error at one order
+    comes after the results of the orders before it), the difference symbols shared between the orders."""
+    d = Differences(scheme)
+    for n in orders:
+        f = norm_formula_for(scheme, n, L, d)
+        yield n, criterion_region(f, window), f
+
+
 def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | None] = (None, None)) -> Region1D:
     """The exact set {p in window : the norm formula < 1, D(p) != 0} as maximal open intervals.
 
@@ -156,8 +237,6 @@ def criterion_region(formula: NormFormula, window: tuple[fmpq | None, fmpq | Non
     point lies in the returned set iff the exact norm there is < 1 (and it is not a pole).
     """
     F = _Formula(formula)
-    from ..exact.ratfunc import to_fmpq
-
     lo_w, hi_w = (None if window[0] is None else to_fmpq(window[0]), None if window[1] is None else to_fmpq(window[1]))
     if lo_w is not None and hi_w is not None and not lo_w < hi_w:
         raise InputError(f"empty window [{lo_w}, {hi_w}]")
@@ -276,8 +355,8 @@ def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebrai
         return [(u, v, quick, [])]
     if depth % _FILTER_EVERY == 0 or len(keys) <= _FEW_FACTORS:
         # (every few halvings only: the factors that may vanish on the parent span are a valid superset)
-        ball = _cell_enclosure(u.lo, v.hi)
-        keys = [k for k in keys if _centered(crit.arb[k], ball).contains(0)]  # the others keep their sign here
+        shift, h = _taylor_point(_cell_enclosure(u.lo, v.hi))
+        keys = [k for k in keys if crit.arb[k](shift)(h).contains(0)]  # the others keep their sign here
     if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
         m = RealAlgebraic.rational((u.lo + v.lo) / 2)
         return (_decide_span(F, crit, u, m, still, keys, depth + 1)
@@ -292,25 +371,36 @@ def _in_open_window(r: RealAlgebraic, lo, hi) -> bool:
 
 
 def _sample(a: RealAlgebraic | None, b: RealAlgebraic | None) -> fmpq:
+    """A rational strictly inside (a, b), a < b. Between two isolating intervals: the intervals are refined
+    exactly as ``a.rational_between(b)`` refines them (until a.hi < b.lo), then their gap's midpoint is taken,
+    a rational in (a.hi, b.lo) like the simplest one but without the continued-fraction search (which of them
+    it is cannot matter: every sign read at the sample is constant on the cell)."""
     if a is None and b is None:
         return fmpq(0)
     if a is None:
         return b.lo - 1
     if b is None:
         return a.hi + 1
-    return a.rational_between(b) if not (a.is_rational() and b.is_rational()) else (a.lo + b.lo) / 2
+    if a.is_rational() and b.is_rational():
+        return (a.lo + b.lo) / 2
+    while not a.hi < b.lo:
+        a.refine()
+        b.refine()
+    return (a.hi + b.lo) / 2
 
 
 def _class_polys(F: _Formula, q: fmpq, which: list[int] | None = None) -> list[fmpz_poly]:
     """G_c = s_D D − Σ_j s_j N_j for each class (or the classes in ``which``), signs read exactly at q."""
-    sD = _sign(eval_q(F.D, q))
+    sD = _sign(F.D_q(q))
+    signs: dict[int, int] = {}  # sign of each distinct numerator at q, read once
     out = []
-    for nums in (F.classes if which is None else [F.classes[c] for c in which]):
+    for c in (range(len(F.classes)) if which is None else which):
         g = F.D * sD
-        for nj in nums:
-            s = _sign(eval_q(nj, q))
-            if s:
-                g = g - nj * s
+        for nj, i in zip(F.classes[c], F.class_rows[c]):
+            if i not in signs:
+                signs[i] = _sign(F.distinct_q[i](q))
+            if signs[i]:
+                g = g - nj * signs[i]
         out.append(g)
     return out
 
@@ -341,10 +431,10 @@ def _halves(G: list[arb_poly], lo: fmpq, hi: fmpq, budget: int) -> list[tuple]:
     while queue and budget > 0:
         budget -= 1
         x, y, idx = queue.pop(0)
-        ball = _cell_enclosure(x, y)
+        shift, h = _taylor_point(_cell_enclosure(x, y))
         still = []
         for i in idx:
-            v = _centered(G[i], ball)
+            v = G[i](shift)(h)
             if v < 0:
                 out.append((False, []))
                 break
@@ -375,10 +465,10 @@ def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tu
         return [(a, b, False, [])]  # a class sum equal to |D| all over the cell: the norm is 1 there, not < 1
     # rigorous enclosures over the cell first (bounded cells only)
     if a is not None and b is not None:
-        ball = _cell_enclosure(a.lo, b.hi)
+        shift, h = _taylor_point(_cell_enclosure(a.lo, b.hi))
         undecided = []
         for g in G:
-            v = _eval_arb(g, ball)
+            v = arb_poly(g)(shift)(h)  # _eval_arb(g, ball), the Taylor point built once
             if v < 0:
                 return [(a, b, False, [])]
             if not v > 0:
