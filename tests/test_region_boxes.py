@@ -58,13 +58,23 @@ def test_cover_is_exact_and_complete():
 
 
 def test_inside_and_outside_boxes_agree_with_exact_norms():
+    """The centre and corners of every inside (outside) box have exact norm < 1 (> 1). Neighbouring boxes share
+    corners: each point's exact norm is computed once (about 4,500 points for 7,600 checks) and every box's
+    points are still checked."""
     r = _run()
+    norms: dict = {}
+
+    def norm(x, y):
+        if (x, y) not in norms:
+            norms[x, y] = _norm(x, y)
+        return norms[x, y]
+
     for b in r.inside:
         for x, y in _points(b):
-            assert _norm(x, y) < 1, (b, x, y)
+            assert norm(x, y) < 1, (b, x, y)
     for b in r.outside:
         for x, y in _points(b):
-            assert _norm(x, y) > 1, (b, x, y)  # proved > 1 on the closed box, so in particular >= 1
+            assert norm(x, y) > 1, (b, x, y)  # proved > 1 on the closed box, so in particular >= 1
 
 
 @given(st.fractions(0, 1, max_denominator=10**6), st.fractions(0, 1, max_denominator=10**6))
