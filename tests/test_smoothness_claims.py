@@ -14,10 +14,12 @@ from subcert.analysis.regularity import holder_exponent
 from subcert.claims.audit import run_audit
 from subcert.scheme import load_scheme
 
-from .conftest import LITERATURE
+from .conftest import HE2025_GROUP, LITERATURE
 
 DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
-pytestmark = pytest.mark.xdist_group("dlg-smoothness-claims")  # one worker makes dlg_audit once
+# one worker makes dlg_audit once: the he2025 audit's, where test_smoothness_claim_certificates (which reads the
+# he2025 audit too) uses the same dlg_audit
+pytestmark = HE2025_GROUP
 
 CLAIMS = '''
 [paper]
