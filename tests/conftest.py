@@ -4,7 +4,9 @@ audits computed once per test process and shared by every test that only reads t
 from __future__ import annotations
 
 import functools
+import json
 import os
+import time
 import tomllib
 from fractions import Fraction
 
@@ -12,6 +14,9 @@ import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
+from subcert.certify import check
+from subcert.certify.producers import audit_certificates
+from subcert.certify.writer import dumps
 from subcert.claims.audit import run_audit
 from subcert.exact.laurent import Laurent
 from subcert.exact.ratfunc import RatFunc, Ring
@@ -110,6 +115,44 @@ def he2025_audit():
     return shared_audit(HE2025_CLAIMS)
 
 
+@functools.lru_cache(maxsize=None)
+def shared_certificates(claims_path: str):
+    """``audit_certificates(shared_audit(claims_path), claims_path)``: {claim id: certificate or NoCertificate},
+    computed once per test process (a test that checks the producers' determinism makes its own second set).
+    Callers take a copy (``copy.deepcopy``) before they change a certificate; the modules below copy once."""
+    return audit_certificates(shared_audit(claims_path), claims_path)
+
+
+@pytest.fixture(scope="session")
+def he2025_certificates(he2025_audit):
+    """The certificates of every verdict of the session's he2025 audit, made once and shared by the modules that
+    check or mutate them (test_producers, test_obligations_kinds, test_smoothness_claim_certificates)."""
+    return shared_certificates(HE2025_CLAIMS)
+
+
+_CHECKED: dict = {}
+
+
+def checked(cert, root: str):
+    """``check.verify`` of a certificate as `audit --certificates` writes it (the writer's bytes, parsed again)
+    under ``root``, with the wall-clock seconds the check took: (failures, label, statement, seconds).
+
+    The checker is deterministic and reads only the certificate and the files under ``root``, which no test
+    changes (the tests that change a claims file change a copy in a temporary folder): a genuine certificate
+    that several modules check with the same root (the he2025 ones: test_producers, test_obligations_kinds,
+    test_smoothness_claim_certificates) is checked once per process and every one of them asserts on that
+    check. A check that raises (Malformed) is not remembered. Mutated certificates are checked by their tests
+    directly."""
+    key = (dumps(cert), root)
+    if key not in _CHECKED:
+        obj = json.loads(key[0])
+        t0 = time.perf_counter()
+        failures, label, statement = check.verify(obj, root)
+        _CHECKED[key] = (list(failures), label, statement, time.perf_counter() - t0)
+    failures, label, statement, seconds = _CHECKED[key]
+    return list(failures), label, statement, seconds
+
+
 def pytest_configure(config):
     # registered here too, so that a run without pytest-xdist does not warn about an unknown mark
     config.addinivalue_line("markers", "xdist_group(name): run in the same xdist worker as the group's other tests")
@@ -123,7 +166,7 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.get_closest_marker("xdist_group") is not None:
             continue
-        if "he2025_audit" in getattr(item, "fixturenames", ()):
+        if "he2025_audit" in getattr(item, "fixturenames", ()):  # also through he2025_certificates
             item.add_marker(HE2025_GROUP)
             continue
         info = getattr(item, "_fixtureinfo", None)

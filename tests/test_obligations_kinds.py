@@ -21,13 +21,12 @@ from fractions import Fraction
 import pytest
 
 from subcert.certify import check as C
-from subcert.certify import producers as P
 from subcert.certify import writer as W
 from subcert.certify.obligations import convergence_proof
 from subcert.certify.problem import Scheme
 from subcert.cli import main
 
-from .conftest import HE2025_CLAIMS, PROOFS, ROOT
+from .conftest import PROOFS, ROOT, checked
 
 HE = ["rules-3.1", "lemma-2.3", "norm-S2", "norm-S3", "lhs-3", "families-3", "prescribed-values-3",
       "thm-3.2-derivatives", "thm-3.2-no-degree4", "thm-3.2-no-degree4-argument", "example-3.3-best",
@@ -73,13 +72,14 @@ KEY_STEPS = {"rules-3.1": "refinement_rules", "norm-S2": "class_sum", "norm-S3":
 
 
 @pytest.fixture(scope="module")
-def certs(he2025_audit, tmp_path_factory):
-    """({claim id: root}, {claim id: certificate}) for the claims above: the he2025 ones from the shared session
-    audit of proofs/he2025 (conftest), bound to the repository; the dfh2005 ones audited on a copy of the proofs."""
+def certs(he2025_audit, he2025_certificates, tmp_path_factory):
+    """({claim id: root}, {claim id: certificate}) for the claims above: the he2025 ones the producers made of the
+    shared session audit of proofs/he2025 (conftest, made once per process), bound to the repository; the dfh2005
+    ones audited on a copy of the proofs."""
     roots, out = {}, {}
     for r in he2025_audit.results:
         if r.claim.id in HE:
-            c = P.claim_certificate(r, he2025_audit, HE2025_CLAIMS)
+            c = he2025_certificates[r.claim.id]  # producers.claim_certificate(r, he2025_audit, HE2025_CLAIMS)
             if c:  # a NoCertificate is falsy: test_every_claim_has_a_certificate then fails
                 out[r.claim.id] = json.loads(W.dumps(c))  # the bytes `audit --certificates` writes
                 roots[r.claim.id] = ROOT
@@ -109,7 +109,7 @@ def test_every_claim_has_a_certificate(certs):
 def test_genuine_certificate_is_accepted_with_its_verdict(certs, cid):
     roots, cs = certs
     root = roots[cid]
-    failures, label, statement = verify(root, cs[cid])
+    failures, label, statement, _ = checked(cs[cid], root)  # = verify(root, cs[cid]), once per process (conftest)
     assert failures == [] and label == cid, failures
     assert statement.startswith(cs[cid]["subject"]["verdict"] + ": "), statement
     assert "not bound yet" not in statement  # (a partial statement says what it leaves open, e.g. "not bound")

@@ -25,7 +25,7 @@ from subcert.analysis.region import region_1d
 from subcert.claims.model import Verdict
 from subcert.scheme import load_scheme
 
-from .conftest import HE2025_GROUP
+from .conftest import HE2025_GROUP, checked
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LIT = os.path.join(ROOT, "proofs", "literature")
@@ -57,9 +57,10 @@ pytestmark = HE2025_GROUP
 
 
 @pytest.fixture(scope="module")
-def he_audit(he2025_audit):
-    report = he2025_audit
-    return report, P.audit_certificates(report, HE_CLAIMS)
+def he_audit(he2025_audit, he2025_certificates):
+    """The session's he2025 audit and its certificates (conftest: made once per process, shared with
+    test_obligations_kinds and test_smoothness_claim_certificates; this module's tests read copies)."""
+    return he2025_audit, copy.deepcopy(he2025_certificates)
 
 
 @pytest.fixture(scope="module")
@@ -82,9 +83,9 @@ def _check_all(report, certs, root=ROOT):
         assert c["subject"]["statement"].startswith(r.claim.statement)
         if r.verdict.correction:
             assert r.verdict.correction in c["subject"]["statement"]
-        t0 = time.perf_counter()
-        assert C.check_certificate(json.loads(W.dumps(c)), inputs_root=root) == [], r.claim.id
-        assert time.perf_counter() - t0 < 5, r.claim.id
+        failures, _, _, seconds = checked(c, root)  # = C.check_certificate(json.loads(W.dumps(c)), root), timed
+        assert failures == [], r.claim.id
+        assert seconds < 5, r.claim.id
         paths = [i["path"] for i in c["inputs"]]
         assert paths and all(not os.path.isabs(p) and not p.startswith("..") for p in paths)
 

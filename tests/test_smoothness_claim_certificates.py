@@ -18,7 +18,7 @@ from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
 
-from .conftest import HE2025_CLAIMS, HE2025_GROUP, LITERATURE, ROOT
+from .conftest import HE2025_GROUP, LITERATURE, ROOT, checked
 from .test_smoothness_claims import claims_folder, dlg_audit
 
 DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
@@ -47,13 +47,14 @@ def dlg(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def seed(he2025_audit):
+def seed(he2025_audit, he2025_certificates):
     """The two C^2 smoothness claims of the he2025 session audit (conftest): PENCIL_C2, the pencil family in its
     invariant t, and AT_C2, the family at omega = 0.003 in mu3 (window [0.3725, 0.3745], printed
-    [0.3733, 0.3735]); their certificates bound to the repository's proofs/he2025."""
+    [0.3733, 0.3735]); their certificates (the producers' claim_certificate, made once per process in conftest)
+    bound to the repository's proofs/he2025."""
     results = [r for r in he2025_audit.results if r.claim.id in (PENCIL_C2, AT_C2)]
     assert [r.claim.id for r in results] == [PENCIL_C2, AT_C2]
-    certs = {r.claim.id: P.claim_certificate(r, he2025_audit, HE2025_CLAIMS) for r in results}
+    certs = {r.claim.id: copy.deepcopy(he2025_certificates[r.claim.id]) for r in results}
     return ROOT, SimpleNamespace(results=results), certs
 
 
@@ -66,7 +67,7 @@ def test_genuine_certificates_accepted(dlg, seed):
                 continue
             assert c, (r.claim.id, c)
             assert c["subject"]["kind"] == "audit-claim" and c["subject"]["verdict"] == r.verdict.verdict
-            failures, label, statement = verify(c, root)
+            failures, label, statement, _ = checked(c, root)  # = verify(c, root), once per process (conftest)
             assert failures == [] and label == r.claim.id, failures
             assert statement.startswith(r.verdict.verdict + ":"), statement
     kinds = [s["kind"] for s in seed[2][PENCIL_C2]["steps"]]
