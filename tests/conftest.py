@@ -14,12 +14,14 @@ import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
+from subcert.analysis import smoothness
 from subcert.certify import check
 from subcert.certify.producers import audit_certificates
 from subcert.certify.writer import dumps
 from subcert.claims.audit import run_audit
 from subcert.exact.laurent import Laurent
 from subcert.exact.ratfunc import RatFunc, Ring
+from subcert.scheme import load_scheme
 from subcert.scheme.model import Scheme
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -128,6 +130,32 @@ def he2025_certificates(he2025_audit):
     """The certificates of every verdict of the session's he2025 audit, made once and shared by the modules that
     check or mutate them (test_producers, test_obligations_kinds, test_smoothness_claim_certificates)."""
     return shared_certificates(HE2025_CLAIMS)
+
+
+# the four-point family's C^1 crossing w* ~ 0.19273 in a window of width 1/200: both verdicts occur
+DLG_C1_WINDOW = (Fraction(19, 100), Fraction(39, 200))
+DLG_C1_TOL = Fraction(1, 10**4)
+# one worker for the modules that read dlg_c1_region (test_smoothness, test_smoothness_certificate)
+DLG_C1_GROUP = pytest.mark.xdist_group("dlg-c1-region")
+
+
+@functools.lru_cache(maxsize=None)
+def dlg_c1_region():
+    """(region, scans): ``smoothness_region`` of the four-point family for C^1 on DLG_C1_WINDOW with tolerance
+    DLG_C1_TOL and the warm start (the default), computed once per process, and the number of float scans
+    (``propose_products`` calls) it made. Shared read-only by test_smoothness (the warm start against a scan at
+    every centre) and test_smoothness_certificate (the certificate steps of a region across the crossing)."""
+    real, calls = smoothness.propose_products, []
+
+    def counted(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    dlg = load_scheme(os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml"))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(smoothness, "propose_products", counted)
+        region = smoothness.smoothness_region(dlg, 1, DLG_C1_WINDOW, tol=DLG_C1_TOL, max_seconds=60, warm=True)
+    return region, len(calls)
 
 
 _CHECKED: dict = {}

@@ -20,10 +20,11 @@ from subcert.analysis.smoothness import _pdet, line_family, smoothness_region
 from subcert.errors import InputError
 from subcert.scheme import load_scheme
 
-from .conftest import LITERATURE, PROOFS
+from .conftest import DLG_C1_GROUP, DLG_C1_TOL, DLG_C1_WINDOW, LITERATURE, PROOFS, dlg_c1_region
 
 DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
 SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
+pytestmark = DLG_C1_GROUP  # the worker of test_smoothness_certificate: dlg_c1_region is made once
 
 
 def _hmr_root():
@@ -153,7 +154,7 @@ def test_warm_start_keeps_the_region_and_saves_the_scans(which, monkeypatch):
     from subcert.certify.holder_interval import check_holder_interval
 
     if which == "dlg":  # across the C^1 crossing w* ~ 0.19273
-        args, kw = (load_scheme(DLG), 1, (F(19, 100), F(39, 200))), {"tol": F(1, 10**4)}
+        args, kw = (load_scheme(DLG), 1, DLG_C1_WINDOW), {"tol": DLG_C1_TOL}
     else:  # the seed at omega = 3/1000 across its lower C^2 crossing mu3 ~ 0.3732576
         args, kw = (load_scheme(SEED), 2, (F(3725, 10000), F(3735, 10000))), {"at": {"omega": F(3, 1000)}}
     real, calls = S.propose_products, []
@@ -165,6 +166,9 @@ def test_warm_start_keeps_the_region_and_saves_the_scans(which, monkeypatch):
     monkeypatch.setattr(S, "propose_products", counted)
     regions, scans = {}, {}
     for warm in (False, True):
+        if which == "dlg" and warm:  # the same call, its scans counted the same way: made once (conftest)
+            regions[warm], scans[warm] = dlg_c1_region()
+            continue
         calls.clear()
         regions[warm] = smoothness_region(*args, **kw, max_seconds=60, warm=warm)
         scans[warm] = len(calls)

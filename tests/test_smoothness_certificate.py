@@ -13,16 +13,18 @@ from subcert.analysis.smoothness import certificate_steps, smoothness_region
 from subcert.certify.holder_interval import HolderIntervalError, check_holder_interval
 from subcert.scheme import load_scheme
 
-from .conftest import LITERATURE, PROOFS
+from .conftest import DLG_C1_GROUP, LITERATURE, PROOFS, dlg_c1_region
 
 DLG = os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml")
 SEED = os.path.join(PROOFS, "he2025", "scheme-normalised.toml")
+pytestmark = DLG_C1_GROUP  # the worker of test_smoothness: dlg_c1_region is made once
 
 
 @pytest.fixture(scope="module")
 def dlg_steps():
-    # a window across the C^1 crossing w* ~ 0.19273: both verdicts occur
-    r = smoothness_region(load_scheme(DLG), 1, (F(19, 100), F(39, 200)), tol=F(1, 10**4), max_seconds=60)
+    # a window across the C^1 crossing w* ~ 0.19273: both verdicts occur; the region of
+    # smoothness_region(dlg, 1, (19/100, 39/200), tol=1/10^4, max_seconds=60), made once per process (conftest)
+    r, _ = dlg_c1_region()
     return r, certificate_steps(r)
 
 
