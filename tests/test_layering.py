@@ -28,6 +28,7 @@ not pay for the imports of `subcert audit`.
 from __future__ import annotations
 
 import ast
+import functools
 import json
 import os
 import subprocess
@@ -199,11 +200,15 @@ def private_imports(graph) -> list[str]:
 
 # -- the rules on the real package ---------------------------------------------------------------------------
 
-GRAPH = read_graph()
+@functools.lru_cache(maxsize=None)
+def graph() -> dict[str, list[tuple[str, str | None, int, str | None]]]:
+    """read_graph() of the real package, read when a test first asks (not at import: every pytest-xdist worker
+    imports this module to collect it, and only the one that runs these tests needs the graph)."""
+    return read_graph()
 
 
 def test_every_module_has_a_layer():
-    missing = [m for m in GRAPH if not _has_layer(m)]
+    missing = [m for m in graph() if not _has_layer(m)]
     assert not missing, f"modules with no layer (add them to LAYERS, with a line in the table): {missing}"
 
 
@@ -216,19 +221,19 @@ def _has_layer(m: str) -> bool:
 
 
 def test_no_upward_import():
-    assert upward_edges(GRAPH) == []
+    assert upward_edges(graph()) == []
 
 
 def test_no_import_cycle():
-    assert cycles(GRAPH) == []
+    assert cycles(graph()) == []
 
 
 def test_no_private_name_across_packages():
-    assert private_imports(GRAPH) == []
+    assert private_imports(graph()) == []
 
 
 def test_known_debts_still_exist():
-    edges = internal_edges(GRAPH)
+    edges = internal_edges(graph())
     gone = [d for d in KNOWN_DEBTS if d not in edges]
     assert not gone, f"these debts are paid: delete them from KNOWN_DEBTS: {gone}"
 
@@ -240,7 +245,7 @@ def test_trusted_checker_is_stdlib_only():
         if m in reached:
             continue
         reached.add(m)
-        for t, name, line, _ in GRAPH[m]:
+        for t, name, line, _ in graph()[m]:
             if t.startswith("subcert"):
                 assert t in TRUSTED, f"the checker {m}:{line} imports {t}, outside the trusted checker"
                 todo.append(t)
@@ -248,8 +253,8 @@ def test_trusted_checker_is_stdlib_only():
                 top = t.split(".")[0]
                 assert top in sys.stdlib_module_names or top == "__future__", \
                     f"the checker {m}:{line} imports {t}, not the standard library"
-    for m in TRUSTED & set(GRAPH):
-        for t, _, line, _ in GRAPH[m]:
+    for m in TRUSTED & set(graph()):
+        for t, _, line, _ in graph()[m]:
             assert not t.startswith("subcert") or t in TRUSTED, f"{m}:{line} imports {t}"
             assert t.startswith("subcert") or t.split(".")[0] in sys.stdlib_module_names | {"__future__"}, \
                 f"{m}:{line} imports {t}, not the standard library"
@@ -298,7 +303,7 @@ def test_lazy_dispatch_is_the_only_import_of_commands():
     """cli.py reaches a command module only through its dispatch function (by import_module, so ast sees none
     of them), and no module imports one (commands/common.py, what they share, excepted)."""
     where, func = LAZY_DISPATCH
-    for m, imps in GRAPH.items():
+    for m, imps in graph().items():
         for t, _, line, _ in imps:
             if t.startswith("subcert.commands.") and t != COMMANDS_SHARED and not m.startswith("subcert.commands"):
                 pytest.fail(f"{m}:{line} imports the command module {t}; only {where}.{func} may")
