@@ -31,6 +31,10 @@ HE2025_CLAIMS = os.path.join(PROOFS, "he2025", "claims.toml")
 # Tests that read the he2025 audit carry this mark: under `pytest -n` (make test) with --dist loadgroup they run
 # in one worker, so the audit (the suite's most expensive computation) is made once, not once per worker.
 HE2025_GROUP = pytest.mark.xdist_group("he2025-audit")
+# The whole-tree `verify` runs (test_verify, test_verify_parallel: about 20 CPU-s, in subprocesses too) are the
+# longest single tests and come last in collection order; xdist's loadgroup hands out groups with more tests
+# first, so as one group they start early and the two workers finish together instead of one waiting for them.
+VERIFY_GROUP = pytest.mark.xdist_group("verify")
 
 settings.register_profile("default", max_examples=40, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])

@@ -5,7 +5,9 @@ import shutil
 
 from subcert.verify import verify
 
-from .conftest import LITERATURE
+from .conftest import LITERATURE, VERIFY_GROUP
+
+pytestmark = VERIFY_GROUP
 
 
 def _tree(d):

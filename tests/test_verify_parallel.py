@@ -12,7 +12,9 @@ import pytest
 
 from subcert.analysis.regularity import search
 
-from .conftest import LITERATURE
+from .conftest import LITERATURE, VERIFY_GROUP
+
+pytestmark = VERIFY_GROUP
 
 SMALL_CLAIMS = '''
 [paper]
