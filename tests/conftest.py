@@ -1,5 +1,6 @@
 """Shared strategies and helpers: random exact masks, independent brute-force subdivision; the expensive
-audits computed once per test process and shared by every test that only reads them."""
+audits, their certificates, the checks of genuine certificates and a smoothness region computed once per test
+process and shared by every test that only reads them; the xdist groups that keep their readers in one worker."""
 
 from __future__ import annotations
 
