@@ -1,10 +1,13 @@
 """Shared strategies and helpers: random exact masks, independent brute-force subdivision; the expensive
-audits computed once per test process and shared by every test that only reads them."""
+audits, their certificates, the checks of genuine certificates and a smoothness region computed once per test
+process and shared by every test that only reads them; the xdist groups that keep their readers in one worker."""
 
 from __future__ import annotations
 
 import functools
+import json
 import os
+import time
 import tomllib
 from fractions import Fraction
 
@@ -12,9 +15,14 @@ import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
+from subcert.analysis import smoothness
+from subcert.certify import check
+from subcert.certify.producers import audit_certificates
+from subcert.certify.writer import dumps
 from subcert.claims.audit import run_audit
 from subcert.exact.laurent import Laurent
 from subcert.exact.ratfunc import RatFunc, Ring
+from subcert.scheme import load_scheme
 from subcert.scheme.model import Scheme
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -24,6 +32,10 @@ HE2025_CLAIMS = os.path.join(PROOFS, "he2025", "claims.toml")
 # Tests that read the he2025 audit carry this mark: under `pytest -n` (make test) with --dist loadgroup they run
 # in one worker, so the audit (the suite's most expensive computation) is made once, not once per worker.
 HE2025_GROUP = pytest.mark.xdist_group("he2025-audit")
+# The whole-tree `verify` runs (test_verify, test_verify_parallel: about 20 CPU-s, in subprocesses too) are the
+# longest single tests and come last in collection order; xdist's loadgroup hands out groups with more tests
+# first, so as one group they start early and the two workers finish together instead of one waiting for them.
+VERIFY_GROUP = pytest.mark.xdist_group("verify")
 
 settings.register_profile("default", max_examples=40, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
@@ -110,6 +122,70 @@ def he2025_audit():
     return shared_audit(HE2025_CLAIMS)
 
 
+@functools.lru_cache(maxsize=None)
+def shared_certificates(claims_path: str):
+    """``audit_certificates(shared_audit(claims_path), claims_path)``: {claim id: certificate or NoCertificate},
+    computed once per test process (a test that checks the producers' determinism makes its own second set).
+    Callers take a copy (``copy.deepcopy``) before they change a certificate; the modules below copy once."""
+    return audit_certificates(shared_audit(claims_path), claims_path)
+
+
+@pytest.fixture(scope="session")
+def he2025_certificates(he2025_audit):
+    """The certificates of every verdict of the session's he2025 audit, made once and shared by the modules that
+    check or mutate them (test_producers, test_obligations_kinds, test_smoothness_claim_certificates)."""
+    return shared_certificates(HE2025_CLAIMS)
+
+
+# the four-point family's C^1 crossing w* ~ 0.19273 in a window of width 1/200: both verdicts occur
+DLG_C1_WINDOW = (Fraction(19, 100), Fraction(39, 200))
+DLG_C1_TOL = Fraction(1, 10**4)
+# one worker for the modules that read dlg_c1_region (test_smoothness, test_smoothness_certificate)
+DLG_C1_GROUP = pytest.mark.xdist_group("dlg-c1-region")
+
+
+@functools.lru_cache(maxsize=None)
+def dlg_c1_region():
+    """(region, scans): ``smoothness_region`` of the four-point family for C^1 on DLG_C1_WINDOW with tolerance
+    DLG_C1_TOL and the warm start (the default), computed once per process, and the number of float scans
+    (``propose_products`` calls) it made. Shared read-only by test_smoothness (the warm start against a scan at
+    every centre) and test_smoothness_certificate (the certificate steps of a region across the crossing)."""
+    real, calls = smoothness.propose_products, []
+
+    def counted(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    dlg = load_scheme(os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml"))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(smoothness, "propose_products", counted)
+        region = smoothness.smoothness_region(dlg, 1, DLG_C1_WINDOW, tol=DLG_C1_TOL, max_seconds=60, warm=True)
+    return region, len(calls)
+
+
+_CHECKED: dict = {}
+
+
+def checked(cert, root: str):
+    """``check.verify`` of a certificate as `audit --certificates` writes it (the writer's bytes, parsed again)
+    under ``root``, with the wall-clock seconds the check took: (failures, label, statement, seconds).
+
+    The checker is deterministic and reads only the certificate and the files under ``root``, which no test
+    changes (the tests that change a claims file change a copy in a temporary folder): a genuine certificate
+    that several modules check with the same root (the he2025 ones: test_producers, test_obligations_kinds,
+    test_smoothness_claim_certificates) is checked once per process and every one of them asserts on that
+    check. A check that raises (Malformed) is not remembered. Mutated certificates are checked by their tests
+    directly."""
+    key = (dumps(cert), root)
+    if key not in _CHECKED:
+        obj = json.loads(key[0])
+        t0 = time.perf_counter()
+        failures, label, statement = check.verify(obj, root)
+        _CHECKED[key] = (list(failures), label, statement, time.perf_counter() - t0)
+    failures, label, statement, seconds = _CHECKED[key]
+    return list(failures), label, statement, seconds
+
+
 def pytest_configure(config):
     # registered here too, so that a run without pytest-xdist does not warn about an unknown mark
     config.addinivalue_line("markers", "xdist_group(name): run in the same xdist worker as the group's other tests")
@@ -123,7 +199,7 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if item.get_closest_marker("xdist_group") is not None:
             continue
-        if "he2025_audit" in getattr(item, "fixturenames", ()):
+        if "he2025_audit" in getattr(item, "fixturenames", ()):  # also through he2025_certificates
             item.add_marker(HE2025_GROUP)
             continue
         info = getattr(item, "_fixtureinfo", None)
