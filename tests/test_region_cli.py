@@ -86,3 +86,24 @@ def test_two_parameter_exact_and_boxes_agree_on_the_paper_family(capsys, n):
     assert code == 0 and d["agreement"]["agree"] and d["agreement"]["points_checked"] > 2000
     assert d["exact"]["method"].startswith("cylindrical") and d["exact"]["counts"]["inside_sectors"] > 0
     assert d["boxes"]["areas"]["undecided_area"]["float"] / 400 <= 0.001 + 1e-12
+
+
+def test_agreement_finds_a_disagreement():
+    """agreement() both ways: boxes that match the region agree; a wrong box, or a point that an inside and an
+    outside box share, is a disagreement."""
+    from fractions import Fraction as F
+    from types import SimpleNamespace
+
+    from subcert.analysis.region import agreement
+
+    asked = []
+    exact = SimpleNamespace(contains=lambda p: asked.append(p) or p[0] < 1)  # the region x < 1
+    left, right = ((F(0), F(1, 2)), (F(0), F(1))), ((F(1, 2), F(9, 10)), (F(0), F(1)))
+    far = ((F(2), F(3)), (F(0), F(1)))
+    good = agreement(exact, SimpleNamespace(inside=[left, right], outside=[far]))
+    assert good["agree"] and good["points_checked"] == len(asked) == 15  # corners and centre of each box
+    bad = agreement(exact, SimpleNamespace(inside=[left, far], outside=[]))
+    assert not bad["agree"] and F(bad["first_disagreement"][0]) >= 1
+    touching = ((F(1, 2), F(1)), (F(0), F(1)))  # "outside", but it shares the corners (1/2, 0), (1/2, 1) with left
+    both = agreement(SimpleNamespace(contains=lambda p: True), SimpleNamespace(inside=[left], outside=[touching]))
+    assert not both["agree"]
