@@ -39,7 +39,7 @@ VERDICTS = ("confirmed", "refuted", "corrected", "undetermined", "holds", "fails
 EXPECTS, ROLES = ("holds", "fails"), ("proof", "witness", "correction")
 # the kinds that may expect "fails"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
-             "no_solution", "effective_parameters", "class_sum", "design_solution")
+             "no_solution", "effective_parameters", "class_sum", "design_solution", "limit_values")
 MASK = ("mask", "family", "point")  # a step's mask: "mask", or "family" evaluated at "point"
 ARITY, ORDER = (2, 64), (0, 200)  # the ranges of m and n
 SIGNS = {"+": 1, "-": -1}
@@ -853,16 +853,18 @@ def check_limit_values(s, key):
     if echelon(M)[0] != len(window) - 1:
         raise Fails("the eigenvalue 1 of the lattice matrix is not simple (geometrically) at the rank point")
     kind = s.get("interpolatory")
-    if kind is not None:
+    if kind is not None:  # Refuted (what expect = "fails" asks) only where false at the rank point
         if kind not in ("primal", "dual"):
             raise Malformed(f"{key}.interpolatory", "expected primal or dual")
         if (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
-            raise Fails(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
+            raise Refuted(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
         if 0 not in pos:
-            raise Fails("0 is not inside the support")
-        for j in window:
-            if j % T == 0 and mp_add(P.get(j, {}), E if j == 0 else {}, -1):
-                raise Fails(f"phi({j // T}) is not {int(j == 0)}")
+            raise Refuted("0 is not inside the support, so phi(0) = 0")
+        diff = {j // T: mp_add(P.get(j, {}), E if j == 0 else {}, -1) for j in window if j % T == 0}
+        bad = sorted((not mp_eval(p, pt), n) for n, p in diff.items() if p)  # nonzero at the rank point first
+        if bad:
+            raise (Fails if bad[0][0] else Refuted)(f"phi({bad[0][1]}) is not {int(bad[0][1] == 0)}"
+                                                    + " (identically; at the rank point it is)" * bad[0][0])
 
 
 def check_refinement_rules(s, key):

@@ -31,7 +31,7 @@ from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mp
 
 FORMAT = "subcert-certificate/1"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
-             "no_solution", "effective_parameters", "class_sum", "design_solution")
+             "no_solution", "effective_parameters", "class_sum", "design_solution", "limit_values")
 
 
 # ---- exact data to JSON ----------------------------------------------------------------------------------
@@ -765,13 +765,18 @@ def _lattice(m: int, tau: fmpq, first: int, last: int) -> tuple[int, list[int]]:
 
 
 def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_point=None,
-                      interpolatory: str | None = None) -> dict:
+                      interpolatory: str | None = None, expect: str = "holds") -> dict:
     """v(x) = ``values[x]`` (0 where not given) at the points x of (1/T)Z strictly inside the support of φ
     satisfies the refinement equation v(x) = Σ_k a_k v(m x − k + τ), the partition of unity and (if given)
     v(n) = δ_(n,0) with τ ∈ Z ("primal") or Z + 1/2 ("dual"); the eigenvalue 1 of the lattice matrix has
     geometric multiplicity 1 at ``rank_point`` (a family; default: a small point found here). ``mask`` is a
     numeric mask (values rationals) or a Family (values rational functions: (num, den), .num/.den objects or
-    polynomials); the first coefficient is that of z^shift. ValueError when any of it is false."""
+    polynomials); the first coefficient is that of z^shift. With expect='fails' (``interpolatory`` required) all
+    but the interpolation holds and, at the rank point, τ is not of that kind or v(n) ≠ δ_(n,0) at an integer n.
+    ValueError when any of it is false."""
+    _expect(expect)
+    if expect == "fails" and interpolatory is None:
+        raise ValueError("expect='fails' needs the (false) kind of interpolation")
     ctx, N, D = _coefficient_polys(mask)
     if N[0] == 0 or N[-1] == 0:
         raise ValueError("the end coefficients must not vanish")
@@ -825,10 +830,18 @@ def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_poi
     else:
         raise ValueError("the eigenvalue 1 is not simple at the rank point(s)")
     if interpolatory is not None:
-        if interpolatory not in ("primal", "dual") or ((tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q != 1):
+        if interpolatory not in ("primal", "dual"):
+            raise ValueError(f"interpolatory must be 'primal' or 'dual', not {interpolatory!r}")
+        x = [q(rank_point[v]) for v in mask.vars] if ctx is not None else []
+        ev = (lambda p: _mp_eval(p, x)) if ctx is not None else (lambda p: p)  # noqa: E731
+        diffs = [at(j) - (E if j == 0 else zero) for j in window if j % T == 0]
+        if expect == "holds" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q != 1:
             raise ValueError(f"tau = {tau} does not fit {interpolatory!r}")
-        if any(at(j) != (E if j == 0 else zero) for j in window if j % T == 0) or 0 not in window:
+        if expect == "holds" and (any(d != 0 for d in diffs) or 0 not in window):
             raise ValueError("phi(n) is not delta(n, 0)")
+        if expect == "fails" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q == 1 \
+                and 0 in window and all(ev(d) == 0 for d in diffs):
+            raise ValueError(f"phi is {interpolatory} interpolatory (at the rank point)")
     jvals = lambda p: mpoly_json(p) if ctx is not None else num(p)  # noqa: E731
     step = {"kind": "limit_values", "m": m, "shift": shift, "tau": num(tau),
             "values": [[num(fmpq(j, T)), jvals(P[j])] for j in sorted(P) if P[j] != 0]}
@@ -839,7 +852,7 @@ def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_poi
         step["mask"] = [num(c) for c in N]
     if interpolatory is not None:
         step["interpolatory"] = interpolatory
-    return step
+    return step if expect == "holds" else {**step, "expect": "fails"}
 
 
 def refinement_rules_step(mask, m: int, rules: Sequence, shift: int = 0) -> dict:
