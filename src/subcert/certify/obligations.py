@@ -139,19 +139,26 @@ NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) 
 
 
 def _interpolatory(claim, at, schemes, steps, printed):
-    """Confirmed: a limit_values step of the printed kind and a C^0 convergence proof (``convergence_proof``)."""
-    want = claim.get("expected")
-    if printed != "confirmed" or want not in ("primal", "dual"):
-        return None  # a refutation of interpolation has no step form yet
-    lvs = [(i, s) for i, s in _of(steps, "limit_values") if s.get("interpolatory") == want]
+    """A limit_values step of the printed kind and a C^0 convergence proof (``convergence_proof``) at its rank
+    point: confirmed where the step holds; refuted where it expects fails (tau or phi(n) at the rank point)."""
+    want, no = claim.get("expected"), printed == "refuted"
+    if printed not in ("confirmed", "refuted") or want not in ("primal", "dual"):
+        return None  # other verdicts of interpolation have no step form yet
+    lvs = [(i, s) for i, s in _of(steps, "limit_values") if s.get("interpolatory") == want and _fails(s) == no]
     if not lvs:
-        raise NotDischarged(f"no limit_values step proves the scheme {want} interpolatory")
+        raise NotDischarged(f"no limit_values step proves the scheme {'not ' * no}{want} interpolatory")
     for i, lv in lvs:
         proof = convergence_proof(schemes[0], at, steps, lv)
+        tau, Z = Fraction(lv["tau"]), "Z" if want == "primal" else "Z + 1/2"
+        if proof and no:
+            return "refuted", (f"phi is not {want} interpolatory: " + (
+                f"tau = {tau} is not in {Z}" if (tau - Fraction(want == "dual", 2)).denominator != 1 else
+                "phi(n) != delta_(n,0) at an integer n (for a family at the rank point, so off the zeros of the "
+                "nonzero polynomial P_n - E delta_(n,0) too)") + f" (step {i}, expect fails; phi on the lattice is "
+                "the simple eigenvector of the lattice map with partition of unity): " + convergence_text(proof))
         if proof:
-            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in "
-                                 f"{'Z' if want == 'primal' else 'Z + 1/2'}); phi on the lattice is the simple "
-                                 f"eigenvector of the lattice map with partition of unity (step {i}): "
+            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in {Z}); phi on the lattice "
+                                 f"is the simple eigenvector of the lattice map with partition of unity (step {i}): "
                                  + convergence_text(proof))
     raise NotDischarged(NO_CONVERGENCE)
 

@@ -1176,9 +1176,10 @@ def _claim_holder_order(claim, verdict, ctx):
     return [step if confirm else _witness(step)], [claim.scheme]
 
 
-def _lattice_steps(s, an, interpolatory=None, rank_point=None):
+def _lattice_steps(s, an, interpolatory=None, rank_point=None, expect="holds"):
     """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate); ``rank_point`` the
-    point of a family where simplicity is checked (default: one the writer finds)."""
+    point of a family where simplicity (and, with expect='fails', the failure of ``interpolatory``) is checked
+    (default: one the writer finds)."""
     lv = an.lattice
     if lv is None or lv.values is None:
         return NoCertificate("the lattice values of phi are not determined")
@@ -1187,7 +1188,7 @@ def _lattice_steps(s, an, interpolatory=None, rank_point=None):
             if not v.is_zero()}
     try:
         return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory,
-                                   rank_point=rank_point)
+                                   rank_point=rank_point, expect=expect)
     except ValueError as exc:
         return NoCertificate(f"the lattice values are not certified ({exc})")
 
@@ -1240,17 +1241,17 @@ _CONVERGENCE_NOTE = ("C^0 by Dyn's criterion (sigma_m | a, a(1) = m, ||(1/m S_1)
                      "so phi is continuous and its lattice values are those of the limit_values step")
 
 
-def _convergent_lattice(s, an, interpolatory=None):
+def _convergent_lattice(s, an, interpolatory=None, expect="holds"):
     """[limit_values step, C^0 norm step] with notes: the lattice values of phi and a convergence proof (Dyn's
-    criterion) of the mask or, for a family, of the simplest rational member found where it holds, which is then
-    the limit_values step's rank point; or a NoCertificate."""
+    criterion) of the mask or, for a family, of the simplest rational member found where it holds (and the
+    limit_values step can be written), which is then the limit_values step's rank point; or a NoCertificate."""
     is_fam, obj, _ = _fam_or_mask(s)
     points = _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES] if is_fam else [None]
     for pt in points:
         conv = _convergence_norm(obj, s.arity, point=pt)
         if conv is None:
             continue
-        step = _lattice_steps(s, an, interpolatory=interpolatory, rank_point=pt)
+        step = _lattice_steps(s, an, interpolatory=interpolatory, rank_point=pt, expect=expect)
         if step:
             return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}]
         if not is_fam:
@@ -1262,12 +1263,36 @@ def _convergent_lattice(s, an, interpolatory=None):
 def _claim_interpolatory(claim, verdict, ctx):
     """Confirmed: phi(n) = delta_(n,0) on the lattice eigenvector (limit_values) and a C^0 convergence proof (a
     norm step of Dyn's criterion); for a family at a rational member, which is also the limit_values step's rank
-    point, so that member is proved interpolatory and, generically, every member that converges."""
-    if verdict.verdict != "confirmed":
-        return NoCertificate("a refuted interpolation claim has no certificate form yet")
+    point, so that member is proved interpolatory and, generically, every member that converges. Refuted: the same
+    two steps, the limit_values step of the printed kind expecting fails (at the rank point, tau is not of that kind
+    or phi(n) != delta_(n,0) at an integer n: that member is not of the printed kind, nor generically the others)."""
+    want = str(claim.fields["expected"])
+    if verdict.verdict not in ("confirmed", "refuted") or want not in ("primal", "dual"):
+        return NoCertificate(f"an interpolation claim expecting {want!r} with the verdict {verdict.verdict} has no "
+                             "certificate form yet")
     an = ctx.interpolation_analysis(claim.scheme)  # the analysis the verdict came from
-    steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=str(claim.fields["expected"]))
+    if not an.sum_rules:
+        return NoCertificate("the sum rules fail, so the scheme does not converge: no limit function to refute with")
+    steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=want,
+                                expect="holds" if verdict.verdict == "confirmed" else "fails")
+    if steps and verdict.verdict == "refuted":
+        steps[0]["note"] = _not_interpolatory_note(an, want, steps[0]) + "; " + steps[0]["note"]
     return (steps, [claim.scheme]) if steps else steps
+
+
+def _not_interpolatory_note(an, want: str, step) -> str:
+    """Why the limit_values step of kind ``want`` fails (the checker finds it itself): tau, or the first integer n
+    with phi(n) != delta_(n,0) at the step's rank point."""
+    tau = _F(an.tau.constant_value())
+    if (tau - (0 if want == "primal" else Fraction(1, 2))).denominator != 1:
+        return f"not {want} interpolatory: tau = {tau} is not in {'Z' if want == 'primal' else 'Z + 1/2'}"
+    pt = {k: Fraction(v) for k, v in step.get("rank_point", {}).items()}
+    ints = an.lattice.at_integers()
+    for n in sorted(set(ints) | {0}):
+        v = (ints[n].value(pt) if pt else ints[n].constant_value()) if n in ints else 0
+        if v != int(n == 0):
+            return f"not {want} interpolatory: phi({n}) = {v}, not {int(n == 0)}" + " at the rank point" * bool(pt)
+    return f"not {want} interpolatory"
 
 
 def _claim_rules(claim, verdict, ctx):
