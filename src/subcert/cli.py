@@ -61,6 +61,8 @@ def build_parser() -> argparse.ArgumentParser:
     au.add_argument("--pdf", metavar="FILE.pdf", help="write the referee report as PDF (needs latexmk)")
     au.add_argument("--tex", metavar="FILE.tex",
                     help="write the referee report as LaTeX (its figures go to FILE-figures/ beside it)")
+    au.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="processes sharing the searches (default: the number of cores); the output is the same")
 
     rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")
     rg.add_argument("file", help="scheme file (TOML)")

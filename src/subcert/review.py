@@ -90,12 +90,13 @@ class CertificateSink:
 
 def audit_command(claims: str, *, json_out: str | None = None, pdf: str | None = None, tex: str | None = None,
                   only: str | list[str] | None = None, certificates: str | None = None, quiet: bool = False,
-                  stream=None):
+                  stream=None, workers: int = 1):
     """Audit ``claims`` and write what was asked for; return (the AuditReport, None or the report's (ok, message)).
 
     Raises InputError (exit 2, nothing written) for a bad claims file, an unknown ``--only`` id, a ``--pdf``
     or ``--tex`` path with the wrong extension, or ``--pdf`` without TeX. Returns normally when TeX fails on
-    the document (the caller reports it); see :func:`write_report`."""
+    the document (the caller reports it); see :func:`write_report`. ``workers``: processes sharing the audit's
+    searches (claims.audit.run_audit), the same report whatever the number."""
     if pdf is not None:
         if not pdf.endswith(".pdf"):
             raise InputError("the report file must end in .pdf", file=pdf, key="--pdf")
@@ -109,7 +110,8 @@ def audit_command(claims: str, *, json_out: str | None = None, pdf: str | None =
     sink = CertificateSink(certificates, claims) if certificates else None
     if sink:
         make_folder(certificates, key="--certificates")
-    report = run_audit(claims, progress=None if quiet else claim_progress(stream), only=ids, on_result=sink)
+    report = run_audit(claims, progress=None if quiet else claim_progress(stream), only=ids, on_result=sink,
+                       workers=workers)
     if json_out:
         write_json_atomic(json_out, report.as_dict(), key="--json")
     if sink:

@@ -27,7 +27,9 @@ from .analysis import analyze
 from .certify.producers import repo_root
 from .atomic import safe_filename as _safe
 from .atomic import write_text
-from .claims.audit import run_audit
+from .claims.audit import ahead_tasks as _ahead_tasks
+from .claims.audit import install_memo, run_audit, spawn_context
+from .claims.audit import search_ahead as _ahead
 from .errors import InputError, SubcertError
 from .facts import check_facts
 from .review import TEX_PACKAGES, write_json_atomic
@@ -81,8 +83,8 @@ def verify(proofs: str, out: str, stream=sys.stdout, tex: bool = True, workers: 
     Returns 0 when every fact holds (or is honestly not checkable, with the reason), every file reads, every
     certificate checks and every report compiles where TeX is installed; 1 otherwise. ``tex=False`` skips
     the PDF (the .tex is still written). ``workers`` > 1 processes share the work (the command's default is
-    the number of cores): each smoothness claim's region is searched in a worker first, then every scheme and claims file
-    is handled in a worker, and the results are merged in file order, so the files written and the lines
+    the number of cores): each long search (claims.audit.ahead_tasks) is done in a worker first, then every
+    scheme and claims file is handled in a worker, and the results are merged in file order, so the files written and the lines
     printed are those of one process (``workers=1``) whatever the number."""
     t0 = time.perf_counter()
     workers = max(1, int(workers))
@@ -94,7 +96,7 @@ def verify(proofs: str, out: str, stream=sys.stdout, tex: bool = True, workers: 
         _clear_certificates(cert_dir)
         run.roots[os.path.normpath(cert_dir)] = repo_root(os.path.join(pdir, "x"))  # as the producers record
         jobs += [(paper, f, os.path.join(pdir, f)) for f in sorted(x for x in os.listdir(pdir) if x.endswith(".toml"))]
-    pool = _pool(workers) if workers > 1 and len(jobs) > 1 else None
+    pool = spawn_context().Pool(workers) if workers > 1 and len(jobs) > 1 else None
     try:
         results = _run_jobs(jobs, out, tex, pool)
         indexes: dict[str, dict] = {}
@@ -154,8 +156,7 @@ def _run_file(paper: str, fname: str, path: str, out: str, tex: bool, memo: dict
     run = _Run(out, lines)
     index: dict[str, str] = {}
     prev = smoothness.use_memo(True), engine.use_memo(True)
-    smoothness.install_memo((memo or {}).get("smoothness", {}))
-    engine.install_memo((memo or {}).get("holder", {}))
+    install_memo(memo or {})
     t = time.perf_counter()
     try:
         data = read_toml(path)
@@ -194,56 +195,9 @@ def _merge(run: _Run, res: dict) -> None:
     run.n_schemes += res["n_schemes"]
 
 
-def _ahead_tasks(path: str) -> list[tuple[str, str]]:
-    """The longest searches of a claims file, each a task for _ahead: ("claim", id) for a smoothness claim,
-    ("curve", id) for a figure with a Hölder curve; none if the file does not read (its audit says why)."""
-    from .claims.checks import KINDS
-    from .claims.io import load_claims
-
-    try:
-        cf = load_claims(path, KINDS)
-    except SubcertError:
-        return []
-    return ([("claim", c.id) for c in cf.claims if c.kind == "smoothness"]
-            + [("curve", f["id"]) for f in cf.figures if f.get("curve")])
-
-
-def _ahead(path: str, what: str, ident: str) -> dict:
-    """One smoothness claim audited, or one figure's Hölder curve computed, in this process, as the audit and
-    review.build_figures do them; the results memoised ({"smoothness": ..., "holder": ...}) for the parent."""
-    from .analysis import smoothness
-    from .analysis.regularity import engine, refined_curve
-    from .claims.checks import KINDS
-    from .claims.io import load_claims
-
-    prev = smoothness.use_memo(True), engine.use_memo(True)
-    try:
-        if what == "claim":
-            run_audit(path, only=[ident])
-        else:
-            cf = load_claims(path, KINDS)
-            f = next(f for f in cf.figures if f["id"] == ident)
-            c = f["curve"]
-            refined_curve(cf.schemes[f["scheme"]], c["param"], c["lo"], c["hi"], c["points"], c["refine"],
-                          dict(f["at"]))
-        return {"smoothness": smoothness.memo_entries(), "holder": engine.memo_entries()}
-    except SubcertError:
-        return {}  # the audit of the whole file reports it
-    finally:
-        smoothness.use_memo(prev[0])
-        engine.use_memo(prev[1])
-
-
-def _pool(workers: int):
-    import multiprocessing
-
-    # spawn, not fork: a fresh interpreter per worker (no inherited BLAS threads or open files)
-    return multiprocessing.get_context("spawn").Pool(workers)
-
-
 def _run_jobs(jobs: list, out: str, tex: bool, pool) -> list[dict]:
-    """Every file's result, in the order of ``jobs``. With a pool: the longest searches first (each smoothness
-    claim's region, each Hölder curve of a figure: one task each), then the claims files without such searches,
+    """Every file's result, in the order of ``jobs``. With a pool: the longest searches first
+    (claims.audit.ahead_tasks: one task each), then the claims files without such searches,
     then the scheme files; a claims file with searches is handed to the pool (with their results) as soon as
     they are done."""
     if pool is None:
