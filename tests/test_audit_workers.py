@@ -1,0 +1,125 @@
+"""`subcert audit --workers N`: the searches shared with worker processes change nothing in the output (text,
+JSON but the seconds a search took, certificates) and leave the memo of this process as it was."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from subcert.analysis import smoothness
+from subcert.analysis.regularity import engine
+from subcert.claims import audit as A
+
+from .conftest import LITERATURE
+
+CLAIMS = '''
+[paper]
+id = "workers"
+title = "Searches shared with workers"
+source = "test"
+
+[[scheme]]
+id = "dlg"
+file = "dyn-levin-gregory-4point-family.toml"
+
+[[claim]]
+id = "dlg-C0-true"
+location = "test"
+statement = "C^0 for 1/20 <= w <= 1/10"
+kind = "smoothness"
+scheme = "dlg"
+smoothness = 0
+condition = ["1/20 <= w", "w <= 1/10"]
+window = { w = "1/25:3/25" }
+
+[[claim]]
+id = "dlg-tau"
+location = "test"
+statement = "tau = 0 for every w"
+kind = "value"
+quantity = "tau"
+scheme = "dlg"
+expected = "0"
+
+[[claim]]
+id = "dlg-C1-true"
+location = "test"
+statement = "C^1 for 1/20 <= w <= 1/10"
+kind = "smoothness"
+scheme = "dlg"
+smoothness = 1
+condition = ["1/20 <= w", "w <= 1/10"]
+window = { w = "1/25:3/25" }
+
+[[claim]]
+id = "dd4-C1"
+location = "test"
+statement = "at w = 1/16 the scheme is C^1"
+kind = "regularity"
+scheme = "dlg"
+at = { w = "1/16" }
+smoothness = 1
+
+[[claim]]
+id = "planted-C2"
+location = "test"
+statement = "at w = 1/32 the scheme is C^2"
+kind = "regularity"
+scheme = "dlg"
+at = { w = "1/32" }
+smoothness = 2
+'''
+
+
+def _env():
+    import subcert
+
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
+    return env
+
+
+def _drop_seconds(x):
+    if isinstance(x, dict):
+        return {k: _drop_seconds(v) for k, v in x.items() if k != "seconds"}
+    if isinstance(x, list):
+        return [_drop_seconds(v) for v in x]
+    return x
+
+
+def _claims(tmp_path) -> str:
+    d = tmp_path / "paper"
+    d.mkdir()
+    shutil.copy(os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml"), d)
+    (d / "claims.toml").write_text(CLAIMS)
+    return str(d / "claims.toml")
+
+
+def test_workers_print_and_write_what_one_process_does(tmp_path):
+    path = _claims(tmp_path)
+    assert A.ahead_tasks(path) == [("claim", "dlg-C0-true"), ("claim", "dlg-C1-true"), ("claim", "dd4-C1"),
+                                   ("claim", "planted-C2")]
+    runs = {}
+    for n in (1, 2):
+        out = tmp_path / f"w{n}"
+        r = subprocess.run([sys.executable, "-m", "subcert", "audit", path, "--json", str(out / "audit.json"),
+                            "--certificates", str(out / "certs"), "--workers", str(n)],
+                           capture_output=True, text=True, env=_env(), cwd=tmp_path)
+        assert r.returncode == 0, r.stdout + r.stderr
+        certs = {f: (out / "certs" / f).read_bytes() for f in sorted(os.listdir(out / "certs"))}
+        runs[n] = (r.stdout, r.stderr, json.loads((out / "audit.json").read_text()), certs)
+    (text1, err1, json1, certs1), (text2, err2, json2, certs2) = runs[1], runs[2]
+    assert text1 == text2 and err1.replace("w1", "w2") == err2
+    assert _drop_seconds(json1) == _drop_seconds(json2)
+    assert [c["verdict"] for c in json1["claims"]] == ["confirmed", "confirmed", "confirmed", "confirmed", "refuted"]
+    assert certs1.keys() == certs2.keys() and len(certs1) >= 5
+    assert [f for f in certs1 if certs1[f] != certs2[f]] == []
+
+
+def test_run_audit_with_workers_leaves_the_memo_off(tmp_path):
+    path = _claims(tmp_path)
+    got = A.run_audit(path, only=["dlg-tau", "dd4-C1", "planted-C2"], workers=2)
+    assert [r.verdict.verdict for r in got.results] == ["confirmed", "confirmed", "refuted"]
+    assert not smoothness._MEMO.on and not engine._MEMO.on
+    assert smoothness.memo_entries() == {} and engine.memo_entries() == {}
