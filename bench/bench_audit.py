@@ -12,10 +12,13 @@ machine's load hits both alike:
 The JSON outputs of the two codes are compared claim by claim (every verdict and every evidence key except
 area_on_window and the seconds a search took must be identical; the areas are printed for both).
 
+The new code's audit runs with its default number of workers (the number of cores) unless --workers N is
+given (the old code may not have that option: it gets none).
+
 With --skip-smoothness the audit runs only the claims that are not of kind "smoothness" (`--only` with their
 ids): the regions, boundaries, example intervals, Hölder bounds at witnesses and the rest.
 
-    .venv/bin/python bench/bench_audit.py --old /work/main/src [--repeat 5] [--skip-smoothness]
+    .venv/bin/python bench/bench_audit.py --old /work/main/src [--repeat 5] [--skip-smoothness] [--workers N]
 """
 
 from __future__ import annotations
@@ -129,6 +132,7 @@ def main(argv=None) -> int:
     ap.add_argument("--old", help="a source tree with the old code (its src directory)")
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--skip-smoothness", action="store_true", help="audit only the claims not of kind smoothness")
+    ap.add_argument("--workers", type=int, help="the new code's audit --workers (default: the command's default)")
     args = ap.parse_args(argv)
     only = _not_smoothness() if args.skip_smoothness else []
     versions = {"new": NEW_SRC} | ({"old": args.old} if args.old else {})
@@ -140,7 +144,8 @@ def main(argv=None) -> int:
     audit = {name: [] for name in versions}
     for _ in range(args.repeat):
         for name, src in versions.items():
-            audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json"), only))
+            extra = ["--workers", str(args.workers)] if args.workers and name == "new" else []
+            audit[name].append(_audit(src, os.path.join(tmp, f"{name}.json"), only + extra))
     areas = {name: _areas(src, args.repeat) for name, src in versions.items()}
     print(f"{'':<6} {'audit wall [s]':>15} {'min':>7} {'max':>7} | {'audit cpu [s]':>14} {'min':>7} {'max':>7} |"
           f" {'areas [s]':>10} {'min':>8} {'max':>8}   (medians)")
