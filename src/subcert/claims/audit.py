@@ -14,7 +14,9 @@ search.
 
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import Callable, Iterable
@@ -207,8 +209,16 @@ class _Ahead:
         self.prev = _smoothness.use_memo(True), _engine.use_memo(True)
         self.pool = ProcessPoolExecutor(max(1, workers), mp_context=spawn_context(), initializer=_worker_start)
         self.futures = {}
-        for what, ident in reversed(tasks):
-            self.futures[ident] = self.pool.submit(search_ahead, path, what, ident)
+        # the workers start with Ctrl-C ignored (inherited), so that an interrupt reaches this process only,
+        # which ends them (close), instead of each printing a traceback
+        main = threading.current_thread() is threading.main_thread()
+        prev = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            for what, ident in reversed(tasks):
+                self.futures[ident] = self.pool.submit(search_ahead, path, what, ident)
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, prev)
 
     def before(self, cid: str) -> None:
         """Make the searches of claim ``cid`` answered here (see the class)."""
