@@ -401,6 +401,7 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
     vf = [np.array([float(_F(x)) for x in v.entries()]) for v in verts]
     brow = [sum((abs(poly.beta[i, kk]) for kk in range(N)), fmpq(0)) for i in range(N)]
     facets = Facets()  # the LP optima met so far on this polytope
+    V = np.column_stack(vf)  # the vertices as columns, for every LP below
     weights: dict[tuple[int, int], list[fmpq]] = {}  # (e, j) -> [bound of ‖N_{e,r} v_j‖_P for r = 1..]
     pdata = []
     for e in range(m):
@@ -411,7 +412,7 @@ def _prove_one(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fr
                 if all(x == 0 for x in u.entries()):
                     weights.setdefault((e, j), []).append(fmpq(0))
                     continue
-                comb = l1_combination(u, verts, vf, facets) or []
+                comb = l1_combination(u, verts, vf, facets, V) or []
                 res = u
                 for kk, t in comb:
                     res = res - verts[kk] * t

@@ -109,6 +109,18 @@ class Facets:
         self.normals = np.zeros((0, 0))  # one normal per row, the most recently found first
         self.cols: list[tuple[int, ...]] = []
         self.signs: list[np.ndarray] = []
+        # {id of a normal: (the number of vertices it was tested on, feasible)}: the vertex set only grows, so the
+        # test of a normal on the same number of vertices is the same test (computed once)
+        self.tested: dict[int, tuple[int, bool]] = {}
+
+    def _feasible(self, k: int, V: np.ndarray) -> bool:
+        pi = self.normals[k]
+        key = id(self.signs[k])  # one array per stored normal, alive while it is stored
+        got = self.tested.get(key)
+        if got is None or got[0] != V.shape[1]:
+            got = (V.shape[1], not float(np.abs(pi @ V).max()) > 1 + 1e-9)
+            self.tested[key] = got
+        return got[1]
 
     def solve(self, V: np.ndarray, x: np.ndarray):
         """(value, columns) as _l1_basis(V, x) (None when it fails), from a stored facet when one is optimal."""
@@ -119,7 +131,7 @@ class Facets:
             for k in order:
                 k = int(k)
                 pi, cols, sg = self.normals[k], self.cols[k], self.signs[k]
-                if max(cols) >= V.shape[1] or float(np.abs(pi @ V).max()) > 1 + 1e-9:
+                if max(cols) >= V.shape[1] or not self._feasible(k, V):
                     continue
                 flip = -1.0 if vals[k] < 0 else 1.0
                 try:
@@ -141,6 +153,8 @@ class Facets:
             if float(np.abs(pi @ V).max()) <= 1 + 1e-9:
                 self.normals = np.vstack([pi[None, :], self.normals[: self.MAX - 1]]) if self.cols else pi[None, :]
                 self.cols = [cols] + self.cols[: self.MAX - 1]
+                for gone in self.signs[self.MAX - 1:]:
+                    self.tested.pop(id(gone), None)
                 self.signs = [sg] + self.signs[: self.MAX - 1]
         return res
 
@@ -413,13 +427,15 @@ is_complex_dominant = _is_complex_dominant
 
 
 def l1_combination(u: fmpq_mat, verts: list[fmpq_mat], vf: list[np.ndarray],
-                   facets: Facets | None = None) -> list[tuple[int, fmpq]] | None:
+                   facets: Facets | None = None, V: np.ndarray | None = None) -> list[tuple[int, fmpq]] | None:
     """An exact combination u = Σ c_k verts[k] (so ‖u‖_P ≤ Σ|c_k| for P = absconv{±verts}), its columns
     proposed by a float l1-minimising LP; None when the proposal fails. Exact: Σ c_k verts[k] == u.
-    ``facets`` (one Facets object per vertex set) skips the LP where an earlier optimum answers."""
+    ``facets`` (one Facets object per vertex set) skips the LP where an earlier optimum answers. ``V``:
+    np.column_stack(vf) when the caller has it (the same proposal)."""
     if not verts:
         return None
-    V, x = np.column_stack(vf), np.array([float(_F(t)) for t in u.entries()])
+    V = np.column_stack(vf) if V is None else V
+    x = np.array([float(_F(t)) for t in u.entries()])
     res = facets.solve(V, x) if facets is not None else _l1_basis(V, x)
     if res is None:
         return None
