@@ -239,12 +239,18 @@ def _shift(p: fmpq_poly, c: fmpq) -> fmpq_poly:
 
 def _tail(p: fmpq_poly, delta: Fraction) -> Fraction:
     """Σ_{r ≥ 1} |p_r| δ^r ≥ |p(h) − p(0)| for |h| ≤ δ, exactly."""
-    cs = [_F(x) for x in p.coeffs()]
-    out, pw = Fraction(0), Fraction(1)
-    for r in range(1, len(cs)):
-        pw *= delta
-        out += abs(cs[r]) * pw
-    return out
+    return _tail_at(_abs_tail(p), delta)
+
+
+def _abs_tail(p: fmpq_poly) -> fmpq_poly:
+    """Σ_{r ≥ 1} |p_r| h^r: the polynomial whose value at δ is _tail(p, δ) (computed once per polynomial)."""
+    cs = p.coeffs()
+    return fmpq_poly([0] + [abs(x) for x in cs[1:]]) if len(cs) > 1 else fmpq_poly([])
+
+
+def _tail_at(tail: fmpq_poly, delta: Fraction) -> Fraction:
+    """_tail(p, δ) from tail = _abs_tail(p), exactly (FLINT evaluates the polynomial)."""
+    return _F(tail(_Q(delta))) if tail.degree() > 0 else Fraction(0)
 
 
 def _const(p: fmpq_poly) -> Fraction:
@@ -261,6 +267,7 @@ class _Perturbation:
         self.fam = fam
         self.qs = _shift(fam.den, cq)
         self.q0 = _const(self.qs)
+        self.qs_tail = _abs_tail(self.qs)
         self.nums = []
         for p in fam.num:
             ps = _shift(p, cq)
@@ -279,7 +286,7 @@ class _Perturbation:
         return fmpq_mat(N, N, [ent(m * i - j + e) for i in range(N) for j in range(N)])
 
     def scale(self, delta: Fraction) -> Fraction | None:
-        qlow = abs(self.q0) - _tail(self.qs, delta)
+        qlow = abs(self.q0) - _tail_at(self.qs_tail, delta)
         if qlow <= 0:
             return None
         return 1 / (qlow * abs(self.q0))
@@ -578,9 +585,12 @@ def _refute(fam: LineFamily, c: Fraction, T: list[fmpq_mat], cands, theta: Fract
         qs = _shift(fam.den, _Q(c))
         q0 = _const(qs)
 
+        tails = [_abs_tail(G) for G in Gs]
+        qs_tail = _abs_tail(qs)
+
         def ok(delta: Fraction) -> bool:
-            return (_tail(qs, delta) < abs(q0)
-                    and all(_tail(G, delta) < abs(v) for G, v in zip(Gs, g0)))
+            return (_tail_at(qs_tail, delta) < abs(q0)
+                    and all(_tail_at(tl, delta) < abs(v) for tl, v in zip(tails, g0)))
 
         delta = _largest_radius(ok, need)
         if delta <= 0:

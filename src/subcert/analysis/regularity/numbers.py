@@ -52,10 +52,24 @@ def simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
         return Fraction(0)
     if hi < 0:
         return -simplest_between(-hi, -lo)
-    f = _floor(lo)
-    if f == lo or f + 1 <= hi:
-        return Fraction(f) if f == lo else Fraction(f + 1)
-    return f + 1 / simplest_between(1 / (hi - f), 1 / (lo - f))
+    # the continued fraction: lo = a/b and hi = c/d share the terms f while floor(lo) = f < lo, hi < f + 1;
+    # then [lo, hi] -> [1/(hi - f), 1/(lo - f)]; in integers (the same value as the recursion on fractions)
+    a, b, c, d = lo.numerator, lo.denominator, hi.numerator, hi.denominator
+    terms = []
+    while True:
+        f = a // b
+        if f * b == a:
+            terms.append(f)
+            break
+        if (f + 1) * d <= c:
+            terms.append(f + 1)
+            break
+        terms.append(f)
+        a, b, c, d = d, c - f * d, b, a - f * b
+    p, q = terms[-1], 1
+    for t in reversed(terms[:-1]):
+        p, q = t * p + q, p
+    return Fraction(p, q)
 
 
 def _arb_to_bounds(x: arb) -> tuple[Fraction, Fraction]:
