@@ -7,6 +7,8 @@ import shutil
 import subprocess
 import sys
 
+import pytest
+
 from subcert.analysis import smoothness
 from subcert.analysis.regularity import engine
 from subcert.claims import audit as A
@@ -119,7 +121,20 @@ def test_workers_print_and_write_what_one_process_does(tmp_path):
 
 def test_run_audit_with_workers_leaves_the_memo_off(tmp_path):
     path = _claims(tmp_path)
-    got = A.run_audit(path, only=["dlg-tau", "dd4-C1", "planted-C2"], workers=2)
-    assert [r.verdict.verdict for r in got.results] == ["confirmed", "confirmed", "refuted"]
+    got = A.run_audit(path, only=["dlg-C0-true", "dlg-tau", "dd4-C1", "planted-C2"], workers=2)
+    assert [r.verdict.verdict for r in got.results] == ["confirmed", "confirmed", "confirmed", "refuted"]
     assert not smoothness._MEMO.on and not engine._MEMO.on
     assert smoothness.memo_entries() == {} and engine.memo_entries() == {}
+
+
+def test_too_few_searches_start_no_worker(tmp_path, monkeypatch):
+    path = _claims(tmp_path)
+
+    def no_pool(*a, **k):
+        raise AssertionError("a worker was started")
+
+    monkeypatch.setattr(A, "_Ahead", no_pool)
+    got = A.run_audit(path, only=["dlg-tau", "dd4-C1", "planted-C2"], workers=2)
+    assert [r.verdict.verdict for r in got.results] == ["confirmed", "confirmed", "refuted"]
+    with pytest.raises(AssertionError, match="a worker was started"):
+        A.run_audit(path, only=["dlg-C0-true", "dd4-C1", "planted-C2"], workers=2)

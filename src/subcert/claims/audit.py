@@ -59,7 +59,8 @@ def run_audit(path: str, progress=None, only: Iterable[str] | None = None,
     attribute, ``progress.done(i, n, result, seconds)`` after it. ``on_result(result, report)``: called after
     each verdict with the report so far (its ``context`` holds the computations a certificate producer needs).
     ``workers`` > 1: that many processes in all (this one and ``workers - 1`` others) share the searches of
-    :func:`ahead_tasks`; see :class:`_Ahead`. The results are those of ``workers=1``."""
+    the selected claims of AHEAD_KINDS, when there are at least MIN_AHEAD of them; see :class:`_Ahead`. The
+    results are those of ``workers=1``."""
     cf = load_claims(path, KINDS)
     claims = cf.claims
     if only is not None:
@@ -75,7 +76,7 @@ def run_audit(path: str, progress=None, only: Iterable[str] | None = None,
     report = AuditReport(cf.paper, cf.files, results, {}, figures=cf.figures, context=ctx)
     chosen = {c.id for c in claims}
     tasks = [t for t in _claim_tasks(cf) if t[1] in chosen] if int(workers) > 1 else []
-    ahead = _Ahead(path, tasks, int(workers) - 1, cf, ctx) if tasks else None
+    ahead = _Ahead(path, tasks, int(workers) - 1, cf, ctx) if len(tasks) >= MIN_AHEAD else None
     try:
         _decide_all(path, claims, ctx, results, report, progress, on_result, ahead)
     finally:
@@ -116,6 +117,9 @@ def _decide_all(path, claims, ctx, results, report, progress, on_result, ahead) 
 # the claim kinds whose cost is almost all in memoised searches: the true smoothness region
 # (analysis.smoothness) and certified Hölder bounds (analysis.regularity.engine)
 AHEAD_KINDS = ("smoothness", "example_interval", "regularity", "holder_order")
+# the fewest such claims for which run_audit starts workers: a worker costs a fresh interpreter and its imports
+# (about a second of CPU), which a claim or two of these kinds seldom pays back
+MIN_AHEAD = 3
 
 
 def _claim_tasks(cf) -> list[tuple[str, str]]:
