@@ -12,6 +12,7 @@ import pytest
 from subcert.analysis import smoothness
 from subcert.analysis.regularity import engine
 from subcert.claims import audit as A
+from subcert.errors import SubcertError
 
 from .conftest import LITERATURE
 
@@ -138,3 +139,33 @@ def test_too_few_searches_start_no_worker(tmp_path, monkeypatch):
     assert [r.verdict.verdict for r in got.results] == ["confirmed", "confirmed", "refuted"]
     with pytest.raises(AssertionError, match="a worker was started"):
         A.run_audit(path, only=["dlg-C0-true", "dd4-C1", "planted-C2"], workers=2)
+
+
+BAD = '''
+[[claim]]
+id = "bad-invariant"
+location = "test"
+statement = "C^0 for 1/20 <= w <= 1/10"
+kind = "smoothness"
+scheme = "dlg"
+smoothness = 0
+condition = ["1/20 <= w", "w <= 1/10"]
+invariant = true
+'''
+
+
+def test_a_bad_claim_stops_the_audit_where_one_process_stops(tmp_path):
+    """The searches done ahead meet the bad claim first; the audit still reports it at its turn, after the
+    claims before it, with the same message."""
+    path = _claims(tmp_path)
+    with open(path, "a") as f:
+        f.write(BAD)
+    outcomes = []
+    for n in (1, 2):
+        seen = []
+        with pytest.raises(SubcertError) as e:
+            A.run_audit(path, workers=n, on_result=lambda r, rep: seen.append(r.claim.id))
+        outcomes.append((seen, str(e.value)))
+    assert outcomes[0] == outcomes[1]
+    assert outcomes[0][0] == ["dlg-C0-true", "dlg-tau", "dlg-C1-true", "dd4-C1", "planted-C2"]
+    assert "bad-invariant" in outcomes[0][1] and "pencil" in outcomes[0][1]

@@ -14,6 +14,7 @@ search.
 
 from __future__ import annotations
 
+import multiprocessing
 import signal
 import sys
 import threading
@@ -166,11 +167,14 @@ def search_ahead(path: str, what: str, ident: str) -> dict:
 
 
 def _search_claim(cf, ctx: Context, ident: str) -> None:
-    """Claim ``ident`` checked on ``ctx`` for its searches only (memoised; the verdict is the audit's)."""
+    """Claim ``ident`` checked on ``ctx`` for its searches only (memoised; the verdict is the audit's). Whatever
+    stops the check (an undecided claim, a bad field, a bug) is left to the claim's own check in the audit,
+    which meets it again at that claim's turn, so that what the audit reports, and when, does not depend on
+    the searches done ahead."""
     claim = next(c for c in cf.claims if c.id == ident)
     try:
         CHECKS[claim.kind](claim, ctx)
-    except (Undecided, DomainError):
+    except Exception:
         pass
 
 
@@ -192,8 +196,6 @@ def install_memo(found: dict) -> None:
 def spawn_context():
     """The multiprocessing context of the worker processes: spawn, not fork (a fresh interpreter per worker,
     no inherited BLAS threads or open files)."""
-    import multiprocessing
-
     return multiprocessing.get_context("spawn")
 
 
