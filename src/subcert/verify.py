@@ -27,7 +27,7 @@ from .analysis import analyze
 from .certify.producers import repo_root
 from .atomic import safe_filename as _safe
 from .atomic import write_text
-from .claims.audit import ahead_tasks as _ahead_tasks
+from .claims.audit import ahead_tasks as _ahead_tasks  # the searches done ahead: one home, shared with audit
 from .claims.audit import install_memo, run_audit, spawn_context
 from .claims.audit import search_ahead as _ahead
 from .errors import InputError, SubcertError
@@ -84,8 +84,8 @@ def verify(proofs: str, out: str, stream=sys.stdout, tex: bool = True, workers: 
     certificate checks and every report compiles where TeX is installed; 1 otherwise. ``tex=False`` skips
     the PDF (the .tex is still written). ``workers`` > 1 processes share the work (the command's default is
     the number of cores): each long search (claims.audit.ahead_tasks) is done in a worker first, then every
-    scheme and claims file is handled in a worker, and the results are merged in file order, so the files written and the lines
-    printed are those of one process (``workers=1``) whatever the number."""
+    scheme and claims file is handled in a worker, and the results are merged in file order, so the files
+    written and the lines printed are those of one process (``workers=1``) whatever the number."""
     t0 = time.perf_counter()
     workers = max(1, int(workers))
     run = _Run(out, stream)

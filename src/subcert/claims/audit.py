@@ -205,9 +205,9 @@ class _Ahead:
     and, before a claim with a task (:meth:`before`), takes the task back when no worker has started it (the
     claim's own check then searches here), or else waits for the worker's result, doing meanwhile the first
     task no worker has started (checked on the audit's own context, for its searches), and installs the
-    result in its memo. The memo (on while the audit runs) makes
-    every answer the one a search in this process gives; a worker that fails (an error, a lost process)
-    leaves the search to the claim's own check. No verdict is decided in a worker."""
+    result in its memo. The memo (on while the audit runs) makes every answer the one a search in this process
+    gives; a worker that fails (an error, a lost process) leaves the search to the claim's own check. No
+    verdict is decided in a worker."""
 
     def __init__(self, path: str, tasks: list[tuple[str, str]], workers: int, cf, ctx: Context):
         self.path, self.cf, self.ctx = path, cf, ctx
