@@ -113,7 +113,7 @@ def test_workers_print_and_write_what_one_process_does(tmp_path):
         certs = {f: (out / "certs" / f).read_bytes() for f in sorted(os.listdir(out / "certs"))}
         runs[n] = (r.stdout, r.stderr, json.loads((out / "audit.json").read_text()), certs)
     (text1, err1, json1, certs1), (text2, err2, json2, certs2) = runs[1], runs[2]
-    assert text1 == text2 and err1.replace("w1", "w2") == err2
+    assert text1 == text2 and err1.replace(str(tmp_path / "w1"), str(tmp_path / "w2")) == err2
     assert _drop_seconds(json1) == _drop_seconds(json2)
     assert [c["verdict"] for c in json1["claims"]] == ["confirmed", "confirmed", "confirmed", "confirmed", "refuted"]
     assert certs1.keys() == certs2.keys() and len(certs1) >= 5
