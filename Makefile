@@ -15,16 +15,21 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test]'
 	@touch $(STAMP)
 
+# Both start many Python processes (pytest's workers, the CLI in subprocesses, verify's workers): with bytecode
+# caches switched off in the environment, each would compile every module again.
+WITH_PYC := env -u PYTHONDONTWRITEBYTECODE
+
 verify: $(STAMP)
-	$(VENV)/bin/subcert verify proofs --out reports
+	$(WITH_PYC) $(VENV)/bin/subcert verify proofs --out reports
 
 # One worker per core; loadgroup keeps the tests that share the he2025 audit in one worker (it is made once).
 test: $(STAMP)
-	$(PY) -m pytest -q -n auto --dist loadgroup
+	$(WITH_PYC) $(PY) -m pytest -q -n auto --dist loadgroup
 
 bench: $(STAMP)
 	$(PY) bench/bench_analyze.py
 	$(PY) bench/bench_region1d.py
+	$(PY) bench/bench_region_peer.py
 	$(PY) bench/bench_region_boxes.py
 	$(PY) bench/bench_region2d_exact.py
 	$(PY) bench/bench_regularity.py

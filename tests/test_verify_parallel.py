@@ -100,17 +100,19 @@ def test_workers_write_the_same_files_and_lines(tmp_path):
     shutil.copy(os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml"), proofs / "small")
     (proofs / "small" / "claims.toml").write_text(SMALL_CLAIMS)
     # each run in a fresh interpreter (as `make verify`): the figures then do not depend on what earlier tests did
-    # to this process's matplotlib state
+    # to this process's matplotlib state. --no-pdf: the LaTeX sources are compared byte for byte; that TeX makes
+    # the same PDF of the same source is test_verify's determinism test
     runs = []
     for n in (1, 2):
         r = subprocess.run([sys.executable, "-m", "subcert.cli", "verify", str(proofs), "--out", str(tmp_path / f"r{n}"),
-                            "--workers", str(n)], capture_output=True, text=True, env=_env())
+                            "--workers", str(n), "--no-pdf"], capture_output=True, text=True, env=_env())
         assert r.returncode == 0, r.stdout + r.stderr
         runs.append([x for x in r.stdout.splitlines() if x])
     t1, t2 = _tree(tmp_path / "r1"), _tree(tmp_path / "r2")
     assert t1.keys() == t2.keys()
     assert [k for k in t1 if t1[k] != t2[k]] == []
     assert "small/figures/holder-dlg-curve.pdf" in t1 or any("holder-dlg-curve" in k for k in t1)
+    assert "small/certificate.tex" in t1 and not any(k.endswith("certificate.pdf") for k in t1)
     audit = json.loads(t1["small/audit.json"])
     assert [c["verdict"] for c in audit["claims"]][:1] == ["confirmed"]
     assert _plain(runs[0]) == _plain(runs[1])

@@ -122,6 +122,8 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--out", default="reports", help="where the reports are written (default reports/)")
     v.add_argument("--workers", type=int, default=None, metavar="N",
                    help="processes sharing the work (default: the number of cores); the output is the same")
+    v.add_argument("--no-pdf", dest="pdf", action="store_false",
+                   help="write each report's LaTeX source but do not compile it to PDF")
 
     sm = sub.add_parser("smoothness", help="the true C^N region of a one-parameter family (proved and refuted "
                                            "on whole intervals)")

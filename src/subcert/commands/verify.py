@@ -14,4 +14,4 @@ def run(args) -> int:
     options.path_value(args.out, key="--out")
     workers = options.int_in_range(args.workers, 1, 64, key="--workers")
     with naming("--out"):
-        return verify(args.proofs, args.out, workers=workers or os.cpu_count() or 1)
+        return verify(args.proofs, args.out, tex=args.pdf, workers=workers or os.cpu_count() or 1)
