@@ -301,10 +301,18 @@ class Scheme:
             return f"its first coefficient has exponent {shift + lead}, the scheme's {self.first}"
         if len(nums) != len(self.coeffs):
             return f"it has {len(nums)} coefficients, the scheme {len(self.coeffs)}"
+        *nums, den = _integral(nums + [den])  # the same ratios with integer coefficients: cheaper products
         for i, (p, (q, d)) in enumerate(zip(nums, self.coeffs)):
+            q, d = _integral([q, d])
             if p_add(p_mul(p, d), p_mul(q, den), -1):
                 return f"its coefficient {i} differs from the scheme's"
         return None
+
+
+def _integral(polys: list) -> list:
+    """The polynomials times the lcm of their coefficients' denominators, with int coefficients (same ratios)."""
+    lcm = math.lcm(1, *(Fraction(c).denominator for p in polys for c in p.values()))
+    return [{e: int(c * lcm) for e, c in p.items()} for p in polys]
 
 
 # ---- numbers of Q(sqrt r) and printed conditions -------------------------------------------------------------
