@@ -37,12 +37,24 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_INPUT, f"subcert: error: {where + ': ' if where else ''}{message}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+class _Unused:
+    """Stands for the parser of a command not asked for: nothing is declared (it is never read)."""
+
+    def add_argument(self, *args, **kwargs) -> None:
+        pass
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The whole parser; with ``only`` = a command, the parser of that command alone (a run parses one command:
+    building the others' parsers is most of argparse's start-up cost)."""
     p = _Parser(prog="subcert", description="Exact verification of subdivision schemes.")
     p.add_argument("--version", action="version", version=f"subcert {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    a = sub.add_parser("analyze", help="exact analysis of a scheme file")
+    def command(name: str, **kwargs):
+        return sub.add_parser(name, **kwargs) if only in (None, name) else _Unused()
+
+    a = command("analyze", help="exact analysis of a scheme file")
     a.add_argument("file", help="scheme file (TOML)")
     a.add_argument("--at", action="append", metavar="NAME=VALUE",
                    help="fix a parameter to an exact value (repeatable), e.g. --at w=1/16")
@@ -52,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--json", action="store_true", help="print one JSON object")
     a.add_argument("--cert", metavar="FILE.cert.json", help="also write a certificate of the analysis")
 
-    au = sub.add_parser("audit", help="audit a paper's claims file: one verdict per claim")
+    au = command("audit", help="audit a paper's claims file: one verdict per claim")
     au.add_argument("claims", help="claims file (TOML)")
     au.add_argument("--json", metavar="OUT", help="write the audit as JSON to OUT")
     au.add_argument("--quiet", action="store_true", help="no progress line per claim")
@@ -66,7 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
     au.add_argument("--workers", type=int, default=None, metavar="N",
                     help="processes sharing the searches (default: the number of cores); the output is the same")
 
-    rg = sub.add_parser("region", help="the certified region of the norm criterion (C^n)")
+    rg = command("region", help="the certified region of the norm criterion (C^n)")
     rg.add_argument("file", help="scheme file (TOML)")
     rg.add_argument("--smoothness", required=True, metavar="N[,N...]",
                     help="C^N: uses ||(1/m S_(N+1))^L|| < 1; several orders (0,1,2) in one call give one result each")
@@ -85,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     rg.add_argument("--plot", metavar="FILE", help="write FILE.pdf and FILE.png")
     rg.add_argument("--cert", metavar="FILE.cert.json", help="one parameter: also write a certificate")
 
-    rr = sub.add_parser("regularity", help="certified bounds on the Hoelder exponent (joint spectral radius)")
+    rr = command("regularity", help="certified bounds on the Hoelder exponent (joint spectral radius)")
     rr.add_argument("file", help="scheme file (TOML)")
     rr.add_argument("--at", action="append", metavar="NAME=VALUE", help="fix a parameter (repeatable)")
     rr.add_argument("--max-length", dest="max_length", type=int, default=8,
@@ -100,7 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
     rr.add_argument("--json", action="store_true")
     rr.add_argument("--cert", metavar="FILE.cert.json", help="at a point: also write a certificate")
 
-    rp = sub.add_parser("report", help="appendix tables and figures for a scheme file")
+    rp = command("report", help="appendix tables and figures for a scheme file")
     rp.add_argument("file", help="scheme file (TOML)")
     rp.add_argument("--tables", metavar="DIR", help="write mask.tex, norms.tex, region.tex, holder.tex into DIR")
     rp.add_argument("--figures", metavar="DIR", help="write limit curves and the basic limit function into DIR")
@@ -111,13 +123,13 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--steps", type=int, default=3,
                     help=f"subdivision steps for the limit curves, 1 to {MAX_STEPS} (default 3)")
 
-    ck = sub.add_parser("check", help="re-check certificates with the independent checker (stdlib only)")
+    ck = command("check", help="re-check certificates with the independent checker (stdlib only)")
     ck.add_argument("certificates", nargs="+", metavar="CERT.json")
     ck.add_argument("--root", "--inputs", dest="root", metavar="DIR",
                     help="the folder the certificates' input paths are relative to (claims and scheme files)")
     ck.add_argument("--json", action="store_true", help="print one JSON object per certificate")
 
-    v = sub.add_parser("verify", help="re-prove every paper under a proofs directory")
+    v = command("verify", help="re-prove every paper under a proofs directory")
     v.add_argument("proofs", nargs="?", default="proofs")
     v.add_argument("--out", default="reports", help="where the reports are written (default reports/)")
     v.add_argument("--workers", type=int, default=None, metavar="N",
@@ -125,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--no-pdf", dest="pdf", action="store_false",
                    help="write each report's LaTeX source but do not compile it to PDF")
 
-    sm = sub.add_parser("smoothness", help="the true C^N region of a one-parameter family (proved and refuted "
+    sm = command("smoothness", help="the true C^N region of a one-parameter family (proved and refuted "
                                            "on whole intervals)")
     sm.add_argument("file", help="scheme file (TOML)")
     sm.add_argument("--smoothness", type=int, required=True, metavar="N", help="the smoothness C^N asked about")
@@ -147,8 +159,9 @@ def _where(args) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
     argv = options.join_dash_values(sys.argv[1:] if argv is None else argv)
+    first = next((a for a in argv if not a.startswith("-")), None)
+    parser = build_parser(first if first in COMMANDS else None)
     try:
         args = parser.parse_args(argv)
     except SystemExit as e:  # --help, --version, or a usage error already printed on one line
