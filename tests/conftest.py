@@ -37,6 +37,57 @@ HE2025_GROUP = pytest.mark.xdist_group("he2025-audit")
 # first, so as one group they start early and the two workers finish together instead of one waiting for them.
 VERIFY_GROUP = pytest.mark.xdist_group("verify")
 
+# The head of a small claims file on the four-point family: a true smoothness claim (a search that can run in a
+# worker) and a value claim; tests of `verify --workers` and `audit --workers` add their own claims to it.
+DLG_CLAIMS_HEAD = '''
+[paper]
+id = "small"
+title = "Searches run ahead in workers"
+source = "test"
+
+[[scheme]]
+id = "dlg"
+file = "dyn-levin-gregory-4point-family.toml"
+
+[[claim]]
+id = "dlg-C0-true"
+location = "test"
+statement = "C^0 for 1/20 <= w <= 1/10"
+kind = "smoothness"
+scheme = "dlg"
+smoothness = 0
+condition = ["1/20 <= w", "w <= 1/10"]
+window = { w = "1/25:3/25" }
+
+[[claim]]
+id = "dlg-tau"
+location = "test"
+statement = "tau = 0 for every w"
+kind = "value"
+quantity = "tau"
+scheme = "dlg"
+expected = "0"
+'''
+
+
+def subprocess_env() -> dict:
+    """This environment with PYTHONPATH naming the subcert under test (for the CLI in a subprocess)."""
+    import subcert
+
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
+    return env
+
+
+def drop_seconds(x):
+    """A JSON value without its "seconds" fields (the time taken: the one field that varies between runs)."""
+    if isinstance(x, dict):
+        return {k: drop_seconds(v) for k, v in x.items() if k != "seconds"}
+    if isinstance(x, list):
+        return [drop_seconds(v) for v in x]
+    return x
+
+
 settings.register_profile("default", max_examples=40, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("default")

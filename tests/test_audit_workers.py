@@ -14,37 +14,9 @@ from subcert.analysis.regularity import engine
 from subcert.claims import audit as A
 from subcert.errors import SubcertError
 
-from .conftest import LITERATURE
+from .conftest import DLG_CLAIMS_HEAD, LITERATURE, drop_seconds, subprocess_env
 
-CLAIMS = '''
-[paper]
-id = "workers"
-title = "Searches shared with workers"
-source = "test"
-
-[[scheme]]
-id = "dlg"
-file = "dyn-levin-gregory-4point-family.toml"
-
-[[claim]]
-id = "dlg-C0-true"
-location = "test"
-statement = "C^0 for 1/20 <= w <= 1/10"
-kind = "smoothness"
-scheme = "dlg"
-smoothness = 0
-condition = ["1/20 <= w", "w <= 1/10"]
-window = { w = "1/25:3/25" }
-
-[[claim]]
-id = "dlg-tau"
-location = "test"
-statement = "tau = 0 for every w"
-kind = "value"
-quantity = "tau"
-scheme = "dlg"
-expected = "0"
-
+CLAIMS = DLG_CLAIMS_HEAD + '''
 [[claim]]
 id = "dlg-C1-true"
 location = "test"
@@ -75,20 +47,6 @@ smoothness = 2
 '''
 
 
-def _env():
-    import subcert
-
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
-    return env
-
-
-def _drop_seconds(x):
-    if isinstance(x, dict):
-        return {k: _drop_seconds(v) for k, v in x.items() if k != "seconds"}
-    if isinstance(x, list):
-        return [_drop_seconds(v) for v in x]
-    return x
 
 
 def _claims(tmp_path) -> str:
@@ -108,13 +66,13 @@ def test_workers_print_and_write_what_one_process_does(tmp_path):
         out = tmp_path / f"w{n}"
         r = subprocess.run([sys.executable, "-m", "subcert", "audit", path, "--json", str(out / "audit.json"),
                             "--certificates", str(out / "certs"), "--workers", str(n)],
-                           capture_output=True, text=True, env=_env(), cwd=tmp_path)
+                           capture_output=True, text=True, env=subprocess_env(), cwd=tmp_path)
         assert r.returncode == 0, r.stdout + r.stderr
         certs = {f: (out / "certs" / f).read_bytes() for f in sorted(os.listdir(out / "certs"))}
         runs[n] = (r.stdout, r.stderr, json.loads((out / "audit.json").read_text()), certs)
     (text1, err1, json1, certs1), (text2, err2, json2, certs2) = runs[1], runs[2]
     assert text1 == text2 and err1.replace(str(tmp_path / "w1"), str(tmp_path / "w2")) == err2
-    assert _drop_seconds(json1) == _drop_seconds(json2)
+    assert drop_seconds(json1) == drop_seconds(json2)
     assert [c["verdict"] for c in json1["claims"]] == ["confirmed", "confirmed", "confirmed", "confirmed", "refuted"]
     assert certs1.keys() == certs2.keys() and len(certs1) >= 5
     assert [f for f in certs1 if certs1[f] != certs2[f]] == []

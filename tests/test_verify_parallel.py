@@ -12,39 +12,11 @@ import pytest
 
 from subcert.analysis.regularity import search
 
-from .conftest import LITERATURE, VERIFY_GROUP
+from .conftest import DLG_CLAIMS_HEAD, LITERATURE, VERIFY_GROUP, drop_seconds, subprocess_env
 
 pytestmark = VERIFY_GROUP
 
-SMALL_CLAIMS = '''
-[paper]
-id = "small"
-title = "Searches run ahead in workers"
-source = "test"
-
-[[scheme]]
-id = "dlg"
-file = "dyn-levin-gregory-4point-family.toml"
-
-[[claim]]
-id = "dlg-C0-true"
-location = "test"
-statement = "C^0 for 1/20 <= w <= 1/10"
-kind = "smoothness"
-scheme = "dlg"
-smoothness = 0
-condition = ["1/20 <= w", "w <= 1/10"]
-window = { w = "1/25:3/25" }
-
-[[claim]]
-id = "dlg-tau"
-location = "test"
-statement = "tau = 0 for every w"
-kind = "value"
-quantity = "tau"
-scheme = "dlg"
-expected = "0"
-
+SMALL_CLAIMS = DLG_CLAIMS_HEAD + '''
 [[figure]]
 id = "dlg-curve"
 scheme = "dlg"
@@ -55,20 +27,6 @@ caption = "The Hölder exponent of the 4-point family along w"
 '''
 
 
-def _env():
-    import subcert
-
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
-    return env
-
-
-def _drop_seconds(x):
-    if isinstance(x, dict):
-        return {k: _drop_seconds(v) for k, v in x.items() if k != "seconds"}
-    if isinstance(x, list):
-        return [_drop_seconds(v) for v in x]
-    return x
 
 
 def _tree(d):
@@ -79,7 +37,7 @@ def _tree(d):
             p = os.path.join(root, f)
             data = open(p, "rb").read()
             if f.endswith(".json"):
-                data = json.dumps(_drop_seconds(json.loads(data)), sort_keys=True).encode()
+                data = json.dumps(drop_seconds(json.loads(data)), sort_keys=True).encode()
             out[os.path.relpath(p, d)] = data
     return out
 
@@ -105,7 +63,7 @@ def test_workers_write_the_same_files_and_lines(tmp_path):
     runs = []
     for n in (1, 2):
         r = subprocess.run([sys.executable, "-m", "subcert.cli", "verify", str(proofs), "--out", str(tmp_path / f"r{n}"),
-                            "--workers", str(n), "--no-pdf"], capture_output=True, text=True, env=_env())
+                            "--workers", str(n), "--no-pdf"], capture_output=True, text=True, env=subprocess_env())
         assert r.returncode == 0, r.stdout + r.stderr
         runs.append([x for x in r.stdout.splitlines() if x])
     t1, t2 = _tree(tmp_path / "r1"), _tree(tmp_path / "r2")
