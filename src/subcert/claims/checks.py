@@ -306,7 +306,8 @@ def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("confirmed", f"{an.interpolatory_reason}", ev)
     if an.interpolatory == "undetermined":
         return Verdict("undetermined", an.interpolatory_reason, ev)
-    return Verdict("refuted", f"the basic limit function is {an.interpolatory}: {an.interpolatory_reason}", ev)
+    kind = "not interpolatory" if an.interpolatory == "no" else f"{an.interpolatory} interpolatory"  # or shifted
+    return Verdict("refuted", f"the scheme is {kind}: {an.interpolatory_reason}", ev)
 
 
 # ------------------------------------------------------------------------------------- reproduction rule
