@@ -351,5 +351,7 @@ def test_interpolatory_claims_on_point_schemes_are_decided(capsys, tmp_path):
     assert code == 0
     assert {k: r["verdict"] for k, r in rows.items()} == {"dd4-primal": "confirmed", "dd4-dual": "refuted",
                                                         "cubic-primal": "refuted"}
+    assert rows["dd4-dual"]["reason"].startswith("the scheme is primal interpolatory: ")
+    assert rows["cubic-primal"]["reason"].startswith("the scheme is not interpolatory: ")
     code, out = check(capsys, root, root / "certs" / "dd4-primal.cert.json")
     assert code == 0 and out[0]["ok"] and out[0]["verdict"] == "confirmed", out
