@@ -32,10 +32,12 @@ SCHEMES = {"dlg": "dyn-levin-gregory-4point-family.toml", "dq": "dual-interpolat
            "chaikin": "chaikin.toml", "dd4": "dubuc-deslauriers-4point.toml"}
 DFH = os.path.join(os.path.dirname(LITERATURE), "dfh2005", "scheme.toml")
 # claim id -> (scheme, printed kind): the paper's 4-point scheme (primal) claimed dual, the constructed dual scheme
-# claimed primal, and the approximating Chaikin scheme and Dyn-Floater-Hormann dual family claimed both ways
+# claimed primal, and the approximating Chaikin scheme and Dyn-Floater-Hormann dual family claimed both ways;
+# "no" (not interpolatory) printed of the two interpolatory schemes and of Chaikin
 CLAIMS = {"dlg-dual": ("dlg", "dual"), "dq-primal": ("dq", "primal"), "chaikin-primal": ("chaikin", "primal"),
           "chaikin-dual": ("chaikin", "dual"), "dfh-dual": ("dfh", "dual"), "dfh-primal": ("dfh", "primal"),
-          "dd4-dual": ("dd4", "dual"), "dd4-primal": ("dd4", "primal"), "bad-primal": ("bad", "primal")}
+          "dd4-dual": ("dd4", "dual"), "dd4-primal": ("dd4", "primal"), "bad-primal": ("bad", "primal"),
+          "dlg-no": ("dlg", "no"), "dd4-no": ("dd4", "no"), "chaikin-no": ("chaikin", "no")}
 # sum rules fail (even residues 3/2, odd 1/2): the scheme does not converge
 BAD = 'name = "no sum rules"\narity = 2\n[mask]\nfirst = 0\ncoefficients = ["1", "1/2", "1/2"]\n'
 
@@ -269,3 +271,42 @@ def test_a_family_refutation_must_hold_at_the_rank_point(tmp_path):
     holds["steps"][0].pop("expect")
     failures = C.check_certificate(holds)
     assert len(failures) == 1 and "(identically; at the rank point it is)" in failures[0], failures
+
+
+def test_printed_not_interpolatory_is_certified_both_ways(made, tmp_path):
+    """Printed "no": confirmed by a holding limit_values step of kind "no" (phi(n) != delta_(n,0) at an integer n:
+    Chaikin, phi(-1) = 1/8), refuted by one expecting fails (phi(n) = delta_(n,0) identically: the 4-point family
+    and DD4), each with the convergence proof; a flipped verdict, expect or printed kind is rejected."""
+    root, certs, _ = made
+    for cid, verdict, start in (("chaikin-no", "confirmed", "confirmed: phi is not interpolatory: phi(n) != "),
+                                ("dlg-no", "refuted", "refuted: phi is interpolatory: phi(n) = delta_(n,0) at every"),
+                                ("dd4-no", "refuted", "refuted: phi is interpolatory: phi(n) = delta_(n,0) at every")):
+        c = certs[cid]
+        lv = c["steps"][0]
+        assert c["subject"]["verdict"] == verdict and lv["interpolatory"] == "no", cid
+        assert ("expect" in lv) == (verdict == "refuted"), cid
+        failures, statement = verdict_of(root, c)
+        assert failures == [] and statement.startswith(start) and "C^0 by Dyn's criterion" in statement, \
+            (cid, failures, statement)
+        flipped = copy.deepcopy(c)  # the other verdict with the other expect: the step itself is then false
+        flipped["subject"]["verdict"] = "refuted" if verdict == "confirmed" else "confirmed"
+        if verdict == "confirmed":
+            flipped["steps"][0]["expect"] = "fails"
+        else:
+            flipped["steps"][0].pop("expect")
+        failures, _ = verdict_of(root, flipped)
+        assert failures and failures[0].startswith("step 0 (limit_values): "), (cid, failures)
+        no_conv = copy.deepcopy(c)
+        no_conv["steps"] = no_conv["steps"][:1]
+        failures, _ = verdict_of(root, no_conv)
+        assert failures and failures[0].startswith("obligation: no C^0 convergence proof"), (cid, failures)
+    # the refutation of "no" rebound to a claim printing "primal": no step of that kind
+    r, c = rebind(root, tmp_path, certs["dd4-no"], dict(CLAIMS, **{"dd4-no": ("dd4", "primal")}))
+    failures, _ = verdict_of(r, c)
+    assert failures == ["obligation: no limit_values step proves the scheme not primal interpolatory"], failures
+    # and Chaikin's confirmation moved to DD4's claim: the step's values are not DD4's lattice values
+    c = copy.deepcopy(certs["chaikin-no"])
+    c["steps"][0]["interpolatory"] = "no"
+    c["steps"][0]["values"] = [[x, "1" if x == "0" else "0"] for x, _ in c["steps"][0]["values"]]
+    failures, _ = verdict_of(root, c)
+    assert failures and failures[0].startswith("step 0 (limit_values): "), failures

@@ -1265,9 +1265,10 @@ def _claim_interpolatory(claim, verdict, ctx):
     norm step of Dyn's criterion); for a family at a rational member, which is also the limit_values step's rank
     point, so that member is proved interpolatory and, generically, every member that converges. Refuted: the same
     two steps, the limit_values step of the printed kind expecting fails (at the rank point, tau is not of that kind
-    or phi(n) != delta_(n,0) at an integer n: that member is not of the printed kind, nor generically the others)."""
+    or phi(n) != delta_(n,0) at an integer n: that member is not of the printed kind, nor generically the others).
+    Printed "no": the step of kind "no" (phi(n) != delta_(n,0) at an integer n), holding or expecting fails."""
     want = str(claim.fields["expected"])
-    if verdict.verdict not in ("confirmed", "refuted") or want not in ("primal", "dual"):
+    if verdict.verdict not in ("confirmed", "refuted") or want not in ("primal", "dual", "no"):
         return NoCertificate(f"an interpolation claim expecting {want!r} with the verdict {verdict.verdict} has no "
                              "certificate form yet")
     an = ctx.interpolation_analysis(claim.scheme)  # the analysis the verdict came from
@@ -1275,7 +1276,7 @@ def _claim_interpolatory(claim, verdict, ctx):
         return NoCertificate("the sum rules fail, so the scheme does not converge: no limit function to refute with")
     steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=want,
                                 expect="holds" if verdict.verdict == "confirmed" else "fails")
-    if steps and verdict.verdict == "refuted":
+    if steps and verdict.verdict == "refuted" and want != "no":
         steps[0]["note"] = _not_interpolatory_note(an, want, steps[0]) + "; " + steps[0]["note"]
     return (steps, [claim.scheme]) if steps else steps
 

@@ -768,11 +768,13 @@ def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_poi
                       interpolatory: str | None = None, expect: str = "holds") -> dict:
     """v(x) = ``values[x]`` (0 where not given) at the points x of (1/T)Z strictly inside the support of φ
     satisfies the refinement equation v(x) = Σ_k a_k v(m x − k + τ), the partition of unity and (if given)
-    v(n) = δ_(n,0) with τ ∈ Z ("primal") or Z + 1/2 ("dual"); the eigenvalue 1 of the lattice matrix has
+    v(n) = δ_(n,0) with τ ∈ Z ("primal") or Z + 1/2 ("dual"), or ("no") v(n) ≠ δ_(n,0) at an integer n at the rank
+    point; the eigenvalue 1 of the lattice matrix has
     geometric multiplicity 1 at ``rank_point`` (a family; default: a small point found here). ``mask`` is a
     numeric mask (values rationals) or a Family (values rational functions: (num, den), .num/.den objects or
     polynomials); the first coefficient is that of z^shift. With expect='fails' (``interpolatory`` required) all
-    but the interpolation holds and, at the rank point, τ is not of that kind or v(n) ≠ δ_(n,0) at an integer n.
+    but the interpolation holds and, at the rank point, τ is not of that kind or v(n) ≠ δ_(n,0) at an integer n
+    (for "no": v(n) = δ_(n,0) at every integer n, identically).
     ValueError when any of it is false."""
     _expect(expect)
     if expect == "fails" and interpolatory is None:
@@ -830,18 +832,24 @@ def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_poi
     else:
         raise ValueError("the eigenvalue 1 is not simple at the rank point(s)")
     if interpolatory is not None:
-        if interpolatory not in ("primal", "dual"):
-            raise ValueError(f"interpolatory must be 'primal' or 'dual', not {interpolatory!r}")
+        if interpolatory not in ("primal", "dual", "no"):
+            raise ValueError(f"interpolatory must be 'primal', 'dual' or 'no', not {interpolatory!r}")
         x = [q(rank_point[v]) for v in mask.vars] if ctx is not None else []
         ev = (lambda p: _mp_eval(p, x)) if ctx is not None else (lambda p: p)  # noqa: E731
         diffs = [at(j) - (E if j == 0 else zero) for j in window if j % T == 0]
-        if expect == "holds" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q != 1:
-            raise ValueError(f"tau = {tau} does not fit {interpolatory!r}")
-        if expect == "holds" and (any(d != 0 for d in diffs) or 0 not in window):
-            raise ValueError("phi(n) is not delta(n, 0)")
-        if expect == "fails" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q == 1 \
-                and 0 in window and all(ev(d) == 0 for d in diffs):
-            raise ValueError(f"phi is {interpolatory} interpolatory (at the rank point)")
+        if interpolatory == "no":  # the statement: phi(n) != delta_(n,0) at an integer n (at the rank point)
+            if expect == "holds" and 0 in window and all(ev(d) == 0 for d in diffs):
+                raise ValueError("phi(n) = delta(n, 0) at the rank point")
+            if expect == "fails" and (0 not in window or any(d != 0 for d in diffs)):
+                raise ValueError("phi(n) is not delta(n, 0) identically")
+        else:
+            if expect == "holds" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q != 1:
+                raise ValueError(f"tau = {tau} does not fit {interpolatory!r}")
+            if expect == "holds" and (any(d != 0 for d in diffs) or 0 not in window):
+                raise ValueError("phi(n) is not delta(n, 0)")
+            if expect == "fails" and (tau - (0 if interpolatory == "primal" else fmpq(1, 2))).q == 1 \
+                    and 0 in window and all(ev(d) == 0 for d in diffs):
+                raise ValueError(f"phi is {interpolatory} interpolatory (at the rank point)")
     jvals = lambda p: mpoly_json(p) if ctx is not None else num(p)  # noqa: E731
     step = {"kind": "limit_values", "m": m, "shift": shift, "tau": num(tau),
             "values": [[num(fmpq(j, T)), jvals(P[j])] for j in sorted(P) if P[j] != 0]}
