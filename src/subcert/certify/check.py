@@ -856,18 +856,18 @@ def check_limit_values(s, key):
     if kind is not None:  # Refuted (what expect = "fails" asks) only where false at the rank point
         if kind not in ("primal", "dual", "no"):
             raise Malformed(f"{key}.interpolatory", "expected primal, dual or no")
-        if kind != "no" and (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
-            raise Refuted(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
-        if 0 not in pos:
-            if kind == "no":
-                return
-            raise Refuted("0 is not inside the support, so phi(0) = 0")
         diff = {j // T: mp_add(P.get(j, {}), E if j == 0 else {}, -1) for j in window if j % T == 0}
         bad = sorted((not mp_eval(p, pt), n) for n, p in diff.items() if p)  # nonzero at the rank point first
-        if kind == "no" and not (bad and not bad[0][0]):  # "not interpolatory" holds where some phi(n) != delta
-            raise (Fails if bad else Refuted)("phi(n) = delta_(n,0) at every integer n"
-                                              + " at the rank point (not identically)" * bool(bad))
-        if bad and kind != "no":
+        if kind == "no":  # the negation, whatever tau: 0 outside the support, or phi(n) != delta at the rank point
+            if 0 in pos and not (bad and not bad[0][0]):
+                raise (Fails if bad else Refuted)("phi(n) = delta_(n,0) at every integer n"
+                                                  + " at the rank point (not identically)" * bool(bad))
+            return
+        if (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
+            raise Refuted(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
+        if 0 not in pos:
+            raise Refuted("0 is not inside the support, so phi(0) = 0")
+        if bad:
             raise (Fails if bad[0][0] else Refuted)(f"phi({bad[0][1]}) is not {int(bad[0][1] == 0)}"
                                                     + " (identically; at the rank point it is)" * bad[0][0])
 

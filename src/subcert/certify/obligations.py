@@ -146,18 +146,17 @@ def _interpolatory(claim, at, schemes, steps, printed):
     if printed not in ("confirmed", "refuted") or want not in ("primal", "dual", "no"):
         return None  # other verdicts of interpolation have no step form yet
     lvs = [(i, s) for i, s in _of(steps, "limit_values") if s.get("interpolatory") == want and _fails(s) == no]
-    if not lvs:
-        raise NotDischarged(f"no limit_values step proves the scheme {'not ' * no}{want} interpolatory"
-                            if want != "no" else f"no limit_values step proves the scheme {'' if no else 'not '}"
-                            "interpolatory")
+    if not lvs:  # what the missing step would prove: the printed claim, or its negation
+        shown = f"{'not ' * no}{want} interpolatory" if want != "no" else f"{'' if no else 'not '}interpolatory"
+        raise NotDischarged(f"no limit_values step proves the scheme {shown}")
     for i, lv in lvs:
         proof = convergence_proof(schemes[0], at, steps, lv)
         if proof and want == "no":  # "not interpolatory": phi(n) != delta_(n,0) at an integer n, or refuted
-            return printed, ((f"phi is interpolatory: phi(n) = delta_(n,0) at every integer n (step {i}, expect "
-                              "fails)" if no else f"phi is not interpolatory: phi(n) != delta_(n,0) at an integer n "
-                              f"(step {i}; for a family at the rank point, so off the zeros of a nonzero polynomial "
-                              "too)") + "; phi on the lattice is the simple eigenvector of the lattice map with "
-                             "partition of unity: " + convergence_text(proof))
+            said = (f"phi is interpolatory: phi(n) = delta_(n,0) at every integer n (step {i}, expect fails)" if no
+                    else f"phi is not interpolatory: phi(n) != delta_(n,0) at an integer n (step {i}; for a family "
+                    "at the rank point, so off the zeros of a nonzero polynomial too)")
+            return printed, (said + "; phi on the lattice is the simple eigenvector of the lattice map with partition "
+                             "of unity: " + convergence_text(proof))
         tau, Z = Fraction(lv["tau"]), "Z" if want == "primal" else "Z + 1/2"
         if proof and no:
             return "refuted", (f"phi is not {want} interpolatory: " + (
