@@ -12,7 +12,7 @@ from .common import EXIT_FAIL, EXIT_OK, outputs
 
 def run(args) -> int:
     outputs(args, "--json", "--certificates", "--pdf", "--tex")
-    workers = options.int_in_range(getattr(args, "workers", None), 1, 64, key="--workers")
+    workers = options.int_in_range(args.workers, 1, 64, key="--workers")
     report, status = audit_command(args.claims, json_out=args.json, pdf=args.pdf, tex=args.tex, only=args.only,
                                    certificates=args.certificates, quiet=args.quiet,
                                    workers=workers or os.cpu_count() or 1)
