@@ -37,7 +37,7 @@ DFH = os.path.join(os.path.dirname(LITERATURE), "dfh2005", "scheme.toml")
 CLAIMS = {"dlg-dual": ("dlg", "dual"), "dq-primal": ("dq", "primal"), "chaikin-primal": ("chaikin", "primal"),
           "chaikin-dual": ("chaikin", "dual"), "dfh-dual": ("dfh", "dual"), "dfh-primal": ("dfh", "primal"),
           "dd4-dual": ("dd4", "dual"), "dd4-primal": ("dd4", "primal"), "bad-primal": ("bad", "primal"),
-          "dlg-no": ("dlg", "no"), "dd4-no": ("dd4", "no"), "chaikin-no": ("chaikin", "no")}
+          "dlg-no": ("dlg", "no"), "dd4-no": ("dd4", "no"), "chaikin-no": ("chaikin", "no"), "bad-no": ("bad", "no")}
 # sum rules fail (even residues 3/2, odd 1/2): the scheme does not converge
 BAD = 'name = "no sum rules"\narity = 2\n[mask]\nfirst = 0\ncoefficients = ["1", "1/2", "1/2"]\n'
 
@@ -138,6 +138,10 @@ def test_no_refutation_certificate_without_convergence(made):
     report = run_audit(str(root / "s" / "claims.toml"))
     verdicts = {r.claim.id: r.verdict.verdict for r in report.results}
     assert verdicts["bad-primal"] == "refuted"  # the engine's verdict stands; it only has no certificate
+    # "not interpolatory" of a scheme that does not converge: confirmed by the engine, no certificate either
+    assert verdicts["bad-no"] == "confirmed" and "bad-no" not in certs
+    assert reasons["bad-no"] == ("the sum rules fail, so the scheme does not converge: no limit function to "
+                                 "certify with")
 
 
 def test_flipped_printed_kind_is_rejected(made, tmp_path):

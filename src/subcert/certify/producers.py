@@ -1273,7 +1273,8 @@ def _claim_interpolatory(claim, verdict, ctx):
                              "certificate form yet")
     an = ctx.interpolation_analysis(claim.scheme)  # the analysis the verdict came from
     if not an.sum_rules:
-        return NoCertificate("the sum rules fail, so the scheme does not converge: no limit function to refute with")
+        return NoCertificate("the sum rules fail, so the scheme does not converge: no limit function to "
+                             f"{'refute' if verdict.verdict == 'refuted' else 'certify'} with")
     steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=want,
                                 expect="holds" if verdict.verdict == "confirmed" else "fails")
     if steps and verdict.verdict == "refuted" and want != "no":
