@@ -182,7 +182,7 @@ def test_deleted_witness_or_key_steps_are_rejected(certs, cid):
     for drop in drops:
         c = copy.deepcopy(c0)
         c["steps"] = [s for s in c["steps"] if not drop(s)]
-        if not c["steps"]:
+        if not c["steps"] and c["subject"]["verdict"] != "undetermined":  # an undetermined one may have none
             with pytest.raises(C.Malformed):
                 verify(root, c)
             continue

@@ -1002,7 +1002,7 @@ def check_header(obj) -> None:
     keys(tool, "tool", ("subcert", "python-flint", "python"))
     if not all(isinstance(v, str) for v in tool.values()):
         raise Malformed("tool", "expected version strings")
-    lst(obj["steps"], "steps", 1)
+    lst(obj["steps"], "steps", int(sub["verdict"] != "undetermined"))  # undetermined: nothing computed, no step
 
 
 def read_input(root: str, rel, key: str) -> bytes:

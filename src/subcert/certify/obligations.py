@@ -18,6 +18,10 @@ class NotDischarged(Exception):
     """The certificate's steps do not prove the verdict it prints for this claim."""
 
 
+class Untried(NotDischarged):
+    """An undetermined certificate of a kind whose audit always has partial results lacks them."""
+
+
 def _int(x, key):
     if isinstance(x, str) and x.strip().lstrip("-").isdigit() and len(x) < 20:
         return int(x)

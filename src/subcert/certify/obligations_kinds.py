@@ -13,7 +13,7 @@ from fractions import Fraction
 from functools import reduce
 
 from .kernel import mp_sum_of_products
-from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, _cint, _correction, _fails, _int, _of, _pdiv,
+from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of, _pdiv,
                           _region as _region1, _step_point, convergence_proof, convergence_text)
 from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
 
@@ -723,7 +723,7 @@ def _norm_classes(claim, at, schemes, steps, printed):
         return "confirmed", (f"every printed class is an exact residue-class sum of ||(1/m S_{n})^{L}|| (that the list "
                              "holds every class is not bound)")
     if not ok:  # an undetermined certificate certifies what was tried: some printed class
-        raise NotDischarged(f"no class_sum step (n = {n}, L = {L}) is about a printed class")
+        raise Untried(f"no class_sum step (n = {n}, L = {L}) is about a printed class")
     return "undetermined", f"printed classes {ok} are exact residue-class sums; {open_} are illegible or not decided"
 
 
@@ -748,6 +748,39 @@ DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives
 
 def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
     """(verdict, statement) proved about the printed ``claim`` by ``steps``, or None for a kind (or form) whose
-    obligation is not bound; NotDischarged when the steps prove no verdict where one is printed."""
+    obligation is not bound; NotDischarged when the steps prove no verdict where one is printed. An undetermined
+    print is accepted (as "undetermined", with what the steps establish) only when the steps discharge neither the
+    confirmed nor the refuted obligation; else the decided verdict they prove is returned (not the printed one)."""
     rule = DERIVE.get(claim.get("kind"))
-    return None if rule is None else rule(claim, at, schemes, steps, printed)
+    if rule is None or printed != "undetermined":
+        return None if rule is None else rule(claim, at, schemes, steps, printed)
+    unbound = []  # undetermined: the steps (each checked apart) must discharge neither decided obligation
+    for v in ("confirmed", "refuted"):
+        try:
+            got = rule(claim, at, schemes, steps, v)
+        except NotDischarged:
+            continue
+        if got is None:
+            unbound.append(v)
+        elif got[0] != printed:
+            return got  # the decided verdict the steps prove, not the printed one
+    if len(unbound) == 2:
+        return None
+    try:  # what the steps establish: the rule's own undetermined statement, and each step's numbers
+        said = rule(claim, at, schemes, steps, printed)
+    except Untried:
+        raise
+    except NotDischarged:
+        said = None
+    each = [ESTABLISHED.get(s.get("kind"), "{kind}").format_map({**dict.fromkeys(ESTABLISHED_KEYS, "?"), **s})
+            for s in steps]
+    return printed, ((said[1] + "; " if said and said[0] == printed else "") + (
+        "the steps hold: " + "; ".join(sorted({f"{x}{f' (x{each.count(x)})' * (each.count(x) > 1)}" for x in each}))
+        if steps else "no steps") + "; they discharge neither the confirmed nor the refuted obligation"
+        + "".join(f" (the {v} one is not bound for this form)" for v in unbound))
+
+
+ESTABLISHED = {"norm": "||(1/m S_{n})^{L}|| = {value} {relation} {bound}", "holder_claim": "{claim} {bound}",
+               "spectral_lower": "alpha <= {alpha_upper}", "polytope_upper": "alpha >= {alpha_lower}",
+               "norms_upper": "alpha >= {alpha_lower}"}
+ESTABLISHED_KEYS = ("kind", "n", "L", "value", "relation", "bound", "claim", "alpha_upper", "alpha_lower")

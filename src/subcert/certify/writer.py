@@ -1630,7 +1630,7 @@ def verdict_problem(verdict: str, steps: list[dict]) -> str | None:
 
 def certificate(subject: dict, inputs: list[dict], steps: list[dict]) -> dict:
     """The certificate object (format subcert-certificate/1). It holds iff every step holds."""
-    if not steps:
+    if not steps and subject["verdict"] != "undetermined":  # an undetermined one may have computed nothing
         raise ValueError("a certificate needs at least one step")
     problem = verdict_problem(subject["verdict"], steps)
     if problem:
