@@ -28,6 +28,13 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   and the prescribed values, and one per repaired family; completeness of the printed list and uniqueness of a
   repair are not certified); smoothness as the holder_interval steps of the true region's decided pieces
   (plus a reparametrisation step for a pencil family read in its invariant t).
+- undetermined verdicts (``claim_certificate``): what was tried, as steps that hold and decide nothing -- the
+  certified Hölder bounds (regularity; holder_order: at each point a holder_claim "alpha >=" its lower bound carrying
+  both bounds), the C^0 criterion as tried (norm steps ||(1/m S_1)^L|| >= 1) with phi's lattice values
+  (interpolatory), the exact criterion region in t (a two-parameter region), the criterion intervals that meet the
+  print (example_interval), the decided pieces (smoothness), the legible classes (norm_classes) -- or no steps
+  where nothing with a step form was computed (the statement says so). check.py accepts such a certificate only as
+  undetermined, and only when its steps discharge neither the confirmed nor the refuted obligation of the claim.
 """
 
 from __future__ import annotations
@@ -58,7 +65,15 @@ __all__ = [
 # 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of analysis certificates.
 CHECK_BUDGET_OPS = 450_000
 
-PARTIAL_KINDS = ("norm_classes", "smoothness", "regularity")  # undetermined verdicts that still certify the parts they decided
+# undetermined verdicts: these producers certify what was tried (steps that hold and decide nothing)
+PARTIAL_KINDS = ("norm_classes", "smoothness", "regularity", "holder_order", "interpolatory", "region",
+                 "example_interval", "value")
+# undetermined verdicts of these kinds, where no step was produced, get a certificate without steps: the checker's
+# obligations of these kinds rest on steps (or, reproduction_rule, on the witness schemes it reads itself), so it
+# finds neither verdict discharged and reads the certificate as undetermined
+STEPLESS_KINDS = ("smoothness", "regularity", "holder_order", "interpolatory", "region",
+                  "example_interval", "prescribed_values", "boundary", "reproduction_rule", "max_reproduction",
+                  "no_solution", "point_in_regions")
 
 @dataclass(frozen=True)
 class NoCertificate:
@@ -500,17 +515,25 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     printed statement and the verdict's correction, verdict = the audit's), or NoCertificate(reason).
 
     ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
-    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses."""
+    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. An undetermined
+    verdict of a PARTIAL_KINDS kind certifies what its producer tried; of a STEPLESS_KINDS kind without steps
+    produced, it is a certificate without steps whose statement says why; of another kind (the checker computes
+    those itself) it has none."""
     claim, verdict = result.claim, result.verdict
     fn = _PRODUCERS.get(claim.kind)
     if fn is None:
         return NoCertificate(f"no certificate form for kind {claim.kind} yet")
-    if verdict.verdict == "undetermined" and claim.kind not in PARTIAL_KINDS:
-        return NoCertificate("the verdict is undetermined: nothing was proved")
+    undetermined = verdict.verdict == "undetermined"
+    if undetermined and claim.kind not in PARTIAL_KINDS + STEPLESS_KINDS:
+        return NoCertificate("the verdict is undetermined, and the checker decides this kind itself from the claims "
+                             "and scheme files (a certificate could not print undetermined)")
     ctx = report.context
     if ctx is None:
         return NoCertificate("the report carries no audit context")
-    made = fn(claim, verdict, ctx)
+    made = fn(claim, verdict, ctx) if claim.kind in PARTIAL_KINDS or not undetermined else \
+        NoCertificate("nothing with a step form was computed")
+    if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
+        made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
     if isinstance(made, NoCertificate):
         return made
     steps, used, *scope = made  # an optional third entry: what the steps certify, appended to the statement
@@ -523,6 +546,12 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
     return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
                          _inputs(files), steps)
+
+
+def _named_schemes(claim) -> list:
+    """The scheme ids a claim names (its scheme, the `against` and `witnesses` schemes): a certificate's inputs."""
+    f = claim.fields
+    return [x for x in [claim.scheme, f.get("against"), *f.get("witnesses", [])] if isinstance(x, str)]
 
 
 def _witness(step):
@@ -588,6 +617,8 @@ def _claim_region(claim, verdict, ctx):
     from ..claims.checks import claim_branches as _branches
 
     s = ctx.scheme(claim)
+    if verdict.verdict == "undetermined":
+        return _region_tried(claim, verdict, ctx, s)
     n, L = int(claim.fields["smoothness"]), chosen_L(claim, verdict)  # L = "auto": the L the check chose
     branches = _branches(claim, s.params)
     if len(s.params) == 1:
@@ -595,6 +626,27 @@ def _claim_region(claim, verdict, ctx):
     if len(s.params) == 2:
         return _region_pencil(claim, verdict, ctx, s, branches, n, L)
     return NoCertificate("regions in more than two parameters have no certificate form yet")
+
+
+def _region_tried(claim, verdict, ctx, s):
+    """An undetermined region of a pencil family: the exact criterion region in t it was compared with (a
+    reparametrisation step and a criterion step on each bounded interval with ends of degree <= 2); no wedge step
+    and no witness, so the checker decides nothing. Elsewhere a NoCertificate (then no steps)."""
+    L = verdict.evidence.get("L", claim.fields["L"])  # L = "auto": the largest L tried
+    pen = _pencil(ctx, claim.scheme) if len(s.params) == 2 and L != "auto" else None
+    if pen is None:
+        return NoCertificate("only a pencil family's region in t has a step form here")
+    fam, _, red, eff = pen
+    n = int(claim.fields["smoothness"]) + 1
+    reg, _ = ctx.t_region(claim.scheme, n, int(L))
+    steps = [W.criterion_interval_step(red, s.arity, n, int(L), iv.lower, iv.upper) for iv in reg.intervals
+             if _quad_ok(iv.lower) and _quad_ok(iv.upper)]
+    if not steps:
+        return NoCertificate("the exact region in t has no bounded interval with ends of degree <= 2")
+    return [W.reparametrisation_step(fam, red, eff.invariant)] + steps, [claim.scheme], (
+        f"undetermined: what was compared, ||(1/m S_{n})^{L}|| < 1 on the intervals of t = {eff.invariant_str()} of "
+        "the criterion steps (the exact region in t); the printed set is not a union of wedges through the apex, "
+        "and no exact witness of failure was found")
 
 
 def _printed_interval(conds, p):
@@ -724,6 +776,13 @@ def _claim_example_interval(claim, verdict, ctx):
     fixed = ", ".join(f"{k} = {v}" for k, v in at.items())
     note = (f"the member {fixed} of the family {s.name!r} (its coefficients with {fixed} substituted exactly), "
             f"a family in {p}")
+    if verdict.verdict == "undetermined":  # what was compared: the exact criterion intervals that meet the print
+        reg = criterion_region(ctx.analysis(claim.scheme, at, max_L=L, max_n=n + 1).norm(n + 1, L))
+        steps = [{**W.criterion_interval_step(mfam, m, n + 1, L, iv.lower, iv.upper), "note": note}
+                 for iv in reg.intervals if _quad_ok(iv.lower) and _quad_ok(iv.upper)
+                 and iv.lower.cmp_rational(to_fmpq(hi)) < 0 and iv.upper.cmp_rational(to_fmpq(lo)) > 0]
+        return (steps, [claim.scheme], f"undetermined: {verdict.reason}; the criterion holds on the intervals of the "
+                "steps, none of which contains the printed one") if steps else NoCertificate(verdict.reason)
     if verdict.verdict == "confirmed":
         step = {**W.criterion_interval_step(mfam, m, n + 1, L, lo, hi), "note": note}
         return [step], [claim.scheme]
@@ -800,6 +859,9 @@ def _claim_value(claim, verdict, ctx):
 
     f = claim.fields
     q = f["quantity"]
+    if verdict.verdict == "undetermined":  # the checker computes the other quantities itself: never undetermined
+        return ([], [claim.scheme], f"undetermined: {verdict.reason}; no steps: no norm value was computed") \
+            if q == "norm" else NoCertificate(f"the checker computes the {q} itself: it cannot print undetermined")
     s = ctx.scheme(claim)
     if f.get("at"):
         s = s.at(_point(s.ring, f["at"], claim.id))
@@ -1152,6 +1214,8 @@ def _claim_holder_order(claim, verdict, ctx):
     alpha(nearer) <= u1 < l2 <= alpha(farther) (a spectral bound at nearer, a polytope/norms bound at farther)."""
     from ..claims.checks import claim_point as _point
 
+    if verdict.verdict == "undetermined":
+        return _holder_order_tried(claim, ctx)
     if verdict.verdict not in ("confirmed", "refuted"):
         return NoCertificate(f"verdict {verdict.verdict}")
     s = ctx.scheme(claim)
@@ -1174,6 +1238,29 @@ def _claim_holder_order(claim, verdict, ctx):
         return NoCertificate(f"the checkable bounds do not decide the order ({exc})")
     step["note"] = "first = the nearer point, second = the farther one; the claim: alpha(nearer) >= alpha(farther)"
     return [step if confirm else _witness(step)], [claim.scheme]
+
+
+def _holder_order_tried(claim, ctx):
+    """An undetermined order: at each point a holder_claim step alpha >= (its certified lower bound) carrying every
+    certified bound there, so both intervals of alpha are re-checked; they overlap, or they separate where phi's
+    shifts at nearer are not proved stable (neither is a holder_order step: the checker decides nothing)."""
+    from ..claims.checks import claim_point as _point
+
+    s, steps, said = ctx.scheme(claim), [], []
+    for name in ("nearer", "farther"):
+        at = _point(s.ring, claim.fields[name], f"{claim.id}.{name}")
+        mp, h = _holder_mask(s, at), ctx.holder(claim.scheme, at)
+        hs = _holder_steps(h) if mp is not None and mp[1] is not None and h.convergent else None
+        if hs is None or hs.alpha_lower is None:
+            return NoCertificate(f"the {name} point has no certified lower bound of alpha in a checker step")
+        try:
+            step = W.holder_claim_step(mp[0], s.arity, "alpha >=", hs.alpha_lower, hs.steps, point=mp[1])
+        except ValueError as exc:
+            return NoCertificate(f"the bounds at the {name} point do not hold as a holder_claim ({exc})")
+        steps.append({**step, "note": f"the {name} point {claim.fields[name]}: {hs.summary()}"})
+        said.append(f"at {name}, {hs.summary()}")
+    return steps, [claim.scheme], ("undetermined: the certified bounds of alpha at the two points, which do not "
+                                   "decide the order (" + "; ".join(said) + ")")
 
 
 def _lattice_steps(s, an, interpolatory=None, rank_point=None, expect="holds"):
@@ -1268,6 +1355,8 @@ def _claim_interpolatory(claim, verdict, ctx):
     or phi(n) != delta_(n,0) at an integer n: that member is not of the printed kind, nor generically the others).
     Printed "no": the step of kind "no" (phi(n) != delta_(n,0) at an integer n), holding or expecting fails."""
     want = str(claim.fields["expected"])
+    if verdict.verdict == "undetermined":
+        return _interpolation_tried(claim, verdict, ctx, want)
     if verdict.verdict not in ("confirmed", "refuted") or want not in ("primal", "dual", "no"):
         return NoCertificate(f"an interpolation claim expecting {want!r} with the verdict {verdict.verdict} has no "
                              "certificate form yet")
@@ -1280,6 +1369,33 @@ def _claim_interpolatory(claim, verdict, ctx):
     if steps and verdict.verdict == "refuted" and want != "no":
         steps[0]["note"] = _not_interpolatory_note(an, want, steps[0]) + "; " + steps[0]["note"]
     return (steps, [claim.scheme]) if steps else steps
+
+
+def _interpolation_tried(claim, verdict, ctx, want):
+    """An undetermined interpolation claim of a scheme without parameters: the convergence criterion as tried, norm
+    steps ||(1/m S_1)^L|| >= 1 or < 1 (holding) for every L the audit tried (m^L <= 256, L <= CONVERGENCE_MAX_L), and
+    phi's lattice eigenvector (a limit_values step, of the printed kind where it is one) where it is determined.
+    Never both a C^0 proof and a limit_values step of the printed kind, so the checker decides nothing."""
+    an, s = ctx.interpolation_analysis(claim.scheme), ctx.scheme(claim)
+    if s.is_parametric or not an.sum_rules:
+        return NoCertificate(an.interpolatory_reason)
+    mask, steps, vals = _numeric_mask(s)[0], [], []
+    for L in range(1, CONVERGENCE_MAX_L + 1):
+        if s.arity**L > 256 or _norm_ops(len(mask), s.arity, 1, L) > CHECK_BUDGET_OPS:
+            break
+        v = W.norm_value(mask, s.arity, 1, L)
+        steps.append(W.norm_step(mask, s.arity, 1, L, _rel(v), 1))
+        vals.append(f"||(1/m S_1)^{L}|| {_rel(v)} 1")
+    tried = ", ".join(vals)
+    kind = want if _lattice_steps(s, an, interpolatory=want) else None
+    lv = _lattice_steps(s, an, interpolatory=kind)
+    if lv and not (kind and any(st["relation"] == "<" for st in steps)):  # never both halves of the proof
+        steps.insert(0, {**lv, "note": _LATTICE_NOTE.split("; ")[0]})
+        tried += ("; phi's lattice eigenvector (limit_values step)" + (
+            "" if kind is None else " is " + ("not interpolatory" if want == "no" else f"{want} interpolatory")))
+    if not steps:
+        return NoCertificate(an.interpolatory_reason)
+    return steps, [claim.scheme], f"undetermined: {tried} ({an.interpolatory_reason})"
 
 
 def _not_interpolatory_note(an, want: str, step) -> str:
