@@ -47,6 +47,7 @@ from typing import Iterable, Mapping
 
 from flint import fmpq, fmpq_poly
 
+from ..errors import DomainError
 from . import writer as W
 
 __all__ = [
@@ -530,8 +531,17 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     ctx = report.context
     if ctx is None:
         return NoCertificate("the report carries no audit context")
-    made = fn(claim, verdict, ctx) if claim.kind in PARTIAL_KINDS or not undetermined else \
-        NoCertificate("nothing with a step form was computed")
+    if not undetermined:
+        made = fn(claim, verdict, ctx)
+    elif claim.kind not in PARTIAL_KINDS:
+        made = NoCertificate("nothing with a step form was computed")
+    else:  # what was tried, recomputed from the audit's context: an engine error there is a reason, not a crash
+        from ..claims.conditions import Undecided  # lazily, as every import from claims/ here
+
+        try:
+            made = fn(claim, verdict, ctx)
+        except (Undecided, DomainError, ValueError, ArithmeticError) as exc:
+            made = NoCertificate(f"what was tried has no step form ({type(exc).__name__}: {exc})")
     if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
         made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
     if isinstance(made, NoCertificate):
@@ -635,7 +645,7 @@ def _region_tried(claim, verdict, ctx, s):
     L = verdict.evidence.get("L", claim.fields["L"])  # L = "auto": the largest L tried
     pen = _pencil(ctx, claim.scheme) if len(s.params) == 2 and L != "auto" else None
     if pen is None:
-        return NoCertificate("only a pencil family's region in t has a step form here")
+        return NoCertificate("of an undetermined region, only a pencil family's exact region in t has a step form")
     fam, _, red, eff = pen
     n = int(claim.fields["smoothness"]) + 1
     reg, _ = ctx.t_region(claim.scheme, n, int(L))
