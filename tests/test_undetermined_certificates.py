@@ -26,6 +26,7 @@ from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
+from subcert.claims.model import Verdict
 from subcert.cli import main
 from subcert.errors import DomainError
 
@@ -131,6 +132,18 @@ statement = "a''(1)/2 = 5 for no w"
 kind = "no_solution"
 scheme = "dlg"
 equation = "d2 = 5"
+
+[[claim]]
+id = "interval"
+location = "x"
+statement = "C^1 for 0.01 < w < 0.3 by the L = 2 criterion"
+kind = "example_interval"
+scheme = "dlg"
+at = {}
+param = "w"
+interval = ["0.01", "0.3"]
+smoothness = 1
+L = 2
 
 [[claim]]
 id = "dd4-C1"
@@ -380,3 +393,22 @@ def test_an_engine_error_while_recomputing_what_was_tried_gives_no_steps(audit, 
     assert c and c["steps"] == [] and "DomainError: a pole at the point" in c["subject"]["statement"]
     failures, _, statement = verify(root, json.loads(W.dumps(c)))
     assert failures == [] and statement.startswith("undetermined: no steps; they discharge neither"), statement
+
+
+def test_an_example_interval_left_undetermined_certifies_the_criterion_intervals_it_meets(audit):
+    """The audit's verdict (corrected: the exact interval (0, (sqrt 5 - 1)/8) does not contain the print) replaced
+    by undetermined, as when its witness lies in another certified interval: the certificate holds the criterion
+    steps of the exact intervals that meet the print, none containing it, so the checker decides nothing."""
+    root, claims, certs, _, _ = audit
+    assert certs["interval"]["subject"]["verdict"] == "corrected"
+    report = run_audit(claims, only=["interval"])
+    (r,) = report.results
+    r.verdict = Verdict("undetermined", "the printed interval leaves the exact one", {})
+    c = json.loads(W.dumps(P.claim_certificate(r, report, claims)))
+    assert [s["kind"] for s in c["steps"]] == ["criterion_on_interval"]
+    failures, _, statement = verify(root, c)
+    assert failures == [] and statement.startswith("undetermined: the steps hold: criterion_on_interval"), statement
+    for v in ("confirmed", "refuted", "corrected"):
+        bad = copy.deepcopy(c)
+        bad["subject"]["verdict"] = v
+        assert verify(root, bad)[0], v
