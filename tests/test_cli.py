@@ -143,3 +143,40 @@ def test_console_script_runs_without_traceback(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr and "key 'symbol'" in r.stderr
     r = subprocess.run([exe, "analyze", DD4, "--json"], capture_output=True, text=True)
     assert r.returncode == 0 and json.loads(r.stdout)["tau"] == "0"
+
+
+def _entry(*argv, prelude=""):
+    code = f"import sys\n{prelude}\nfrom subcert.cli import main\nsys.exit(main())"
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}  # stdout block-buffered, as in a pipe
+    return subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, env=env)
+
+
+def test_console_entry_ends_the_process_with_every_output_and_the_exit_code():
+    # main() without argv ends the process itself: the whole (buffered) output arrives, the exit code is kept
+    r = _entry("region", HE, "--smoothness", "0,1,2", "--L", "1", "--at", "omega=3/1000", "--json")
+    assert r.returncode == 0 and r.stderr == ""
+    assert [d["smoothness"] for d in json.loads(r.stdout)] == [0, 1, 2]
+    r = _entry("region", "no-such-file.toml", "--smoothness", "0")
+    assert r.returncode == 2 and r.stdout == "" and r.stderr.count("\n") == 1 and "no-such-file.toml" in r.stderr
+    r = _entry("--version")
+    assert r.returncode == 0 and r.stdout.startswith("subcert ")
+
+
+def test_console_entry_leaves_exit_handlers_to_the_interpreter():
+    # something registered to run at exit: the interpreter's own exit runs it, with the same exit code
+    prelude = "import atexit\natexit.register(lambda: print('handler ran'))"
+    r = _entry("region", "no-such-file.toml", "--smoothness", "0", prelude=prelude)
+    assert r.returncode == 2 and r.stdout == "handler ran\n"
+    r = _entry("analyze", DD4, "--json", prelude=prelude)
+    assert r.returncode == 0 and r.stdout.endswith("handler ran\n") and json.loads(r.stdout[: -len("handler ran\n")])
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full")
+def test_console_entry_reports_a_failed_flush_as_the_interpreter_does():
+    # the output cannot be written at exit (a full device): exit status 120, as without the early end
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    code = "import sys\nfrom subcert.cli import main\nsys.exit(main())"
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([sys.executable, "-c", code, "--version"], stdout=full, stderr=subprocess.PIPE, text=True,
+                           env=env)
+    assert r.returncode == 120 and "No space left on device" in r.stderr

@@ -8,6 +8,7 @@ imports of `subcert audit` (SymPy) or of a figure (matplotlib).
 from __future__ import annotations
 
 import argparse
+import atexit
 import importlib
 import os
 import sys
@@ -159,6 +160,40 @@ def _where(args) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command in ``argv`` and return its exit code. Without ``argv`` (the console script `subcert` and
+    `python -m subcert`: the process's entry point), the command line is sys.argv[1:] and the process ends here
+    with that code (:func:`_end_process`) once its output is flushed, unless something is left to run at exit."""
+    code = _main(argv)
+    if argv is None:
+        _end_process(code)
+    return code
+
+
+def _end_process(code) -> None:
+    """End the process now with exit status ``code``, as the interpreter's own exit would end it, when that exit
+    would only free memory: the interpreter's teardown (a full garbage collection and the freeing of every
+    object, most of them python-flint's tens of thousands of functions and types) costs more than many a
+    command. Only when standard output and error flushed without an error (else: return, and the interpreter
+    reports the failure and exits 120 as always), nothing is registered to run at exit (atexit: coverage,
+    logging, multiprocessing, weakref finalizers...), no other thread is alive, no profiler or tracer is set
+    and no interactive session follows (python -i). Every file subcert writes is closed before the command
+    returns (atomic.write_text), so nothing is lost."""
+    if not isinstance(code, int) or sys.flags.inspect or sys.getprofile() is not None or sys.gettrace() is not None:
+        return
+    if getattr(atexit, "_ncallbacks", lambda: 1)() != 0:
+        return
+    threading = sys.modules.get("threading")
+    if threading is not None and threading.active_count() != 1:
+        return
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except Exception:  # a closed pipe, a full disk: the interpreter's exit reports it as it always has
+        return
+    os._exit(code)
+
+
+def _main(argv: list[str] | None) -> int:
     argv = options.join_dash_values(sys.argv[1:] if argv is None else argv)
     first = next((a for a in argv if not a.startswith("-")), None)
     parser = build_parser(first if first in COMMANDS else None)
