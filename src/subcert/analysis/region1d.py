@@ -92,13 +92,15 @@ class _Formula:
         self.distinct_q = [fmpq_poly(nj) for nj in distinct]
         self.witness = -1  # the last class found above |D| on a whole piece
 
-    def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None) -> tuple[bool | None, list[int]]:
+    def quick_decision(self, lo: fmpq, hi: fmpq, classes: list[int] | None = None,
+                       at: tuple[arb_poly, arb] | None = None) -> tuple[bool | None, list[int]]:
         """From enclosures of |D| and every |N_j| over [lo, hi]: (True, []) if every class sum is < |D| on it,
         (False, []) if one class sum is > |D| on it, else (None, the classes not proved below |D|).
         Sign changes of the N_j inside [lo, hi] do not matter (the bounds are on |N_j|). With ``classes``,
-        only those are looked at: the others must be known to be below |D| on [lo, hi] already."""
+        only those are looked at: the others must be known to be below |D| on [lo, hi] already. ``at``: the
+        Taylor point of [lo, hi] (``_taylor_point(_cell_enclosure(lo, hi))``) when the caller has made it."""
         classes = list(range(len(self.class_rows))) if classes is None else classes
-        at = _taylor_point(_cell_enclosure(lo, hi))
+        at = _taylor_point(_cell_enclosure(lo, hi)) if at is None else at
         d = self.D_arb(at[0])(at[1])
         if d.contains(0):
             return None, classes
@@ -350,12 +352,12 @@ def _decide_span(F: _Formula, crit: _Critical, u: RealAlgebraic, v: RealAlgebrai
     settle it (every class below |D|: inside, no pole; one class above |D|: outside), else its halves; a
     span with critical points of few factors only (``keys``: the factors that may vanish on it) is cut at
     them into cells, decided as runs. ``classes``: those not yet proved below |D| on [u, v] (None: all)."""
-    quick, still = F.quick_decision(u.lo, v.hi, classes)
+    shift, h = _taylor_point(_cell_enclosure(u.lo, v.hi))  # made once: the enclosures and the filter share it
+    quick, still = F.quick_decision(u.lo, v.hi, classes, (shift, h))
     if quick is not None:
         return [(u, v, quick, [])]
     if depth % _FILTER_EVERY == 0 or len(keys) <= _FEW_FACTORS:
         # (every few halvings only: the factors that may vanish on the parent span are a valid superset)
-        shift, h = _taylor_point(_cell_enclosure(u.lo, v.hi))
         keys = [k for k in keys if crit.arb[k](shift)(h).contains(0)]  # the others keep their sign here
     if len(keys) > _FEW_FACTORS and depth < _MAX_HALVINGS:
         m = RealAlgebraic.rational((u.lo + v.lo) / 2)
@@ -453,19 +455,20 @@ def _decide_cell(F: _Formula, a, b, classes: list[int] | None = None) -> list[tu
     """[(lo, hi, inside, open classes)] covering the open cell (a, b), on which every N_j and D has constant
     sign; ``classes``: those not yet proved below |D| on the closed cell (None: all)."""
     q = _sample(a, b)
-    which = None
+    which = at = None
     if a is not None and b is not None:
         # cheapest first: enclosures of |D| and of every |N_j| over the cell; only the classes this leaves open
         # are built as polynomials (classes proved below 1 on the whole cell need no further look)
-        quick, which = F.quick_decision(a.lo, b.hi, classes)
+        at = _taylor_point(_cell_enclosure(a.lo, b.hi))  # the cell's Taylor point, for every enclosure below
+        quick, which = F.quick_decision(a.lo, b.hi, classes, at)
         if quick is not None:
             return [(a, b, quick, [])]
     G = _class_polys(F, q, which)
     if any(g.is_zero() for g in G):
         return [(a, b, False, [])]  # a class sum equal to |D| all over the cell: the norm is 1 there, not < 1
     # rigorous enclosures over the cell first (bounded cells only)
-    if a is not None and b is not None:
-        shift, h = _taylor_point(_cell_enclosure(a.lo, b.hi))
+    if at is not None:
+        shift, h = at
         undecided = []
         for g in G:
             v = arb_poly(g)(shift)(h)  # _eval_arb(g, ball), the Taylor point built once
