@@ -178,7 +178,9 @@ def _end_process(code) -> None:
     logging, multiprocessing, weakref finalizers...), no other thread is alive, no profiler or tracer is set
     and no interactive session follows (python -i). Every file subcert writes is closed before the command
     returns (atomic.write_text), so nothing is lost."""
-    if not isinstance(code, int) or sys.flags.inspect or sys.getprofile() is not None or sys.gettrace() is not None:
+    if not isinstance(code, int) or not 0 <= code <= 255:  # sys.exit's own handling of any other value
+        return
+    if sys.flags.inspect or sys.getprofile() is not None or sys.gettrace() is not None:
         return
     if getattr(atexit, "_ncallbacks", lambda: 1)() != 0:
         return
