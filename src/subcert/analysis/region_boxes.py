@@ -112,6 +112,17 @@ class BoxRegion:
             self._lists[kind] = _cells_to_boxes(self.box, self.cells.get(kind, []))
         return self._lists[kind]
 
+    def count(self, kind: str) -> int:
+        """How many boxes of ``kind`` ("inside", "outside", "undecided") there are (none is built)."""
+        return len(self.cells.get(kind, []))
+
+    def every(self, kind: str, step: int) -> list[Box]:
+        """The boxes of ``kind`` at positions 0, step, 2·step, ...: equal to ``getattr(self, kind)[::step]``,
+        building only those boxes when the whole list has not been built."""
+        if kind in self._lists:
+            return self._lists[kind][::step]
+        return _cells_to_boxes(self.box, self.cells.get(kind, [])[::step])
+
     @property
     def areas(self) -> dict[str, Fraction]:
         return {"inside_area": self.inside_area, "outside_area": self.outside_area,
