@@ -202,3 +202,36 @@ def test_taylor_enclosure_contains_exact_values(terms, x0, y0, kx, ky, data):
     exact = sum((c * x**a * y**b for a, b, c in poly), F(0))
     lo, hi = rational_bounds(ball)
     assert F(int(lo.p), int(lo.q)) <= exact <= F(int(hi.p), int(hi.q))
+
+
+def test_evaluator_caches_give_the_balls_of_a_fresh_evaluator():
+    """What an Evaluator reuses within a depth (centre powers per column and row, constant Taylor terms times
+    the monomial ranges) changes no ball: boxes decided one after another by one Evaluator, in an order that
+    revisits columns, rows and depths, get the verdicts and states, and their D the same ball (midpoint and
+    radius), as each box decided by a new Evaluator."""
+    import random
+
+    from subcert.analysis.region_boxes import plain_formula
+
+    plain = plain_formula(HE_F)
+    window = ((-10, 1, 10, 1), (-3, 1, 5, 2))
+    rng = random.Random(3)
+    boxes = []
+    for kx, ky in ((3, 3), (4, 3), (3, 3), (6, 5), (6, 6), (4, 3)):
+        cols, rows = rng.sample(range(2**kx), 3), rng.sample(range(2**ky), 3)
+        boxes += [(kx, ky, i, j) for i in cols for j in rows for _ in range(2)]
+    shared = Evaluator(plain, window)
+    old = ctx.prec
+    ctx.prec = 128
+    try:
+        for kx, ky, i, j in boxes:
+            fresh = Evaluator(plain, window)
+            got, want = shared.decide(kx, ky, i, j), fresh.decide(kx, ky, i, j)
+            assert got == want
+            shared._setup(kx, ky, i, j)
+            fresh._setup(kx, ky, i, j)
+            a, b = shared._enclose(shared.den), fresh._enclose(fresh.den)
+            assert a.mid() == b.mid() and a.rad() == b.rad()
+    finally:
+        ctx.prec = old
+    assert len({(kx, ky) for kx, ky, _, _ in boxes}) == 4

@@ -228,9 +228,10 @@ def plain_formula(f: NormFormula) -> PlainFormula:
 
 class _TaylorPoly:
     """Precomputed Taylor-form data of one integer polynomial: for each (i, j), the constant part of T_ij
-    and the terms coef · c_x^k c_y^l (coef = f_ab C(a, i) C(b, j), k = a − i, l = b − j) as arb."""
+    and the terms coef · c_x^k c_y^l (coef = f_ab C(a, i) C(b, j), k = a − i, l = b − j) as arb; ``plan`` is
+    the same as ((i, j), constant, terms), for ``Evaluator._enclose``."""
 
-    __slots__ = ("coeffs", "dx", "dy")
+    __slots__ = ("coeffs", "dx", "dy", "plan")
 
     def __init__(self, poly: Poly):
         acc: dict[tuple[int, int], dict[tuple[int, int], int]] = {}
@@ -247,6 +248,7 @@ class _TaylorPoly:
             self.coeffs.append((i, j, const, terms))
         self.dx = max((a for a, _, _ in poly), default=0)
         self.dy = max((b for _, b, _ in poly), default=0)
+        self.plan = tuple(((i, j), const, terms) for i, j, const, terms in self.coeffs)
 
 
 class Evaluator:
@@ -278,6 +280,14 @@ class Evaluator:
                                  for _, kl in terms})
         self._g: dict[tuple, _TaylorPoly] = {}
         self._q: dict[tuple[int, int], dict] = {}
+        self._zero = arb(0)
+        # per depth (kx, ky), computed once and reused (the same arb operations on the same inputs give the same
+        # balls): the centre powers of each column i and each row j, and of each polynomial the products
+        # T_ij · Q[(i, j)] of its Taylor coefficients that are constants (free of the centre)
+        self._depth: tuple[int, int] | None = None
+        self._px: dict[int, list] = {}
+        self._py: dict[int, list] = {}
+        self._fixed: dict[int, list] = {}
 
     # -- one box ------------------------------------------------------------------------------------------
 
@@ -304,15 +314,25 @@ class Evaluator:
 
     def _setup(self, kx: int, ky: int, i: int, j: int) -> None:
         """Centre powers P[(k, l)] ∋ c_x^k c_y^l for the box (i, j) at depth (kx, ky), i.e.
-        x in [x0 + i wx/2^kx, x0 + (i+1) wx/2^kx], y likewise; c is its exact centre."""
-        cx = arb(self.x0 + self.wx * fmpq(2 * i + 1, 2 ** (kx + 1)))  # ball containing the exact centre
-        cy = arb(self.y0 + self.wy * fmpq(2 * j + 1, 2 ** (ky + 1)))
-        px = [None, cx]
-        for _ in range(self.dx - 1):
-            px.append(px[-1] * cx)
-        py = [None, cy]
-        for _ in range(self.dy - 1):
-            py.append(py[-1] * cy)
+        x in [x0 + i wx/2^kx, x0 + (i+1) wx/2^kx], y likewise; c is its exact centre. The powers of c_x (c_y)
+        are computed once per column i (row j) of a depth."""
+        if self._depth != (kx, ky):
+            self._depth = (kx, ky)
+            self._px, self._py, self._fixed = {}, {}, {}
+        px = self._px.get(i)
+        if px is None:
+            cx = arb(self.x0 + self.wx * fmpq(2 * i + 1, 2 ** (kx + 1)))  # ball containing the exact centre
+            px = [None, cx]
+            for _ in range(self.dx - 1):
+                px.append(px[-1] * cx)
+            self._px[i] = px
+        py = self._py.get(j)
+        if py is None:
+            cy = arb(self.y0 + self.wy * fmpq(2 * j + 1, 2 ** (ky + 1)))
+            py = [None, cy]
+            for _ in range(self.dy - 1):
+                py.append(py[-1] * cy)
+            self._py[j] = py
         P = {}
         for k, l in self.monomials:
             P[(k, l)] = px[k] if l == 0 else py[l] if k == 0 else px[k] * py[l]
@@ -320,14 +340,24 @@ class Evaluator:
         self.Q = self._ranges(kx, ky)
 
     def _enclose(self, tp: _TaylorPoly) -> arb:
-        """A ball containing f(x, y) for every (x, y) of the current box (Taylor form at the centre)."""
+        """A ball containing f(x, y) for every (x, y) of the current box (Taylor form at the centre):
+        acc = Σ_ij T_ij · Q[(i, j)] (T_00 alone), each T_ij = const + Σ coef · P[kl] summed in its terms' order.
+        A T_ij without terms is a constant, so its product with Q[(i, j)] is the same for every box of a depth
+        and is made once per (polynomial, depth); every box's ball is the one of the plain sum."""
         P, Q = self.P, self.Q
+        fixed = self._fixed.get(id(tp))
+        if fixed is None:
+            fixed = self._fixed[id(tp)] = [const * Q[ij] if not terms and ij != (0, 0) else None
+                                           for ij, const, terms in tp.plan]
         acc = arb(0)
-        for i, j, const, terms in tp.coeffs:
+        for (ij, const, terms), f in zip(tp.plan, fixed):
+            if f is not None:
+                acc = acc + f
+                continue
             t = const
             for c, kl in terms:
                 t = t + c * P[kl]
-            acc = acc + (t if (i == 0 and j == 0) else t * Q[(i, j)])
+            acc = acc + (t if ij == (0, 0) else t * Q[ij])
         return acc
 
     def _signed_poly(self, c: int, sD: int, signs: tuple[tuple[int, int], ...]) -> _TaylorPoly:
@@ -355,14 +385,14 @@ class Evaluator:
         sbits = (state >> nc) & 3
         if sbits == 0:
             D = self._enclose(self.den)
-            if D.contains(0):
+            if D.contains(self._zero):
                 return UNKNOWN, state
             sbits = 1 if D > 0 else 2
             state |= sbits << nc
         sD = 1 if sbits == 1 else -1
         cache: dict[int, arb] = {}
         verdict = INSIDE
-        zero = arb(0)
+        zero = self._zero
         for c, members in enumerate(self.plain.classes):
             if state >> c & 1:
                 continue  # proved < 1 on an enclosing box
@@ -375,7 +405,7 @@ class Evaluator:
                     e = cache.get(idx)
                     if e is None:
                         e = cache[idx] = self._enclose(self.polys[idx])
-                    if e.contains(0):
+                    if e.contains(zero):
                         u_hi = u_hi + mult * e.abs_upper()
                         u_lo = u_lo + mult * e.abs_lower()
                         continue
