@@ -62,7 +62,7 @@ class PointLocator:
     * higher degree: the real roots of s.poly(x, y) are isolated once per (polynomial, x), as ``Column.locate``
       does, and y is compared with the section's root by ``cmp_rational`` (exact refinement).
 
-    Answers are memoised per point, so a point shared by several boxes is located once.
+    Answers are memoised per point, so a point shared by several boxes is located once, and the column per x.
     """
 
     def __init__(self, region: ExactRegion2D):
@@ -72,6 +72,7 @@ class PointLocator:
         self._at: dict[tuple[int, int], dict[int, list[fmpq]]] = {}  # x -> id -> [c_0(x), c_1(x), ...] at x
         self._roots: dict[tuple[int, int, int], list] = {}  # (id, x) -> real roots (degree > 2 only)
         self._memo: dict = {}
+        self._column: dict[tuple[int, int], int] = {}  # x -> index i of the first critical value >= x
 
     # -- one comparison -----------------------------------------------------------------------------------
 
@@ -177,16 +178,19 @@ class PointLocator:
         if not (x0 <= xq <= x1 and y0 <= yq <= y1):
             return r.contains(point)  # its InputError
         crit = r.critical  # sorted, crit[0] = x0 <= xq <= x1 = crit[-1]
-        lo, hi = 0, len(crit) - 1  # the first critical value >= xq is in crit[lo + 1 .. hi] or is crit[0]
-        if crit[0].cmp_rational(xq) >= 0:
-            hi = 0
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if crit[mid].cmp_rational(xq) >= 0:
-                hi = mid
-            else:
-                lo = mid
-        i = hi
+        xkey = key[:2]
+        i = self._column.get(xkey)
+        if i is None:
+            lo, hi = 0, len(crit) - 1  # the first critical value >= xq is in crit[lo + 1 .. hi] or is crit[0]
+            if crit[0].cmp_rational(xq) >= 0:
+                hi = 0
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if crit[mid].cmp_rational(xq) >= 0:
+                    hi = mid
+                else:
+                    lo = mid
+            i = self._column[xkey] = hi
         if crit[i].cmp_rational(xq) == 0:
             hit = r.contains((xq, yq))  # on a vertical line over a rational critical value: its stack
         else:
