@@ -179,6 +179,17 @@ _poly = st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3), st.integers(-10
 _coord = st.fractions(-5, 5, max_denominator=50)
 
 
+def _plain_taylor_sum(ev, tp):
+    """acc = 0; acc += T_ij · Q_ij (T_00 alone), each T_ij summed term by term from scratch."""
+    acc = arb(0)
+    for ci, cj, const, terms in tp.coeffs:
+        t = const
+        for c, kl in terms:
+            t = t + c * ev.P[kl]
+        acc = acc + (t if (ci, cj) == (0, 0) else t * ev.Q[(ci, cj)])
+    return acc
+
+
 @given(_poly, _coord, _coord, st.integers(0, 6), st.integers(0, 6), st.data())
 def test_taylor_enclosure_contains_exact_values(terms, x0, y0, kx, ky, data):
     poly = tuple(sorted({(a, b): c for a, b, c in terms}.items()))
@@ -197,6 +208,8 @@ def test_taylor_enclosure_contains_exact_values(terms, x0, y0, kx, ky, data):
     try:
         ev._setup(kx, ky, i, j)
         ball = ev._enclose(ev.den)
+        plain = _plain_taylor_sum(ev, ev.den)  # what _enclose computes, without its shortcuts: the same ball
+        assert ball.mid() == plain.mid() and ball.rad() == plain.rad()
     finally:
         ctx.prec = old
     exact = sum((c * x**a * y**b for a, b, c in poly), F(0))
@@ -208,7 +221,8 @@ def test_evaluator_caches_give_the_balls_of_a_fresh_evaluator():
     """What an Evaluator reuses within a depth (centre powers per column and row, constant Taylor terms times
     the monomial ranges) changes no ball: boxes decided one after another by one Evaluator, in an order that
     revisits columns, rows and depths, get the verdicts and states, and their D the same ball (midpoint and
-    radius), as each box decided by a new Evaluator."""
+    radius), as each box decided by a new Evaluator; and every polynomial's ball is the one of the plain Taylor
+    sum (acc = 0; acc += T_ij · Q_ij, each T_ij summed term by term from scratch), bit for bit."""
     import random
 
     from subcert.analysis.region_boxes import plain_formula
@@ -232,6 +246,20 @@ def test_evaluator_caches_give_the_balls_of_a_fresh_evaluator():
             fresh._setup(kx, ky, i, j)
             a, b = shared._enclose(shared.den), fresh._enclose(fresh.den)
             assert a.mid() == b.mid() and a.rad() == b.rad()
+            for tp in [shared.den] + shared.polys:
+                want = _plain_taylor_sum(shared, tp)
+                got = shared._enclose(tp)
+                assert got.mid() == want.mid() and got.rad() == want.rad()
     finally:
         ctx.prec = old
     assert len({(kx, ky) for kx, ky, _, _ in boxes}) == 4
+    # a constant with more bits than the precision (rounded once, as by the plain sum), and a constant T_ij
+    for poly in (((0, 0, 3**100 + 1),), ((0, 0, 3**100 + 1), (2, 0, 3**90 + 7), (1, 1, -5))):
+        ev = Evaluator(PlainFormula(poly, (), ()), window)
+        ctx.prec = 128
+        try:
+            ev._setup(2, 3, 1, 5)
+            got, want = ev._enclose(ev.den), _plain_taylor_sum(ev, ev.den)
+        finally:
+            ctx.prec = old
+        assert got.mid() == want.mid() and got.rad() == want.rad() and want.rad() > 0

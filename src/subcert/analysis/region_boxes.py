@@ -349,16 +349,22 @@ class Evaluator:
         if fixed is None:
             fixed = self._fixed[id(tp)] = [const * Q[ij] if not terms and ij != (0, 0) else None
                                            for ij, const, terms in tp.plan]
-        acc = arb(0)
+        acc = None  # arb(0) + v = v exactly when v is the result of an arb operation at this precision
         for (ij, const, terms), f in zip(tp.plan, fixed):
             if f is not None:
-                acc = acc + f
-                continue
-            t = const
-            for c, kl in terms:
-                t = t + c * P[kl]
-            acc = acc + (t if ij == (0, 0) else t * Q[ij])
-        return acc
+                v = f
+            else:
+                t = const
+                for c, kl in terms:
+                    t = t + c * P[kl]
+                if ij != (0, 0):
+                    v = t * Q[ij]
+                elif terms:
+                    v = t
+                else:
+                    v = arb(0) + t  # an integer constant may have more bits than the precision: rounded as before
+            acc = v if acc is None else acc + v
+        return arb(0) if acc is None else acc
 
     def _signed_poly(self, c: int, sD: int, signs: tuple[tuple[int, int], ...]) -> _TaylorPoly:
         """s_D D − Σ mult_j s_j N_j over the sign-fixed numerators of class c (cached by sign pattern)."""
@@ -398,6 +404,7 @@ class Evaluator:
                 continue  # proved < 1 on an enclosing box
             fixed = []
             u_hi = u_lo = zero
+            loose = False  # some numerator of the class without a sign on the box
             for idx, mult in members:
                 shift = nc + 2 * (idx + 1)
                 b = (state >> shift) & 3
@@ -406,6 +413,7 @@ class Evaluator:
                     if e is None:
                         e = cache[idx] = self._enclose(self.polys[idx])
                     if e.contains(zero):
+                        loose = True
                         u_hi = u_hi + mult * e.abs_upper()
                         u_lo = u_lo + mult * e.abs_lower()
                         continue
@@ -414,10 +422,12 @@ class Evaluator:
                 fixed.append((idx, 1 if b == 1 else -1))
             # |D| − Σ_j |N_j| ∈ G(box) − Σ_unfixed |N_j|,  G = s_D D − Σ_fixed s_j N_j
             G = self._enclose(self._signed_poly(c, sD, tuple(fixed)))
-            if G - u_hi > 0:
+            # G − 0 is G exactly (G's midpoint has at most the precision's bits), so with every sign fixed
+            # the tests are made on G itself
+            if (G - u_hi if loose else G) > 0:
                 state |= 1 << c
                 continue
-            if G - u_lo < 0:
+            if (G - u_lo if loose else G) < 0:
                 return OUTSIDE, state
             verdict = UNKNOWN
         return verdict, state
