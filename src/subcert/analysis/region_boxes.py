@@ -28,7 +28,9 @@ so the class is proved below 1 if  inf G − Σ_(j∉F) sup |N_j| > 0, and above
 (inf |N_j| = 0 when the ball contains 0). With F empty this is the plain test sup Σ_j |N_j| < inf |D|
 (resp. inf Σ_j |N_j| > sup |D|), and it is never weaker: the Taylor coefficients of G are the signed sums of
 those of D and the N_j. Facts proved on a box (signs of D and of the N_j, classes below 1) hold on its
-sub-boxes, which inherit them and skip those enclosures.
+sub-boxes, which inherit them and skip those enclosures. What every box of one depth shares (the centre powers
+of a column or a row, a constant Taylor coefficient times its monomial range) is computed once per depth: the
+same arb operations on the same inputs, so every ball is the one computed from scratch.
 A box is inside when every class is below 1, outside when one class is above 1, and is bisected along its
 longer side (the first parameter on a tie) otherwise, until its longer side is at most ``min_width``.
 
@@ -281,10 +283,10 @@ class Evaluator:
         self._g: dict[tuple, _TaylorPoly] = {}
         self._q: dict[tuple[int, int], dict] = {}
         self._zero = arb(0)
-        # per depth (kx, ky), computed once and reused (the same arb operations on the same inputs give the same
+        # per depth (kx, ky) and precision, computed once and reused (the same arb operations on the same inputs give the same
         # balls): the centre powers of each column i and each row j, and of each polynomial the products
         # T_ij · Q[(i, j)] of its Taylor coefficients that are constants (free of the centre)
-        self._depth: tuple[int, int] | None = None
+        self._depth: tuple[int, int, int] | None = None
         self._px: dict[int, list] = {}
         self._py: dict[int, list] = {}
         self._fixed: dict[int, list] = {}
@@ -316,8 +318,8 @@ class Evaluator:
         """Centre powers P[(k, l)] ∋ c_x^k c_y^l for the box (i, j) at depth (kx, ky), i.e.
         x in [x0 + i wx/2^kx, x0 + (i+1) wx/2^kx], y likewise; c is its exact centre. The powers of c_x (c_y)
         are computed once per column i (row j) of a depth."""
-        if self._depth != (kx, ky):
-            self._depth = (kx, ky)
+        if self._depth != (kx, ky, ctx.prec):
+            self._depth = (kx, ky, ctx.prec)
             self._px, self._py, self._fixed = {}, {}, {}
         px = self._px.get(i)
         if px is None:
