@@ -36,13 +36,19 @@ def _hmr_root():
 
 @pytest.fixture(scope="module")
 def dlg_near_crossing():
-    return smoothness_region(load_scheme(DLG), 1, (F(9, 50), F(1, 5)), tol=F(1, 10**4), max_seconds=60)
+    """The C^1 region of the four-point family on DLG_C1_WINDOW = [19/100, 39/200] (tolerance 1/10^4, the warm
+    start: the default): conftest's dlg_c1_region, the region the warm-start and certificate tests read, made once
+    per process. The window holds w* ~ 0.19273 with room on both sides, so both verdicts and the one crossing
+    occur in it, as in the wider [9/50, 1/5] these tests searched before (a second search of the same family at
+    the same tolerance, about 2 CPU-s, for no other check)."""
+    return dlg_c1_region()[0]
 
 
 def test_dlg_c1_crossing_is_the_literature_value(dlg_near_crossing):
     r = dlg_near_crossing
     assert not r.partial
-    assert r.proved and r.refuted and r.proved[0][0] == F(9, 50) and r.refuted[-1][1] == F(1, 5)
+    lo, hi = DLG_C1_WINDOW
+    assert r.proved and r.refuted and r.proved[0][0] == lo and r.refuted[-1][1] == hi
     # one crossing: proved below, refuted above, and the undecided gap between them holds w*
     assert len(r.proved) == 1 and len(r.refuted) == 1 and len(r.undecided) == 1
     (a, b), = r.undecided
@@ -50,7 +56,7 @@ def test_dlg_c1_crossing_is_the_literature_value(dlg_near_crossing):
     w = _hmr_root()
     assert float(a) <= float(w.lower()) and float(w.upper()) <= float(b)
     # the whole window is covered, in order, by the three lists
-    assert sum((y - x for x, y in r.proved + r.refuted + r.undecided), F(0)) == F(1, 5) - F(9, 50)
+    assert sum((y - x for x, y in r.proved + r.refuted + r.undecided), F(0)) == hi - lo
 
 
 def test_dlg_c1_independent_point_checks(dlg_near_crossing):
