@@ -4,17 +4,16 @@ JSON but the seconds a search took, certificates) and leave the memo of this pro
 import json
 import os
 import shutil
-import subprocess
-import sys
 
 import pytest
 
 from subcert.analysis import smoothness
 from subcert.analysis.regularity import engine
 from subcert.claims import audit as A
+from subcert.cli import main
 from subcert.errors import SubcertError
 
-from .conftest import DLG_CLAIMS_HEAD, LITERATURE, drop_seconds, subprocess_env
+from .conftest import DLG_CLAIMS_HEAD, LITERATURE, drop_seconds
 
 CLAIMS = DLG_CLAIMS_HEAD + '''
 [[claim]]
@@ -57,19 +56,26 @@ def _claims(tmp_path) -> str:
     return str(d / "claims.toml")
 
 
-def test_workers_print_and_write_what_one_process_does(tmp_path):
+def test_workers_print_and_write_what_one_process_does(tmp_path, capfd, monkeypatch):
+    """`subcert audit --workers 2` prints, and writes as JSON and certificates, what `--workers 1` does. The command
+    runs in this process (``main``, as the other command tests run it; this file's other tests call run_audit here
+    too), its output read at the file descriptors: what the spawned worker process writes to them would be read
+    as well. An interpreter started for each run cost about 2 CPU-s of imports and checked nothing more: the audit
+    makes no figure, so no state of this process's plotting can reach the output."""
     path = _claims(tmp_path)
     assert A.ahead_tasks(path) == [("claim", "dlg-C0-true"), ("claim", "dlg-C1-true"), ("claim", "dd4-C1"),
                                    ("claim", "planted-C2")]
+    monkeypatch.chdir(tmp_path)
     runs = {}
     for n in (1, 2):
         out = tmp_path / f"w{n}"
-        r = subprocess.run([sys.executable, "-m", "subcert", "audit", path, "--json", str(out / "audit.json"),
-                            "--certificates", str(out / "certs"), "--workers", str(n)],
-                           capture_output=True, text=True, env=subprocess_env(), cwd=tmp_path)
-        assert r.returncode == 0, r.stdout + r.stderr
+        capfd.readouterr()
+        code = main(["audit", path, "--json", str(out / "audit.json"), "--certificates", str(out / "certs"),
+                     "--workers", str(n)])
+        stdout, stderr = capfd.readouterr()
+        assert code == 0, stdout + stderr
         certs = {f: (out / "certs" / f).read_bytes() for f in sorted(os.listdir(out / "certs"))}
-        runs[n] = (r.stdout, r.stderr, json.loads((out / "audit.json").read_text()), certs)
+        runs[n] = (stdout, stderr, json.loads((out / "audit.json").read_text()), certs)
     (text1, err1, json1, certs1), (text2, err2, json2, certs2) = runs[1], runs[2]
     assert text1 == text2 and err1.replace(str(tmp_path / "w1"), str(tmp_path / "w2")) == err2
     assert drop_seconds(json1) == drop_seconds(json2)
