@@ -132,9 +132,15 @@ def test_tex_report_for_a_claims_file_anywhere(tmp_path, capsys):
 
 @pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
 def test_pdf_report_is_written_whole_and_deterministic(tmp_path, capsys):
+    """`audit --pdf` twice: the same bytes, no build folder or temporary file left, the PDF's missing folder made.
+    Two claims of the literature file (one confirmed, one refuted) make the report: what is tested is how the
+    command writes its PDF, which the number of claims does not change; that the report of all seven is the same
+    PDF on every run is test_verify's determinism test (its tree has this claims file). About 1 CPU-s of TeX
+    fewer."""
     a, b = tmp_path / "a.pdf", tmp_path / "new" / "b.pdf"
-    assert main(["audit", LIT, "--quiet", "--pdf", str(a)]) == 0
-    assert main(["audit", LIT, "--quiet", "--pdf", str(b)]) == 0
+    two = ["--only", "dlg-C1-L2,planted-C1-L2-too-wide"]
+    assert main(["audit", LIT, "--quiet", *two, "--pdf", str(a)]) == 0
+    assert main(["audit", LIT, "--quiet", *two, "--pdf", str(b)]) == 0
     assert a.read_bytes().startswith(b"%PDF") and a.read_bytes() == b.read_bytes()
     assert sorted(os.listdir(tmp_path)) == ["a.pdf", "new"] and os.listdir(tmp_path / "new") == ["b.pdf"]
     # no build folder, no temporary file left; a missing folder of the PDF is created
