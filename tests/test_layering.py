@@ -39,6 +39,9 @@ import pytest
 
 from subcert import layout
 
+# one pytest-xdist worker runs this file (--dist loadgroup): graph() is read there once, not once per worker
+pytestmark = pytest.mark.xdist_group("tests/test_layering.py")
+
 SRC = Path(__file__).resolve().parent.parent / "src"
 PKG = SRC / "subcert"
 

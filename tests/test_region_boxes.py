@@ -22,6 +22,8 @@ HE = load_scheme(os.path.join(PROOFS, "he2025", "scheme-normalised.toml"))
 HE_F = analyze(HE, max_L=1, max_n=1).norm(1, 1)
 UNIT = ((F(0), F(1)), (F(0), F(1)))
 _CACHE: dict = {}
+# one pytest-xdist worker runs this file (--dist loadgroup): each search of _run is made once, not once per worker
+pytestmark = pytest.mark.xdist_group("tests/test_region_boxes.py")
 
 
 def _run(box=UNIT, min_width=F(1, 256), **kw):
