@@ -3,7 +3,7 @@
 Each run is a fresh interpreter (`python -m subcert.cli verify PROOFS --out DIR [--workers N]`); old and new
 runs alternate so that a change in the machine's load hits both alike. Reported per code version: the median
 wall time and the median CPU time (user + system of the command and every process it waited for: workers,
-checker, latexmk). The output trees of every run are compared byte for byte, except the "seconds" fields of
+checker, pdflatex). The output trees of every run are compared byte for byte, except the "seconds" fields of
 the JSON files (the time a search took, the one thing that varies between runs).
 
 "Old" is any source tree given by --old (e.g. a checkout of the branch's fork point); without it only the

@@ -20,9 +20,9 @@ from subcert.scheme.io import load_scheme
 
 from .conftest import HE2025_GROUP, LITERATURE, PROOFS, ROOT
 
-HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
+HAVE_TEX = shutil.which("pdflatex") is not None
 HAVE_PDFTOTEXT = shutil.which("pdftotext") is not None
-needs_tex = pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
+needs_tex = pytest.mark.skipif(not HAVE_TEX, reason="pdflatex not installed")
 
 HOSTILE = r"see \input{/etc/passwd} and $\x$ & % # _ ^ ~ \end{document}"
 
@@ -275,7 +275,7 @@ def test_tables_fragments_compile(tmp_path):
     assert "2 parameters" in open(tmp_path / "he" / "region.tex").read()  # not a one-parameter family: a note
     assert "not computed" in open(tmp_path / "he" / "holder.tex").read()
     if not HAVE_TEX:
-        pytest.skip("latexmk/pdflatex not installed: fragments written, not compiled")
+        pytest.skip("pdflatex not installed: fragments written, not compiled")
     doc = ("\\documentclass{article}\n\\usepackage[margin=2.2cm]{geometry}\n"
            "\\usepackage{amsmath,amssymb,booktabs,longtable,array}\n\\begin{document}\n"
            + "\n".join(f"\\input{{{os.path.relpath(p, tmp_path)}}}\n\\bigskip\n" for p in paths)

@@ -10,8 +10,8 @@ import pytest
 from subcert.claims.model import AuditReport, Claim, ClaimResult, Verdict
 from subcert.report import latex as R
 
-HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
-needs_tex = pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
+HAVE_TEX = shutil.which("pdflatex") is not None
+needs_tex = pytest.mark.skipif(not HAVE_TEX, reason="pdflatex not installed")
 
 # the locations of proofs/dfh2005/claims.toml that gave overfull lines in the summary table, the contents and
 # the section headings

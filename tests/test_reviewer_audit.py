@@ -16,7 +16,7 @@ from subcert.cli import main
 from .conftest import PROOFS
 
 LIT = os.path.join(PROOFS, "literature", "claims.toml")
-HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
+HAVE_TEX = shutil.which("pdflatex") is not None
 
 
 def test_only_audits_the_named_claims_in_file_order(tmp_path, capsys):
@@ -102,13 +102,13 @@ def test_a_progress_line_per_claim_on_a_terminal_only():
 def test_pdf_without_tex_exits_2_naming_the_package_and_writes_nothing(tmp_path, monkeypatch, capsys):
     empty = tmp_path / "bin"
     empty.mkdir()
-    monkeypatch.setenv("PATH", str(empty))  # latexmk hidden
+    monkeypatch.setenv("PATH", str(empty))  # pdflatex hidden
     pdf, js, certs = tmp_path / "r.pdf", tmp_path / "a.json", tmp_path / "certs"
     code = main(["audit", LIT, "--quiet", "--pdf", str(pdf), "--json", str(js), "--certificates", str(certs)])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1, err
     assert err.startswith(f"subcert: error: {pdf}: key '--pdf': TeX is not installed")
-    assert "apt-get install latexmk" in err and "texlive-latex-extra" in err
+    assert "apt-get install texlive-latex-base" in err and "texlive-latex-extra" in err
     assert not pdf.exists() and not js.exists() and not certs.exists()
     assert list(tmp_path.iterdir()) == [empty]
 
@@ -130,7 +130,7 @@ def test_tex_report_for_a_claims_file_anywhere(tmp_path, capsys):
     assert not [f for f in os.listdir(tex.parent) if f.startswith(".")]
 
 
-@pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
+@pytest.mark.skipif(not HAVE_TEX, reason="pdflatex not installed")
 def test_pdf_report_is_written_whole_and_deterministic(tmp_path, capsys):
     """`audit --pdf` twice: the same bytes, no build folder or temporary file left, the PDF's missing folder made.
     Two claims of the literature file (one confirmed, one refuted) make the report: what is tested is how the

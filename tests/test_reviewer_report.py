@@ -19,7 +19,7 @@ from subcert.report import latex as R
 from .conftest import ROOT
 
 HIDS = os.path.join(ROOT, "tests", "data", "hids2002", "claims.toml")
-HAVE_TEX = shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
+HAVE_TEX = shutil.which("pdflatex") is not None
 
 
 @pytest.mark.parametrize("ascii_, tex", [
@@ -99,7 +99,7 @@ def test_report_pdf_reads_as_a_report(tmp_path, capsys):
     assert "||(1/3) S 3|| inf" in text  # only the verbatim transcriptions keep the ASCII (pdftotext drops _)
 
 
-@pytest.mark.skipif(not HAVE_TEX, reason="latexmk/pdflatex not installed")
+@pytest.mark.skipif(not HAVE_TEX, reason="pdflatex not installed")
 def test_random_prose_always_compiles(tmp_path):
     """Two hundred random strings of formula and LaTeX characters, typeset as prose and as printed forms, in one
     document: TeX accepts every one (a string the typesetter cannot set safely falls back to escaped text)."""

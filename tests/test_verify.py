@@ -36,7 +36,7 @@ def test_verify_is_deterministic_and_passes(tmp_path):
     certs = [k for k in t1 if k.endswith(".cert.json")]
     assert len(certs) >= 12  # 3 analyses, 2 regularity, the 7 audit verdicts
     assert "lit/certificate.tex" in t1 and "lit/tables/chaikin/holder.tex" in t1
-    if shutil.which("latexmk"):
+    if shutil.which("pdflatex"):
         assert "lit/certificate.pdf" in t1
     if shutil.which("pdffonts"):  # no bitmap fonts made on first use by mktexpk: they depend on the machine
         import subprocess

@@ -73,7 +73,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
                     help="write one certificate per certifiable verdict into DIR, each as its verdict is reached")
     au.add_argument("--only", metavar="ID,...", action="append",
                     help="audit only these claims (comma-separated ids; repeatable)")
-    au.add_argument("--pdf", metavar="FILE.pdf", help="write the referee report as PDF (needs latexmk)")
+    au.add_argument("--pdf", metavar="FILE.pdf", help="write the referee report as PDF (needs pdflatex)")
     au.add_argument("--tex", metavar="FILE.tex",
                     help="write the referee report as LaTeX (its figures go to FILE-figures/ beside it)")
     au.add_argument("--workers", type=int, default=None, metavar="N",

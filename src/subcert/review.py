@@ -29,12 +29,12 @@ from .certify.producers import repo_root
 from .claims.audit import claim_progress, parse_only, run_audit
 from .errors import InputError
 
-TEX_PACKAGES = "latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra"
+TEX_PACKAGES = "texlive-latex-base texlive-latex-recommended texlive-latex-extra"
 
 
 def tex_installed() -> bool:
-    """True when latexmk and pdflatex are on PATH."""
-    return shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
+    """True when pdflatex is on PATH."""
+    return shutil.which("pdflatex") is not None
 
 
 def write_json_atomic(path: str, data, *, key: str | None = None) -> None:
@@ -101,7 +101,7 @@ def audit_command(claims: str, *, json_out: str | None = None, pdf: str | None =
         if not pdf.endswith(".pdf"):
             raise InputError("the report file must end in .pdf", file=pdf, key="--pdf")
         if not tex_installed():
-            raise InputError(f"TeX is not installed (latexmk and pdflatex are needed); on Debian or Ubuntu: "
+            raise InputError(f"TeX is not installed (pdflatex is needed); on Debian or Ubuntu: "
                              f"apt-get install {TEX_PACKAGES}", file=pdf, key="--pdf")
     stream = stream if stream is not None else sys.stderr
     if tex is not None and not tex.endswith(".tex"):

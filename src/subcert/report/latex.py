@@ -12,7 +12,7 @@ API::
 
     render_certificate(report, figures=()) -> str          # the whole .tex document
     audit_report(report, reports_dir="reports", figures=()) -> str   # reports/<paper>/certificate.tex
-    compile_pdf(tex_path, timeout=300) -> (ok, message)    # latexmk -pdf, deterministic where possible
+    compile_pdf(tex_path, timeout=300) -> (ok, message)    # pdflatex to its fixed point, deterministic
     report_from_dict(d, claims_path=None) -> AuditReport   # from audit.json (AuditReport.as_dict())
     escape(text) -> str;  prose_tex(text) -> str;  ascii_math(text) -> str | None;  printed_form(text) -> str
     math_display(text) -> str | None;  heading_tex(text) -> str
@@ -26,6 +26,7 @@ import shutil
 import signal
 import subprocess
 import tempfile
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Iterable, Sequence
@@ -1261,25 +1262,30 @@ def _overfull(log_path: str) -> int:
         return 0
 
 
-def compile_pdf(tex_path: str, timeout: float = 300) -> tuple[bool, str]:
-    """Compile ``tex_path`` to PDF with ``latexmk -pdf -interaction=nonstopmode -halt-on-error`` in its folder.
+MAX_TEX_PASSES = 5  # pdflatex passes before the auxiliary files are declared not to settle
 
-    Returns (True, "wrote X.pdf (...)") or (False, the reason: TeX missing, the first errors of the log, or the
-    timeout). Never raises for TeX failures. Runs with SOURCE_DATE_EPOCH=0, FORCE_SOURCE_DATE=1 (with the
-    preamble's \\pdfinfoomitdate and \\pdftrailerid the PDF is byte-identical across runs), ``-norc`` (no
-    latexmkrc from the report folder is executed) and TeX's default restricted shell escape. On timeout the
-    whole process group is killed.
+
+def compile_pdf(tex_path: str, timeout: float = 300) -> tuple[bool, str]:
+    """Compile ``tex_path`` to PDF with ``pdflatex -interaction=nonstopmode -halt-on-error`` in its folder, pass
+    after pass until a pass writes the auxiliary files (.aux, .toc, .out, .lof, .lot) it read: at most
+    MAX_TEX_PASSES passes (the reports need no BibTeX or index, so pdflatex alone is the whole build).
+
+    Returns (True, "wrote X.pdf (...)") or (False, the reason: TeX missing, the first errors of the log, the
+    auxiliary files not settling, or the timeout, which bounds all passes together). Never raises for TeX
+    failures. Runs with SOURCE_DATE_EPOCH=0, FORCE_SOURCE_DATE=1 (with the preamble's \\pdfinfoomitdate and
+    \\pdftrailerid the PDF is byte-identical across runs) and TeX's default restricted shell escape. On timeout
+    the whole process group is killed.
     """
     tex_path = os.path.abspath(tex_path)
     folder, name = os.path.split(tex_path)
-    if shutil.which("latexmk") is None or shutil.which("pdflatex") is None:
+    if shutil.which("pdflatex") is None:
         return False, f"TeX is not installed: wrote {tex_path} only"
     env = dict(os.environ, SOURCE_DATE_EPOCH="0", FORCE_SOURCE_DATE="1")
     # TeX's auxiliary files (and its log, which has dates) go to a scratch folder: the report folder then
     # holds only deterministic files, and a failed run leaves no half-written PDF
     build = tempfile.mkdtemp(dir=folder, prefix=".tex-build-")
     try:
-        return _latexmk(folder, name, build, env, timeout)
+        return _pdflatex(folder, name, build, env, timeout)
     finally:
         shutil.rmtree(build, ignore_errors=True)
 
@@ -1310,34 +1316,28 @@ def _aux_state(build: str) -> dict:
     return state
 
 
-def _latexmk(folder: str, name: str, build: str, env: dict, timeout: float) -> tuple[bool, str]:
-    import time
-
+def _pdflatex(folder: str, name: str, build: str, env: dict, timeout: float) -> tuple[bool, str]:
     deadline = time.monotonic() + timeout
-    cmd = ["latexmk", "-norc", "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-           f"-outdir={os.path.basename(build)}", name]
+    cmd = ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
+           f"-output-directory={os.path.basename(build)}", name]
     stem = os.path.splitext(name)[0]
     log = os.path.join(build, stem + ".log")
     kept_log = os.path.join(folder, stem + ".log")
     try:
-        rc, out = _run(cmd, folder, env, timeout)
-        # latexmk decides its reruns from what it saw change; a pass whose .aux/.toc it writes equal to the
-        # ones it read is a fixed point, and only that PDF is the same on every machine and every run
-        for _ in range(4):
-            if rc != 0:
-                break
+        # a pass that writes the .aux/.toc/.out files equal to the ones it read is a fixed point, and only that
+        # PDF is the same on every machine and every run: pass until one is (a table of contents and labels
+        # settle in two or three passes)
+        for _ in range(MAX_TEX_PASSES):
             before = _aux_state(build)
-            rc, out = _run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-                            f"-output-directory={os.path.basename(build)}", name], folder, env,
-                           deadline - time.monotonic())
-            if rc == 0 and _aux_state(build) == before:
+            rc, out = _run(cmd, folder, env, deadline - time.monotonic())
+            if rc != 0 or _aux_state(build) == before:
                 break
         else:
-            rc, out = 1, b"the table of contents and labels did not settle within 4 extra passes"
+            rc, out = 1, f"the table of contents and labels did not settle within {MAX_TEX_PASSES} passes".encode()
     except OSError as e:
-        return False, f"cannot run latexmk: {e}"
+        return False, f"cannot run pdflatex: {e}"
     if rc is None:
-        return False, f"latexmk did not finish within {timeout:g} s"
+        return False, f"pdflatex did not finish within {timeout:g} s"
     built, pdf = os.path.join(build, stem + ".pdf"), os.path.join(folder, stem + ".pdf")
     if rc != 0 or not os.path.exists(built):
         errors = _log_errors(log) or out.decode("utf-8", "replace")[-2000:]
