@@ -4,15 +4,14 @@ eigenvalue computation per level change no proposal."""
 import json
 import os
 import shutil
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from subcert.analysis.regularity import search
+from subcert.cli import main
 
-from .conftest import DLG_CLAIMS_HEAD, LITERATURE, VERIFY_GROUP, drop_seconds, subprocess_env
+from .conftest import DLG_CLAIMS_HEAD, LITERATURE, VERIFY_GROUP, drop_seconds
 
 pytestmark = VERIFY_GROUP
 
@@ -49,7 +48,7 @@ def _plain(lines):
     return [re.sub(r"/r[12]/", "/R/", re.sub(r"[0-9.]+ s\)?$", "", x)) for x in lines if not x.strip().startswith("(")]
 
 
-def test_workers_write_the_same_files_and_lines(tmp_path):
+def test_workers_write_the_same_files_and_lines(tmp_path, capfd):
     proofs = tmp_path / "proofs"
     (proofs / "lit").mkdir(parents=True)
     (proofs / "small").mkdir()
@@ -57,15 +56,17 @@ def test_workers_write_the_same_files_and_lines(tmp_path):
         shutil.copy(os.path.join(LITERATURE, f), proofs / "lit" / f)
     shutil.copy(os.path.join(LITERATURE, "dyn-levin-gregory-4point-family.toml"), proofs / "small")
     (proofs / "small" / "claims.toml").write_text(SMALL_CLAIMS)
-    # each run in a fresh interpreter (as `make verify`): the figures then do not depend on what earlier tests did
-    # to this process's matplotlib state. --no-pdf: the LaTeX sources are compared byte for byte; that TeX makes
-    # the same PDF of the same source is test_verify's determinism test
+    # one process here (main, its output read at the file descriptors), two spawned processes with --workers 2:
+    # every figure is drawn in subcert's one style (test_figure_style), so what this process drew before does
+    # not change the bytes. --no-pdf: the LaTeX sources are compared byte for byte; that TeX makes the same PDF
+    # of the same source is test_verify's determinism test
     runs = []
     for n in (1, 2):
-        r = subprocess.run([sys.executable, "-m", "subcert.cli", "verify", str(proofs), "--out", str(tmp_path / f"r{n}"),
-                            "--workers", str(n), "--no-pdf"], capture_output=True, text=True, env=subprocess_env())
-        assert r.returncode == 0, r.stdout + r.stderr
-        runs.append([x for x in r.stdout.splitlines() if x])
+        capfd.readouterr()
+        code = main(["verify", str(proofs), "--out", str(tmp_path / f"r{n}"), "--workers", str(n), "--no-pdf"])
+        stdout, stderr = capfd.readouterr()
+        assert code == 0, stdout + stderr
+        runs.append([x for x in stdout.splitlines() if x])
     t1, t2 = _tree(tmp_path / "r1"), _tree(tmp_path / "r2")
     assert t1.keys() == t2.keys()
     assert [k for k in t1 if t1[k] != t2[k]] == []

@@ -14,6 +14,7 @@ from fractions import Fraction
 
 from ..analysis.smoothness import certificate_steps, smoothness_region, statement
 from ..errors import DomainError, InputError
+from ..report.figures import pyplot
 
 MAX_SECONDS = 3600.0
 
@@ -102,10 +103,7 @@ def _certificate(region, file: str) -> dict:
 def figure(region, path: str) -> list[str]:
     """α's certified bounds on each piece (a lower bound on proved pieces, an upper bound on refuted ones;
     floats for the eye) and the proved/refuted/undecided bands: FILE.pdf and FILE.png."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(4.2, 2.6))
     n = region.smoothness

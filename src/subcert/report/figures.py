@@ -134,7 +134,9 @@ def _param_math(params: Mapping[str, Any]) -> str:
     return ", ".join(f"${sympy.latex(sympy.Symbol(k))} = {v}$" for k, v in sorted(params.items()))
 
 
-def _plt():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend with subcert's style set: every figure of subcert is drawn through
+    this, so that its bytes do not depend on which other figures the process drew before it."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -179,7 +181,7 @@ def make_figures(scheme: Scheme, out_dir: str, params_list: Sequence = ({},), st
     DomainError at a pole). Derivative figures are drawn only up to the smoothness the norm criterion
     proves at that point, so that no figure suggests a derivative that is not known to exist.
     """
-    plt = _plt()
+    plt = pyplot()
     make_folder(out_dir)
     m = scheme.arity
     k_phi = phi_steps if phi_steps is not None else max(1, math.ceil(math.log(1000) / math.log(m) - 1e-9))

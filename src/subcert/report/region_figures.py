@@ -20,6 +20,7 @@ import numpy as np
 from ..analysis.region1d import Region1D
 from ..atomic import check_path, write_figure
 from ..exact import expr as _expr
+from .figures import pyplot
 
 
 class _Floats(_expr.Algebra):
@@ -64,10 +65,7 @@ def printed_mask(branches, names: dict) -> np.ndarray:
 def pencil_region_figure(path: str, params: Sequence[str], apex, branches, certified: Sequence[tuple],
                          invariant: str, title: str, window=(-10.0, 10.0)) -> list[str]:
     """Draw the printed set and the certified band in the coordinates (x, t): PDF and PNG at ``path``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     x, y = params
     ax0, ay0 = float(apex[0]), float(apex[1])
@@ -103,10 +101,7 @@ def pencil_region_figure(path: str, params: Sequence[str], apex, branches, certi
 def holder_curve_figure(best, name: str, path: str) -> list[str]:
     """Certified lower and upper bounds of the Hölder exponent along a grid (floats for the eye; the bounds
     themselves are exact rationals in the results), the best grid point marked: PDF and PNG at ``path``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     pts = [(float(v), h.lower_float, h.upper_float) for v, h in best.curve if h.convergent and h.upper is not None]
     fig, ax = plt.subplots(figsize=(3.4, 2.4))
@@ -128,10 +123,7 @@ def holder_curve_figure(best, name: str, path: str) -> list[str]:
 
 def plot_2d_exact(r, path: str) -> list[str]:
     """The inside 2-cells of the exact decomposition, drawn from their exact sections (floats for the eye)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     from flint import fmpq
 
     fig, ax = plt.subplots(figsize=(3.4, 3.0))
@@ -153,10 +145,7 @@ def plot_2d_exact(r, path: str) -> list[str]:
 
 def plot_1d(reg: Region1D, formula, path: str, window) -> list[str]:
     """The norm along the parameter (floats, for the eye) with the exact region shaded."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     ends = [float(e) for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None]
     lo = float(window[0]) if window[0] is not None else (min(ends) - 0.5 * (max(ends) - min(ends) + 1) if ends else -1)
@@ -186,10 +175,7 @@ def plot_1d(reg: Region1D, formula, path: str, window) -> list[str]:
 
 
 def plot_2d(res, path: str) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     from matplotlib.collections import PolyCollection
 
     fig, ax = plt.subplots(figsize=(3.4, 3.0))
