@@ -355,7 +355,7 @@ def test_the_probe_sees_sympy_when_a_command_loads_it():
     got = _loaded_by("check", "--help")  # argparse exits 0 before any command module is imported
     assert got == {"code": 0, "loaded": []}
     env = {**os.environ, "PYTHONPATH": str(SRC)}
-    done = subprocess.run([sys.executable, "-c", "import sys, subcert.claims.lines; print('sympy' in sys.modules)"],
+    done = subprocess.run([sys.executable, "-c", "import sys, subcert.views.analysis_latex; print('sympy' in sys.modules)"],
                           cwd=REPO, env=env, capture_output=True, text=True, timeout=300)
     assert done.stdout.strip() == "True"
 

@@ -995,7 +995,7 @@ class Quad:
         raise ArithmeticError(f"no root of {x.poly} in its isolating interval")
 
     def canonical(self) -> "Quad":
-        """The same number with the radicand an integer with small square factors pulled out (v = 0 when the
+        """The same number with the radicand a square-free integer (v = 0 when the
         number is rational)."""
         from ..exact.algebraic import split_square
 

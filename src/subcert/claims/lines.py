@@ -1,17 +1,16 @@
 """Printed bounds of the form y = (c0 + c1·√r + (c2 + c3·√r)·x)/d, read exactly.
 
-Papers state parameter regions by such lines. Reading one: the printed expression (safe parser → SymPy at
-the edge) is split as a0 + a1 x + (b0 + b1 x)√r with rationals a_i, b_i and one integer radicand r that is
-not a square; then equality of two such numbers is equality of the rational parts, exactly.
+Papers state parameter regions by such lines. Reading one: the printed expression (the safe parser) is
+evaluated exactly in Q[x](√r) and split as a0 + a1 x + (b0 + b1 x)√r with rationals a_i, b_i and one integer
+radicand r that is not a square; then equality of two such numbers is equality of the rational parts, exactly.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from math import gcd, isqrt
+from math import gcd
 
-import sympy as sp
 from flint import fmpz_poly
 
 from ..errors import InputError
@@ -81,28 +80,98 @@ def read_line(text: str, x: str, names) -> Line:
 
 
 def read_line_tree(tree: tuple, x: str, text: str | None = None) -> Line:
-    """The Line of a parsed expression tree (InputError if it is not affine in x with one integer sqrt)."""
+    """The Line of a parsed expression tree (InputError if it is not affine in x with one integer sqrt).
+
+    Exact: the tree is evaluated in Q[x](√r) (:class:`_LineAlgebra`), the square root of a rational q = a/b
+    written k√r/b with a·b = k²r (r square-free of small squares); two different radicands, a square root of
+    anything but a non-negative rational, a name other than x, or a divisor with x are refused."""
     text = text or "the bound"
-    e = _expr.to_sympy(tree)
-    X = sp.Symbol(x, real=True)
-    radicands = {int(p.base) for p in e.atoms(sp.Pow) if p.exp == sp.Rational(1, 2) and p.base.is_Integer}
-    others = [p for p in e.atoms(sp.Pow) if p.exp.is_Rational and not p.exp.is_Integer
-              and not (p.exp == sp.Rational(1, 2) and p.base.is_Integer)]
-    if others or len(radicands) > 1:
-        raise InputError(f"not a line with one square root of an integer: {text!r}")
-    if e.free_symbols - {X}:
-        raise InputError(f"a bound may only involve {x}: {text!r}")
-    r = radicands.pop() if radicands else 1
-    if r != 1 and isqrt(r) ** 2 == r:
-        raise InputError(f"sqrt({r}) is an integer; write it as one: {text!r}")
-    s = sp.Symbol("__sqrt_r")
-    e2 = sp.expand(e.subs(sp.sqrt(r), s)) if r != 1 else sp.expand(e)
-    poly = sp.Poly(e2, X, s)
-    if poly.degree(X) > 1 or poly.degree(s) > 1:
+    c, r = _expr.evaluate(tree, _LineAlgebra(x, text))
+    if any(i > 1 for i, _ in c):
         raise InputError(f"not affine in {x} (with one square root): {text!r}")
-    co = {m: Fraction(int(sp.fraction(c)[0]), int(sp.fraction(c)[1])) for m, c in poly.terms()}
-    return Line(co.get((0, 0), Fraction(0)), co.get((1, 0), Fraction(0)), co.get((0, 1), Fraction(0)),
-                co.get((1, 1), Fraction(0)), r)
+    if not any(j for _, j in c):
+        r = 1  # the radicals cancelled
+    return Line(c.get((0, 0), Fraction(0)), c.get((1, 0), Fraction(0)), c.get((0, 1), Fraction(0)),
+                c.get((1, 1), Fraction(0)), r)
+
+
+class _LineAlgebra(_expr.Algebra):
+    """Values ({(i, j): q}, r): the sum of q x^i (√r)^j over the dict (j in {0, 1}), r = 1 while no radical
+    has occurred. Exact rational arithmetic; (√r)^2 = r."""
+
+    def __init__(self, x: str, text: str):
+        self.x, self.text = x, text
+
+    def _refuse(self, why: str):
+        raise InputError(f"{why}: {self.text!r}")
+
+    def num(self, q):
+        return ({(0, 0): q} if q else {}), 1
+
+    def name(self, n):
+        if n != self.x:
+            self._refuse(f"a bound may only involve {self.x}")
+        return {(1, 0): Fraction(1)}, 1
+
+    def _radicand(self, r1: int, r2: int) -> int:
+        if r1 != 1 and r2 != 1 and r1 != r2:
+            self._refuse("not a line with one square root of an integer")
+        return max(r1, r2)
+
+    def add(self, a, b):
+        out = dict(a[0])
+        for m, q in b[0].items():
+            v = out.get(m, 0) + q
+            if v:
+                out[m] = v
+            else:
+                out.pop(m, None)
+        return out, self._radicand(a[1], b[1])
+
+    def neg(self, a):
+        return {m: -q for m, q in a[0].items()}, a[1]
+
+    def sub(self, a, b):
+        return self.add(a, self.neg(b))
+
+    def mul(self, a, b):
+        r = self._radicand(a[1], b[1])
+        out: dict = {}
+        for (i, j), p in a[0].items():
+            for (k, l), q in b[0].items():
+                m, v = ((i + k, 0), p * q * r) if j + l == 2 else ((i + k, j + l), p * q)
+                v += out.get(m, 0)
+                if v:
+                    out[m] = v
+                else:
+                    out.pop(m, None)
+        return out, r
+
+    def div(self, a, b):
+        if any(i for i, _ in b[0]):
+            self._refuse(f"not affine in {self.x} (with one square root)")
+        c, d = b[0].get((0, 0), Fraction(0)), b[0].get((0, 1), Fraction(0))
+        norm = c * c - d * d * b[1]  # (c + d√r)(c − d√r); nonzero unless c = d = 0, as r is not a square
+        if norm == 0:
+            self._refuse("division by zero")
+        return self.mul(a, ({m: q / norm for m, q in (((0, 0), c), ((0, 1), -d)) if q}, b[1]))
+
+    def pow(self, a, e: int):
+        out = self.num(Fraction(1))
+        for _ in range(abs(e)):
+            out = self.mul(out, a)
+        return self.div(self.num(Fraction(1)), out) if e < 0 else out
+
+    def sqrt(self, a):
+        if a[1] != 1 or set(a[0]) - {(0, 0)}:
+            self._refuse("not a line with one square root of an integer")
+        q = a[0].get((0, 0), Fraction(0))
+        if q < 0:
+            self._refuse("the square root of a negative number")
+        if q == 0:
+            return {}, 1
+        k, r = split_square(q.numerator * q.denominator)  # √(n/d) = √(n d)/d = k√r/d
+        return {(0, 0 if r == 1 else 1): Fraction(k, q.denominator)}, r
 
 
 def line_through(apex_x: Fraction, apex_y: Fraction, slope: RealAlgebraic) -> Line:
@@ -115,6 +184,6 @@ def line_through(apex_x: Fraction, apex_y: Fraction, slope: RealAlgebraic) -> Li
     # slope = (-c1 ± √disc)/(2 c2): rational part and coefficient of √disc
     a = Fraction(-c1, 2 * c2)  # c2 > 0: the polynomial of a RealAlgebraic has a positive leading coefficient
     sign = 1 if slope.cmp_rational(to_fmpq(a)) > 0 else -1
-    k, r = split_square(disc)  # small square factors pulled out, for a readable radicand
+    k, r = split_square(disc)  # the square-free radicand
     b = Fraction(sign * k, 2 * c2)
     return Line(apex_y - a * apex_x, a, -b * apex_x, b, r)

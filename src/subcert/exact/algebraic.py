@@ -11,7 +11,7 @@ from __future__ import annotations
 from functools import total_ordering
 from math import gcd
 
-from flint import arb, ctx, fmpq, fmpq_poly, fmpz_poly
+from flint import arb, ctx, fmpq, fmpq_poly, fmpz, fmpz_poly
 
 from .balls import rational_bounds
 from .ratfunc import to_fmpq
@@ -269,12 +269,12 @@ def _overlap_same_poly(a: RealAlgebraic, b: RealAlgebraic) -> bool:
 
 
 def split_square(n: int) -> tuple[int, int]:
-    """(k, r) with n = k^2 r, small square factors pulled out (r is not a square: n is no square)."""
-    k, r = 1, n
-    for p in range(2, 1000):
-        while r % (p * p) == 0:
-            r //= p * p
-            k *= p
-        if p * p * p > r:
-            break
+    """(k, r) with n = k^2 r and r square-free, k > 0 (for n > 0; FLINT's factorisation of n): the canonical
+    radicand, so that equal square roots are written alike (sqrt(50) = 5 sqrt(2))."""
+    if n <= 0:
+        raise ValueError(f"split_square needs a positive integer, not {n}")
+    k, r = 1, 1
+    for p, e in fmpz(n).factor():
+        k *= int(p) ** (e // 2)
+        r *= int(p) ** (e % 2)
     return k, r
