@@ -10,12 +10,17 @@ from its own layer or a lower one, never from a higher one:
 | exact    | exact/                                    | exact numbers: expressions, Q(params), Laurent, algebraic |
 | inputs   | scheme/, options                          | scheme files and command-line values read into exact data |
 | analysis | analysis/                                 | the exact and certified computations on one scheme        |
+| steps    | certify/writer                            | certificate steps built from exact data, and their writer |
 | claims   | claims/, facts                            | papers' claims and schemes' stated facts, with verdicts   |
 | certify  | certify/                                  | certificates: producers, the writer, the stdlib checker   |
 | report   | report/                                   | LaTeX report, table fragments and figures for papers      |
 | views    | views/                                    | terminal and JSON renderings of computed results          |
 | commands | commands/, review, verify                 | one module per command: read options, compute, print      |
 | cli      | cli, __main__                             | the argument parser and the dispatch to a command module  |
+
+certify/writer.py (the step builders, certificate assembly and the canonical writer) is a layer of its own, below
+claims: it imports only flint, the standard library and the exact layer, so that each claim kind can build the
+certificate steps of its verdict from the objects that decided it (claims/kinds/), with no producer recomputing it.
 
 The trusted checker (certify/check.py and what it imports: problem, obligations, obligations_kinds, holder_interval, kernel
 and stability) imports the standard library only, and nothing from subcert outside itself, so that
@@ -47,6 +52,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("exact", ("subcert.exact",)),
     ("inputs", ("subcert.scheme", "subcert.options")),
     ("analysis", ("subcert.analysis",)),
+    ("steps", ("subcert.certify.writer",)),  # below claims: a claim kind builds its steps with its verdict
     ("claims", ("subcert.claims", "subcert.facts")),
     ("certify", ("subcert.certify",)),
     ("report", ("subcert.report",)),

@@ -40,6 +40,16 @@ from typing import Iterable, Mapping
 
 from flint import fmpq, fmpq_poly
 
+from ..claims.kinds.common import F as _F
+from ..claims.kinds.common import correction as _correction
+from ..claims.kinds.common import falling as _falling
+from ..claims.kinds.common import fam_or_mask as _fam_or_mask
+from ..claims.kinds.common import numeric_mask as _numeric_mask
+from ..claims.kinds.common import pencil as _pencil
+from ..claims.kinds.common import poly_dict as _poly_dict
+from ..claims.kinds.common import quantity_step as _quantity_step
+from ..claims.kinds.common import witness as _witness
+from ..claims.registry import PROVING_KINDS
 from . import writer as W
 
 __all__ = [
@@ -102,29 +112,6 @@ def _inputs(paths: Iterable[str | None]) -> list[dict]:
 
 
 # ---- small exact helpers -----------------------------------------------------------------------------------
-
-def _F(x) -> Fraction:
-    if isinstance(x, Fraction):
-        return x
-    if isinstance(x, int):
-        return Fraction(x)
-    if isinstance(x, str):
-        return Fraction(x)
-    v = W.q(x)
-    return Fraction(int(v.p), int(v.q))
-
-
-def _numeric_mask(scheme) -> tuple[list[fmpq], int]:
-    """(a_first..a_last as fmpq, first) of a scheme without parameters."""
-    return [c.constant_value() for c in scheme.mask()], scheme.support()[0]
-
-
-def _falling(tau: Fraction, k: int) -> Fraction:
-    out = Fraction(1)
-    for l in range(k):
-        out *= tau - l
-    return out
-
 
 def _norm_ops(mask_len: int, m: int, n: int, L: int) -> int:
     """The number of exact products the checker's norm recomputation does (its schoolbook products)."""
@@ -500,20 +487,30 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     printed statement and the verdict's correction, verdict = the audit's), or NoCertificate(reason).
 
     ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
-    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses."""
+    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
+    are the ones the verdict carries (``verdict.proof``, built by the check of a kind in claims/kinds/ from the
+    objects that decided it), else those of the kind's producer below."""
     claim, verdict = result.claim, result.verdict
     fn = _PRODUCERS.get(claim.kind)
-    if fn is None:
+    if fn is None and claim.kind not in PROVING_KINDS:
         return NoCertificate(f"no certificate form for kind {claim.kind} yet")
     if verdict.verdict == "undetermined" and claim.kind not in PARTIAL_KINDS:
         return NoCertificate("the verdict is undetermined: nothing was proved")
-    ctx = report.context
-    if ctx is None:
-        return NoCertificate("the report carries no audit context")
-    made = fn(claim, verdict, ctx)
-    if isinstance(made, NoCertificate):
-        return made
-    steps, used, *scope = made  # an optional third entry: what the steps certify, appended to the statement
+    if fn is None and verdict.proof is None:  # a verdict the audit made of an exception the check raised
+        return NoCertificate("the check built no certificate steps for this verdict")
+    if verdict.proof is not None:  # the steps the check built with its verdict (claims/kinds/)
+        if verdict.proof.reason is not None:
+            return NoCertificate(verdict.proof.reason)
+        steps, used = list(verdict.proof.steps), list(verdict.proof.schemes)
+        scope = [verdict.proof.scope] if verdict.proof.scope is not None else []
+    else:
+        ctx = report.context
+        if ctx is None:
+            return NoCertificate("the report carries no audit context")
+        made = fn(claim, verdict, ctx)
+        if isinstance(made, NoCertificate):
+            return made
+        steps, used, *scope = made  # an optional third entry: what the steps certify, appended to the statement
     statement = claim.statement
     if verdict.correction:
         statement += f" -- correction: {verdict.correction}"
@@ -523,14 +520,6 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
     return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
                          _inputs(files), steps)
-
-
-def _witness(step):
-    return W.with_role(step, "witness")
-
-
-def _correction(step):
-    return W.with_role(step, "correction")
 
 
 def _point_of(ev: Mapping, names) -> dict[str, Fraction] | None:
@@ -641,16 +630,6 @@ def _region_witness(verdict, s, branches, fam, m, n, L):
         return NoCertificate("the witness lies in no printed branch")
     return [_witness(_point_in_set(s.params, pt, conds)),
             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
-
-
-def _pencil(ctx, sid):
-    """(family, shift, reduced family in t, effective parameters) of a verified pencil family, or None."""
-    eff = ctx.effective(sid)
-    if eff.reduced is None or eff.invariant is None:
-        return None
-    fam, shift = W.family_from_laurent(ctx.schemes[sid].symbol)
-    red, _ = W.family_from_laurent(eff.reduced.symbol)
-    return fam, shift, red, eff
 
 
 def _quad_ok(e) -> bool:
@@ -773,23 +752,6 @@ def _claim_point(claim, verdict, ctx):
 
 
 # -- values -------------------------------------------------------------------------------------------------------
-
-def _fam_or_mask(s):
-    """("family", Family, shift) or ("mask", coefficients, shift)."""
-    if s.is_parametric:
-        fam, shift = W.family_from_laurent(s.symbol)
-        return True, fam, shift
-    mask, shift = _numeric_mask(s)
-    return False, mask, shift
-
-
-def _quantity_step(is_fam, obj, m, quantity, value, shift, k=None, expect="holds"):
-    """A family_value (family) or value (numeric) step: ``quantity`` equals ``value`` (a RatFunc or rational)."""
-    if is_fam:
-        return W.family_value_step(quantity, obj, m, value, k=k, shift=shift, expect=expect)
-    v = value.constant_value() if hasattr(value, "constant_value") else value
-    return W.value_step(quantity, obj, m, k=k, shift=shift, value=v, expect=expect)
-
 
 def _claim_value(claim, verdict, ctx):
     """A value claim: steps about the scheme's mask, or with ``at`` about the member's (a numeric mask, or the
@@ -925,10 +887,6 @@ def _divides_at(fam, m, n, i):
             return None
     except ZeroDivisionError:
         return None
-
-
-def _poly_dict(p) -> dict:
-    return {tuple(int(x) for x in e): c for e, c in p.to_dict().items()}
 
 
 def _claim_symbol(claim, verdict, ctx, s=None):

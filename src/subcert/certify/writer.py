@@ -5,6 +5,8 @@ polynomials as coefficient lists lowest degree first, or flint fmpq_poly/fmpz_po
 states with FLINT, and returns the step as a plain dict of strings and ints. A builder raises ValueError
 when the statement it is asked to certify is false (so a producer never writes a failing step).
 The checker (``check.py``) shares no code with this module. docs/certificates.md describes the format.
+Layering (tests/test_layering.py): this module imports only flint, the standard library and subcert.exact (and
+the package version), so that it sits below the claims layer, whose kind modules build their steps with it.
 
 A mask is a coefficient list, or a :class:`Family` (coefficients N_i/D, polynomials in parameters) together
 with a rational ``point``. Builders of the negatable kinds (value, norm, polynomial identity, family value)

@@ -7,7 +7,7 @@ condition is decided rigorously at the rational point and the criterion is evalu
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Any, Callable
+from typing import Any
 
 from flint import arb, fmpq
 
@@ -27,17 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-
-KINDS: dict[str, tuple[set, set]] = {}
-CHECKS: dict[str, Callable] = {}
-
-
-def kind(name: str, required=(), optional=()):
-    def deco(fn):
-        KINDS[name] = (set(required), set(optional))
-        CHECKS[name] = fn
-        return fn
-    return deco
+from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
 class Context:
@@ -115,12 +105,6 @@ class Context:
         an = analyze(self.effective(sid).reduced, max_L=L, max_n=top)
         have.append((top, L, an))
         return an
-
-
-def claim_point(ring, table, cid: str) -> dict[str, Fraction]:
-    from ..scheme.io import parse_point
-
-    return parse_point(ring, table, None, f"{cid}.at")
 
 
 # ----------------------------------------------------------------------------------------------- rules

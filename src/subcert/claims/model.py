@@ -24,15 +24,33 @@ class Claim:
     note: str | None = None
 
 
+@dataclass(frozen=True)
+class Proof:
+    """The certificate steps of a verdict, built by its claim kind's check from the very objects that decided it
+    (claims/kinds/): ``steps`` are step dicts of :mod:`subcert.certify.writer` (each builder recomputed its
+    statement and refused a false one), ``schemes`` the ids of the scheme files they bind to (in order),
+    ``scope`` what the steps certify when it is less than the printed statement (appended to it), or None.
+    ``reason`` instead of steps: why this verdict has no certificate form. Nothing here is trusted: the
+    certificate assembled from it is re-checked by certify/check.py."""
+
+    steps: tuple = ()
+    schemes: tuple = ()
+    scope: str | None = None
+    reason: str | None = None
+
+
 @dataclass
 class Verdict:
     """confirmed: proved by exact arithmetic or rigorous enclosures; refuted: an exact witness is in
-    ``evidence``; corrected: refuted, and ``correction`` is proved instead; undetermined: ``reason`` says why."""
+    ``evidence``; corrected: refuted, and ``correction`` is proved instead; undetermined: ``reason`` says why.
+    ``proof``: the certificate steps the check built with the verdict (a :class:`Proof`), or None for the kinds
+    whose certificate is still produced afterwards by certify/producers.py."""
 
     verdict: str
     reason: str
     evidence: dict[str, Any] = field(default_factory=dict)
     correction: str | None = None
+    proof: Proof | None = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:

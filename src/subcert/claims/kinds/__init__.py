@@ -1,0 +1,11 @@
+"""Claim kinds whose check returns the verdict *and* its certificate steps, computed together.
+
+One module per claim kind, or per small group of closely related kinds (the structural quantities of a
+``value`` claim). Each check decides its claim with exact arithmetic and, from the very objects it has just
+computed, builds the steps of :mod:`subcert.certify.writer` that re-prove the verdict, carried by the verdict
+as a :class:`~subcert.claims.model.Proof` (the way a DRAT-emitting solver writes its proof while it searches):
+a certificate cannot disagree with the verdict it certifies, because nothing recomputes the case split
+afterwards. The builders refuse a false statement (ValueError), so a step is never written that the
+trusted checker (certify/check.py) would reject. Importing claims.checks imports these modules, which
+registers their kinds (claims/registry.py).
+"""
