@@ -990,36 +990,6 @@ def _claim_derivatives(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
-def _claim_divides(claim, verdict, ctx):
-    from ..exact.laurent import Laurent
-    from ..exact.ratfunc import RatFunc
-
-    if verdict.verdict not in ("confirmed", "refuted"):
-        return NoCertificate(f"verdict {verdict.verdict}")
-    s = ctx.scheme(claim)
-    symbol, where = s.symbol, ""
-    if "at" in claim.fields:  # the numerator specialised exactly at the claim's point (the checker binds it)
-        from ..scheme.io import parse_point
-
-        at = parse_point(s.ring, claim.fields["at"], None, f"{claim.id}.at")
-        symbol = s.symbol.at(at)
-        where = " at " + ", ".join(f"{k} = {v}" for k, v in at.items())
-    fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
-    quo, rem = divmod(symbol.num, fac.num)
-    if rem.is_zero() != (verdict.verdict == "confirmed"):
-        return NoCertificate("the division does not agree with the verdict")
-    if not rem.is_zero():  # the checker divides itself; the step records the quotient and that it leaves a remainder
-        step = _witness(W.polynomial_identity_step(["z", *symbol.ring.params], [[_poly_dict(symbol.num)]],
-                                                   [[_poly_dict(fac.num), _poly_dict(quo)]], expect="fails"))
-        step["note"] = (f"the numerator of a(z){where} (without its power of z) is not the factor x the quotient of "
-                        "the division: a nonzero remainder")
-        return [step], [claim.scheme]
-    step = W.polynomial_identity_step(["z", *symbol.ring.params], [[_poly_dict(symbol.num)]],
-                                      [[_poly_dict(fac.num), _poly_dict(quo)]])
-    step["note"] = f"the numerator of a(z){where} (without its power of z) = the factor x a quotient"
-    return [step], [claim.scheme]
-
-
 def _claim_reproduction_rule(claim, verdict, ctx):
     """A witness scheme that reproduces degree d (σ_m^(d+1) | a, the Conti-Hormann values, convergence by a
     norm < 1) while the printed condition fails at some k <= d."""
@@ -1741,7 +1711,6 @@ _PRODUCERS = {
     "point_in_regions": _claim_point,
     "value": _claim_value,
     "derivatives": _claim_derivatives,
-    "divides": _claim_divides,
     "reproduction_rule": _claim_reproduction_rule,
     "effective_parameters": _claim_effective,
     "max_reproduction": _claim_max_reproduction,

@@ -27,6 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
+from .kinds import divides  # noqa: F401 - registers the kind
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -236,45 +237,6 @@ def _witness_point(ring, diff: RatFunc) -> dict[str, Fraction] | None:
         return {}
     found = first_nonzero_point([diff])
     return None if found is None else found[0]
-
-
-# --------------------------------------------------------------------------------------------- divides
-@kind("divides", required={"factor"}, optional={"at"})
-def check_divides(claim: Claim, ctx: Context) -> Verdict:
-    """Exact division of the numerator of a(z) by the printed factor (free of the parameters), over
-    Q[parameters][z]; with ``at``, of the numerator of a(z) specialised exactly at that point (some or all
-    parameters fixed). Confirmed: a zero remainder (the factor divides a(z) identically in the remaining
-    parameters); refuted: a nonzero remainder (an exact polynomial, in the evidence). Input errors: a factor
-    with parameters, a pole of a(z) at ``at`` or a(z) vanishing identically there."""
-    s = ctx.scheme(claim)
-    fac = Laurent.from_ratfunc(RatFunc.parse(s.ring, str(claim.fields["factor"])))
-    if not s.ring.is_param_free(fac.num):
-        raise InputError("the factor must not involve the parameters", key=f"{claim.id}.factor")
-    symbol, where, ev = s.symbol, "at every admissible parameter", {}
-    if "at" in claim.fields:
-        at = claim_point(s.ring, claim.fields["at"], claim.id)
-        try:
-            symbol = s.symbol.at(at)
-        except DomainError as exc:
-            raise InputError(f"a(z) has a pole at the point ({exc})", key=f"{claim.id}.at") from None
-        if symbol.num.is_zero():
-            raise InputError("a(z) vanishes identically at the point", key=f"{claim.id}.at")
-        fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
-        pt = ", ".join(f"{k} = {v}" for k, v in at.items())
-        rest = symbol.ring.params
-        where = f"at {pt}" + (f", identically in {', '.join(rest)}" if rest else "")
-        ev["at"] = {k: str(v) for k, v in at.items()}
-    q, r = divmod(symbol.num, fac.num)
-    if r.is_zero():
-        if "at" in claim.fields:
-            return Verdict("confirmed", "the factor divides the numerator of a(z) specialised exactly "
-                           f"{where} (exact division, zero remainder)",
-                           {**ev, "quotient_degree": int(max(e[0] for e in q.monoms()))})
-        return Verdict("confirmed", "the factor divides the numerator of a(z) identically (exact division, zero "
-                       "remainder), so at every admissible parameter", {"quotient_degree": int(max(e[0] for e in q.monoms()))})
-    if "at" in claim.fields:
-        return Verdict("refuted", f"nonzero remainder in the exact division {where}", {**ev, "remainder": str(r)})
-    return Verdict("refuted", "nonzero remainder in the exact division", {"remainder": str(r)})
 
 
 # ------------------------------------------------------------------------------------------ interpolatory
