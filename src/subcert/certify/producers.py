@@ -971,25 +971,6 @@ def _claim_reproduction_degree(claim, verdict, ctx, s=None):
                          "of a family has no expect='fails' step")
 
 
-def _claim_derivatives(claim, verdict, ctx):
-    from ..exact.ratfunc import RatFunc
-
-    s = ctx.scheme(claim)
-    m = s.arity
-    is_fam, obj, shift = _fam_or_mask(s)
-    steps = []
-    for k, printed in claim.fields["values"]:
-        k = int(k)
-        pv = RatFunc.parse(s.ring, str(printed), allow_z=False) * m
-        got = s.symbol.derivative_at_one(k)
-        if got == pv:
-            steps.append(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k))
-        else:
-            steps.append(_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k, expect="fails")))
-            steps.append(_correction(_quantity_step(is_fam, obj, m, "derivative_at_one", got, shift, k)))
-    return steps, [claim.scheme]
-
-
 def _claim_reproduction_rule(claim, verdict, ctx):
     """A witness scheme that reproduces degree d (σ_m^(d+1) | a, the Conti-Hormann values, convergence by a
     norm < 1) while the printed condition fails at some k <= d."""
@@ -1710,7 +1691,6 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "derivatives": _claim_derivatives,
     "reproduction_rule": _claim_reproduction_rule,
     "effective_parameters": _claim_effective,
     "max_reproduction": _claim_max_reproduction,

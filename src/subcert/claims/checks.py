@@ -27,7 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-from .kinds import divides  # noqa: F401 - registers the kind
+from .kinds import derivatives, divides  # noqa: F401 - registers the kinds
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -1223,26 +1223,6 @@ def check_norm_classes(claim: Claim, ctx: Context) -> Verdict:
                        correction=f"||(1/{s.arity} S_{n})^{L}||_inf = {f.to_str()}")
     return Verdict("confirmed", f"each of the {len(matched)} printed class sums equals an exact residue-class sum, "
                    "and they are all of them", ev)
-
-
-@kind("derivatives", required={"values"})
-def check_derivatives(claim: Claim, ctx: Context) -> Verdict:
-    """Printed a^(k)(1)/m for several k, each compared exactly (and with τ(τ−1)…(τ−k+1), for reference)."""
-    s = ctx.scheme(claim)
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    rows, bad = [], []
-    for k, printed in claim.fields["values"]:
-        got = s.symbol.derivative_at_one(int(k)) / s.arity
-        exp = RatFunc.parse(s.ring, str(printed), allow_z=False)
-        ch = falling(an.tau, int(k))
-        rows.append({"k": int(k), "computed": str(got), "printed": str(exp), "tau_falling": str(ch)})
-        if got != exp:
-            bad.append(int(k))
-    ev = {"values": rows}
-    if not bad:
-        return Verdict("confirmed", "every printed a^(k)(1)/m equals the exact value", ev)
-    return Verdict("corrected", f"a^(k)(1)/m differs from the print for k = {bad}", ev,
-                   correction="; ".join(f"a^({r['k']})(1)/m = {r['computed']}" for r in rows))
 
 
 # ------------------------------------------------------------------------------------- the derivation
