@@ -42,7 +42,6 @@ from flint import fmpq, fmpq_poly
 
 from ..claims.kinds.common import F as _F
 from ..claims.kinds.common import correction as _correction
-from ..claims.kinds.common import falling as _falling
 from ..claims.kinds.common import fam_or_mask as _fam_or_mask
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import pencil as _pencil
@@ -971,38 +970,6 @@ def _claim_reproduction_degree(claim, verdict, ctx, s=None):
                          "of a family has no expect='fails' step")
 
 
-def _claim_reproduction_rule(claim, verdict, ctx):
-    """A witness scheme that reproduces degree d (σ_m^(d+1) | a, the Conti-Hormann values, convergence by a
-    norm < 1) while the printed condition fails at some k <= d."""
-    if verdict.verdict not in ("refuted", "corrected"):
-        return NoCertificate(f"a {verdict.verdict} reproduction rule has no certificate form (it is a theorem "
-                             "about all schemes)")
-    ce = verdict.evidence.get("counterexample", {})
-    sid, k = ce.get("scheme"), ce.get("k")
-    if sid is None or k is None:
-        return NoCertificate("no witness scheme in the evidence")
-    an = ctx.analysis(sid, max_L=3, max_n=1)
-    s = an.scheme
-    m = s.arity
-    mask, shift = _numeric_mask(s)
-    d = an.reproduction_degree
-    tau = _F(an.tau.constant_value())
-    printed = _F(verdict.evidence["value"]["printed_rhs"])
-    conv = next((f for f in an.norms if f.n == 1 and f.value() < 1), None)
-    steps = [W.divides_step(mask, m, d + 1), W.value_step("tau", mask, m, shift=shift, value=tau)]
-    if conv is not None:
-        steps.append({**W.norm_step(mask, m, 1, conv.L, "<", 1), "note": "the witness converges (C^0)"})
-    steps.append({**_witness(W.value_step("derivative_at_one", mask, m, k=int(k), shift=shift, value=printed,
-                                          expect="fails")),
-                  "note": f"the printed right-hand side at k = {k} for the witness {sid}, which reproduces degree {d}"})
-    if verdict.verdict == "corrected":
-        for j in range(d + 1):
-            steps.append({**_correction(W.value_step("derivative_at_one", mask, m, k=j, shift=shift,
-                                                     value=m * _falling(tau, j))),
-                          "note": "Conti-Hormann: a^(j)(1) = m tau(tau-1)...(tau-j+1)"})
-    return steps, [sid]
-
-
 def _holder_mask(s, at):
     """(mask or Family, point or None) of the scheme ``s`` at the exact point ``at`` (all parameters fixed),
     or None when ``at`` does not fix every parameter."""
@@ -1691,7 +1658,6 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "reproduction_rule": _claim_reproduction_rule,
     "effective_parameters": _claim_effective,
     "max_reproduction": _claim_max_reproduction,
     "no_solution": _claim_no_solution,

@@ -27,7 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-from .kinds import derivatives, divides  # noqa: F401 - registers the kinds
+from .kinds import derivatives, divides, reproduction_rule  # noqa: F401 - registers the kinds
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -254,44 +254,6 @@ def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("undetermined", an.interpolatory_reason, ev)
     kind = "not interpolatory" if an.interpolatory == "no" else f"{an.interpolatory} interpolatory"  # or shifted
     return Verdict("refuted", f"the scheme is {kind}: {an.interpolatory_reason}", ev)
-
-
-# ------------------------------------------------------------------------------------- reproduction rule
-@kind("reproduction_rule", required={"factor", "witnesses"})
-def check_reproduction_rule(claim: Claim, ctx: Context) -> Verdict:
-    """The printed reproduction condition a^(k)(1) = m Π_{l<k} factor(τ, l), tested on exact schemes whose
-    reproduction degree is decided exactly (Conti–Hormann) and confirmed by one exact subdivision step."""
-    from ..analysis.reproduction import one_step_reproduces
-
-    tree = _expr.parse(str(claim.fields["factor"]), ["tau", "l"])
-    for sid in claim.fields["witnesses"]:
-        an = ctx.analysis(sid, max_L=1, max_n=0)
-        if an.scheme.is_parametric or not an.sum_rules:
-            continue
-        tau = to_fraction(an.tau.constant_value())
-        m = an.scheme.arity
-        for k in range(0, an.reproduction_degree + 1):
-            prod = Fraction(1)
-            for l in range(k):
-                prod *= _expr.evaluate(tree, ExactAt({"tau": tau, "l": Fraction(l)}))
-            printed = m * prod
-            actual = to_fraction(an.scheme.symbol.derivative_at_one(k).constant_value())
-            if printed != actual:
-                if not all(one_step_reproduces(an.scheme, tau, d) for d in range(an.reproduction_degree + 1)):
-                    raise ArithmeticError("reproduction degree not confirmed by a subdivision step")
-                ch = m * falling(tau, k)
-                return Verdict("corrected",
-                               f"{sid} reproduces polynomials of degree {an.reproduction_degree} (one exact "
-                               f"subdivision step maps j^d to ((i - tau)/m)^d for d <= {an.reproduction_degree}), "
-                               f"yet the printed condition fails at k = {k}: "
-                               f"a^({k})(1) = {actual}, the printed right-hand side is {printed}",
-                               {"counterexample": {"scheme": sid, "k": k, "tau": str(tau)},
-                                "value": {"a_k_at_1": str(actual), "printed_rhs": str(printed),
-                                          "conti_hormann_rhs": str(ch)}},
-                               correction="a^(k)(1) = m * prod_{l=0}^{k-1} (tau - l), k = 0..d "
-                                          "(Conti and Hormann 2011, Theorem 4)")
-    return Verdict("undetermined", "no witness scheme distinguishes the printed condition from Conti–Hormann's",
-                   {})
 
 
 # --------------------------------------------------------------------------------- effective parameters

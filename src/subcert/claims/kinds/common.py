@@ -40,14 +40,6 @@ def numeric_mask(scheme) -> tuple[list, int]:
     return [c.constant_value() for c in scheme.mask()], scheme.support()[0]
 
 
-def falling(tau: Fraction, k: int) -> Fraction:
-    """tau (tau − 1) ... (tau − k + 1), exactly."""
-    out = Fraction(1)
-    for l in range(k):
-        out *= tau - l
-    return out
-
-
 def witness(step: dict) -> dict:
     return W.with_role(step, "witness")
 
