@@ -1398,43 +1398,6 @@ def _coeffs_of(text: str) -> list[int]:
     return [int(c) for c in sp.Poly(sp.sympify(text.replace("^", "**")), X).all_coeffs()]
 
 
-def _claim_effective(claim, verdict, ctx):
-    """count parameters: proved by a nonzero Jacobian minor at a rational point; refuted (count >= 2) by a
-    reparametrisation through one combination t, which is the correction with a nonzero derivative."""
-    s = ctx.scheme(claim)
-    fam, _ = W.family_from_laurent(s.symbol)
-    count = int(claim.fields["count"])
-    eff = ctx.effective(claim.scheme)
-    pts = [{v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(fam.vars)} for i in range(8)]
-
-    def minor(k):
-        from itertools import combinations
-
-        for pt in pts:
-            for rows in combinations(range(len(fam.numerators)), k):
-                for cols in combinations(range(len(fam.vars)), k):
-                    try:
-                        return W.effective_parameters_step(fam, k, point=pt, rows=rows, cols=cols)
-                    except (ValueError, ZeroDivisionError):
-                        continue
-        return None
-
-    if verdict.verdict == "confirmed":
-        st = minor(count)
-        return ([st], [claim.scheme]) if st else NoCertificate("no nonzero Jacobian minor found")
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None or count < 2 or eff.rank != 1:
-        return NoCertificate("only a one-combination reparametrisation refutes a parameter count")
-    _, _, red, _ = pen
-    wit = {**_witness(W.effective_parameters_step(fam, count, reduced=red, t=eff.invariant, expect="fails")),
-           "note": f"a_i(x, y) = c_i(t), t = {eff.invariant}: the Jacobian has rank <= 1 wherever defined"}
-    st = minor(1)
-    if verdict.verdict == "refuted" or st is None:
-        return ([wit], [claim.scheme]) if verdict.verdict == "refuted" else NoCertificate("no nonzero derivative")
-    return [wit, _correction({**st, "note": "and the family is not constant: one effective parameter"}),
-            _correction(W.reparametrisation_step(fam, red, eff.invariant))], [claim.scheme]
-
-
 def _claim_norm_classes(claim, verdict, ctx):
     """Each legible printed class as a class_sum step: one of the exact residue-class sums (proof), or, refuted at a
     rational point, none of them (witness); a correction writes every exact class sum."""
@@ -1658,7 +1621,6 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "effective_parameters": _claim_effective,
     "max_reproduction": _claim_max_reproduction,
     "no_solution": _claim_no_solution,
     "boundary": _claim_boundary,

@@ -27,7 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-from .kinds import derivatives, divides, reproduction_rule  # noqa: F401 - registers the kinds
+from .kinds import derivatives, divides, effective, reproduction_rule  # noqa: F401 - registers the kinds
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -256,28 +256,6 @@ def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
     return Verdict("refuted", f"the scheme is {kind}: {an.interpolatory_reason}", ev)
 
 
-# --------------------------------------------------------------------------------- effective parameters
-@kind("effective_parameters", required={"count"})
-def check_effective(claim: Claim, ctx: Context) -> Verdict:
-    eff = ctx.effective(claim.scheme)
-    ev: dict[str, Any] = {"effective_parameters": eff.rank, "invariant": eff.invariant_str(), "proof": eff.proof}
-    if eff.apex:
-        ev["apex"] = {k: str(v) for k, v in eff.apex.items()}
-        ev["reduced_family_verified"] = eff.reduced is not None
-    n = int(claim.fields["count"])
-    if eff.rank == n:
-        return Verdict("confirmed", f"the mask depends on {n} independent parameters ({eff.proof})", ev)
-    why = f"the mask depends on the {n} printed parameters only through {eff.rank} combination(s): {eff.proof}"
-    if eff.invariant is not None:
-        why += (f"; substituting {eff.params[1]} = {eff.apex[eff.params[1]]} + t ({eff.params[0]} - "
-                f"({eff.apex[eff.params[0]]})) leaves every coefficient free of {eff.params[0]} (checked exactly)")
-        return Verdict("corrected", why, ev,
-                       correction=f"a one-parameter family in t = {eff.invariant}; "
-                                  f"the line {eff.params[0]} = {eff.apex[eff.params[0]]} is the member t = infinity")
-    return Verdict("refuted", why, ev)
-
-
-# --------------------------------------------------------------------------------------------- regions
 def claim_branches(claim: Claim, names) -> list[list]:
     f = claim.fields
     if "any_of" in f:
