@@ -1327,28 +1327,6 @@ def _claim_boundary(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
-def _claim_max_reproduction(claim, verdict, ctx):
-    """Reproduction degree <= d everywhere: degree d + 1 needs σ_m^(d+2) | a, which nowhere_divides excludes at
-    every real t of the pencil (through the reparametrisation) and on the line x = x* (t = infinity)."""
-    if verdict.verdict != "confirmed":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None:
-        return NoCertificate("only verified pencil families are handled")
-    fam, _, red, eff = pen
-    d, m = int(claim.fields["degree"]), ctx.scheme(claim).arity
-    x = eff.reduced_from
-    try:
-        steps = [W.family_divides_step(fam, m, d + 1), W.reparametrisation_step(fam, red, eff.invariant),
-                 {**W.nowhere_divides_step(red, m, d + 2),
-                  "note": f"no real t: sigma_{m}^{d + 2} never divides the family in t"},
-                 {**W.nowhere_divides_step(fam, m, d + 2, fix={x: eff.apex[x]}),
-                  "note": f"the line {x} = {eff.apex[x]} (t = infinity)"}]
-    except ValueError as exc:
-        return NoCertificate(f"the divisibility conditions are not excluded everywhere ({exc})")
-    return steps, [claim.scheme]
-
-
 def _claim_no_solution(claim, verdict, ctx):
     """Refuted: an exact solution (a point of Q(sqrt r)^2 on a line through the apex) of the printed equation."""
     from ..exact.ratfunc import RatFunc
@@ -1621,7 +1599,6 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "max_reproduction": _claim_max_reproduction,
     "no_solution": _claim_no_solution,
     "boundary": _claim_boundary,
     "norm_classes": _claim_norm_classes,

@@ -27,7 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-from .kinds import derivatives, divides, effective, reproduction_rule  # noqa: F401 - registers the kinds
+from .kinds import derivatives, divides, effective, max_reproduction, reproduction_rule  # noqa: F401 - registers the kinds
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -954,58 +954,6 @@ def check_holder_order(claim: Claim, ctx: Context) -> Verdict:
     if h1.lower is not None and h2.upper is not None and h1.lower >= h2.upper:
         return Verdict("confirmed", f"alpha(nearer) >= {h1.lower_float:.9f} >= {h2.upper_float:.9f} >= alpha(farther)", ev)
     return Verdict("undetermined", "the certified intervals overlap", ev)
-
-
-# ------------------------------------------------------------------------------ reproduction for all p
-@kind("max_reproduction", required={"degree"})
-def check_max_reproduction(claim: Claim, ctx: Context) -> Verdict:
-    """Reproduction degree <= d at every admissible parameter point: degree d+1 needs σ_m^(d+2) | a, whose
-    jump conditions (exact polynomials) must have no common real zero; decided in the invariant t of a pencil."""
-    d = int(claim.fields["degree"])
-    s = ctx.scheme(claim)
-    eff = ctx.effective(claim.scheme)
-    fam = eff.reduced if (eff.reduced is not None and s.is_parametric) else s
-    an = analyze(fam, max_L=1, max_n=0)
-    ev: dict[str, Any] = {"generic_reproduction_degree": an.reproduction_degree,
-                          "generic_generation_degree": an.generation_degree}
-    if an.reproduction_degree > d:
-        return Verdict("refuted", f"generically the reproduction degree is {an.reproduction_degree}", ev)
-    if an.generation_degree > d:
-        return Verdict("undetermined", "generation degree exceeds the claimed bound; decide the reproduction "
-                       "conditions instead", ev)
-    if fam.is_parametric and fam.ring.nparams != 1:
-        return Verdict("undetermined", "jump conditions in several parameters need elimination (not built)", ev)
-    # σ^(d+2) | a needs every Φ_e with multiplicity < d+2 to jump: common real zeros of all their conditions
-    from ..exact.algebraic import real_roots
-    from ..analysis.region1d import integer_poly
-
-    common = None
-    for e, mu in an.cyclotomic.items():
-        if mu.k >= d + 2:
-            continue
-        if not mu.jump:
-            ev["reason"] = f"Phi_{e} cannot jump"
-            common = "never"
-            break
-        for p in mu.jump:
-            ip = integer_poly(p)
-            common = ip if common is None else common.gcd(ip)
-    roots = [] if common in (None, "never") else [r for r in real_roots(common)]
-    ev["common_jump_polynomial"] = None if common in (None, "never") else str(common)
-    ev["real_common_zeros"] = [r.as_dict() for r in roots]
-    notes = []
-    if eff.at_infinity is not None:
-        a_inf = analyze(eff.at_infinity, max_L=1, max_n=0)
-        ev["t_infinity_member"] = {"reproduction_degree": a_inf.reproduction_degree}
-        if a_inf.reproduction_degree > d:
-            return Verdict("refuted", "the member on the line t = infinity reproduces more", ev)
-        notes.append("the member t = infinity checked separately")
-    if roots:
-        return Verdict("undetermined", f"sigma_m^{d + 2} divides a(z) at the real points listed; the reproduction "
-                       "conditions must be decided there", ev)
-    return Verdict("confirmed", f"generation degree {an.generation_degree} at every admissible point: the conditions "
-                   f"for sigma_m^{d + 2} | a(z) have no common real zero (exact gcd and root isolation)"
-                   + ("; " + "; ".join(notes) if notes else ""), ev)
 
 
 @kind("no_solution", required={"equation"})
