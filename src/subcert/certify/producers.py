@@ -1327,55 +1327,6 @@ def _claim_boundary(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
-def _claim_no_solution(claim, verdict, ctx):
-    """Refuted: an exact solution (a point of Q(sqrt r)^2 on a line through the apex) of the printed equation."""
-    from ..exact.ratfunc import RatFunc
-
-    if verdict.verdict != "refuted":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    s = ctx.scheme(claim)
-    lhs, _, rhs = str(claim.fields["equation"]).partition("=")
-    lhs = lhs.strip()
-    if not (lhs.startswith("d") and lhs[1:].isdigit()):
-        return NoCertificate("only equations a^(k)(1)/m = value are handled")
-    k = int(lhs[1:])
-    value = RatFunc.parse(s.ring, rhs.strip(), allow_z=False) * s.arity
-    pen = _pencil(ctx, claim.scheme)
-    roots = verdict.evidence.get("real_solutions_t")
-    if pen is None or not roots:
-        return NoCertificate("no exact solution in the evidence")
-    fam, shift, red, eff = pen
-    from ..exact.algebraic import real_roots
-    from flint import fmpz_poly
-
-    x, y = s.params
-    for rd in roots:
-        poly = fmpz_poly([int(c) for c in reversed(_coeffs_of(rd["minimal_polynomial"]))])
-        for r in real_roots(poly):
-            if str(r) != rd["exact"] and r.closed_form() != rd["exact"]:
-                continue
-            t0 = W.Quad.of(r)
-            for dx in (1, -1, 2):
-                x0 = Fraction(eff.apex[x]) + dx
-                y0 = (t0.u * dx + W.q(eff.apex[y]), t0.v * dx, t0.r)
-                try:
-                    st = W.no_solution_step("derivative_at_one", fam, s.arity, value, k=k, shift=shift,
-                                            point={x: x0, y: y0}, expect="fails")
-                except ValueError:
-                    continue
-                st["note"] = f"t = {rd['exact']} on the line through the apex, at {x} = {x0}: an exact solution"
-                return [_witness(st)], [claim.scheme]
-    return NoCertificate("no exact solution point was verified")
-
-
-def _coeffs_of(text: str) -> list[int]:
-    """Integer coefficients (highest first) of 'a*x^2 + b*x + c' as printed by the evidence."""
-    import sympy as sp
-
-    X = sp.Symbol("x")
-    return [int(c) for c in sp.Poly(sp.sympify(text.replace("^", "**")), X).all_coeffs()]
-
-
 def _claim_norm_classes(claim, verdict, ctx):
     """Each legible printed class as a class_sum step: one of the exact residue-class sums (proof), or, refuted at a
     rational point, none of them (witness); a correction writes every exact class sum."""
@@ -1599,7 +1550,6 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "no_solution": _claim_no_solution,
     "boundary": _claim_boundary,
     "norm_classes": _claim_norm_classes,
     "interpolatory": _claim_interpolatory,

@@ -27,7 +27,7 @@ from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES
-from .kinds import derivatives, divides, effective, max_reproduction, reproduction_rule  # noqa: F401 - registers the kinds
+from .kinds import derivatives, divides, effective, max_reproduction, no_solution, reproduction_rule  # noqa: F401 - registers the kinds
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -954,60 +954,6 @@ def check_holder_order(claim: Claim, ctx: Context) -> Verdict:
     if h1.lower is not None and h2.upper is not None and h1.lower >= h2.upper:
         return Verdict("confirmed", f"alpha(nearer) >= {h1.lower_float:.9f} >= {h2.upper_float:.9f} >= alpha(farther)", ev)
     return Verdict("undetermined", "the certified intervals overlap", ev)
-
-
-@kind("no_solution", required={"equation"})
-def check_no_solution(claim: Claim, ctx: Context) -> Verdict:
-    """The printed equation lhs = rhs (in the parameters, a(z)-derived quantities given as expressions) has no
-    admissible real solution: decided exactly in t for a pencil family."""
-    s = ctx.scheme(claim)
-    eff = ctx.effective(claim.scheme)
-    lhs_t, _, rhs_t = str(claim.fields["equation"]).partition("=")
-    ring = s.ring
-    lhs = _quantity(ctx, claim, lhs_t.strip())
-    rhs = RatFunc.parse(ring, rhs_t.strip(), allow_z=False)
-    diff = lhs - rhs
-    ev: dict[str, Any] = {"difference": str(diff)}
-    if diff.is_zero():
-        return Verdict("refuted", "the equation holds identically", ev)
-    if eff.reduced is None or ring.nparams != 2:
-        return Verdict("undetermined", "needs a one-parameter reduction", ev)
-    x, y = s.params
-    from ..analysis.effective import INVARIANT_NAME
-    from ..analysis.region1d import integer_poly
-    from ..exact.algebraic import real_roots
-    from ..exact.ratfunc import Ring
-
-    mid = Ring((x, INVARIANT_NAME))
-    img = RatFunc.parse(mid, f"({eff.apex[y]}) + t*({x} - ({eff.apex[x]}))", allow_z=False)
-    dt = diff.substitute(mid, {y: img})
-    from ..analysis.effective import drop_to_ring
-
-    dt1 = drop_to_ring(dt, mid, Ring((INVARIANT_NAME,)))
-    num = integer_poly(dt1.num)
-    den = integer_poly(dt1.den)
-    roots = [r for r in real_roots(num) if not any(r == q for q in real_roots(den))]
-    ev["equation_in_t"] = f"{num} = 0"
-    ev["real_solutions_t"] = [r.as_dict() for r in roots]
-    # admissible: not a pole of the family
-    fam = analyze(eff.reduced, max_L=1, max_n=0)
-    pole_roots = [r for p in fam.poles for r in real_roots(integer_poly(p))]
-    roots = [r for r in roots if not any(r == q for q in pole_roots)]
-    if not roots:
-        return Verdict("confirmed", "no real admissible solution (exact root isolation in t)", ev)
-    r0 = roots[0]
-    ev["counterexample"] = {"t": str(r0), "line": f"{y} = {eff.apex[y]} + t ({x} - ({eff.apex[x]}))"}
-    ev["value"] = "0"
-    return Verdict("refuted", f"the equation has {len(roots)} real admissible solution(s) in t, e.g. t = {r0} "
-                   f"≈ {float(r0):.10f} (every point of that line through the apex)", ev)
-
-
-def _quantity(ctx, claim, text: str) -> RatFunc:
-    """'a4' style names: a^(k)(1)/m written as d{k} (e.g. d4); otherwise an expression in the parameters."""
-    s = ctx.scheme(claim)
-    if text.startswith("d") and text[1:].isdigit():
-        return s.symbol.derivative_at_one(int(text[1:])) / s.arity
-    return RatFunc.parse(s.ring, text, allow_z=False)
 
 
 # --------------------------------------------------------------------------------------- printed norms
