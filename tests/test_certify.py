@@ -1150,7 +1150,7 @@ def new_kind_steps():
     ndv = W.nowhere_divides_step(DLG_FAM, 2, 5)
     eff_no = W.effective_parameters_step(DLG2, 2, reduced=DLG_FAM, t={(1, 0): 1, (0, 1): 1}, expect="fails")
     eff_yes = W.effective_parameters_step(DLG2, 1, point={"x": F(1, 3), "y": F(1, 5)}, rows=[0], cols=[0])
-    classes, Dn = W._exact_classes(DLG_FAM, 2, 2, 1)
+    classes, Dn = W.exact_classes(DLG_FAM, 2, 2, 1)
     cls = W.class_sum_step(DLG_FAM, 2, 2, 1, [(1, N, Dn) for N in classes[0]])
     wrong = W.class_sum_step(DLG_FAM, 2, 2, 1, [(2, N, Dn) for N in classes[0]], point={"w": F(1, 7)}, expect="fails")
     return dict(hold=hold, fail=fail, bl=bl, refute=refute, nos=nos, sol=sol, ndv=ndv, eff_no=eff_no,
@@ -1183,7 +1183,7 @@ def test_new_kinds_builders_refuse_false_statements():
         W.nowhere_divides_step(DLG_FAM, 2, 4)
     with pytest.raises(ValueError):  # a genuinely two-parameter minor does not exist
         W.effective_parameters_step(DLG2, 2, point={"x": F(1, 3), "y": F(1, 5)}, rows=[0, 2], cols=[0, 1])
-    classes, Dn = W._exact_classes(DLG_FAM, 2, 2, 1)
+    classes, Dn = W.exact_classes(DLG_FAM, 2, 2, 1)
     with pytest.raises(ValueError):  # the true class is a class sum everywhere
         W.class_sum_step(DLG_FAM, 2, 2, 1, [(1, N, Dn) for N in classes[0]], point={"w": F(1, 7)}, expect="fails")
 

@@ -1327,57 +1327,6 @@ def _claim_boundary(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
-def _claim_norm_classes(claim, verdict, ctx):
-    """Each legible printed class as a class_sum step: one of the exact residue-class sums (proof), or, refuted at a
-    rational point, none of them (witness); a correction writes every exact class sum."""
-    from ..exact.ratfunc import RatFunc
-
-    s = ctx.scheme(claim)
-    if not s.is_parametric:
-        return NoCertificate("only families are handled")
-    m, n, L = s.arity, int(claim.fields["n"]), int(claim.fields["L"])
-    fam, _ = W.family_from_laurent(s.symbol)
-    ring = s.ring
-    den = RatFunc.parse(ring, str(claim.fields.get("denominator", "1")), allow_z=False)
-    steps = []
-    for i, spec in enumerate(claim.fields["classes"]):
-        if "illegible" in spec:
-            continue
-        if "constant" in spec:
-            c = RatFunc.parse(ring, str(spec["constant"]), allow_z=False)
-            raw = [(abs(_F(c.constant_value())), 1, 1)]
-        else:
-            sc = RatFunc.parse(ring, str(spec.get("scale", "1")), allow_z=False).constant_value()
-            raw = []
-            for c, e in spec["terms"]:
-                t = RatFunc.parse(ring, str(e), allow_z=False) / den
-                n_, d_ = W._ratfunc(t, fam.vars, fam.ctx)
-                raw.append((abs(_F(sc) * Fraction(c)), n_, d_))
-        note = f"printed class {i}"
-        try:
-            steps.append({**W.class_sum_step(fam, m, n, L, raw), "note": note})
-            continue
-        except ValueError:
-            pass
-        for j in range(12):
-            pt = {v: Fraction(3 + 2 * j + k, 7 + 3 * k + j) for k, v in enumerate(fam.vars)}
-            try:
-                steps.append({**_witness(W.class_sum_step(fam, m, n, L, raw, point=pt, expect="fails")),
-                              "note": note + ": at this point it is none of the exact class sums"})
-                break
-            except (ValueError, ZeroDivisionError):
-                continue
-        else:
-            return NoCertificate(f"printed class {i} is wrong but no refuting point was found")
-    if verdict.verdict == "corrected":
-        classes, Dn = W._exact_classes(fam, m, n, L)
-        for r, exact in classes.items():
-            if exact:
-                steps.append({**_correction(W.class_sum_step(fam, m, n, L, [(1, N, Dn) for N in exact])),
-                              "note": f"the exact residue class {r}"})
-    return steps, [claim.scheme]
-
-
 # -- the design problem (a [[design]] table): the Lemma 2.4 left-hand side and the printed solution families -------
 
 def _design_data(ctx, did: str):
@@ -1551,7 +1500,6 @@ _PRODUCERS = {
     "point_in_regions": _claim_point,
     "value": _claim_value,
     "boundary": _claim_boundary,
-    "norm_classes": _claim_norm_classes,
     "interpolatory": _claim_interpolatory,
     "lemma24_lhs": _claim_lemma24_lhs,
     "design_families": _claim_design_families,

@@ -396,6 +396,12 @@ def _ratfunc(x, vars, ctx) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     return n, d
 
 
+def family_terms(x, family: Family) -> tuple[fmpq_mpoly, fmpq_mpoly]:
+    """A rational function in the parameters of ``family`` (as :func:`_ratfunc` takes it) as (numerator,
+    denominator) polynomials of the family's ring: the form of a printed term of :func:`class_sum_step`."""
+    return _ratfunc(x, family.vars, family.ctx)
+
+
 def family_quantity(quantity: str, family: Family, m: int, k: int | None = None, residue: int | None = None,
                     shift: int = 0) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     """(N, D), the quantity of the family as a rational function in lowest terms (what family_value states)."""
@@ -1499,7 +1505,7 @@ def effective_parameters_step(family: Family, count: int, *, point: Mapping | No
     return {**step, "expect": "fails"}
 
 
-def _exact_classes(family: Family, m: int, n: int, L: int):
+def exact_classes(family: Family, m: int, n: int, L: int):
     """({residue: [N_e, ...]}, Dn): the coefficients c_e = N_e/Dn of Π_l a^(n)(z^(m^l))/m^L, Dn = m^L D^L."""
     qs = [c * m**n for c in _zdiv_sigma(family.numerators, m, n)]
     C = [family.ctx.constant(1)]
@@ -1544,7 +1550,7 @@ def class_sum_step(family: Family, m: int, n: int, L: int, terms: Sequence, *, p
         if rem != 0 or got in sums:
             raise ValueError("the printed sum equals a class sum at the point (or sigma does not divide)")
         return {**step, "point": {v: num(point[v]) for v in family.vars}, "expect": "fails"}
-    classes, Dn = _exact_classes(family, m, n, L)
+    classes, Dn = exact_classes(family, m, n, L)
     for r, exact in classes.items():
         match, tot = [], [fmpq(0)] * len(T)
         for Nj in exact:
