@@ -769,8 +769,6 @@ def _claim_value(claim, verdict, ctx):
         return _claim_symbol(claim, verdict, ctx, s)
     if q in ("reproduction_degree", "approximation_order"):
         return _claim_reproduction_degree(claim, verdict, ctx, s)
-    if q in ("sigma_multiplicity", "support", "symmetry"):
-        return _claim_structure(claim, verdict, s)
     if q == "norm":
         return NoCertificate("a norm value claim needs 'at'")
     if q not in ("tau", "a_at_1", "derivative"):
@@ -788,104 +786,6 @@ def _claim_value(claim, verdict, ctx):
     if verdict.verdict == "corrected":
         steps.append(_correction(_quantity_step(is_fam, obj, m, quantity, got, shift, k)))
     return steps, [claim.scheme]
-
-
-def _claim_structure(claim, verdict, s):
-    """sigma_multiplicity k: σ_m^k divides the mask and σ_m^(k+1) does not (at a point of a family); support
-    [f, l]: the refinement rules of exactly a_f..a_l (ends nonzero); symmetry primal/dual: z^s a(1/z) = a(z)
-    for the mask a_0..a_s. The checker computes each quantity itself; a refutation states the true value
-    (``_structure_refuted``)."""
-    q = claim.fields["quantity"]
-    if verdict.verdict == "refuted":
-        return _structure_refuted(claim, verdict, s)
-    if verdict.verdict != "confirmed":
-        return NoCertificate(f"a {verdict.verdict} {q} has no certificate form (the checker decides it)")
-    return _structure_steps(claim, s, claim.fields["expected"])
-
-
-_SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}  # docs/certificates.md: the encoding of a stated value
-
-
-def _encoded(q, v) -> dict:
-    """sigma_multiplicity k -> k; support [f, l] -> f + l x; symmetry none/primal/dual -> 0/1/2 (polynomials in x)."""
-    vals = [int(v)] if q == "sigma_multiplicity" else [int(x) for x in v] if q == "support" else [_SYMMETRY_CODE[v]]
-    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
-
-
-def _structure_refuted(claim, verdict, s):
-    """A refuted sigma_multiplicity / support / symmetry: the steps of the true value (as for a confirmed print of
-    it, where it has a holding form) and a witness 'printed = true' (a polynomial identity in x of the encoded
-    values, expecting fails), which the checker binds to the printed value and to the value it computes. The
-    true value is the one the verdict computed (its evidence)."""
-    q = claim.fields["quantity"]
-    true = verdict.evidence["computed"]
-    printed = claim.fields["expected"]
-    if q == "symmetry" and printed not in _SYMMETRY_CODE:
-        return NoCertificate(f"the printed symmetry {printed!r} is none of {sorted(_SYMMETRY_CODE)}")
-    if (q, true) == ("symmetry", "none"):
-        is_fam, obj, _ = _fam_or_mask(s)
-        made = [_witness(_reversal_identity(is_fam, obj, list(obj.numerators if is_fam else obj), "fails"))], \
-            [claim.scheme]
-    else:
-        made = _structure_steps(claim, s, true)
-    if isinstance(made, NoCertificate):
-        return made
-    wit = W.polynomial_identity_step(["x"], [[_encoded(q, printed)]], [[_encoded(q, true)]], expect="fails")
-    wit["note"] = (f"printed {q} {printed} = true {q} {true}, encoded as polynomials in x (sigma_multiplicity k: k; "
-                   "support [f, l]: f + l x; symmetry none/primal/dual: 0/1/2): false")
-    return made[0] + [_witness(wit)], made[1]
-
-
-def _structure_steps(claim, s, value):
-    """The holding steps stating the structural quantity ``value`` (see _claim_structure)."""
-    q, m = claim.fields["quantity"], s.arity
-    is_fam, obj, shift = _fam_or_mask(s)
-    if q == "sigma_multiplicity":
-        k = int(value)
-        if not is_fam:
-            return [W.divides_step(obj, m, k), W.not_divides_step(obj, m, k + 1)], [claim.scheme]
-        pt = next(({v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(obj.vars)} for i in range(8)
-                   if _divides_at(obj, m, k + 1, i) is False), None)
-        steps = [W.family_divides_step(obj, m, k)] if k else []
-        return (steps + [W.not_divides_step(obj, m, k + 1, point=pt)], [claim.scheme]) if pt else \
-            NoCertificate("no rational point where sigma_m^(k+1) does not divide the member")
-    N = [c for c in (obj.numerators if is_fam else obj)]
-    if q == "support":
-        idx = range(shift, shift + len(N))
-        rules = [(r, [(i, (r - i) // m) for i in idx if (r - i) % m == 0]) for r in range(m)]
-        return [W.refinement_rules_step(obj, m, rules, shift)], [claim.scheme]
-    if value == "none":
-        return NoCertificate("an asymmetric mask has no step form that holds")
-    return [_reversal_identity(is_fam, obj, N)], [claim.scheme]
-
-
-def _reversal_identity(is_fam, obj, N, expect="holds"):
-    """z^s a(1/z) = a(z) for the mask a_0..a_s (a polynomial identity over z and the parameters)."""
-    vars_ = ["z", *(obj.vars if is_fam else ())]
-    nv = len(vars_) - 1
-    terms = [({(0,) * nv: c} if not is_fam else _poly_dict(c)) for c in N]
-    lhs = {(len(N) - 1 - i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
-    rhs = {(i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
-    step = W.polynomial_identity_step(vars_, [[lhs]], [[rhs]], expect=expect)
-    step["note"] = ("z^s a(1/z) = a(z) for the mask a_0..a_s (shift removed): a_i = a_(s-i), the mask is symmetric"
-                    + (" -- false: the mask is not symmetric" if expect == "fails" else ""))
-    return step
-
-
-def _divides_at(fam, m, n, i):
-    """Whether σ_m^n divides the member of ``fam`` at the i-th probe point (None at a pole)."""
-    pt = {v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(fam.vars)}
-    try:
-        W.divides_step(fam, m, n, point=pt)
-        return True
-    except ValueError:
-        try:
-            W.not_divides_step(fam, m, n, point=pt)
-            return False
-        except (ValueError, ZeroDivisionError):
-            return None
-    except ZeroDivisionError:
-        return None
 
 
 def _claim_symbol(claim, verdict, ctx, s=None):

@@ -26,8 +26,9 @@ from .conditions import ExactAt, Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
-from .quantities import QUANTITIES
+from .quantities import QUANTITIES, value_count, witness_point
 from .kinds import derivatives, divides, effective, max_reproduction, no_solution, norm_classes, reproduction_rule  # noqa: F401 - registers the kinds
+from .kinds.structure import STRUCTURE, check_structure
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -150,26 +151,10 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
     at = claim_point(s.ring, f.get("at", {}), claim.id)
     an = ctx.analysis(claim.scheme, at or None, max_L=1, max_n=0)
     ring = an.scheme.ring
-    if q in ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules"):
-        got = getattr(an, q)
-        exp = f["expected"]
-        if got == exp:
-            return Verdict("confirmed", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else ""),
-                           {"computed": got})
-        ev = {"computed": got}
-        if ring.nparams:  # an exact point where the value is not the printed one
-            for i in range(1, 30):
-                pt = {p: Fraction(i * (j + 2) + 1, 7 + 3 * j + i) for j, p in enumerate(ring.params)}
-                try:
-                    v = getattr(analyze(an.scheme.at(pt), max_L=1, max_n=0), q)
-                except DomainError:
-                    continue
-                if v != exp:
-                    ev["counterexample"] = {k: str(x) for k, x in pt.items()}
-                    ev["value"] = v
-                    break
-        return Verdict("refuted", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else "") + f", not {exp}",
-                       ev)
+    if q in ("generation_degree", "reproduction_degree", "sum_rules"):
+        return value_count(claim, an)
+    if q in STRUCTURE:  # sigma_multiplicity, support, symmetry: with their steps (claims/kinds/structure.py)
+        return check_structure(claim, an)
     if q in ("tau", "a_at_1", "derivative"):
         if q == "tau":
             got = an.tau
@@ -183,7 +168,7 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         if got == exp:
             return Verdict("confirmed", f"{label} = {got} exactly", {"computed": str(got)})
         ev = {"computed": str(got), "printed": str(exp)}
-        w = _witness_point(ring, got - exp)
+        w = witness_point(ring, got - exp)
         if w:
             ev["counterexample"] = {k: str(v) for k, v in w.items()}
             ev["value"] = {"computed": str(got.value(w)) if ring.nparams else str(got),
@@ -211,7 +196,7 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         ev: dict[str, Any] = {"printed_over_actual": str(ratio)}
         a1 = printed.value_at_one()
         ev["printed_a_at_1"] = str(a1)
-        w = _witness_point(ring, a1 - an.scheme.arity)
+        w = witness_point(ring, a1 - an.scheme.arity)
         if w:
             ev["counterexample"] = {k: str(v) for k, v in w.items()}
             ev["value"] = str(a1.value(w))
@@ -219,7 +204,7 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         if not (a1 == an.scheme.arity):
             why += f"; it has a(1) = {a1}, so it violates the sum rules (a(1) must be {an.scheme.arity})"
         return Verdict("corrected", why, ev, correction=f"a(z) = {target.reduced().to_ratfunc()}")
-    if q in QUANTITIES:  # support, symmetry, approximation_order (claims/quantities.py)
+    if q in QUANTITIES:  # approximation_order (claims/quantities.py)
         return QUANTITIES[q](claim, an)
     known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
     raise InputError(f"unknown quantity {q!r} (known: {', '.join(known)})", key=f"{claim.id}.quantity")
@@ -227,16 +212,6 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
 
 BUILTIN_QUANTITIES = ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules", "tau", "a_at_1",
                       "derivative", "norm", "symbol")
-
-
-def _witness_point(ring, diff: RatFunc) -> dict[str, Fraction] | None:
-    """A rational point where ``diff`` is defined and nonzero ({} without parameters), or None."""
-    from ..analysis.design import first_nonzero_point
-
-    if not ring.nparams:
-        return {}
-    found = first_nonzero_point([diff])
-    return None if found is None else found[0]
 
 
 # ------------------------------------------------------------------------------------------ interpolatory

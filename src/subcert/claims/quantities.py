@@ -23,6 +23,7 @@ from fractions import Fraction
 from typing import Any, Callable
 
 from ..analysis import analyze
+from ..analysis.design import first_nonzero_point
 from ..errors import DomainError, InputError
 from .model import Claim, Verdict
 
@@ -97,6 +98,42 @@ def value_approximation_order(claim: Claim, an) -> Verdict:
     printed = as_int(claim.fields["expected"], f"{claim.id}.expected")
     return _decide(claim, an, "the approximation order (reproduction degree + 1)",
                    lambda a: max(a.reproduction_degree, -1) + 1, printed)
+
+
+def value_count(claim: Claim, an) -> Verdict:
+    """generation_degree, reproduction_degree, sigma_multiplicity or sum_rules (the claim's ``quantity``) of the
+    analysis ``an`` against the printed integer; refuted on a family with an exact rational point where the
+    member's value is not the printed one, where one of the points tried has it."""
+    q = claim.fields["quantity"]
+    ring = an.scheme.ring
+    got = getattr(an, q)
+    exp = claim.fields["expected"]
+    if got == exp:
+        return Verdict("confirmed", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else ""),
+                       {"computed": got})
+    ev: dict[str, Any] = {"computed": got}
+    if ring.nparams:  # an exact point where the value is not the printed one
+        for i in range(1, 30):
+            pt = {p: Fraction(i * (j + 2) + 1, 7 + 3 * j + i) for j, p in enumerate(ring.params)}
+            try:
+                v = getattr(analyze(an.scheme.at(pt), max_L=1, max_n=0), q)
+            except DomainError:
+                continue
+            if v != exp:
+                ev["counterexample"] = {k: str(x) for k, x in pt.items()}
+                ev["value"] = v
+                break
+    return Verdict("refuted", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else "") + f", not {exp}",
+                   ev)
+
+
+def witness_point(ring, diff) -> dict[str, Fraction] | None:
+    """A rational point where the rational function ``diff`` is defined and nonzero ({} without parameters), or
+    None."""
+    if not ring.nparams:
+        return {}
+    found = first_nonzero_point([diff])
+    return None if found is None else found[0]
 
 
 QUANTITIES: dict[str, Callable[[Claim, Any], Verdict]] = {
