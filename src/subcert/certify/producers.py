@@ -767,8 +767,6 @@ def _claim_value(claim, verdict, ctx):
     m, ring = s.arity, s.ring
     if q == "symbol":
         return _claim_symbol(claim, verdict, ctx, s)
-    if q in ("reproduction_degree", "approximation_order"):
-        return _claim_reproduction_degree(claim, verdict, ctx, s)
     if q == "norm":
         return NoCertificate("a norm value claim needs 'at'")
     if q not in ("tau", "a_at_1", "derivative"):
@@ -828,46 +826,6 @@ def _claim_symbol(claim, verdict, ctx, s=None):
             "note": f"printed = ({ratio}) x the scheme's symbol"})
         steps.append(_correction(W.family_value_step("mask_at_one", tfam, t.arity, t.arity, shift=tshift)))
     return steps, [claim.scheme, target_id]
-
-
-def _claim_reproduction_degree(claim, verdict, ctx, s=None):
-    """Reproduction of degree d (Conti-Hormann): σ_m^(d+1) | a and a^(j)(1) = m τ(τ−1)…(τ−j+1), j = 0..d (for
-    approximation_order, d = the printed order − 1); ``s`` the member at the claim's ``at`` where there is one."""
-    from ..analysis import analyze
-
-    s = s or ctx.scheme(claim)
-    d = int(claim.fields["expected"]) - (claim.fields["quantity"] == "approximation_order")
-    if d < 0:
-        return NoCertificate("no reproduction: nothing to certify by steps (the checker computes it)")
-    m = s.arity
-    an = analyze(s, max_L=1, max_n=0) if s is not ctx.scheme(claim) else ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    is_fam, obj, shift = _fam_or_mask(s)
-    tau = an.tau
-
-    def falling(j):
-        out = tau * 0 + 1
-        for l in range(j):
-            out = out * (tau - l)
-        return out * m
-
-    if verdict.verdict == "confirmed":
-        steps = [W.family_divides_step(obj, m, d + 1) if is_fam else W.divides_step(obj, m, d + 1),
-                 _quantity_step(is_fam, obj, m, "tau", tau, shift)]
-        steps += [_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j) for j in range(d + 1)]
-        return steps, [claim.scheme]
-    if verdict.verdict != "refuted":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    for j in range(d + 1):
-        actual = s.symbol.derivative_at_one(j)
-        if not (actual == falling(j)):
-            steps = [_quantity_step(is_fam, obj, m, "tau", tau, shift),
-                     {**_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j,
-                                                expect="fails")),
-                      "note": f"the Conti-Hormann condition a^({j})(1) = m tau(tau-1)...(tau-{j - 1}), necessary "
-                              f"for reproducing degree {j} <= {d}, fails" + (" identically" if is_fam else "")}]
-            return steps, [claim.scheme]
-    return NoCertificate("every derivative condition holds; only the divisibility fails, and non-divisibility "
-                         "of a family has no expect='fails' step")
 
 
 def _holder_mask(s, at):

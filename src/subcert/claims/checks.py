@@ -28,6 +28,7 @@ from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES, value_count, witness_point
 from .kinds import derivatives, divides, effective, max_reproduction, no_solution, norm_classes, reproduction_rule  # noqa: F401 - registers the kinds
+from .kinds.reproduction import REPRODUCTION, check_reproduction_degree
 from .kinds.structure import STRUCTURE, check_structure
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
@@ -151,10 +152,12 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
     at = claim_point(s.ring, f.get("at", {}), claim.id)
     an = ctx.analysis(claim.scheme, at or None, max_L=1, max_n=0)
     ring = an.scheme.ring
-    if q in ("generation_degree", "reproduction_degree", "sum_rules"):
+    if q in ("generation_degree", "sum_rules"):
         return value_count(claim, an)
     if q in STRUCTURE:  # sigma_multiplicity, support, symmetry: with their steps (claims/kinds/structure.py)
         return check_structure(claim, an)
+    if q in REPRODUCTION:  # reproduction_degree, approximation_order: with their steps (claims/kinds/reproduction.py)
+        return check_reproduction_degree(claim, an)
     if q in ("tau", "a_at_1", "derivative"):
         if q == "tau":
             got = an.tau
@@ -204,7 +207,7 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         if not (a1 == an.scheme.arity):
             why += f"; it has a(1) = {a1}, so it violates the sum rules (a(1) must be {an.scheme.arity})"
         return Verdict("corrected", why, ev, correction=f"a(z) = {target.reduced().to_ratfunc()}")
-    if q in QUANTITIES:  # approximation_order (claims/quantities.py)
+    if q in QUANTITIES:  # a quantity of claims/quantities.py without steps of its own
         return QUANTITIES[q](claim, an)
     known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
     raise InputError(f"unknown quantity {q!r} (known: {', '.join(known)})", key=f"{claim.id}.quantity")
