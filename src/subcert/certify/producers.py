@@ -765,8 +765,6 @@ def _claim_value(claim, verdict, ctx):
     if f.get("at"):
         s = s.at(_point(s.ring, f["at"], claim.id))
     m, ring = s.arity, s.ring
-    if q == "symbol":
-        return _claim_symbol(claim, verdict, ctx, s)
     if q == "norm":
         return NoCertificate("a norm value claim needs 'at'")
     if q not in ("tau", "a_at_1", "derivative"):
@@ -784,48 +782,6 @@ def _claim_value(claim, verdict, ctx):
     if verdict.verdict == "corrected":
         steps.append(_correction(_quantity_step(is_fam, obj, m, quantity, got, shift, k)))
     return steps, [claim.scheme]
-
-
-def _claim_symbol(claim, verdict, ctx, s=None):
-    """printed = target as Laurent polynomials: cross-multiplied polynomial identities over (z, params); the
-    target is the `against` scheme, else the claim's (its member at ``at`` when ``s`` is that member)."""
-    s = s or ctx.scheme(claim)
-    target_id = claim.fields.get("against", claim.scheme)
-    t = ctx.schemes[target_id] if "against" in claim.fields else s
-    if t.ring is not s.ring:
-        return NoCertificate("the printed and the actual symbol have different parameters")
-    from ..exact.laurent import Laurent
-    from ..exact.ratfunc import RatFunc
-
-    ring = s.ring
-    printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(claim.fields["expected"]))).reduced()
-    target = t.symbol.reduced()
-    vars_ = ["z", *ring.params]
-    z = ring.z()
-    s0 = min(printed.shift, target.shift)
-    zp, zt = z ** (printed.shift - s0), z ** (target.shift - s0)
-    P = [_poly_dict(printed.num), _poly_dict(zp), _poly_dict(target.den)]
-    Tt = [_poly_dict(target.num), _poly_dict(zt), _poly_dict(printed.den)]
-    if verdict.verdict == "confirmed":
-        return [W.polynomial_identity_step(vars_, [P], [Tt])], [claim.scheme, target_id]
-    steps = [{**_witness(W.polynomial_identity_step(vars_, [P], [Tt], expect="fails")),
-              "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
-                      "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
-    pfam, pshift = W.family_from_laurent(printed)
-    tfam, tshift = W.family_from_laurent(target)
-    if not (printed.value_at_one() == s.arity):
-        steps.append({**_witness(W.family_value_step("mask_at_one", pfam, s.arity, s.arity, shift=pshift,
-                                                     expect="fails")),
-                      "note": "the printed symbol violates the sum rule a(1) = m"})
-    if verdict.verdict == "corrected":
-        ratio = printed.to_ratfunc() / target.to_ratfunc()
-        if not ring.is_z_free(ratio.num) or not ring.is_z_free(ratio.den):
-            return NoCertificate("the printed symbol is not a parameter multiple of the actual one")
-        steps.append({**_correction(W.polynomial_identity_step(
-            vars_, [P + [_poly_dict(ratio.den)]], [Tt + [_poly_dict(ratio.num)]])),
-            "note": f"printed = ({ratio}) x the scheme's symbol"})
-        steps.append(_correction(W.family_value_step("mask_at_one", tfam, t.arity, t.arity, shift=tshift)))
-    return steps, [claim.scheme, target_id]
 
 
 def _holder_mask(s, at):

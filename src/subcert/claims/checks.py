@@ -30,6 +30,7 @@ from .quantities import QUANTITIES, value_count, witness_point
 from .kinds import derivatives, divides, effective, max_reproduction, no_solution, norm_classes, reproduction_rule  # noqa: F401 - registers the kinds
 from .kinds.reproduction import REPRODUCTION, check_reproduction_degree
 from .kinds.structure import STRUCTURE, check_structure
+from .kinds.symbol import check_symbol
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -190,23 +191,8 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
                        f"||(1/m S_{n})^{L}||_inf = {got} exactly" + ("" if ok else f", not {exp}"),
                        {"computed": str(got)} if ok else {"computed": str(got), "counterexample": {k: str(v) for k, v in at.items()},
                                                             "value": str(got)})
-    if q == "symbol":
-        printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(f["expected"]))).reduced()
-        target = ctx.schemes[f["against"]].symbol if "against" in f else an.scheme.symbol
-        if printed == target:
-            return Verdict("confirmed", "the printed symbol equals the scheme's symbol exactly", {})
-        ratio = printed.to_ratfunc() / target.to_ratfunc()
-        ev: dict[str, Any] = {"printed_over_actual": str(ratio)}
-        a1 = printed.value_at_one()
-        ev["printed_a_at_1"] = str(a1)
-        w = witness_point(ring, a1 - an.scheme.arity)
-        if w:
-            ev["counterexample"] = {k: str(v) for k, v in w.items()}
-            ev["value"] = str(a1.value(w))
-        why = f"the printed symbol is {ratio} times the scheme's"
-        if not (a1 == an.scheme.arity):
-            why += f"; it has a(1) = {a1}, so it violates the sum rules (a(1) must be {an.scheme.arity})"
-        return Verdict("corrected", why, ev, correction=f"a(z) = {target.reduced().to_ratfunc()}")
+    if q == "symbol":  # with its polynomial identities (claims/kinds/symbol.py)
+        return check_symbol(claim, ctx, an)
     if q in QUANTITIES:  # a quantity of claims/quantities.py without steps of its own
         return QUANTITIES[q](claim, an)
     known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
