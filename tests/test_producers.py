@@ -22,7 +22,9 @@ from subcert.certify import producers as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.analysis.region import region_1d
-from subcert.claims.model import Verdict
+from subcert.claims.checks import CHECKS
+from subcert.claims.model import Proof, Verdict
+from subcert.claims.registry import PROVING_KINDS
 from subcert.scheme import load_scheme
 
 from .conftest import HE2025_GROUP, checked
@@ -107,6 +109,38 @@ def test_literature_audit_certificates(lit_audit):
     assert hc["point"] == {"w": "1/32"} and [b["kind"] for b in hc["bounds"]] == ["spectral_lower"]
     (hc,) = certs["dd4-C1"]["steps"]
     assert (hc["kind"], hc["claim"], hc["bound"], hc.get("expect", "holds")) == ("holder_claim", "C^n", "1", "holds")
+
+
+def test_a_kind_is_certified_by_its_check_or_by_a_producer_never_both():
+    """The kinds of claims/kinds/ build their steps with their verdict: none of them has a producer left to
+    recompute the case split, and each is a registered kind."""
+    assert PROVING_KINDS and not PROVING_KINDS & set(P._PRODUCERS), PROVING_KINDS & set(P._PRODUCERS)
+    assert PROVING_KINDS <= set(CHECKS)
+
+
+MOVED_VALUES = ("sigma_multiplicity", "support", "symmetry", "reproduction_degree", "approximation_order", "symbol")
+
+
+def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
+    """A verdict of a proving kind (or a value claim of a quantity whose check builds its steps) carries a Proof,
+    and its certificate's steps are exactly those steps, bound to the schemes the proof names."""
+    seen = 0
+    for report, certs in (he_audit, lit_audit):
+        for r in report.results:
+            q = r.claim.fields.get("quantity")
+            if r.claim.kind not in PROVING_KINDS and not (r.claim.kind == "value" and q in MOVED_VALUES):
+                assert r.verdict.proof is None, r.claim.id
+                continue
+            proof = r.verdict.proof
+            assert isinstance(proof, Proof), r.claim.id
+            cert = certs[r.claim.id]
+            if proof.reason is not None or (r.verdict.verdict == "undetermined" and r.claim.kind != "norm_classes"):
+                assert not cert, r.claim.id
+                continue
+            assert cert["steps"] == list(proof.steps), r.claim.id
+            assert proof.schemes and all(s in report.schemes for s in proof.schemes), r.claim.id
+            seen += 1
+    assert seen >= 12
 
 
 def test_he_audit_certificates(he_audit):

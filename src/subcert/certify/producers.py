@@ -17,8 +17,9 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   states, where check.py has a step for them (real spectral brackets, invariant polytopes, norms of products).
 - ``region_certificate``: the norm criterion on every bounded interval of an exact one-parameter region whose
   ends are of degree <= 2 (the criterion *holds* there; maximality of the region is not certified).
-- ``claim_certificate`` / ``audit_certificates``: the audit verdicts of the kinds that have a producer in
-  ``claim_certificate`` (regularity
+- ``claim_certificate`` / ``audit_certificates``: the audit verdicts whose check built their steps (the kinds of
+  claims/kinds/: the verdict's ``proof``, whose guarantees those modules state), and those of the kinds that
+  have a producer in ``claim_certificate`` (regularity
   and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
   as limit_values plus a C^0 norm step (Dyn's criterion) of the mask or, for a family, of a rational member that is
   the limit_values rank point (that member proved; the others where they converge, generically); rules as

@@ -1,5 +1,11 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
+The kinds of claims/kinds/ (divides, derivatives, reproduction_rule, effective_parameters, max_reproduction,
+no_solution, norm_classes, and the structural, reproduction and symbol quantities of ``value``) return their
+verdict with its certificate steps; this module imports them, so that the registry (claims/registry.py) is
+complete once it is imported. The other kinds are decided here and certified afterwards by
+certify/producers.py.
+
 Floats appear only to propose candidate witness points; a witness is accepted only after the printed
 condition is decided rigorously at the rational point and the criterion is evaluated exactly there.
 """
@@ -15,19 +21,18 @@ from ..analysis import analyze
 from ..analysis.effective import effective_parameters
 from ..analysis.printed_sets import affine_printed_areas
 from ..analysis.region1d import criterion_region
-from ..analysis.reproduction import falling
 from ..errors import DomainError, InputError
 from ..exact import expr as _expr
 from ..exact.algebraic import simplest_between
 from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
-from .conditions import ExactAt, Undecided, parse_conditions
+from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from .quantities import QUANTITIES, value_count, witness_point
-from .kinds import derivatives, divides, effective, max_reproduction, no_solution, norm_classes, reproduction_rule  # noqa: F401 - registers the kinds
+from . import kinds  # noqa: F401 - importing the package registers its kinds
 from .kinds.reproduction import REPRODUCTION, check_reproduction_degree
 from .kinds.structure import STRUCTURE, check_structure
 from .kinds.symbol import check_symbol

@@ -6,6 +6,12 @@ computed, builds the steps of :mod:`subcert.certify.writer` that re-prove the ve
 as a :class:`~subcert.claims.model.Proof` (the way a DRAT-emitting solver writes its proof while it searches):
 a certificate cannot disagree with the verdict it certifies, because nothing recomputes the case split
 afterwards. The builders refuse a false statement (ValueError), so a step is never written that the
-trusted checker (certify/check.py) would reject. Importing claims.checks imports these modules, which
-registers their kinds (claims/registry.py).
+trusted checker (certify/check.py) would reject. Importing this package imports the modules of the registered
+kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
+
+from . import (derivatives, divides, effective_parameters, max_reproduction, no_solution, norm_classes,
+               reproduction_rule)
+
+__all__ = ["derivatives", "divides", "effective_parameters", "max_reproduction", "no_solution", "norm_classes",
+           "reproduction_rule"]
