@@ -988,17 +988,6 @@ def _not_interpolatory_note(an, want: str, step) -> str:
     return f"not {want} interpolatory"
 
 
-def _claim_rules(claim, verdict, ctx):
-    if verdict.verdict != "confirmed":
-        return NoCertificate("refuted refinement rules have no certificate form yet")
-    s = ctx.scheme(claim)
-    is_fam, obj, shift = _fam_or_mask(s)
-    if [int(x) for x in claim.fields["support"]] != [shift, shift + len(obj.numerators if is_fam else obj) - 1]:
-        return NoCertificate("the printed support is not the stored mask's range")
-    rules = [(int(r["residue"]), [(int(i), int(o)) for i, o in r["terms"]]) for r in claim.fields["rules"]]
-    return [W.refinement_rules_step(obj, s.arity, rules, shift=shift)], [claim.scheme]
-
-
 def _claim_prescribed_values(claim, verdict, ctx):
     """Refuted: phi's lattice values (limit_values) with a C^0 convergence proof at its rank point, and, at one
     lattice point, prescribed != phi identically."""
@@ -1308,7 +1297,6 @@ _PRODUCERS = {
     "smoothness": _claim_smoothness,
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
-    "rules": _claim_rules,
     "prescribed_values": _claim_prescribed_values,
     "region": _claim_region,
     "example_interval": _claim_example_interval,

@@ -1,6 +1,6 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (divides, derivatives, reproduction_rule, effective_parameters, max_reproduction,
+The kinds of claims/kinds/ (rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction,
 no_solution, norm_classes, and the structural, reproduction and symbol quantities of ``value``) return their
 verdict with its certificate steps; this module imports them, so that the registry (claims/registry.py) is
 complete once it is imported. The other kinds are decided here and certified afterwards by
@@ -114,39 +114,6 @@ class Context:
         an = analyze(self.effective(sid).reduced, max_L=L, max_n=top)
         have.append((top, L, an))
         return an
-
-
-# ----------------------------------------------------------------------------------------------- rules
-@kind("rules", required={"rules", "support"})
-def check_rules(claim: Claim, ctx: Context) -> Verdict:
-    """The printed refinement rules p^{k+1}_{m i + r} = Σ a_idx p^k_{i + off} against p^{k+1}_i = Σ_j a_{i−mj} p^k_j."""
-    s = ctx.scheme(claim)
-    m = s.arity
-    seen: dict[int, tuple[int, int]] = {}
-    for rule in claim.fields["rules"]:
-        r = int(rule["residue"])
-        for idx, off in rule["terms"]:
-            if idx != r - m * off:
-                return Verdict("refuted", f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), but the convention "
-                               f"p^(k+1)_i = sum_j a_(i-{m}j) p^k_j puts a_{r - m * off} there",
-                               {"residue": r, "term": [idx, off], "expected_index": r - m * off})
-            if idx in seen:
-                return Verdict("refuted", f"a_{idx} occurs twice", {"index": idx})
-            seen[idx] = (r, off)
-    lo, hi = claim.fields["support"]
-    printed = set(range(lo, hi + 1))
-    if set(seen) != printed:
-        missing = sorted(printed - set(seen))
-        return Verdict("refuted", f"the rules do not use exactly the indices {lo}..{hi}", {"missing": missing})
-    support = s.support()
-    nz = [i for i, c in zip(range(support[0], support[1] + 1), s.mask()) if not c.is_zero()]
-    if support != (lo, hi) or len(nz) != hi - lo + 1:
-        return Verdict("refuted", f"the scheme's mask has support {list(support)}, not [{lo}, {hi}]",
-                       {"support": list(support)})
-    return Verdict("confirmed", f"{len(seen)} coefficients a_{lo}..a_{hi}, each once, each where the convention "
-                   f"puts it; the rules use {sorted(len([1 for v in seen.values() if v[0] == r]) for r in range(m))} "
-                   "points per residue; the mask has exactly this support",
-                   {"points_per_rule": {str(r): sum(1 for v in seen.values() if v[0] == r) for r in range(m)}})
 
 
 # ------------------------------------------------------------------------------------------------ value
