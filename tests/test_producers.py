@@ -134,7 +134,10 @@ def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
             proof = r.verdict.proof
             assert isinstance(proof, Proof), r.claim.id
             cert = certs[r.claim.id]
-            if proof.reason is not None or (r.verdict.verdict == "undetermined" and r.claim.kind != "norm_classes"):
+            if r.verdict.verdict == "undetermined" and r.claim.kind != "norm_classes":  # none, or one without steps
+                assert not cert or cert["steps"] == [], r.claim.id
+                continue
+            if proof.reason is not None:
                 assert not cert, r.claim.id
                 continue
             assert cert["steps"] == list(proof.steps), r.claim.id
