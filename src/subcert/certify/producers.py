@@ -40,6 +40,7 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import dataclass
@@ -560,7 +561,8 @@ def _carried(verdict, stepless: bool):
         return NoCertificate("the check built no certificate steps for this verdict")
     if proof.reason is not None:
         return NoCertificate(proof.reason)
-    return (list(proof.steps), list(proof.schemes)) + ((proof.scope,) if proof.scope is not None else ())
+    steps = copy.deepcopy(list(proof.steps))  # the certificate never shares a step dict with the verdict
+    return (steps, list(proof.schemes)) + ((proof.scope,) if proof.scope is not None else ())
 
 
 def _named_schemes(claim) -> list:
