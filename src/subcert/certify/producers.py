@@ -17,8 +17,9 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   states, where check.py has a step for them (real spectral brackets, invariant polytopes, norms of products).
 - ``region_certificate``: the norm criterion on every bounded interval of an exact one-parameter region whose
   ends are of degree <= 2 (the criterion *holds* there; maximality of the region is not certified).
-- ``claim_certificate`` / ``audit_certificates``: the audit verdicts of the kinds that have a producer in
-  ``claim_certificate`` (regularity
+- ``claim_certificate`` / ``audit_certificates``: the audit verdicts whose check built their steps (the kinds of
+  claims/kinds/: the verdict's ``proof``, whose guarantees those modules state), and those of the kinds that
+  have a producer in ``claim_certificate`` (regularity
   and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
   as limit_values plus a C^0 norm step (Dyn's criterion) of the mask or, for a family, of a rational member that is
   the limit_values rank point (that member proved; the others where they converge, generically); rules as
@@ -39,6 +40,7 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import dataclass
@@ -47,6 +49,15 @@ from typing import Iterable, Mapping
 
 from flint import fmpq, fmpq_poly
 
+from ..claims.kinds.common import F as _F
+from ..claims.kinds.common import correction as _correction
+from ..claims.kinds.common import fam_or_mask as _fam_or_mask
+from ..claims.kinds.common import numeric_mask as _numeric_mask
+from ..claims.kinds.common import pencil as _pencil
+from ..claims.kinds.common import poly_dict as _poly_dict
+from ..claims.kinds.common import quantity_step as _quantity_step
+from ..claims.kinds.common import witness as _witness
+from ..claims.registry import PROVING_KINDS
 from ..errors import DomainError
 from . import writer as W
 
@@ -118,29 +129,6 @@ def _inputs(paths: Iterable[str | None]) -> list[dict]:
 
 
 # ---- small exact helpers -----------------------------------------------------------------------------------
-
-def _F(x) -> Fraction:
-    if isinstance(x, Fraction):
-        return x
-    if isinstance(x, int):
-        return Fraction(x)
-    if isinstance(x, str):
-        return Fraction(x)
-    v = W.q(x)
-    return Fraction(int(v.p), int(v.q))
-
-
-def _numeric_mask(scheme) -> tuple[list[fmpq], int]:
-    """(a_first..a_last as fmpq, first) of a scheme without parameters."""
-    return [c.constant_value() for c in scheme.mask()], scheme.support()[0]
-
-
-def _falling(tau: Fraction, k: int) -> Fraction:
-    out = Fraction(1)
-    for l in range(k):
-        out *= tau - l
-    return out
-
 
 def _norm_ops(mask_len: int, m: int, n: int, L: int) -> int:
     """The number of exact products the checker's norm recomputation does (its schoolbook products)."""
@@ -516,32 +504,37 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     printed statement and the verdict's correction, verdict = the audit's), or NoCertificate(reason).
 
     ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
-    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. An undetermined
-    verdict of a PARTIAL_KINDS kind certifies what its producer tried; of a STEPLESS_KINDS kind without steps
-    produced, it is a certificate without steps whose statement says why; of another kind (the checker computes
-    those itself) it has none."""
+    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
+    are the ones the verdict carries (``verdict.proof``, built by the check of a kind in claims/kinds/ from the
+    objects that decided it), else those of the kind's producer below. An undetermined verdict of a
+    PARTIAL_KINDS kind certifies what was tried; of a STEPLESS_KINDS kind without steps produced, it is a
+    certificate without steps whose statement says why; of another kind (the checker computes those itself) it
+    has none."""
     claim, verdict = result.claim, result.verdict
     fn = _PRODUCERS.get(claim.kind)
-    if fn is None:
+    if fn is None and claim.kind not in PROVING_KINDS:
         return NoCertificate(f"no certificate form for kind {claim.kind} yet")
     undetermined = verdict.verdict == "undetermined"
     if undetermined and claim.kind not in PARTIAL_KINDS + STEPLESS_KINDS:
         return NoCertificate("the verdict is undetermined, and the checker decides this kind itself from the claims "
                              "and scheme files (a certificate could not print undetermined)")
-    ctx = report.context
-    if ctx is None:
-        return NoCertificate("the report carries no audit context")
-    if not undetermined:
-        made = fn(claim, verdict, ctx)
-    elif claim.kind not in PARTIAL_KINDS:
-        made = NoCertificate("nothing with a step form was computed")
-    else:  # what was tried, recomputed from the audit's context: an engine error there is a reason, not a crash
-        from ..claims.conditions import Undecided  # lazily, as every import from claims/ here
-
-        try:
+    if fn is None or verdict.proof is not None:  # the steps the check built with its verdict (claims/kinds/)
+        made = _carried(verdict, stepless=undetermined and claim.kind not in PARTIAL_KINDS)
+    else:
+        ctx = report.context
+        if ctx is None:
+            return NoCertificate("the report carries no audit context")
+        if not undetermined:
             made = fn(claim, verdict, ctx)
-        except (Undecided, DomainError, ValueError, ArithmeticError) as exc:
-            made = NoCertificate(f"what was tried has no step form ({type(exc).__name__}: {exc})")
+        elif claim.kind not in PARTIAL_KINDS:
+            made = NoCertificate("nothing with a step form was computed")
+        else:  # what was tried, recomputed from the audit's context: an engine error there is a reason, not a crash
+            from ..claims.conditions import Undecided  # lazily, as every import from claims/ here
+
+            try:
+                made = fn(claim, verdict, ctx)
+            except (Undecided, DomainError, ValueError, ArithmeticError) as exc:
+                made = NoCertificate(f"what was tried has no step form ({type(exc).__name__}: {exc})")
     if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
         made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
     if isinstance(made, NoCertificate):
@@ -558,18 +551,24 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
                          _inputs(files), steps)
 
 
+def _carried(verdict, stepless: bool):
+    """The steps a verdict carries (``verdict.proof``) as a producer returns them, or NoCertificate(why none);
+    ``stepless``: an undetermined verdict of a kind whose undetermined certificate has no steps."""
+    proof = verdict.proof
+    if stepless:
+        return NoCertificate("nothing with a step form was computed")
+    if proof is None:  # a verdict the audit made of an exception the check raised
+        return NoCertificate("the check built no certificate steps for this verdict")
+    if proof.reason is not None:
+        return NoCertificate(proof.reason)
+    steps = copy.deepcopy(list(proof.steps))  # the certificate never shares a step dict with the verdict
+    return (steps, list(proof.schemes)) + ((proof.scope,) if proof.scope is not None else ())
+
+
 def _named_schemes(claim) -> list:
     """The scheme ids a claim names (its scheme, the `against` and `witnesses` schemes): a certificate's inputs."""
     f = claim.fields
     return [x for x in [claim.scheme, f.get("against"), *f.get("witnesses", [])] if isinstance(x, str)]
-
-
-def _witness(step):
-    return W.with_role(step, "witness")
-
-
-def _correction(step):
-    return W.with_role(step, "correction")
 
 
 def _point_of(ev: Mapping, names) -> dict[str, Fraction] | None:
@@ -705,16 +704,6 @@ def _region_witness(verdict, s, branches, fam, m, n, L):
             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
 
 
-def _pencil(ctx, sid):
-    """(family, shift, reduced family in t, effective parameters) of a verified pencil family, or None."""
-    eff = ctx.effective(sid)
-    if eff.reduced is None or eff.invariant is None:
-        return None
-    fam, shift = W.family_from_laurent(ctx.schemes[sid].symbol)
-    red, _ = W.family_from_laurent(eff.reduced.symbol)
-    return fam, shift, red, eff
-
-
 def _quad_ok(e) -> bool:
     return e is not None and e.degree <= 2
 
@@ -843,23 +832,6 @@ def _claim_point(claim, verdict, ctx):
 
 # -- values -------------------------------------------------------------------------------------------------------
 
-def _fam_or_mask(s):
-    """("family", Family, shift) or ("mask", coefficients, shift)."""
-    if s.is_parametric:
-        fam, shift = W.family_from_laurent(s.symbol)
-        return True, fam, shift
-    mask, shift = _numeric_mask(s)
-    return False, mask, shift
-
-
-def _quantity_step(is_fam, obj, m, quantity, value, shift, k=None, expect="holds"):
-    """A family_value (family) or value (numeric) step: ``quantity`` equals ``value`` (a RatFunc or rational)."""
-    if is_fam:
-        return W.family_value_step(quantity, obj, m, value, k=k, shift=shift, expect=expect)
-    v = value.constant_value() if hasattr(value, "constant_value") else value
-    return W.value_step(quantity, obj, m, k=k, shift=shift, value=v, expect=expect)
-
-
 def _claim_value(claim, verdict, ctx):
     """A value claim: steps about the scheme's mask, or with ``at`` about the member's (a numeric mask, or the
     family in the parameters left free; the checker binds either to the scheme file at the claim's point and
@@ -876,12 +848,6 @@ def _claim_value(claim, verdict, ctx):
     if f.get("at"):
         s = s.at(_point(s.ring, f["at"], claim.id))
     m, ring = s.arity, s.ring
-    if q == "symbol":
-        return _claim_symbol(claim, verdict, ctx, s)
-    if q in ("reproduction_degree", "approximation_order"):
-        return _claim_reproduction_degree(claim, verdict, ctx, s)
-    if q in ("sigma_multiplicity", "support", "symmetry"):
-        return _claim_structure(claim, verdict, s)
     if q == "norm":
         return NoCertificate("a norm value claim needs 'at'")
     if q not in ("tau", "a_at_1", "derivative"):
@@ -899,271 +865,6 @@ def _claim_value(claim, verdict, ctx):
     if verdict.verdict == "corrected":
         steps.append(_correction(_quantity_step(is_fam, obj, m, quantity, got, shift, k)))
     return steps, [claim.scheme]
-
-
-def _claim_structure(claim, verdict, s):
-    """sigma_multiplicity k: σ_m^k divides the mask and σ_m^(k+1) does not (at a point of a family); support
-    [f, l]: the refinement rules of exactly a_f..a_l (ends nonzero); symmetry primal/dual: z^s a(1/z) = a(z)
-    for the mask a_0..a_s. The checker computes each quantity itself; a refutation states the true value
-    (``_structure_refuted``)."""
-    q = claim.fields["quantity"]
-    if verdict.verdict == "refuted":
-        return _structure_refuted(claim, verdict, s)
-    if verdict.verdict != "confirmed":
-        return NoCertificate(f"a {verdict.verdict} {q} has no certificate form (the checker decides it)")
-    return _structure_steps(claim, s, claim.fields["expected"])
-
-
-_SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}  # docs/certificates.md: the encoding of a stated value
-
-
-def _encoded(q, v) -> dict:
-    """sigma_multiplicity k -> k; support [f, l] -> f + l x; symmetry none/primal/dual -> 0/1/2 (polynomials in x)."""
-    vals = [int(v)] if q == "sigma_multiplicity" else [int(x) for x in v] if q == "support" else [_SYMMETRY_CODE[v]]
-    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
-
-
-def _structure_refuted(claim, verdict, s):
-    """A refuted sigma_multiplicity / support / symmetry: the steps of the true value (as for a confirmed print of
-    it, where it has a holding form) and a witness 'printed = true' (a polynomial identity in x of the encoded
-    values, expecting fails), which the checker binds to the printed value and to the value it computes. The
-    true value is the one the verdict computed (its evidence)."""
-    q = claim.fields["quantity"]
-    true = verdict.evidence["computed"]
-    printed = claim.fields["expected"]
-    if q == "symmetry" and printed not in _SYMMETRY_CODE:
-        return NoCertificate(f"the printed symmetry {printed!r} is none of {sorted(_SYMMETRY_CODE)}")
-    if (q, true) == ("symmetry", "none"):
-        is_fam, obj, _ = _fam_or_mask(s)
-        made = [_witness(_reversal_identity(is_fam, obj, list(obj.numerators if is_fam else obj), "fails"))], \
-            [claim.scheme]
-    else:
-        made = _structure_steps(claim, s, true)
-    if isinstance(made, NoCertificate):
-        return made
-    wit = W.polynomial_identity_step(["x"], [[_encoded(q, printed)]], [[_encoded(q, true)]], expect="fails")
-    wit["note"] = (f"printed {q} {printed} = true {q} {true}, encoded as polynomials in x (sigma_multiplicity k: k; "
-                   "support [f, l]: f + l x; symmetry none/primal/dual: 0/1/2): false")
-    return made[0] + [_witness(wit)], made[1]
-
-
-def _structure_steps(claim, s, value):
-    """The holding steps stating the structural quantity ``value`` (see _claim_structure)."""
-    q, m = claim.fields["quantity"], s.arity
-    is_fam, obj, shift = _fam_or_mask(s)
-    if q == "sigma_multiplicity":
-        k = int(value)
-        if not is_fam:
-            return [W.divides_step(obj, m, k), W.not_divides_step(obj, m, k + 1)], [claim.scheme]
-        pt = next(({v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(obj.vars)} for i in range(8)
-                   if _divides_at(obj, m, k + 1, i) is False), None)
-        steps = [W.family_divides_step(obj, m, k)] if k else []
-        return (steps + [W.not_divides_step(obj, m, k + 1, point=pt)], [claim.scheme]) if pt else \
-            NoCertificate("no rational point where sigma_m^(k+1) does not divide the member")
-    N = [c for c in (obj.numerators if is_fam else obj)]
-    if q == "support":
-        idx = range(shift, shift + len(N))
-        rules = [(r, [(i, (r - i) // m) for i in idx if (r - i) % m == 0]) for r in range(m)]
-        return [W.refinement_rules_step(obj, m, rules, shift)], [claim.scheme]
-    if value == "none":
-        return NoCertificate("an asymmetric mask has no step form that holds")
-    return [_reversal_identity(is_fam, obj, N)], [claim.scheme]
-
-
-def _reversal_identity(is_fam, obj, N, expect="holds"):
-    """z^s a(1/z) = a(z) for the mask a_0..a_s (a polynomial identity over z and the parameters)."""
-    vars_ = ["z", *(obj.vars if is_fam else ())]
-    nv = len(vars_) - 1
-    terms = [({(0,) * nv: c} if not is_fam else _poly_dict(c)) for c in N]
-    lhs = {(len(N) - 1 - i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
-    rhs = {(i,) + e: c for i, t in enumerate(terms) for e, c in t.items()}
-    step = W.polynomial_identity_step(vars_, [[lhs]], [[rhs]], expect=expect)
-    step["note"] = ("z^s a(1/z) = a(z) for the mask a_0..a_s (shift removed): a_i = a_(s-i), the mask is symmetric"
-                    + (" -- false: the mask is not symmetric" if expect == "fails" else ""))
-    return step
-
-
-def _divides_at(fam, m, n, i):
-    """Whether σ_m^n divides the member of ``fam`` at the i-th probe point (None at a pole)."""
-    pt = {v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(fam.vars)}
-    try:
-        W.divides_step(fam, m, n, point=pt)
-        return True
-    except ValueError:
-        try:
-            W.not_divides_step(fam, m, n, point=pt)
-            return False
-        except (ValueError, ZeroDivisionError):
-            return None
-    except ZeroDivisionError:
-        return None
-
-
-def _poly_dict(p) -> dict:
-    return {tuple(int(x) for x in e): c for e, c in p.to_dict().items()}
-
-
-def _claim_symbol(claim, verdict, ctx, s=None):
-    """printed = target as Laurent polynomials: cross-multiplied polynomial identities over (z, params); the
-    target is the `against` scheme, else the claim's (its member at ``at`` when ``s`` is that member)."""
-    s = s or ctx.scheme(claim)
-    target_id = claim.fields.get("against", claim.scheme)
-    t = ctx.schemes[target_id] if "against" in claim.fields else s
-    if t.ring is not s.ring:
-        return NoCertificate("the printed and the actual symbol have different parameters")
-    from ..exact.laurent import Laurent
-    from ..exact.ratfunc import RatFunc
-
-    ring = s.ring
-    printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(claim.fields["expected"]))).reduced()
-    target = t.symbol.reduced()
-    vars_ = ["z", *ring.params]
-    z = ring.z()
-    s0 = min(printed.shift, target.shift)
-    zp, zt = z ** (printed.shift - s0), z ** (target.shift - s0)
-    P = [_poly_dict(printed.num), _poly_dict(zp), _poly_dict(target.den)]
-    Tt = [_poly_dict(target.num), _poly_dict(zt), _poly_dict(printed.den)]
-    if verdict.verdict == "confirmed":
-        return [W.polynomial_identity_step(vars_, [P], [Tt])], [claim.scheme, target_id]
-    steps = [{**_witness(W.polynomial_identity_step(vars_, [P], [Tt], expect="fails")),
-              "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
-                      "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
-    pfam, pshift = W.family_from_laurent(printed)
-    tfam, tshift = W.family_from_laurent(target)
-    if not (printed.value_at_one() == s.arity):
-        steps.append({**_witness(W.family_value_step("mask_at_one", pfam, s.arity, s.arity, shift=pshift,
-                                                     expect="fails")),
-                      "note": "the printed symbol violates the sum rule a(1) = m"})
-    if verdict.verdict == "corrected":
-        ratio = printed.to_ratfunc() / target.to_ratfunc()
-        if not ring.is_z_free(ratio.num) or not ring.is_z_free(ratio.den):
-            return NoCertificate("the printed symbol is not a parameter multiple of the actual one")
-        steps.append({**_correction(W.polynomial_identity_step(
-            vars_, [P + [_poly_dict(ratio.den)]], [Tt + [_poly_dict(ratio.num)]])),
-            "note": f"printed = ({ratio}) x the scheme's symbol"})
-        steps.append(_correction(W.family_value_step("mask_at_one", tfam, t.arity, t.arity, shift=tshift)))
-    return steps, [claim.scheme, target_id]
-
-
-def _claim_reproduction_degree(claim, verdict, ctx, s=None):
-    """Reproduction of degree d (Conti-Hormann): σ_m^(d+1) | a and a^(j)(1) = m τ(τ−1)…(τ−j+1), j = 0..d (for
-    approximation_order, d = the printed order − 1); ``s`` the member at the claim's ``at`` where there is one."""
-    from ..analysis import analyze
-
-    s = s or ctx.scheme(claim)
-    d = int(claim.fields["expected"]) - (claim.fields["quantity"] == "approximation_order")
-    if d < 0:
-        return NoCertificate("no reproduction: nothing to certify by steps (the checker computes it)")
-    m = s.arity
-    an = analyze(s, max_L=1, max_n=0) if s is not ctx.scheme(claim) else ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    is_fam, obj, shift = _fam_or_mask(s)
-    tau = an.tau
-
-    def falling(j):
-        out = tau * 0 + 1
-        for l in range(j):
-            out = out * (tau - l)
-        return out * m
-
-    if verdict.verdict == "confirmed":
-        steps = [W.family_divides_step(obj, m, d + 1) if is_fam else W.divides_step(obj, m, d + 1),
-                 _quantity_step(is_fam, obj, m, "tau", tau, shift)]
-        steps += [_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j) for j in range(d + 1)]
-        return steps, [claim.scheme]
-    if verdict.verdict != "refuted":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    for j in range(d + 1):
-        actual = s.symbol.derivative_at_one(j)
-        if not (actual == falling(j)):
-            steps = [_quantity_step(is_fam, obj, m, "tau", tau, shift),
-                     {**_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j,
-                                                expect="fails")),
-                      "note": f"the Conti-Hormann condition a^({j})(1) = m tau(tau-1)...(tau-{j - 1}), necessary "
-                              f"for reproducing degree {j} <= {d}, fails" + (" identically" if is_fam else "")}]
-            return steps, [claim.scheme]
-    return NoCertificate("every derivative condition holds; only the divisibility fails, and non-divisibility "
-                         "of a family has no expect='fails' step")
-
-
-def _claim_derivatives(claim, verdict, ctx):
-    from ..exact.ratfunc import RatFunc
-
-    s = ctx.scheme(claim)
-    m = s.arity
-    is_fam, obj, shift = _fam_or_mask(s)
-    steps = []
-    for k, printed in claim.fields["values"]:
-        k = int(k)
-        pv = RatFunc.parse(s.ring, str(printed), allow_z=False) * m
-        got = s.symbol.derivative_at_one(k)
-        if got == pv:
-            steps.append(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k))
-        else:
-            steps.append(_witness(_quantity_step(is_fam, obj, m, "derivative_at_one", pv, shift, k, expect="fails")))
-            steps.append(_correction(_quantity_step(is_fam, obj, m, "derivative_at_one", got, shift, k)))
-    return steps, [claim.scheme]
-
-
-def _claim_divides(claim, verdict, ctx):
-    from ..exact.laurent import Laurent
-    from ..exact.ratfunc import RatFunc
-
-    if verdict.verdict not in ("confirmed", "refuted"):
-        return NoCertificate(f"verdict {verdict.verdict}")
-    s = ctx.scheme(claim)
-    symbol, where = s.symbol, ""
-    if "at" in claim.fields:  # the numerator specialised exactly at the claim's point (the checker binds it)
-        from ..scheme.io import parse_point
-
-        at = parse_point(s.ring, claim.fields["at"], None, f"{claim.id}.at")
-        symbol = s.symbol.at(at)
-        where = " at " + ", ".join(f"{k} = {v}" for k, v in at.items())
-    fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
-    quo, rem = divmod(symbol.num, fac.num)
-    if rem.is_zero() != (verdict.verdict == "confirmed"):
-        return NoCertificate("the division does not agree with the verdict")
-    if not rem.is_zero():  # the checker divides itself; the step records the quotient and that it leaves a remainder
-        step = _witness(W.polynomial_identity_step(["z", *symbol.ring.params], [[_poly_dict(symbol.num)]],
-                                                   [[_poly_dict(fac.num), _poly_dict(quo)]], expect="fails"))
-        step["note"] = (f"the numerator of a(z){where} (without its power of z) is not the factor x the quotient of "
-                        "the division: a nonzero remainder")
-        return [step], [claim.scheme]
-    step = W.polynomial_identity_step(["z", *symbol.ring.params], [[_poly_dict(symbol.num)]],
-                                      [[_poly_dict(fac.num), _poly_dict(quo)]])
-    step["note"] = f"the numerator of a(z){where} (without its power of z) = the factor x a quotient"
-    return [step], [claim.scheme]
-
-
-def _claim_reproduction_rule(claim, verdict, ctx):
-    """A witness scheme that reproduces degree d (σ_m^(d+1) | a, the Conti-Hormann values, convergence by a
-    norm < 1) while the printed condition fails at some k <= d."""
-    if verdict.verdict not in ("refuted", "corrected"):
-        return NoCertificate(f"a {verdict.verdict} reproduction rule has no certificate form (it is a theorem "
-                             "about all schemes)")
-    ce = verdict.evidence.get("counterexample", {})
-    sid, k = ce.get("scheme"), ce.get("k")
-    if sid is None or k is None:
-        return NoCertificate("no witness scheme in the evidence")
-    an = ctx.analysis(sid, max_L=3, max_n=1)
-    s = an.scheme
-    m = s.arity
-    mask, shift = _numeric_mask(s)
-    d = an.reproduction_degree
-    tau = _F(an.tau.constant_value())
-    printed = _F(verdict.evidence["value"]["printed_rhs"])
-    conv = next((f for f in an.norms if f.n == 1 and f.value() < 1), None)
-    steps = [W.divides_step(mask, m, d + 1), W.value_step("tau", mask, m, shift=shift, value=tau)]
-    if conv is not None:
-        steps.append({**W.norm_step(mask, m, 1, conv.L, "<", 1), "note": "the witness converges (C^0)"})
-    steps.append({**_witness(W.value_step("derivative_at_one", mask, m, k=int(k), shift=shift, value=printed,
-                                          expect="fails")),
-                  "note": f"the printed right-hand side at k = {k} for the witness {sid}, which reproduces degree {d}"})
-    if verdict.verdict == "corrected":
-        for j in range(d + 1):
-            steps.append({**_correction(W.value_step("derivative_at_one", mask, m, k=j, shift=shift,
-                                                     value=m * _falling(tau, j))),
-                          "note": "Conti-Hormann: a^(j)(1) = m tau(tau-1)...(tau-j+1)"})
-    return steps, [sid]
 
 
 def _holder_mask(s, at):
@@ -1423,17 +1124,6 @@ def _not_interpolatory_note(an, want: str, step) -> str:
     return f"not {want} interpolatory"
 
 
-def _claim_rules(claim, verdict, ctx):
-    if verdict.verdict != "confirmed":
-        return NoCertificate("refuted refinement rules have no certificate form yet")
-    s = ctx.scheme(claim)
-    is_fam, obj, shift = _fam_or_mask(s)
-    if [int(x) for x in claim.fields["support"]] != [shift, shift + len(obj.numerators if is_fam else obj) - 1]:
-        return NoCertificate("the printed support is not the stored mask's range")
-    rules = [(int(r["residue"]), [(int(i), int(o)) for i, o in r["terms"]]) for r in claim.fields["rules"]]
-    return [W.refinement_rules_step(obj, s.arity, rules, shift=shift)], [claim.scheme]
-
-
 def _claim_prescribed_values(claim, verdict, ctx):
     """Refuted: phi's lattice values (limit_values) with a C^0 convergence proof at its rank point, and, at one
     lattice point, prescribed != phi identically."""
@@ -1574,165 +1264,6 @@ def _claim_boundary(claim, verdict, ctx):
             steps.append({**_correction(W.boundary_line_step([x, y], (xs, ys), side,
                                                              (good.a0, good.a1, good.b0, good.b1, good.r), es)),
                           "note": f"the corrected branch {ev.get('corrected_curve')}"})
-    return steps, [claim.scheme]
-
-
-def _claim_max_reproduction(claim, verdict, ctx):
-    """Reproduction degree <= d everywhere: degree d + 1 needs σ_m^(d+2) | a, which nowhere_divides excludes at
-    every real t of the pencil (through the reparametrisation) and on the line x = x* (t = infinity)."""
-    if verdict.verdict != "confirmed":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None:
-        return NoCertificate("only verified pencil families are handled")
-    fam, _, red, eff = pen
-    d, m = int(claim.fields["degree"]), ctx.scheme(claim).arity
-    x = eff.reduced_from
-    try:
-        steps = [W.family_divides_step(fam, m, d + 1), W.reparametrisation_step(fam, red, eff.invariant),
-                 {**W.nowhere_divides_step(red, m, d + 2),
-                  "note": f"no real t: sigma_{m}^{d + 2} never divides the family in t"},
-                 {**W.nowhere_divides_step(fam, m, d + 2, fix={x: eff.apex[x]}),
-                  "note": f"the line {x} = {eff.apex[x]} (t = infinity)"}]
-    except ValueError as exc:
-        return NoCertificate(f"the divisibility conditions are not excluded everywhere ({exc})")
-    return steps, [claim.scheme]
-
-
-def _claim_no_solution(claim, verdict, ctx):
-    """Refuted: an exact solution (a point of Q(sqrt r)^2 on a line through the apex) of the printed equation."""
-    from ..exact.ratfunc import RatFunc
-
-    if verdict.verdict != "refuted":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    s = ctx.scheme(claim)
-    lhs, _, rhs = str(claim.fields["equation"]).partition("=")
-    lhs = lhs.strip()
-    if not (lhs.startswith("d") and lhs[1:].isdigit()):
-        return NoCertificate("only equations a^(k)(1)/m = value are handled")
-    k = int(lhs[1:])
-    value = RatFunc.parse(s.ring, rhs.strip(), allow_z=False) * s.arity
-    pen = _pencil(ctx, claim.scheme)
-    roots = verdict.evidence.get("real_solutions_t")
-    if pen is None or not roots:
-        return NoCertificate("no exact solution in the evidence")
-    fam, shift, red, eff = pen
-    from ..exact.algebraic import real_roots
-    from flint import fmpz_poly
-
-    x, y = s.params
-    for rd in roots:
-        poly = fmpz_poly([int(c) for c in reversed(_coeffs_of(rd["minimal_polynomial"]))])
-        for r in real_roots(poly):
-            if str(r) != rd["exact"] and r.closed_form() != rd["exact"]:
-                continue
-            t0 = W.Quad.of(r)
-            for dx in (1, -1, 2):
-                x0 = Fraction(eff.apex[x]) + dx
-                y0 = (t0.u * dx + W.q(eff.apex[y]), t0.v * dx, t0.r)
-                try:
-                    st = W.no_solution_step("derivative_at_one", fam, s.arity, value, k=k, shift=shift,
-                                            point={x: x0, y: y0}, expect="fails")
-                except ValueError:
-                    continue
-                st["note"] = f"t = {rd['exact']} on the line through the apex, at {x} = {x0}: an exact solution"
-                return [_witness(st)], [claim.scheme]
-    return NoCertificate("no exact solution point was verified")
-
-
-def _coeffs_of(text: str) -> list[int]:
-    """Integer coefficients (highest first) of 'a*x^2 + b*x + c' as printed by the evidence."""
-    import sympy as sp
-
-    X = sp.Symbol("x")
-    return [int(c) for c in sp.Poly(sp.sympify(text.replace("^", "**")), X).all_coeffs()]
-
-
-def _claim_effective(claim, verdict, ctx):
-    """count parameters: proved by a nonzero Jacobian minor at a rational point; refuted (count >= 2) by a
-    reparametrisation through one combination t, which is the correction with a nonzero derivative."""
-    s = ctx.scheme(claim)
-    fam, _ = W.family_from_laurent(s.symbol)
-    count = int(claim.fields["count"])
-    eff = ctx.effective(claim.scheme)
-    pts = [{v: Fraction(3 + 2 * i + j, 7 + 3 * j + i) for j, v in enumerate(fam.vars)} for i in range(8)]
-
-    def minor(k):
-        from itertools import combinations
-
-        for pt in pts:
-            for rows in combinations(range(len(fam.numerators)), k):
-                for cols in combinations(range(len(fam.vars)), k):
-                    try:
-                        return W.effective_parameters_step(fam, k, point=pt, rows=rows, cols=cols)
-                    except (ValueError, ZeroDivisionError):
-                        continue
-        return None
-
-    if verdict.verdict == "confirmed":
-        st = minor(count)
-        return ([st], [claim.scheme]) if st else NoCertificate("no nonzero Jacobian minor found")
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None or count < 2 or eff.rank != 1:
-        return NoCertificate("only a one-combination reparametrisation refutes a parameter count")
-    _, _, red, _ = pen
-    wit = {**_witness(W.effective_parameters_step(fam, count, reduced=red, t=eff.invariant, expect="fails")),
-           "note": f"a_i(x, y) = c_i(t), t = {eff.invariant}: the Jacobian has rank <= 1 wherever defined"}
-    st = minor(1)
-    if verdict.verdict == "refuted" or st is None:
-        return ([wit], [claim.scheme]) if verdict.verdict == "refuted" else NoCertificate("no nonzero derivative")
-    return [wit, _correction({**st, "note": "and the family is not constant: one effective parameter"}),
-            _correction(W.reparametrisation_step(fam, red, eff.invariant))], [claim.scheme]
-
-
-def _claim_norm_classes(claim, verdict, ctx):
-    """Each legible printed class as a class_sum step: one of the exact residue-class sums (proof), or, refuted at a
-    rational point, none of them (witness); a correction writes every exact class sum."""
-    from ..exact.ratfunc import RatFunc
-
-    s = ctx.scheme(claim)
-    if not s.is_parametric:
-        return NoCertificate("only families are handled")
-    m, n, L = s.arity, int(claim.fields["n"]), int(claim.fields["L"])
-    fam, _ = W.family_from_laurent(s.symbol)
-    ring = s.ring
-    den = RatFunc.parse(ring, str(claim.fields.get("denominator", "1")), allow_z=False)
-    steps = []
-    for i, spec in enumerate(claim.fields["classes"]):
-        if "illegible" in spec:
-            continue
-        if "constant" in spec:
-            c = RatFunc.parse(ring, str(spec["constant"]), allow_z=False)
-            raw = [(abs(_F(c.constant_value())), 1, 1)]
-        else:
-            sc = RatFunc.parse(ring, str(spec.get("scale", "1")), allow_z=False).constant_value()
-            raw = []
-            for c, e in spec["terms"]:
-                t = RatFunc.parse(ring, str(e), allow_z=False) / den
-                n_, d_ = W._ratfunc(t, fam.vars, fam.ctx)
-                raw.append((abs(_F(sc) * Fraction(c)), n_, d_))
-        note = f"printed class {i}"
-        try:
-            steps.append({**W.class_sum_step(fam, m, n, L, raw), "note": note})
-            continue
-        except ValueError:
-            pass
-        for j in range(12):
-            pt = {v: Fraction(3 + 2 * j + k, 7 + 3 * k + j) for k, v in enumerate(fam.vars)}
-            try:
-                steps.append({**_witness(W.class_sum_step(fam, m, n, L, raw, point=pt, expect="fails")),
-                              "note": note + ": at this point it is none of the exact class sums"})
-                break
-            except (ValueError, ZeroDivisionError):
-                continue
-        else:
-            return NoCertificate(f"printed class {i} is wrong but no refuting point was found")
-    if verdict.verdict == "corrected":
-        classes, Dn = W._exact_classes(fam, m, n, L)
-        for r, exact in classes.items():
-            if exact:
-                steps.append({**_correction(W.class_sum_step(fam, m, n, L, [(1, N, Dn) for N in exact])),
-                              "note": f"the exact residue class {r}"})
     return steps, [claim.scheme]
 
 
@@ -1902,20 +1433,12 @@ _PRODUCERS = {
     "smoothness": _claim_smoothness,
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
-    "rules": _claim_rules,
     "prescribed_values": _claim_prescribed_values,
     "region": _claim_region,
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "value": _claim_value,
-    "derivatives": _claim_derivatives,
-    "divides": _claim_divides,
-    "reproduction_rule": _claim_reproduction_rule,
-    "effective_parameters": _claim_effective,
-    "max_reproduction": _claim_max_reproduction,
-    "no_solution": _claim_no_solution,
     "boundary": _claim_boundary,
-    "norm_classes": _claim_norm_classes,
     "interpolatory": _claim_interpolatory,
     "lemma24_lhs": _claim_lemma24_lhs,
     "design_families": _claim_design_families,

@@ -5,6 +5,8 @@ polynomials as coefficient lists lowest degree first, or flint fmpq_poly/fmpz_po
 states with FLINT, and returns the step as a plain dict of strings and ints. A builder raises ValueError
 when the statement it is asked to certify is false (so a producer never writes a failing step).
 The checker (``check.py``) shares no code with this module. docs/certificates.md describes the format.
+Layering (tests/test_layering.py): this module imports only flint, the standard library and subcert.exact (and
+the package version), so that it sits below the claims layer, whose kind modules build their steps with it.
 
 A mask is a coefficient list, or a :class:`Family` (coefficients N_i/D, polynomials in parameters) together
 with a rational ``point``. Builders of the negatable kinds (value, norm, polynomial identity, family value)
@@ -392,6 +394,12 @@ def _ratfunc(x, vars, ctx) -> tuple[fmpq_mpoly, fmpq_mpoly]:
     if d == 0:
         raise ValueError("a zero denominator")
     return n, d
+
+
+def family_terms(x, family: Family) -> tuple[fmpq_mpoly, fmpq_mpoly]:
+    """A rational function in the parameters of ``family`` (as :func:`_ratfunc` takes it) as (numerator,
+    denominator) polynomials of the family's ring: the form of a printed term of :func:`class_sum_step`."""
+    return _ratfunc(x, family.vars, family.ctx)
 
 
 def family_quantity(quantity: str, family: Family, m: int, k: int | None = None, residue: int | None = None,
@@ -1497,7 +1505,7 @@ def effective_parameters_step(family: Family, count: int, *, point: Mapping | No
     return {**step, "expect": "fails"}
 
 
-def _exact_classes(family: Family, m: int, n: int, L: int):
+def exact_classes(family: Family, m: int, n: int, L: int):
     """({residue: [N_e, ...]}, Dn): the coefficients c_e = N_e/Dn of Π_l a^(n)(z^(m^l))/m^L, Dn = m^L D^L."""
     qs = [c * m**n for c in _zdiv_sigma(family.numerators, m, n)]
     C = [family.ctx.constant(1)]
@@ -1542,7 +1550,7 @@ def class_sum_step(family: Family, m: int, n: int, L: int, terms: Sequence, *, p
         if rem != 0 or got in sums:
             raise ValueError("the printed sum equals a class sum at the point (or sigma does not divide)")
         return {**step, "point": {v: num(point[v]) for v in family.vars}, "expect": "fails"}
-    classes, Dn = _exact_classes(family, m, n, L)
+    classes, Dn = exact_classes(family, m, n, L)
     for r, exact in classes.items():
         match, tot = [], [fmpq(0)] * len(T)
         for Nj in exact:

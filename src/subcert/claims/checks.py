@@ -1,5 +1,11 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
+The kinds of claims/kinds/ (rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction,
+no_solution, norm_classes, and the structural, reproduction and symbol quantities of ``value``) return their
+verdict with its certificate steps; this module imports them, so that the registry (claims/registry.py) is
+complete once it is imported. The other kinds are decided here and certified afterwards by
+certify/producers.py.
+
 Floats appear only to propose candidate witness points; a witness is accepted only after the printed
 condition is decided rigorously at the rational point and the criterion is evaluated exactly there.
 """
@@ -7,7 +13,7 @@ condition is decided rigorously at the rational point and the criterion is evalu
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Any, Callable
+from typing import Any
 
 from flint import arb, fmpq
 
@@ -15,29 +21,22 @@ from ..analysis import analyze
 from ..analysis.effective import effective_parameters
 from ..analysis.printed_sets import affine_printed_areas
 from ..analysis.region1d import criterion_region
-from ..analysis.reproduction import falling
 from ..errors import DomainError, InputError
 from ..exact import expr as _expr
 from ..exact.algebraic import simplest_between
 from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
-from .conditions import ExactAt, Undecided, parse_conditions
+from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
-from .quantities import QUANTITIES
-
-KINDS: dict[str, tuple[set, set]] = {}
-CHECKS: dict[str, Callable] = {}
-
-
-def kind(name: str, required=(), optional=()):
-    def deco(fn):
-        KINDS[name] = (set(required), set(optional))
-        CHECKS[name] = fn
-        return fn
-    return deco
+from .quantities import QUANTITIES, value_count, witness_point
+from . import kinds  # noqa: F401 - importing the package registers its kinds
+from .kinds.reproduction import REPRODUCTION, check_reproduction_degree
+from .kinds.structure import STRUCTURE, check_structure
+from .kinds.symbol import check_symbol
+from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
 class Context:
@@ -117,45 +116,6 @@ class Context:
         return an
 
 
-def claim_point(ring, table, cid: str) -> dict[str, Fraction]:
-    from ..scheme.io import parse_point
-
-    return parse_point(ring, table, None, f"{cid}.at")
-
-
-# ----------------------------------------------------------------------------------------------- rules
-@kind("rules", required={"rules", "support"})
-def check_rules(claim: Claim, ctx: Context) -> Verdict:
-    """The printed refinement rules p^{k+1}_{m i + r} = Σ a_idx p^k_{i + off} against p^{k+1}_i = Σ_j a_{i−mj} p^k_j."""
-    s = ctx.scheme(claim)
-    m = s.arity
-    seen: dict[int, tuple[int, int]] = {}
-    for rule in claim.fields["rules"]:
-        r = int(rule["residue"])
-        for idx, off in rule["terms"]:
-            if idx != r - m * off:
-                return Verdict("refuted", f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), but the convention "
-                               f"p^(k+1)_i = sum_j a_(i-{m}j) p^k_j puts a_{r - m * off} there",
-                               {"residue": r, "term": [idx, off], "expected_index": r - m * off})
-            if idx in seen:
-                return Verdict("refuted", f"a_{idx} occurs twice", {"index": idx})
-            seen[idx] = (r, off)
-    lo, hi = claim.fields["support"]
-    printed = set(range(lo, hi + 1))
-    if set(seen) != printed:
-        missing = sorted(printed - set(seen))
-        return Verdict("refuted", f"the rules do not use exactly the indices {lo}..{hi}", {"missing": missing})
-    support = s.support()
-    nz = [i for i, c in zip(range(support[0], support[1] + 1), s.mask()) if not c.is_zero()]
-    if support != (lo, hi) or len(nz) != hi - lo + 1:
-        return Verdict("refuted", f"the scheme's mask has support {list(support)}, not [{lo}, {hi}]",
-                       {"support": list(support)})
-    return Verdict("confirmed", f"{len(seen)} coefficients a_{lo}..a_{hi}, each once, each where the convention "
-                   f"puts it; the rules use {sorted(len([1 for v in seen.values() if v[0] == r]) for r in range(m))} "
-                   "points per residue; the mask has exactly this support",
-                   {"points_per_rule": {str(r): sum(1 for v in seen.values() if v[0] == r) for r in range(m)}})
-
-
 # ------------------------------------------------------------------------------------------------ value
 @kind("value", required={"quantity", "expected"}, optional={"at", "order", "n", "L", "against"})
 def check_value(claim: Claim, ctx: Context) -> Verdict:
@@ -165,26 +125,12 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
     at = claim_point(s.ring, f.get("at", {}), claim.id)
     an = ctx.analysis(claim.scheme, at or None, max_L=1, max_n=0)
     ring = an.scheme.ring
-    if q in ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules"):
-        got = getattr(an, q)
-        exp = f["expected"]
-        if got == exp:
-            return Verdict("confirmed", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else ""),
-                           {"computed": got})
-        ev = {"computed": got}
-        if ring.nparams:  # an exact point where the value is not the printed one
-            for i in range(1, 30):
-                pt = {p: Fraction(i * (j + 2) + 1, 7 + 3 * j + i) for j, p in enumerate(ring.params)}
-                try:
-                    v = getattr(analyze(an.scheme.at(pt), max_L=1, max_n=0), q)
-                except DomainError:
-                    continue
-                if v != exp:
-                    ev["counterexample"] = {k: str(x) for k, x in pt.items()}
-                    ev["value"] = v
-                    break
-        return Verdict("refuted", f"{q} = {got} exactly" + (" (generically)" if ring.nparams else "") + f", not {exp}",
-                       ev)
+    if q in ("generation_degree", "sum_rules"):
+        return value_count(claim, an)
+    if q in STRUCTURE:  # sigma_multiplicity, support, symmetry: with their steps (claims/kinds/structure.py)
+        return check_structure(claim, an)
+    if q in REPRODUCTION:  # reproduction_degree, approximation_order: with their steps (claims/kinds/reproduction.py)
+        return check_reproduction_degree(claim, an)
     if q in ("tau", "a_at_1", "derivative"):
         if q == "tau":
             got = an.tau
@@ -198,7 +144,7 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
         if got == exp:
             return Verdict("confirmed", f"{label} = {got} exactly", {"computed": str(got)})
         ev = {"computed": str(got), "printed": str(exp)}
-        w = _witness_point(ring, got - exp)
+        w = witness_point(ring, got - exp)
         if w:
             ev["counterexample"] = {k: str(v) for k, v in w.items()}
             ev["value"] = {"computed": str(got.value(w)) if ring.nparams else str(got),
@@ -217,24 +163,9 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
                        f"||(1/m S_{n})^{L}||_inf = {got} exactly" + ("" if ok else f", not {exp}"),
                        {"computed": str(got)} if ok else {"computed": str(got), "counterexample": {k: str(v) for k, v in at.items()},
                                                             "value": str(got)})
-    if q == "symbol":
-        printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(f["expected"]))).reduced()
-        target = ctx.schemes[f["against"]].symbol if "against" in f else an.scheme.symbol
-        if printed == target:
-            return Verdict("confirmed", "the printed symbol equals the scheme's symbol exactly", {})
-        ratio = printed.to_ratfunc() / target.to_ratfunc()
-        ev: dict[str, Any] = {"printed_over_actual": str(ratio)}
-        a1 = printed.value_at_one()
-        ev["printed_a_at_1"] = str(a1)
-        w = _witness_point(ring, a1 - an.scheme.arity)
-        if w:
-            ev["counterexample"] = {k: str(v) for k, v in w.items()}
-            ev["value"] = str(a1.value(w))
-        why = f"the printed symbol is {ratio} times the scheme's"
-        if not (a1 == an.scheme.arity):
-            why += f"; it has a(1) = {a1}, so it violates the sum rules (a(1) must be {an.scheme.arity})"
-        return Verdict("corrected", why, ev, correction=f"a(z) = {target.reduced().to_ratfunc()}")
-    if q in QUANTITIES:  # support, symmetry, approximation_order (claims/quantities.py)
+    if q == "symbol":  # with its polynomial identities (claims/kinds/symbol.py)
+        return check_symbol(claim, ctx, an)
+    if q in QUANTITIES:  # a quantity of claims/quantities.py without steps of its own
         return QUANTITIES[q](claim, an)
     known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
     raise InputError(f"unknown quantity {q!r} (known: {', '.join(known)})", key=f"{claim.id}.quantity")
@@ -242,55 +173,6 @@ def check_value(claim: Claim, ctx: Context) -> Verdict:
 
 BUILTIN_QUANTITIES = ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules", "tau", "a_at_1",
                       "derivative", "norm", "symbol")
-
-
-def _witness_point(ring, diff: RatFunc) -> dict[str, Fraction] | None:
-    """A rational point where ``diff`` is defined and nonzero ({} without parameters), or None."""
-    from ..analysis.design import first_nonzero_point
-
-    if not ring.nparams:
-        return {}
-    found = first_nonzero_point([diff])
-    return None if found is None else found[0]
-
-
-# --------------------------------------------------------------------------------------------- divides
-@kind("divides", required={"factor"}, optional={"at"})
-def check_divides(claim: Claim, ctx: Context) -> Verdict:
-    """Exact division of the numerator of a(z) by the printed factor (free of the parameters), over
-    Q[parameters][z]; with ``at``, of the numerator of a(z) specialised exactly at that point (some or all
-    parameters fixed). Confirmed: a zero remainder (the factor divides a(z) identically in the remaining
-    parameters); refuted: a nonzero remainder (an exact polynomial, in the evidence). Input errors: a factor
-    with parameters, a pole of a(z) at ``at`` or a(z) vanishing identically there."""
-    s = ctx.scheme(claim)
-    fac = Laurent.from_ratfunc(RatFunc.parse(s.ring, str(claim.fields["factor"])))
-    if not s.ring.is_param_free(fac.num):
-        raise InputError("the factor must not involve the parameters", key=f"{claim.id}.factor")
-    symbol, where, ev = s.symbol, "at every admissible parameter", {}
-    if "at" in claim.fields:
-        at = claim_point(s.ring, claim.fields["at"], claim.id)
-        try:
-            symbol = s.symbol.at(at)
-        except DomainError as exc:
-            raise InputError(f"a(z) has a pole at the point ({exc})", key=f"{claim.id}.at") from None
-        if symbol.num.is_zero():
-            raise InputError("a(z) vanishes identically at the point", key=f"{claim.id}.at")
-        fac = Laurent.from_ratfunc(RatFunc.parse(symbol.ring, str(claim.fields["factor"])))
-        pt = ", ".join(f"{k} = {v}" for k, v in at.items())
-        rest = symbol.ring.params
-        where = f"at {pt}" + (f", identically in {', '.join(rest)}" if rest else "")
-        ev["at"] = {k: str(v) for k, v in at.items()}
-    q, r = divmod(symbol.num, fac.num)
-    if r.is_zero():
-        if "at" in claim.fields:
-            return Verdict("confirmed", "the factor divides the numerator of a(z) specialised exactly "
-                           f"{where} (exact division, zero remainder)",
-                           {**ev, "quotient_degree": int(max(e[0] for e in q.monoms()))})
-        return Verdict("confirmed", "the factor divides the numerator of a(z) identically (exact division, zero "
-                       "remainder), so at every admissible parameter", {"quotient_degree": int(max(e[0] for e in q.monoms()))})
-    if "at" in claim.fields:
-        return Verdict("refuted", f"nonzero remainder in the exact division {where}", {**ev, "remainder": str(r)})
-    return Verdict("refuted", "nonzero remainder in the exact division", {"remainder": str(r)})
 
 
 # ------------------------------------------------------------------------------------------ interpolatory
@@ -310,66 +192,6 @@ def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
     return Verdict("refuted", f"the scheme is {kind}: {an.interpolatory_reason}", ev)
 
 
-# ------------------------------------------------------------------------------------- reproduction rule
-@kind("reproduction_rule", required={"factor", "witnesses"})
-def check_reproduction_rule(claim: Claim, ctx: Context) -> Verdict:
-    """The printed reproduction condition a^(k)(1) = m Π_{l<k} factor(τ, l), tested on exact schemes whose
-    reproduction degree is decided exactly (Conti–Hormann) and confirmed by one exact subdivision step."""
-    from ..analysis.reproduction import one_step_reproduces
-
-    tree = _expr.parse(str(claim.fields["factor"]), ["tau", "l"])
-    for sid in claim.fields["witnesses"]:
-        an = ctx.analysis(sid, max_L=1, max_n=0)
-        if an.scheme.is_parametric or not an.sum_rules:
-            continue
-        tau = to_fraction(an.tau.constant_value())
-        m = an.scheme.arity
-        for k in range(0, an.reproduction_degree + 1):
-            prod = Fraction(1)
-            for l in range(k):
-                prod *= _expr.evaluate(tree, ExactAt({"tau": tau, "l": Fraction(l)}))
-            printed = m * prod
-            actual = to_fraction(an.scheme.symbol.derivative_at_one(k).constant_value())
-            if printed != actual:
-                if not all(one_step_reproduces(an.scheme, tau, d) for d in range(an.reproduction_degree + 1)):
-                    raise ArithmeticError("reproduction degree not confirmed by a subdivision step")
-                ch = m * falling(tau, k)
-                return Verdict("corrected",
-                               f"{sid} reproduces polynomials of degree {an.reproduction_degree} (one exact "
-                               f"subdivision step maps j^d to ((i - tau)/m)^d for d <= {an.reproduction_degree}), "
-                               f"yet the printed condition fails at k = {k}: "
-                               f"a^({k})(1) = {actual}, the printed right-hand side is {printed}",
-                               {"counterexample": {"scheme": sid, "k": k, "tau": str(tau)},
-                                "value": {"a_k_at_1": str(actual), "printed_rhs": str(printed),
-                                          "conti_hormann_rhs": str(ch)}},
-                               correction="a^(k)(1) = m * prod_{l=0}^{k-1} (tau - l), k = 0..d "
-                                          "(Conti and Hormann 2011, Theorem 4)")
-    return Verdict("undetermined", "no witness scheme distinguishes the printed condition from Conti–Hormann's",
-                   {})
-
-
-# --------------------------------------------------------------------------------- effective parameters
-@kind("effective_parameters", required={"count"})
-def check_effective(claim: Claim, ctx: Context) -> Verdict:
-    eff = ctx.effective(claim.scheme)
-    ev: dict[str, Any] = {"effective_parameters": eff.rank, "invariant": eff.invariant_str(), "proof": eff.proof}
-    if eff.apex:
-        ev["apex"] = {k: str(v) for k, v in eff.apex.items()}
-        ev["reduced_family_verified"] = eff.reduced is not None
-    n = int(claim.fields["count"])
-    if eff.rank == n:
-        return Verdict("confirmed", f"the mask depends on {n} independent parameters ({eff.proof})", ev)
-    why = f"the mask depends on the {n} printed parameters only through {eff.rank} combination(s): {eff.proof}"
-    if eff.invariant is not None:
-        why += (f"; substituting {eff.params[1]} = {eff.apex[eff.params[1]]} + t ({eff.params[0]} - "
-                f"({eff.apex[eff.params[0]]})) leaves every coefficient free of {eff.params[0]} (checked exactly)")
-        return Verdict("corrected", why, ev,
-                       correction=f"a one-parameter family in t = {eff.invariant}; "
-                                  f"the line {eff.params[0]} = {eff.apex[eff.params[0]]} is the member t = infinity")
-    return Verdict("refuted", why, ev)
-
-
-# --------------------------------------------------------------------------------------------- regions
 def claim_branches(claim: Claim, names) -> list[list]:
     f = claim.fields
     if "any_of" in f:
@@ -1068,235 +890,6 @@ def check_holder_order(claim: Claim, ctx: Context) -> Verdict:
     if h1.lower is not None and h2.upper is not None and h1.lower >= h2.upper:
         return Verdict("confirmed", f"alpha(nearer) >= {h1.lower_float:.9f} >= {h2.upper_float:.9f} >= alpha(farther)", ev)
     return Verdict("undetermined", "the certified intervals overlap", ev)
-
-
-# ------------------------------------------------------------------------------ reproduction for all p
-@kind("max_reproduction", required={"degree"})
-def check_max_reproduction(claim: Claim, ctx: Context) -> Verdict:
-    """Reproduction degree <= d at every admissible parameter point: degree d+1 needs σ_m^(d+2) | a, whose
-    jump conditions (exact polynomials) must have no common real zero; decided in the invariant t of a pencil."""
-    d = int(claim.fields["degree"])
-    s = ctx.scheme(claim)
-    eff = ctx.effective(claim.scheme)
-    fam = eff.reduced if (eff.reduced is not None and s.is_parametric) else s
-    an = analyze(fam, max_L=1, max_n=0)
-    ev: dict[str, Any] = {"generic_reproduction_degree": an.reproduction_degree,
-                          "generic_generation_degree": an.generation_degree}
-    if an.reproduction_degree > d:
-        return Verdict("refuted", f"generically the reproduction degree is {an.reproduction_degree}", ev)
-    if an.generation_degree > d:
-        return Verdict("undetermined", "generation degree exceeds the claimed bound; decide the reproduction "
-                       "conditions instead", ev)
-    if fam.is_parametric and fam.ring.nparams != 1:
-        return Verdict("undetermined", "jump conditions in several parameters need elimination (not built)", ev)
-    # σ^(d+2) | a needs every Φ_e with multiplicity < d+2 to jump: common real zeros of all their conditions
-    from ..exact.algebraic import real_roots
-    from ..analysis.region1d import integer_poly
-
-    common = None
-    for e, mu in an.cyclotomic.items():
-        if mu.k >= d + 2:
-            continue
-        if not mu.jump:
-            ev["reason"] = f"Phi_{e} cannot jump"
-            common = "never"
-            break
-        for p in mu.jump:
-            ip = integer_poly(p)
-            common = ip if common is None else common.gcd(ip)
-    roots = [] if common in (None, "never") else [r for r in real_roots(common)]
-    ev["common_jump_polynomial"] = None if common in (None, "never") else str(common)
-    ev["real_common_zeros"] = [r.as_dict() for r in roots]
-    notes = []
-    if eff.at_infinity is not None:
-        a_inf = analyze(eff.at_infinity, max_L=1, max_n=0)
-        ev["t_infinity_member"] = {"reproduction_degree": a_inf.reproduction_degree}
-        if a_inf.reproduction_degree > d:
-            return Verdict("refuted", "the member on the line t = infinity reproduces more", ev)
-        notes.append("the member t = infinity checked separately")
-    if roots:
-        return Verdict("undetermined", f"sigma_m^{d + 2} divides a(z) at the real points listed; the reproduction "
-                       "conditions must be decided there", ev)
-    return Verdict("confirmed", f"generation degree {an.generation_degree} at every admissible point: the conditions "
-                   f"for sigma_m^{d + 2} | a(z) have no common real zero (exact gcd and root isolation)"
-                   + ("; " + "; ".join(notes) if notes else ""), ev)
-
-
-@kind("no_solution", required={"equation"})
-def check_no_solution(claim: Claim, ctx: Context) -> Verdict:
-    """The printed equation lhs = rhs (in the parameters, a(z)-derived quantities given as expressions) has no
-    admissible real solution: decided exactly in t for a pencil family."""
-    s = ctx.scheme(claim)
-    eff = ctx.effective(claim.scheme)
-    lhs_t, _, rhs_t = str(claim.fields["equation"]).partition("=")
-    ring = s.ring
-    lhs = _quantity(ctx, claim, lhs_t.strip())
-    rhs = RatFunc.parse(ring, rhs_t.strip(), allow_z=False)
-    diff = lhs - rhs
-    ev: dict[str, Any] = {"difference": str(diff)}
-    if diff.is_zero():
-        return Verdict("refuted", "the equation holds identically", ev)
-    if eff.reduced is None or ring.nparams != 2:
-        return Verdict("undetermined", "needs a one-parameter reduction", ev)
-    x, y = s.params
-    from ..analysis.effective import INVARIANT_NAME
-    from ..analysis.region1d import integer_poly
-    from ..exact.algebraic import real_roots
-    from ..exact.ratfunc import Ring
-
-    mid = Ring((x, INVARIANT_NAME))
-    img = RatFunc.parse(mid, f"({eff.apex[y]}) + t*({x} - ({eff.apex[x]}))", allow_z=False)
-    dt = diff.substitute(mid, {y: img})
-    from ..analysis.effective import drop_to_ring
-
-    dt1 = drop_to_ring(dt, mid, Ring((INVARIANT_NAME,)))
-    num = integer_poly(dt1.num)
-    den = integer_poly(dt1.den)
-    roots = [r for r in real_roots(num) if not any(r == q for q in real_roots(den))]
-    ev["equation_in_t"] = f"{num} = 0"
-    ev["real_solutions_t"] = [r.as_dict() for r in roots]
-    # admissible: not a pole of the family
-    fam = analyze(eff.reduced, max_L=1, max_n=0)
-    pole_roots = [r for p in fam.poles for r in real_roots(integer_poly(p))]
-    roots = [r for r in roots if not any(r == q for q in pole_roots)]
-    if not roots:
-        return Verdict("confirmed", "no real admissible solution (exact root isolation in t)", ev)
-    r0 = roots[0]
-    ev["counterexample"] = {"t": str(r0), "line": f"{y} = {eff.apex[y]} + t ({x} - ({eff.apex[x]}))"}
-    ev["value"] = "0"
-    return Verdict("refuted", f"the equation has {len(roots)} real admissible solution(s) in t, e.g. t = {r0} "
-                   f"≈ {float(r0):.10f} (every point of that line through the apex)", ev)
-
-
-def _quantity(ctx, claim, text: str) -> RatFunc:
-    """'a4' style names: a^(k)(1)/m written as d{k} (e.g. d4); otherwise an expression in the parameters."""
-    s = ctx.scheme(claim)
-    if text.startswith("d") and text[1:].isdigit():
-        return s.symbol.derivative_at_one(int(text[1:])) / s.arity
-    return RatFunc.parse(s.ring, text, allow_z=False)
-
-
-# --------------------------------------------------------------------------------------- printed norms
-def _weighted(terms: list[RatFunc]) -> dict[tuple[str, str], Fraction]:
-    """Σ |R_i| as {(primitive numerator, primitive denominator): total positive weight}: equal dicts mean
-    equal functions (the canonical form of a sum of absolute values of rational functions)."""
-    out: dict[tuple[str, str], Fraction] = {}
-    for t in terms:
-        if t.is_zero():
-            continue
-        ring = t.ring
-        cn, N = ring.primitive(t.num)
-        cd, Dn = ring.primitive(t.den)
-        key = (str(N), str(Dn))
-        out[key] = out.get(key, Fraction(0)) + abs(to_fraction(cn / cd))
-    return out
-
-
-def _class_diff(raw: list, computed_terms: list[list[RatFunc]], den: RatFunc) -> dict:
-    """For a printed class that matches no exact one: the exact class sharing most terms, and for each printed
-    term without an exact twin, the exact term nearest to it written in the print's own scaling, with the
-    coefficients that differ (so a typo shows as the digits it changed)."""
-    def key(t):
-        return _weighted([t])
-
-    best = max(computed_terms, key=lambda terms: sum(1 for e, c in raw if key(e * c / den) in [key(t) for t in terms]))
-    best_keys = [key(t) for t in best]
-    notes = []
-    for e, c in raw:
-        if key(e * c / den) in best_keys:
-            continue
-        ring = e.ring
-        cands = []
-        for t in best:
-            for sign in (1, -1):
-                back = t * sign * den / c  # the exact term in the print's scaling
-                if back.den.is_constant():
-                    pairs = list(_coeff_pairs(ring, e.num * back.den.leading_coefficient(), back.num))
-                    cands.append((sum(1 for _, x, y in pairs if x != y), pairs))
-        if not cands:
-            notes.append(f"printed term {e} has no exact counterpart")
-            continue
-        _, pairs = min(cands, key=lambda x: x[0])
-        changed = [f"{mono}: printed {x}, exact {y}" for mono, x, y in pairs if x != y]
-        notes.append(f"in the printed term {e}: " + ", ".join(changed))
-    return {"terms": notes}
-
-
-def _coeff_pairs(ring, p, q):
-    """(monomial, coefficient in p, coefficient in q) over the union of monomials."""
-    names = ("z",) + ring.params
-    dp, dq = p.to_dict(), q.to_dict()
-    for e in sorted(set(dp) | set(dq), reverse=True):
-        mono = "*".join(f"{n}^{k}" if k > 1 else n for n, k in zip(names, e) if k) or "1"
-        yield mono, dp.get(e, 0), dq.get(e, 0)
-
-
-@kind("norm_classes", required={"n", "L", "classes"}, optional={"denominator"})
-def check_norm_classes(claim: Claim, ctx: Context) -> Verdict:
-    """The printed residue-class sums of ‖(1/m S_n)^L‖∞ against the exact ones, class by class."""
-    s = ctx.scheme(claim)
-    n, L = int(claim.fields["n"]), int(claim.fields["L"])
-    an = ctx.analysis(claim.scheme, max_L=L, max_n=n)
-    f = an.norm(n, L)
-    ring = s.ring
-    computed = [_weighted(f.class_terms(c)) for c in f.classes]
-    den = RatFunc.parse(ring, str(claim.fields.get("denominator", "1")), allow_z=False)
-    matched, illegible, wrong = [], [], []
-    printed_raw: dict[int, list] = {}
-    for i, spec in enumerate(claim.fields["classes"]):
-        if "illegible" in spec:
-            illegible.append(i)
-            continue
-        if "constant" in spec:
-            terms = [RatFunc.parse(ring, str(spec["constant"]), allow_z=False)]
-        else:
-            scale = RatFunc.parse(ring, str(spec.get("scale", "1")), allow_z=False)
-            raw = [(RatFunc.parse(ring, str(e), allow_z=False), scale * Fraction(c)) for c, e in spec["terms"]]
-            printed_raw[i] = raw
-            terms = [e * c / den for e, c in raw]
-        w = _weighted(terms)
-        (matched if w in computed else wrong).append(i)
-    ev: dict[str, Any] = {"computed_classes": len(f.classes), "printed_classes": len(claim.fields["classes"]),
-                          "matched": matched, "illegible": illegible, "not_matching": wrong,
-                          "computed": f.to_str()}
-    if wrong:
-        i = wrong[0]
-        diffs = [_class_diff(printed_raw[j], [f.class_terms(c) for c in f.classes], den) for j in wrong]
-        ev["differences"] = diffs
-        d = diffs[0]
-        detail = "; ".join(d["terms"]) if d["terms"] else "a different set of terms"
-        detail = detail if len(detail) < 600 else detail[:600] + "…"
-        return Verdict("corrected", f"printed class {i} is not a residue-class sum of the exact norm: {detail}", ev,
-                       correction=f"||(1/{s.arity} S_{n})^{L}||_inf = {f.to_str()}")
-    if illegible:
-        return Verdict("undetermined", f"{len(matched)} printed classes equal exact residue-class sums; "
-                       f"class(es) {illegible} are garbled by the extraction and cannot be read", ev)
-    if len(matched) != len(f.classes):
-        return Verdict("corrected", "every printed class is exact, but the print has "
-                       f"{len(matched)} classes and the norm {len(f.classes)}", ev,
-                       correction=f"||(1/{s.arity} S_{n})^{L}||_inf = {f.to_str()}")
-    return Verdict("confirmed", f"each of the {len(matched)} printed class sums equals an exact residue-class sum, "
-                   "and they are all of them", ev)
-
-
-@kind("derivatives", required={"values"})
-def check_derivatives(claim: Claim, ctx: Context) -> Verdict:
-    """Printed a^(k)(1)/m for several k, each compared exactly (and with τ(τ−1)…(τ−k+1), for reference)."""
-    s = ctx.scheme(claim)
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    rows, bad = [], []
-    for k, printed in claim.fields["values"]:
-        got = s.symbol.derivative_at_one(int(k)) / s.arity
-        exp = RatFunc.parse(s.ring, str(printed), allow_z=False)
-        ch = falling(an.tau, int(k))
-        rows.append({"k": int(k), "computed": str(got), "printed": str(exp), "tau_falling": str(ch)})
-        if got != exp:
-            bad.append(int(k))
-    ev = {"values": rows}
-    if not bad:
-        return Verdict("confirmed", "every printed a^(k)(1)/m equals the exact value", ev)
-    return Verdict("corrected", f"a^(k)(1)/m differs from the print for k = {bad}", ev,
-                   correction="; ".join(f"a^({r['k']})(1)/m = {r['computed']}" for r in rows))
 
 
 # ------------------------------------------------------------------------------------- the derivation
