@@ -176,7 +176,7 @@ def _end_process(code) -> None:
     command. Only when standard output and error flushed without an error (else: return, and the interpreter
     reports the failure and exits 120 as always), nothing is registered to run at exit (atexit: coverage,
     logging, multiprocessing, weakref finalizers...), no other thread is alive, no profiler or tracer is set
-    and no interactive session follows (python -i). Every file subcert writes is closed before the command
+    and no interactive prompt follows (python -i). Every file subcert writes is closed before the command
     returns (atomic.write_text), so nothing is lost."""
     if not isinstance(code, int) or not 0 <= code <= 255:  # sys.exit's own handling of any other value
         return

@@ -167,7 +167,7 @@ class _LineAlgebra(_expr.Algebra):
             self._refuse("not a line with one square root of an integer")
         q = a[0].get((0, 0), Fraction(0))
         if q < 0:
-            self._refuse("the square root of a negative number")
+            self._refuse("sqrt of a negative number")
         if q == 0:
             return {}, 1
         k, r = split_square(q.numerator * q.denominator)  # √(n/d) = √(n d)/d = k√r/d
