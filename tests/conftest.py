@@ -219,7 +219,8 @@ _CHECKED: dict = {}
 
 def checked(cert, root: str):
     """``check.verify`` of a certificate as `audit --certificates` writes it (the writer's bytes, parsed again)
-    under ``root``, with the wall-clock seconds the check took: (failures, label, statement, seconds).
+    under ``root``, with the CPU seconds the check took (this process: load on the machine does not count):
+    (failures, label, statement, seconds).
 
     The checker is deterministic and reads only the certificate and the files under ``root``, which no test
     changes (the tests that change a claims file change a copy in a temporary folder): a genuine certificate
@@ -230,9 +231,9 @@ def checked(cert, root: str):
     key = (dumps(cert), root)
     if key not in _CHECKED:
         obj = json.loads(key[0])
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         failures, label, statement = check.verify(obj, root)
-        _CHECKED[key] = (list(failures), label, statement, time.perf_counter() - t0)
+        _CHECKED[key] = (list(failures), label, statement, time.process_time() - t0)
     failures, label, statement, seconds = _CHECKED[key]
     return list(failures), label, statement, seconds
 

@@ -442,9 +442,9 @@ def test_analysis_certificate_he_point_and_budget():
     c = P.analysis_certificate(s, an, os.path.join(HE, "scheme-normalised.toml"))
     norms = [st for st in c["steps"] if st["kind"] == "norm"]
     assert len(norms) == 12 and {st["L"] for st in norms} == {1, 2, 3}  # L = 3: 216 classes, still cheap
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     assert accepts(c)
-    assert time.perf_counter() - t0 < 3
+    assert time.process_time() - t0 < 3
     for st in norms:
         assert (F(st["value"]) < 1) == (st["relation"] == "<")
     # L = 4 of a six-ary scheme costs the checker seconds: left out, and said so
@@ -463,9 +463,9 @@ def _regularity(path, at=None):
         s = s.at(at)
     h = holder_exponent(s)
     c = P.regularity_certificate(s, h, path)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     assert accepts(c, ROOT), path
-    return h, c, time.perf_counter() - t0
+    return h, c, time.process_time() - t0
 
 
 def _alpha(c):
