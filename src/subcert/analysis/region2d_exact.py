@@ -38,8 +38,18 @@ Method (projection = "reduced", the default).
    not meet in the closed box keep the order of their sections over every column. For pairs whose resultant
    has degree bound >= SEPARATE_FROM (off by default) this is tested by rigorous arb enclosures of both zero
    sets on a 64 x 64 grid (natural and mean-value interval forms; ``_Cache.zero_cells``): if no cell of one
-   touches a cell of the other, the resultant is skipped. Every cell of the final decomposition is connected
-   and sign-invariant for B; the numerators need not be sign-invariant.
+   touches a cell of the other, the resultant is skipped. Every cell of such a decomposition is connected
+   and sign-invariant for its basis; the numerators need not be sign-invariant.
+   B is not decomposed as a whole (its pairwise resultants grow with the square of its size: 136,000 at
+   L = 3, C^0, unit window). Instead, for each class c, the decomposition of B_c = the factors of D and of
+   the G_c^σ (σ in Σ_c) with the window lines (resultants only within B_c) is built and decided for class c
+   alone (step 3 with the one class; Lemmas 1 and 2 hold for one class with B_c in place of B). It gives
+   X_c, its critical values, and Bd_c, the members of B_c that carry a boundary arc of R_c: an interior
+   arc of some column whose truth value for c differs from that of one of its two adjacent sectors.
+3. Stage 3, the final decomposition: the basis B' = the factors of D, every Bd_c and the window lines, by
+   the same projection, and its critical values joined with every X_c. Its cells over the open columns are
+   sign-invariant for B' (not for all of B) and truth-invariant by Lemma 3; the stacks over rational
+   critical values are cut at the zeros of every member of B (so Lemma 1 applies to them).
 
 Lemma 1 (truth-invariance). Let C be a connected subset of the box on which every member of B is
 sign-invariant and D != 0. Then each phi_c has one sign on C (hence "∈ R" has one truth value on C).
@@ -57,12 +67,26 @@ Proof: if phi_c(q) = 0 at q ∈ A, the argument of Lemma 1 gives a σ ∈ Σ_c w
 h ∈ B of G_c^σ vanishes at q, hence on all of A (sign-invariance), and an irreducible h vanishing on an arc
 of g is g.
 
-3. Deciding. Open 2-cells: the bottom sector of a column is evaluated for every class at a rational sample,
-   exactly; going up, only the classes whose G_c has the crossed arc's polynomial as a factor are evaluated
-   again (all of them after an arc of a factor of D), the others are carried over (Lemma 2). Arcs: an arc
+Lemma 3 (the final columns). Let (a, b) be a column of the final decomposition and c a class. Since X_c is
+among the final critical values, (a, b) lies in one column of the decomposition of B_c, whose sections over
+(a, b) are the k-th real roots in y of members of B_c, ordered and disjoint over (a, b). Call such a section a
+boundary section if its polynomial is in Bd_c. Between two consecutive boundary sections (or a boundary
+section and a window edge) the cells of B_c's decomposition are sectors and non-boundary arcs, and across a
+non-boundary arc the truth value for c does not change (its arc and both sectors have one value): so R_c has
+one truth value on that whole open band. Every boundary section is a section of the final decomposition (its
+polynomial is in B'), and distinct final sections do not meet over (a, b). Hence a final sector lies in one
+band; a final arc is a boundary section (one truth value, its own) or lies in one band. So every final cell
+over (a, b) is truth-invariant for every class, hence for R; and crossing a final arc of a polynomial g, the
+truth value for c can change only if g is in Bd_c or divides D (otherwise both adjacent sectors lie in one
+band), and an arc of g not in Bd_c between two sectors inside R_c is inside R_c.
+
+4. Deciding. Open 2-cells: the bottom sector of a column is evaluated for every class at a rational sample,
+   exactly; going up, only the classes whose G_c has the crossed arc's polynomial as a factor (in the final
+   decomposition: whose Bd_c has it, Lemma 3) are evaluated again (all of them after an arc of a factor of
+   D), the others are carried over (Lemma 2). Arcs: an arc
    with an outside sector on one side is outside (where D != 0 the norm is continuous, so norm >= 1 on the
    sector gives norm >= 1 on the arc; where D = 0 the arc is not in R); an arc of a factor of D is outside; the
-   others are evaluated at (rational x, real algebraic y), exactly, for the classes of Lemma 2 only (the sign
+   others are evaluated at (rational x, real algebraic y), exactly, for the classes of Lemmas 2, 3 only (the sign
    of an integer polynomial at a real algebraic number: an arb enclosure over a narrowed isolating interval,
    an exact gcd test for zero when that does not settle it, then exact bisection until the enclosure
    excludes 0). Cells over a rational critical x (the window edges included): the whole stack is computed and
@@ -585,6 +609,7 @@ class _Cache:
         self.res: dict[tuple[str, str], fmpz_poly] = {}
         self.free: dict[str, bool] = {}
         self.roots: dict[str, list[RealAlgebraic]] = {}
+        self.xfactors: dict[str, list[tuple[fmpz_poly, int]]] = {}
         self.cells: dict[str, frozenset[tuple[int, int]]] = {}
         self.halo: dict[str, frozenset[tuple[int, int]]] = {}
         self.resultants = 0  # how many resultants were computed (for the counts)
@@ -607,6 +632,15 @@ class _Cache:
                     continue
                 hit.append(-f if f.leading_coefficient() < 0 else f)
             self.factors[k] = hit
+        return hit
+
+    def factor_x(self, q: fmpz_poly) -> list[tuple[fmpz_poly, int]]:
+        """The irreducible factors over Z of the univariate q (positive leading coefficients), with
+        multiplicities; the projections of the per-class decompositions share many of them."""
+        k = str(q)
+        hit = self.xfactors.get(k)
+        if hit is None:
+            hit = self.xfactors[k] = [(-f if f.leading_coefficient() < 0 else f, e) for f, e in q.factor()[1]]
         return hit
 
     def discriminant(self, k: str, p: fmpz_mpoly) -> fmpz_poly:
@@ -838,24 +872,34 @@ class _Basis:
         return out
 
 
-def _critical_values(basis: _Basis, x0: fmpq, x1: fmpq) -> list[RealAlgebraic]:
-    """Sorted distinct real roots in the open interval (x0, x1) of the projection polynomials."""
-    factors: dict[str, fmpz_poly] = {}
+def _projection_factors(basis: _Basis, into: dict[str, fmpz_poly] | None = None) -> dict[str, fmpz_poly]:
+    """The distinct irreducible factors over Z (positive leading coefficient) of the projection polynomials of
+    ``basis``, keyed by their strings; added to ``into`` when given."""
+    factors: dict[str, fmpz_poly] = {} if into is None else into
     for q in basis.projection():
         if q.is_zero():
             # cannot happen for distinct irreducible factors (resultants and discriminants are nonzero)
             raise ArithmeticError("a projection polynomial vanishes identically")
         if q.degree() <= 0:
             continue
-        for f, _e in q.factor()[1]:
-            if f.leading_coefficient() < 0:
-                f = -f
+        for f, _e in basis.cache.factor_x(q):
             factors.setdefault(str(f), f)
+    return factors
+
+
+def _roots_of(factors: dict[str, fmpz_poly], cache: "_Cache", x0: fmpq, x1: fmpq) -> list[RealAlgebraic]:
+    """Sorted real roots in the open interval (x0, x1) of distinct irreducible polynomials (so no root repeats:
+    distinct irreducible polynomials have no common root)."""
     out = []
     for f in factors.values():
-        out.extend(basis.cache.roots_in(f, x0, x1))
+        out.extend(cache.roots_in(f, x0, x1))
     out.sort()
     return out
+
+
+def _critical_values(basis: _Basis, x0: fmpq, x1: fmpq) -> list[RealAlgebraic]:
+    """Sorted distinct real roots in the open interval (x0, x1) of the projection polynomials."""
+    return _roots_of(_projection_factors(basis), basis.cache, x0, x1)
 
 
 def _dyadic_between(lo: fmpq, hi: fmpq) -> fmpq:
@@ -895,7 +939,7 @@ def _column_sections(basis: _Basis, xs: fmpq, y0: fmpq, y1: fmpq) -> list[tuple[
 
 
 def _build_columns(basis: _Basis, F: _Formula2, crit_all: list[RealAlgebraic], y0: fmpq, y1: fmpq,
-                   reduced: bool) -> list[Column]:
+                   reduced: bool, rows: list[int] | None = None) -> list[Column]:
     """The columns of the final decomposition with every sector and arc decided exactly.
 
     ``reduced`` (the basis holds D's factors, the class polynomials' factors and the window lines, not the
@@ -903,9 +947,10 @@ def _build_columns(basis: _Basis, F: _Formula2, crit_all: list[RealAlgebraic], y
     polynomial is no factor of D and belongs to no G_c of that class (Lemma 2 of the module docstring: such a
     class condition cannot change across it), and only the other classes are evaluated at the new sample; an
     arc between two inside sectors is evaluated only for the classes its polynomial belongs to. Otherwise every
-    sector and every such arc is evaluated for every class."""
+    sector and every such arc is evaluated for every class. With ``rows``, only those classes make the
+    criterion (the decomposition of one class's region R_c)."""
     cols = []
-    every = list(range(len(F.classes)))
+    every = list(range(len(F.classes))) if rows is None else list(rows)
     for a, b in zip(crit_all[:-1], crit_all[1:]):
         xs = _between(a, b)
         secs = _column_sections(basis, xs, y0, y1)
@@ -917,22 +962,23 @@ def _build_columns(basis: _Basis, F: _Formula2, crit_all: list[RealAlgebraic], y
             ys = _between(s_lo.sample, s_hi.sample)
             samples.append((xs, ys))
             if not reduced:
-                sectors.append(F.inside(xs, ys))
+                sectors.append(F.inside(xs, ys, rows))
                 continue
             k = _key(s_lo.poly)
             if status is None or DEN in basis.roles[k]:
-                status = F.class_status(xs, ys, every)
+                fresh = F.class_status(xs, ys, every)
+                status = None if fresh is None else dict(zip(every, fresh))
             else:
-                todo = basis.classes_of[k]
+                todo = sorted(c for c in basis.classes_of[k] if c in status)
                 if todo:
-                    fresh = F.class_status(xs, ys, sorted(todo))
+                    fresh = F.class_status(xs, ys, todo)
                     if fresh is None:  # cannot happen: D's factors are sections, so D != 0 in a sector
                         raise AssertionError("a pole inside a sector")
-                    for c, v in zip(sorted(todo), fresh):
+                    for c, v in zip(todo, fresh):
                         status[c] = v
             if status is None:
                 raise AssertionError("a pole inside a sector")
-            sectors.append(all(status))
+            sectors.append(all(status.values()))
         # an arc is inside only if the sectors on both of its sides are (an interior arc) or its one side is
         # (a window edge): where D != 0 the norm is continuous, so norm >= 1 on an adjacent open sector
         # gives norm >= 1 on the arc, and where D = 0 the arc is not in R anyway. Only those arcs are decided.
@@ -942,28 +988,34 @@ def _build_columns(basis: _Basis, F: _Formula2, crit_all: list[RealAlgebraic], y
             if not (below and above):
                 continue
             if not reduced:
-                sec.inside = F.inside(xs, sec.sample)
+                sec.inside = F.inside(xs, sec.sample, rows)
                 continue
             key = _key(sec.poly)
             if DEN in basis.roles[key]:
                 sec.inside = False  # D vanishes on the whole arc
             else:
-                todo = sorted(basis.classes_of[key])
+                todo = sorted(c for c in basis.classes_of[key] if rows is None or c in rows)
                 sec.inside = F.inside(xs, sec.sample, todo) if todo else True
         cols.append(Column(a, b, xs, sections, sectors, samples))
     return cols
 
 
 def _stack(basis: _Basis, F: _Formula2, c: fmpq, y0: fmpq, y1: fmpq) -> Stack:
-    roots: list[RealAlgebraic] = []
+    found: list[RealAlgebraic] = []
     for k, p in basis.polys.items():
         q = basis.q[k].at_x(c)
         if q.is_zero() or q.degree() <= 0:
             continue  # vanishes on the whole line x = c, or has no root on it
         for r in real_roots(_to_fmpz(q)):
-            if r.cmp_rational(y0) >= 0 and r.cmp_rational(y1) <= 0 and not any(r == s for s in roots):
-                roots.append(r)
-    roots.sort()
+            if r.cmp_rational(y0) >= 0 and r.cmp_rational(y1) <= 0:
+                found.append(r)
+    # sorted, then equal neighbours merged (equal real algebraic numbers compare equal exactly: the same
+    # minimal polynomial and overlapping isolating intervals, or the same rational)
+    found.sort()
+    roots: list[RealAlgebraic] = []
+    for r in found:
+        if not roots or not roots[-1] == r:
+            roots.append(r)
     pts = roots
     point_inside = [F.inside(c, r) for r in pts]
     segs, samples = [], []
@@ -988,6 +1040,97 @@ def _sector_class_polys(basis: _Basis, F: _Formula2, rows: list[int], crit: list
                 raise AssertionError("a pole inside a sector")
             for c, g in zip(rows, G):
                 out.setdefault((c, _key(g)), (c, g))
+
+
+def _boundary_keys(cols: list[Column]) -> set[str]:
+    """The keys of the polynomials that carry a boundary arc in the decided columns ``cols``: an interior arc
+    whose truth value differs from that of one of its two adjacent sectors."""
+    out: set[str] = set()
+    for col in cols:
+        for k in range(1, len(col.sections) - 1):
+            below, above = col.sectors[k - 1], col.sectors[k]
+            if below != above or (below and not col.sections[k].inside):
+                out.add(_key(col.sections[k].poly))
+    return out
+
+
+@dataclass
+class _Group:
+    """A set of classes S with what the decomposition of R_S = ∩_{c in S} R_c left: the keys of Bd_S (its
+    boundary polynomials) and the irreducible factors of its projection (whose roots in (x0, x1) are X_S)."""
+
+    rows: list[int]
+    boundary: set[str]
+    xfactors: dict[str, fmpz_poly]
+
+
+def _decompose_group(parts: list[_Group], polys: dict[str, tuple[fmpz_mpoly, set[str]]], F: _Formula2,
+                     cache: _Cache, windows, x0: fmpq, x1: fmpq, y0: fmpq, y1: fmpq) -> tuple[_Basis, list, list]:
+    """The decomposition of the basis D, the window lines and every part's Bd (or, for a single class given by
+    its G_c polynomials, of B_c), its critical values joined with every part's X; its columns decided for the
+    classes of all parts, a class's truth value recomputed only after an arc of a factor of D or of a member
+    of its part's Bd (Lemma 3). Returns (basis, sorted critical values with the window ends, columns)."""
+    basis = _Basis(cache, prune=True)
+    basis.add(F.D, DEN)
+    for w in windows:
+        basis.add(w, WINDOW)
+    xfactors: dict[str, fmpz_poly] = {}
+    rows: list[int] = []
+    for part in parts:
+        rows += part.rows
+        xfactors.update(part.xfactors)
+        for k in sorted(part.boundary):
+            p, roles = polys[k]
+            for role in sorted(roles):
+                basis.add(p, role)
+    for part in parts:
+        for k in part.boundary:
+            if k in basis.classes_of:
+                basis.classes_of[k].update(part.rows)
+    _projection_factors(basis, xfactors)
+    ends = [RealAlgebraic.rational(x0)] + _roots_of(xfactors, cache, x0, x1) + [RealAlgebraic.rational(x1)]
+    return basis, ends, _build_columns(basis, F, ends, y0, y1, True, rows), xfactors
+
+
+def _reduced_stage2(F: _Formula2, cache: _Cache, windows, found: dict, every: list[int], x0: fmpq, x1: fmpq,
+                    y0: fmpq, y1: fmpq, phases: dict[str, float], c0: float):
+    """Stages 2 and 3 of the reduced projection (module docstring): one decomposition per class of B_c (D, the
+    factors of its G_c^σ, the window), which gives Bd_c and X_c; then groups of classes merged two by two,
+    each merge the decomposition of D, the two groups' Bd and the window with both groups' X among its
+    critical values, until one group holds every class: its decomposition is the final one.
+    Returns (the final basis, its sorted critical values with the window ends, its columns, the union basis
+    B of every B_c for the stacks)."""
+    union = _Basis(cache, prune=True)
+    union.add(F.D, DEN)
+    for w in windows:
+        union.add(w, WINDOW)
+    per_class: dict[int, list[fmpz_mpoly]] = {c: [] for c in every}
+    for c, g in found.values():
+        per_class[c].append(g)
+        union.add(g, CLASS, c)
+    polys = {k: (p, union.roles[k]) for k, p in union.polys.items()}
+    groups: list[_Group] = []
+    for c in every:
+        # a single class: its part is "Bd = every factor of its G_c" (B_c), decided by Lemmas 1 and 2
+        keys = {_key(f) for g in per_class[c] for f in cache.factor(g)} & set(union.polys)
+        basis, ends, cols, xf = _decompose_group([_Group([c], keys, {})], polys, F, cache, windows, x0, x1, y0, y1)
+        groups.append(_Group([c], _boundary_keys(cols), xf))
+    phases["classes"] = time.process_time() - c0 - sum(phases.values())
+    while True:
+        merged: list[_Group] = []
+        for i in range(0, len(groups), 2):
+            pair = groups[i:i + 2]
+            if len(pair) == 1 and len(groups) > 1:
+                merged.append(pair[0])  # the odd one waits for the next round
+                continue
+            basis, ends, cols, xf = _decompose_group(pair, polys, F, cache, windows, x0, x1, y0, y1)
+            merged.append(_Group([c for g in pair for c in g.rows], _boundary_keys(cols), xf))
+        groups = merged
+        if len(groups) == 1:
+            break
+    basis.dropped = union.dropped
+    phases["merges"] = time.process_time() - c0 - sum(phases.values())
+    return basis, ends, cols, union
 
 
 PROJECTIONS = ("reduced", "full")
@@ -1039,26 +1182,30 @@ def exact_region(f: NormFormula, box, projection: str = "reduced") -> ExactRegio
         stage1_keys.update(basis.polys)
         _sector_class_polys(basis, F, rows, _critical_values(basis, x0, x1), x0, x1, y0, y1, found)
     phases["stage1"] = time.process_time() - c0
-    # stage 2: the decomposition of D, the class polynomials and the window (reduced), or of everything
-    basis = _Basis(cache, prune=reduced)
-    basis.add(F.D, DEN)
-    if not reduced:
+    if reduced:
+        basis, ends, columns, stack_basis = _reduced_stage2(F, cache, windows, found, every, x0, x1, y0, y1,
+                                                            phases, c0)
+    else:
+        # stage 2: the decomposition of D, every numerator, the class polynomials and the window
+        basis = _Basis(cache, prune=False)
+        basis.add(F.D, DEN)
         for q in F.distinct:
             basis.add(q, NUM)
-    for w in windows:
-        basis.add(w, WINDOW)
-    for c, g in found.values():
-        basis.add(g, CLASS, c)
-    crit = _critical_values(basis, x0, x1)
-    phases["projection"] = time.process_time() - c0 - sum(phases.values())
-    ends = [RealAlgebraic.rational(x0)] + crit + [RealAlgebraic.rational(x1)]
-    columns = _build_columns(basis, F, ends, y0, y1, reduced)
-    phases["columns"] = time.process_time() - c0 - sum(phases.values())
+        for w in windows:
+            basis.add(w, WINDOW)
+        for c, g in found.values():
+            basis.add(g, CLASS, c)
+        crit = _critical_values(basis, x0, x1)
+        stack_basis = basis
+        phases["projection"] = time.process_time() - c0 - sum(phases.values())
+        ends = [RealAlgebraic.rational(x0)] + crit + [RealAlgebraic.rational(x1)]
+        columns = _build_columns(basis, F, ends, y0, y1, reduced)
+        phases["columns"] = time.process_time() - c0 - sum(phases.values())
     stacks: dict[str, Stack] = {}
     undecided = []
     for c in ends:
         if c.is_rational():
-            stacks[str(c.lo)] = _stack(basis, F, c.lo, y0, y1)
+            stacks[str(c.lo)] = _stack(stack_basis, F, c.lo, y0, y1)
         else:
             undecided.append(c)
     phases["stacks"] = time.process_time() - c0 - sum(phases.values())
