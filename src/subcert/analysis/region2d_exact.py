@@ -1062,6 +1062,57 @@ class _Group:
     rows: list[int]
     boundary: set[str]
     xfactors: dict[str, fmpz_poly]
+    ends: list[RealAlgebraic] = field(default_factory=list)  # its critical values with the window ends
+    cols: list[Column] = field(default_factory=list)  # its decided columns
+
+
+def _merged_columns(basis: _Basis, ends: list[RealAlgebraic], parts: list[_Group], y0: fmpq,
+                    y1: fmpq) -> list[Column]:
+    """The columns of the decomposition of ``basis`` (which holds D's factors, the window and every part's
+    Bd) over ``ends`` (which hold every part's critical values), decided by reading each part's truth value
+    off its own decomposition (Lemma 3): the part's column containing the new column; for a sector or a
+    non-boundary arc, the band it lies in (the nearest section below of a member of the part's Bd, matched by
+    polynomial and root index) gives the part's sector just above that section (or its bottom sector); an arc
+    of a member of the part's Bd has the truth value of the part's arc of the same polynomial and root index;
+    the window edges that of the part's edge arcs. A cell is inside iff it is inside for every part. No norm
+    is evaluated."""
+    cols = []
+    at = [0] * len(parts)
+    for a, b in zip(ends[:-1], ends[1:]):
+        xs = _between(a, b)
+        secs = _column_sections(basis, xs, y0, y1)
+        sections = [Section(basis.polys[k], idx, tuple(sorted(basis.roles[k])), True, r, basis.q[k])
+                    for r, k, idx in secs]
+        samples = [(xs, _between(lo.sample, hi.sample)) for lo, hi in zip(sections[:-1], sections[1:])]
+        sectors = [True] * len(samples)
+        m = len(sections)
+        for pi, part in enumerate(parts):
+            while part.ends[at[pi] + 1].cmp_rational(xs) < 0:
+                at[pi] += 1
+            pcol = part.cols[at[pi]]
+            where = {(_key(sec.poly), sec.index): j for j, sec in enumerate(pcol.sections)}
+            band = pcol.sectors[0]
+            for j, (r, k, idx) in enumerate(secs):
+                if j == 0:
+                    arc = pcol.sections[0].inside
+                elif j == m - 1:
+                    arc = pcol.sections[-1].inside
+                elif k in part.boundary:
+                    pj = where.get((k, idx))
+                    if pj is None:  # cannot happen: the part's column contains this one (Lemma 3)
+                        raise AssertionError("a boundary section missing from its part's column")
+                    arc = pcol.sections[pj].inside
+                    band = pcol.sectors[pj]
+                else:
+                    arc = band
+                if DEN in basis.roles[k]:
+                    arc = False
+                if not arc:
+                    sections[j].inside = False
+                if j < m - 1 and not band:
+                    sectors[j] = False
+        cols.append(Column(a, b, xs, sections, sectors, samples))
+    return cols
 
 
 def _decompose_group(parts: list[_Group], polys: dict[str, tuple[fmpz_mpoly, set[str]]], F: _Formula2,
@@ -1089,7 +1140,9 @@ def _decompose_group(parts: list[_Group], polys: dict[str, tuple[fmpz_mpoly, set
                 basis.classes_of[k].update(part.rows)
     _projection_factors(basis, xfactors)
     ends = [RealAlgebraic.rational(x0)] + _roots_of(xfactors, cache, x0, x1) + [RealAlgebraic.rational(x1)]
-    return basis, ends, _build_columns(basis, F, ends, y0, y1, True, rows), xfactors
+    if len(parts) == 1 and not parts[0].cols:  # one class: decided by evaluation (Lemmas 1, 2)
+        return basis, ends, _build_columns(basis, F, ends, y0, y1, True, rows), xfactors
+    return basis, ends, _merged_columns(basis, ends, parts, y0, y1), xfactors
 
 
 def _reduced_stage2(F: _Formula2, cache: _Cache, windows, found: dict, every: list[int], x0: fmpq, x1: fmpq,
@@ -1114,7 +1167,7 @@ def _reduced_stage2(F: _Formula2, cache: _Cache, windows, found: dict, every: li
         # a single class: its part is "Bd = every factor of its G_c" (B_c), decided by Lemmas 1 and 2
         keys = {_key(f) for g in per_class[c] for f in cache.factor(g)} & set(union.polys)
         basis, ends, cols, xf = _decompose_group([_Group([c], keys, {})], polys, F, cache, windows, x0, x1, y0, y1)
-        groups.append(_Group([c], _boundary_keys(cols), xf))
+        groups.append(_Group([c], _boundary_keys(cols), xf, ends, cols))
     phases["classes"] = time.process_time() - c0 - sum(phases.values())
     while True:
         merged: list[_Group] = []
@@ -1124,7 +1177,7 @@ def _reduced_stage2(F: _Formula2, cache: _Cache, windows, found: dict, every: li
                 merged.append(pair[0])  # the odd one waits for the next round
                 continue
             basis, ends, cols, xf = _decompose_group(pair, polys, F, cache, windows, x0, x1, y0, y1)
-            merged.append(_Group([c for g in pair for c in g.rows], _boundary_keys(cols), xf))
+            merged.append(_Group([c for g in pair for c in g.rows], _boundary_keys(cols), xf, ends, cols))
         groups = merged
         if len(groups) == 1:
             break
