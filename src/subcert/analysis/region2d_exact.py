@@ -610,6 +610,7 @@ class _Cache:
         self.free: dict[str, bool] = {}
         self.roots: dict[str, list[RealAlgebraic]] = {}
         self.xfactors: dict[str, list[tuple[fmpz_poly, int]]] = {}
+        self.yroots: dict[tuple[str, fmpq], list[RealAlgebraic]] = {}
         self.cells: dict[str, frozenset[tuple[int, int]]] = {}
         self.halo: dict[str, frozenset[tuple[int, int]]] = {}
         self.resultants = 0  # how many resultants were computed (for the counts)
@@ -693,6 +694,16 @@ class _Cache:
             halo = self.halo[k] = frozenset((i + a, j + b) for i, j in self.zero_cells(k, p)
                                             for a in (-1, 0, 1) for b in (-1, 0, 1))
         return not halo.isdisjoint(cq)
+
+    def roots_at(self, k: str, q: _Q, xs: fmpq) -> list[RealAlgebraic]:
+        """The real roots in y of the polynomial ``k`` over the rational x = xs, sorted. The decompositions of
+        the merges share many sample abscissae (the dyadic sample of a column is also that of the
+        sub-column containing it), hence this memo."""
+        key = (k, xs)
+        hit = self.yroots.get(key)
+        if hit is None:
+            hit = self.yroots[key] = real_roots(_to_fmpz(q.at_x(xs)))
+        return hit
 
     def roots_in(self, f: fmpz_poly, x0: fmpq, x1: fmpq) -> list[RealAlgebraic]:
         """The real roots of the integer polynomial f in the open interval (x0, x1), sorted."""
@@ -930,7 +941,7 @@ def _column_sections(basis: _Basis, xs: fmpq, y0: fmpq, y1: fmpq) -> list[tuple[
     """(root, polynomial key, root index) for every real y-root in [y0, y1] over x = xs, sorted by root."""
     out = []
     for k, p in basis.y_polys():
-        roots = real_roots(_to_fmpz(basis.q[k].at_x(xs)))
+        roots = basis.cache.roots_at(k, basis.q[k], xs)
         for idx, r in enumerate(roots):
             if r.cmp_rational(y0) >= 0 and r.cmp_rational(y1) <= 0:
                 out.append((r, k, idx))
@@ -1000,29 +1011,67 @@ def _build_columns(basis: _Basis, F: _Formula2, crit_all: list[RealAlgebraic], y
     return cols
 
 
-def _stack(basis: _Basis, F: _Formula2, c: fmpq, y0: fmpq, y1: fmpq) -> Stack:
-    found: list[RealAlgebraic] = []
+def _stack(basis: _Basis, F: _Formula2, c: fmpq, y0: fmpq, y1: fmpq, reduced: bool = False) -> Stack:
+    """The cells on the line x = c cut at the zeros in [y0, y1] of every member of ``basis`` (B, or the full
+    basis): each open segment is sign-invariant for the basis, so truth-invariant (Lemma 1). ``reduced`` (B
+    holds D's factors and every G_c's, not the numerators): going up, only the classes whose G_c has a factor
+    vanishing at the point just crossed are evaluated again (all after a zero of D), the others are carried
+    over (Lemma 2's argument on the connected union of the two segments and the point, where such a phi_c
+    has no zero); a point is evaluated only if both its segments are inside (R is open), and then only for
+    those classes."""
+    found: list[tuple[RealAlgebraic, str]] = []
     for k, p in basis.polys.items():
         q = basis.q[k].at_x(c)
         if q.is_zero() or q.degree() <= 0:
             continue  # vanishes on the whole line x = c, or has no root on it
         for r in real_roots(_to_fmpz(q)):
             if r.cmp_rational(y0) >= 0 and r.cmp_rational(y1) <= 0:
-                found.append(r)
+                found.append((r, k))
     # sorted, then equal neighbours merged (equal real algebraic numbers compare equal exactly: the same
     # minimal polynomial and overlapping isolating intervals, or the same rational)
-    found.sort()
+    found.sort(key=lambda t: t[0])
     roots: list[RealAlgebraic] = []
-    for r in found:
+    keys: list[set[str]] = []
+    for r, k in found:
         if not roots or not roots[-1] == r:
             roots.append(r)
+            keys.append(set())
+        keys[-1].add(k)
     pts = roots
-    point_inside = [F.inside(c, r) for r in pts]
+    every = list(range(len(F.classes)))
+
+    def crossing(j: int) -> list[int] | None:
+        """The classes to evaluate again after the point j (None: all of them)."""
+        if not reduced or any(DEN in basis.roles[k] for k in keys[j]):
+            return None
+        return sorted({cl for k in keys[j] for cl in basis.classes_of[k]})
+
     segs, samples = [], []
-    for a, b in zip(pts[:-1], pts[1:]):
+    status: dict[int, bool] | None = None
+    for j, (a, b) in enumerate(zip(pts[:-1], pts[1:])):
         ys = _between(a, b)
         samples.append(ys)
-        segs.append(F.inside(c, ys))
+        todo = None if status is None else crossing(j)
+        rows = every if todo is None else todo
+        fresh = F.class_status(c, ys, rows) if rows else []
+        if fresh is None:  # a zero of D on a segment: cannot happen, D's factors are in the basis
+            raise AssertionError("a pole inside a segment")
+        if todo is None:
+            status = {}
+        status.update(zip(rows, fresh))
+        segs.append(all(status.values()))
+    # R is open (D != 0 and the class sums < |D| are open conditions, the norm being continuous where D != 0),
+    # so a point of R has its adjacent segments on the line in R: a point next to an outside segment is
+    # outside, and only the others are evaluated
+    point_inside = []
+    for j, r in enumerate(pts):
+        below = segs[j - 1] if j > 0 else True
+        above = segs[j] if j < len(segs) else True
+        if not (below and above):
+            point_inside.append(False)
+            continue
+        todo = crossing(j) if 0 < j < len(pts) - 1 else None
+        point_inside.append(F.inside(c, r, todo) if todo is None or todo else True)
     return Stack(c, pts, point_inside, segs, samples)
 
 
@@ -1064,6 +1113,7 @@ class _Group:
     xfactors: dict[str, fmpz_poly]
     ends: list[RealAlgebraic] = field(default_factory=list)  # its critical values with the window ends
     cols: list[Column] = field(default_factory=list)  # its decided columns
+    where: dict = field(default_factory=dict)  # column index -> {(polynomial key, root index): section index}
 
 
 def _merged_columns(basis: _Basis, ends: list[RealAlgebraic], parts: list[_Group], y0: fmpq,
@@ -1090,7 +1140,9 @@ def _merged_columns(basis: _Basis, ends: list[RealAlgebraic], parts: list[_Group
             while part.ends[at[pi] + 1].cmp_rational(xs) < 0:
                 at[pi] += 1
             pcol = part.cols[at[pi]]
-            where = {(_key(sec.poly), sec.index): j for j, sec in enumerate(pcol.sections)}
+            where = part.where.get(at[pi])
+            if where is None:
+                where = part.where[at[pi]] = {(_key(sec.poly), sec.index): j for j, sec in enumerate(pcol.sections)}
             band = pcol.sectors[0]
             for j, (r, k, idx) in enumerate(secs):
                 if j == 0:
@@ -1258,7 +1310,7 @@ def exact_region(f: NormFormula, box, projection: str = "reduced") -> ExactRegio
     undecided = []
     for c in ends:
         if c.is_rational():
-            stacks[str(c.lo)] = _stack(stack_basis, F, c.lo, y0, y1)
+            stacks[str(c.lo)] = _stack(stack_basis, F, c.lo, y0, y1, reduced)
         else:
             undecided.append(c)
     phases["stacks"] = time.process_time() - c0 - sum(phases.values())
