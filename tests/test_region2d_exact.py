@@ -407,3 +407,30 @@ def test_paper_family_L2_agrees_with_boxes():
         for b in boxes_[::max(1, len(boxes_) // 200)]:
             for p in _points(b):
                 assert r.contains(p) is want, (b, p)
+
+
+def test_L3_agrees_with_boxes_and_the_exact_norm():
+    """L = 3 (the merged per-class decompositions; the paper's family at L = 3 takes tens of seconds, see
+    bench/bench_region2d_exact.py): the two-parameter test family, C^0, against the certified box
+    branch-and-bound at corners and centres of its decided boxes, and against the exact norm at every inside
+    sector's sample and on both sides of the sections of a few columns."""
+    f = formula(TWO, 1, 3)
+    r = region(TWO, 1, 3, SMALL)
+    assert r.L == 3 and r.projection == "reduced"
+    bb = branch_and_bound(f, SMALL, min_width=F(1, 64), max_seconds=None)
+    assert bb.inside and bb.outside
+    for boxes_, want in ((bb.inside, True), (bb.outside, False)):
+        for b in boxes_[::max(1, len(boxes_) // 40)]:
+            for p in _points(b):
+                assert r.contains(p) is want, (b, p)
+    inside = r.inside_cells()
+    assert inside
+    for i, k in inside[::max(1, len(inside) // 40)]:
+        x, y = r.columns[i].samples[k]
+        assert exact_inside(f, x, y) is True
+    for col in r.columns[::max(1, len(r.columns) // 12)]:
+        x = col.sample_x
+        for k in range(1, len(col.sections) - 1):
+            yb, ya, _ = _near(col, k, x)
+            assert r.contains((x, yb)) == exact_inside(f, x, yb) == col.sectors[k - 1]
+            assert r.contains((x, ya)) == exact_inside(f, x, ya) == col.sectors[k]

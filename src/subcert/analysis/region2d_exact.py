@@ -106,10 +106,28 @@ Nothing rests on a float: real roots come from ``exact.algebraic.real_roots`` (a
 exact sign changes), comparisons refine isolating intervals exactly, and every decision is an exact sign.
 Floats appear only in ``as_dict`` for display.
 
-Limits. The final projection computes the pairwise resultants of the members of B of positive y-degree that
-have a zero in the box: cost grows with (number of such factors)^2 and with their degrees (resultant degree
-≤ 2·deg_x·deg_y), and the lifting with columns × sections. The box branch-and-bound (region_boxes) has no such
-limit.
+Merges (stage 3 in practice). Decomposing B' = D, ⋃ Bd_c and the window at once still needs the pairwise
+resultants of every member of ⋃ Bd_c (hundreds at L = 3). So the classes are grouped: a group S of classes
+has a decomposition on whose open-column cells R_S = ∩_{c in S} R_c is truth-invariant, its critical values
+X_S and its boundary set Bd_S (as for one class: the polynomials with an interior arc whose truth value for
+R_S differs from an adjacent sector's). Two groups S, T are merged into the decomposition of D, Bd_S ∪ Bd_T
+and the window with X_S ∪ X_T among its critical values; Lemma 3 holds with R_S, Bd_S, X_S in place of R_c,
+Bd_c, X_c (its proof uses only that S's cells are truth-invariant for R_S), so each of its cells is
+truth-invariant for R_S and for R_T, hence for R_{S∪T}. Its cells are decided without evaluating the norm:
+the S-column containing the new column is found (X_S is among its critical values), the band of a sector or
+of an arc of a polynomial not in Bd_S is that of the nearest section below of a member of Bd_S (matched in
+the S-column by polynomial and root index), whose truth value is that of S's sector just above it; an arc
+of a member of Bd_S has the truth value of S's arc with the same polynomial and root index; the window edge
+arcs those of S's edge arcs; and the same for T. Groups are merged two by two, starting from the single
+classes (decided by evaluation, step 4 with one class), until one group holds every class; its
+decomposition is the final one. The stacks over rational critical values are computed from B (all factors
+of every G_c^σ), so Lemma 1 applies to their segments; going up a stack, only the classes one of whose G_c
+factors vanishes at the point crossed are evaluated again (Lemma 2's argument on the line; all of them
+after a zero of D), and a point is evaluated only between two inside segments (R is open).
+
+Limits. Each decomposition computes the pairwise resultants of its basis (B_c for one class, D ∪ Bd_S ∪ Bd_T
+for a merge), and the lifting costs columns × sections; the critical values accumulate up the merges (the
+final decomposition has every X_c). The box branch-and-bound (region_boxes) has no such limit.
 """
 
 from __future__ import annotations
