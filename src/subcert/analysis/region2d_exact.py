@@ -153,8 +153,19 @@ DEN, NUM, CLASS, WINDOW = "denominator", "numerator", "class", "window"
 # --------------------------------------------------------------------------------------------------------
 
 
+# id(p) -> (p, str(p)) for the polynomials of the decomposition under way (holding p keeps its id its own);
+# emptied when exact_region returns
+_KEYS: dict[int, tuple[fmpz_mpoly, str]] = {}
+
+
 def _key(p: fmpz_mpoly) -> str:
-    return str(p)
+    """The polynomial's string, its identity in every memo (printing a polynomial is costly: memoised)."""
+    hit = _KEYS.get(id(p))
+    if hit is not None and hit[0] is p:
+        return hit[1]
+    k = str(p)
+    _KEYS[id(p)] = (p, k)
+    return k
 
 
 def _ydeg(p: fmpz_mpoly) -> int:
@@ -1274,6 +1285,13 @@ def exact_region(f: NormFormula, box, projection: str = "reduced") -> ExactRegio
     if projection not in PROJECTIONS:
         raise InputError(f"projection must be one of {', '.join(PROJECTIONS)}, not {projection!r}")
     reduced = projection == "reduced"
+    try:
+        return _exact_region(f, box, projection, reduced)
+    finally:
+        _KEYS.clear()
+
+
+def _exact_region(f: NormFormula, box, projection: str, reduced: bool) -> ExactRegion2D:
     t0, c0 = time.monotonic(), time.process_time()
     F = _Formula2(f)
     (x0, x1), (y0, y1) = box
