@@ -7,10 +7,13 @@ median wall time and the median CPU time (process time) of exact_region over --r
 its decomposition (columns, sectors, polynomials of the final basis, boundary curves); with --boxes also the
 wall time of branch_and_bound (one worker) until the undecided area is below --target of the window (or the
 minimal width is reached), its undecided fraction, and whether the two agree at the corners and centres of
-the decided boxes (region.agreement). A case whose first run exceeds --max-case-seconds is run once only.
+the decided boxes (region.agreement); with --phases also the CPU seconds of each phase of the last run
+(stage 1, the per-class decompositions, the merges, the stacks) and its number of resultants. A case whose
+first run exceeds --max-case-seconds is run once only. L = 3 takes tens of CPU seconds per case (use
+--repeat 1).
 
     .venv/bin/python bench/bench_region2d_exact.py [--L 1,2] [--n 1,2,3] [--window unit,wide] [--repeat 5]
-        [--boxes] [--target 1/1000] [--min-width 1/4096]
+        [--boxes] [--target 1/1000] [--min-width 1/4096] [--phases]
 """
 
 from __future__ import annotations
@@ -50,6 +53,7 @@ def main(argv=None) -> int:
     ap.add_argument("--target", default="1/1000")
     ap.add_argument("--min-width", default="1/4096")
     ap.add_argument("--max-seconds", type=float, default=300.0)
+    ap.add_argument("--phases", action="store_true", help="also print the CPU seconds of each phase")
     args = ap.parse_args(argv)
 
     scheme = load_scheme(SCHEME)
@@ -82,6 +86,9 @@ def main(argv=None) -> int:
                     line += (f" | {tb:>10.3f} {float(bb.undecided_fraction()):>10.2e} {str(agree):>5}"
                              + (" (partial)" if bb.partial else ""))
                 print(line, flush=True)
+                if args.phases:
+                    print("    phases [cpu s]: " + ", ".join(f"{k} {v:.2f}" for k, v in r.phases.items())
+                          + f"; resultants {d['resultants']}", flush=True)
     return 0
 
 
