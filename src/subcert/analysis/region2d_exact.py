@@ -43,11 +43,12 @@ Method (projection = "reduced", the default).
    B is not decomposed as a whole (its pairwise resultants grow with the square of its size: 136,000 at
    L = 3, C^0, unit window). Instead, for each class c, the decomposition of B_c = the factors of D and of
    the G_c^σ (σ in Σ_c) with the window lines (resultants only within B_c) is built and decided for class c
-   alone (step 3 with the one class; Lemmas 1 and 2 hold for one class with B_c in place of B). It gives
+   alone (step 4 with the one class; Lemmas 1 and 2 hold for one class with B_c in place of B). It gives
    X_c, its critical values, and Bd_c, the members of B_c that carry a boundary arc of R_c: an interior
    arc of some column whose truth value for c differs from that of one of its two adjacent sectors.
 3. Stage 3, the final decomposition: the basis B' = the factors of D, every Bd_c and the window lines, by
-   the same projection, and its critical values joined with every X_c. Its cells over the open columns are
+   the same projection, and its critical values joined with every X_c (built by merging groups of classes
+   two by two, "Merges" below, which proves the same for each merge). Its cells over the open columns are
    sign-invariant for B' (not for all of B) and truth-invariant by Lemma 3; the stacks over rational
    critical values are cut at the zeros of every member of B (so Lemma 1 applies to them).
 
