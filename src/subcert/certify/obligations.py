@@ -77,10 +77,17 @@ def _pdiv(A, f) -> tuple:
     return q[::-1], A[: len(f) - 1]
 
 
+def _said(pt) -> str:
+    """A point as a reader writes it: w = 1/1000, mu3 = 3/8 + (-7/8)*sqrt(2) (a value u + v sqrt(r) as such)."""
+    def val(v):
+        return f"{v['u']} + ({v['v']})*sqrt({v['r']})" if isinstance(v, dict) and {"u", "v", "r"} <= set(v) else v
+    return ", ".join(f"{k} = {val(v)}" for k, v in pt.items()) if isinstance(pt, dict) else str(pt)
+
+
 def _stable(S, pt, who, bound) -> None:
     """NotDischarged unless the integer shifts of phi at ``pt`` are stable (stability.py's exact test)."""
     if not scheme_stable(S, pt):
-        raise NotDischarged(f"the integer shifts of phi at {who} are not proved stable (exact test on the symbol): "
+        raise NotDischarged(f"the integer shifts of phi{who} are not proved stable (exact test on the symbol): "
                             f"{bound} upper bound of alpha refutes nothing")
 
 
@@ -91,15 +98,15 @@ def _regularity(claim, at, schemes, steps, printed):
     else:
         b = constant(claim.get("holder_at_least"), f"claim {claim.get('id')}: holder_at_least")
         want, what = "alpha >=", f"alpha >= {b}"
-    where = claim.get("at")
+    where = " at " + _said(claim["at"]) if claim.get("at") else ""
     for _, s in _of(steps, "holder_claim", claim=want):
         if Fraction(s["bound"]) == b and (at is None or _step_point(s) in (None, at)):
             if not _fails(s):
-                return "confirmed", f"phi at {where} is {what}: a certified lower bound of alpha"
+                return "confirmed", f"phi{where} is {what}: a certified lower bound of alpha"
             _stable(schemes[0], at, where, "an")
-            return "refuted", (f"phi at {where} is not {what}: a certified upper bound of alpha below it (the "
+            return "refuted", (f"phi{where} is not {what}: a certified upper bound of alpha below it (the "
                                "integer shifts of phi are stable: exact test on the symbol)")
-    return "undetermined", f"no holder_claim step for {what} at {where}: nothing is decided"
+    return "undetermined", f"no holder_claim step for {what}{where}: nothing is decided"
 
 
 def _holder_order(claim, at, schemes, steps, printed):
@@ -108,8 +115,8 @@ def _holder_order(claim, at, schemes, steps, printed):
         if _step_point(s["first"]) == near and _step_point(s["second"]) == far:
             if not _fails(s):
                 return "confirmed", "alpha(nearer) >= alpha(farther): certified bounds"
-            _stable(schemes[0], {**(at or {}), **near}, f"nearer {claim['nearer']}", "its")
-            return "refuted", (f"alpha(nearer {claim['nearer']}) < alpha(farther {claim['farther']}): certified "
+            _stable(schemes[0], {**(at or {}), **near}, f" at nearer {_said(claim['nearer'])}", "its")
+            return "refuted", (f"alpha(nearer {_said(claim['nearer'])}) < alpha(farther {_said(claim['farther'])}): certified "
                                "bounds (the integer shifts of phi at nearer are stable: exact test on the symbol)")
     raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
 
@@ -130,7 +137,7 @@ def convergence_proof(S, at, steps, lv) -> tuple | None:
 
 def convergence_text(proof) -> str:
     c, L, pt = proof
-    where = (" at the member " + ", ".join(f"{k} = {v}" for k, v in pt.items())) if pt else ""
+    where = " at the member " + _said(pt) if pt else ""
     return (f"the scheme converges{where} (C^0 by Dyn's criterion: ||(1/m S_1)^{L}|| < 1, step {c}, with sigma_m | a "
             "and a(1) = m on the scheme file's mask)" + (GENERIC if pt else ""))
 

@@ -14,7 +14,7 @@ from functools import reduce
 
 from .kernel import mp_sum_of_products
 from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of, _pdiv,
-                          _region as _region1, _step_point, convergence_proof, convergence_text)
+                          _region as _region1, _said, _step_point, convergence_proof, convergence_text)
 from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
 
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
@@ -328,7 +328,7 @@ def _no_solution(claim, at, schemes, steps, printed):
         if v is None or not _eq(v, want):
             continue
         if _fails(s):
-            return "refuted", f"d{k} = {rhs.strip()} has the exact solution {s.get('point')} (step {i})"
+            return "refuted", f"d{k} = {rhs.strip()} has the exact solution {_said(s.get('point'))} (step {i})"
         if S.same_family(*_fam(s["family"]), None) is not None:
             continue  # no real root of a reduced family says nothing where its t is undefined
         return "confirmed", f"d{k} = {rhs.strip()} has no real solution in the family's parameter (step {i})"
