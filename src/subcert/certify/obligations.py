@@ -116,8 +116,9 @@ def _holder_order(claim, at, schemes, steps, printed):
             if not _fails(s):
                 return "confirmed", "alpha(nearer) >= alpha(farther): certified bounds"
             _stable(schemes[0], {**(at or {}), **near}, f" at nearer {_said(claim['nearer'])}", "its")
-            return "refuted", (f"alpha(nearer {_said(claim['nearer'])}) < alpha(farther {_said(claim['farther'])}): certified "
-                               "bounds (the integer shifts of phi at nearer are stable: exact test on the symbol)")
+            return "refuted", (f"alpha(nearer {_said(claim['nearer'])}) < alpha(farther {_said(claim['farther'])}): "
+                               "certified bounds (the integer shifts of phi at nearer are stable: exact test on "
+                               "the symbol)")
     raise NotDischarged("no holder_order step compares the claim's nearer and farther points")
 
 

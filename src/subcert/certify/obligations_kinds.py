@@ -20,6 +20,10 @@ from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_e
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
 
+def _listed(xs) -> str:
+    return ", ".join(str(x) for x in xs)
+
+
 def _rf(text, names, key, scale=1) -> tuple:
     """(scale N, D) over ``names`` of a printed expression N/D free of z."""
     n, d = parse_expr(text, ["z"] + list(names), key)
@@ -311,8 +315,9 @@ def _point_in_regions(claim, at, schemes, steps, printed):
             raise NotDischarged(f"no norm step (n = {n}, L = {L}, '<' 1) at the claim's point")
     bad = [lev for lev, (_, f) in got.items() if f]
     if bad:
-        return "refuted", f"at the claim's point ||(1/m S_(n+1))^{L}|| >= 1 for n = {bad} (recomputed norms)"
-    return "confirmed", f"at the claim's point ||(1/m S_(n+1))^{L}|| < 1 for n = {sorted(got)}: C^n by Dyn's criterion"
+        return "refuted", f"at the claim's point ||(1/m S_(n+1))^{L}|| >= 1 for n = {_listed(bad)} (recomputed norms)"
+    return "confirmed", (f"at the claim's point ||(1/m S_(n+1))^{L}|| < 1 for n = {_listed(sorted(got))}: C^n by Dyn's "
+                         "criterion")
 
 
 def _no_solution(claim, at, schemes, steps, printed):
@@ -461,8 +466,9 @@ def _design_families(claim, at, schemes, steps, printed):
     if not bad:
         return "confirmed", ("every printed family solves the design equations (recomputed by the checker); that the "
                              "list holds every solution is not certified")
-    return _refuted(sols, printed, f"families {bad} as printed do not solve the design equations (recomputed by the "
-                    "checker)", "; the correction families solve them (that a repair is the only one is not certified)")
+    return _refuted(sols, printed, f"families {_listed(bad)} as printed do not solve the design equations "
+                    "(recomputed by the checker)",
+                    "; the correction families solve them (that a repair is the only one is not certified)")
 
 
 # ---- effective_parameters, max_reproduction ---------------------------------------------------------------------
@@ -717,14 +723,15 @@ def _norm_classes(claim, at, schemes, steps, printed):
         hit = next((s for _, s in _of(steps, "class_sum", n=n, L=L) if _is_class(s, want, S.params)), None)
         (bad if hit and _fails(hit) else ok if hit else open_).append(ci)
     if bad:
-        return _refuted(steps, printed, f"the printed classes {bad} are at a point none of the residue-class sums "
-                        f"(n = {n}, L = {L})", "; the correction's class sums hold as stated")
+        return _refuted(steps, printed, f"the printed classes {_listed(bad)} are at a point none of the residue-class "
+                        f"sums (n = {n}, L = {L})", "; the correction's class sums hold as stated")
     if not open_:
         return "confirmed", (f"every printed class is an exact residue-class sum of ||(1/m S_{n})^{L}|| (that the list "
                              "holds every class is not bound)")
     if not ok:  # an undetermined certificate certifies what was tried: some printed class
         raise Untried(f"no class_sum step (n = {n}, L = {L}) is about a printed class")
-    return "undetermined", f"printed classes {ok} are exact residue-class sums; {open_} are illegible or not decided"
+    return "undetermined", (f"printed classes {_listed(ok)} are exact residue-class sums; {_listed(open_)} are "
+                            "illegible or not decided")
 
 
 def _is_class(s, want, params) -> bool:
