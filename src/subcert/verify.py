@@ -17,14 +17,21 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
 import sys
 import threading
 import time
 from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
-from .analysis import analyze
+import subcert
+
+from .analysis import analyze, smoothness
+from .analysis.regularity import engine, holder_exponent
+from .certify import producers
 from .certify.producers import repo_root
+from .certify.writer import dumps
 from .atomic import safe_filename as _safe
 from .atomic import write_text
 from .claims.audit import ahead_tasks as _ahead_tasks  # the searches done ahead: one home, shared with audit
@@ -32,7 +39,9 @@ from .claims.audit import install_memo, run_audit, spawn_context
 from .claims.audit import search_ahead as _ahead
 from .errors import InputError, SubcertError
 from .facts import check_facts
-from .review import TEX_PACKAGES, write_json_atomic
+from .report.latex import compile_pdf, render_certificate
+from .report.tables import write_tables
+from .review import TEX_PACKAGES, CertificateSink, build_figures, write_json_atomic
 from .scheme import scheme_from_dict
 from .scheme.io import read_toml
 from .views.analysis_json import analysis_dict
@@ -63,8 +72,6 @@ class _Run:
         print(line, file=self.stream)
 
     def write_certificate(self, path: str, cert: dict) -> None:
-        from .certify.writer import dumps
-
         write_text(path, dumps(cert))  # the project's one atomic writer, the writer's canonical bytes
         self.certificates.append(path)
 
@@ -149,9 +156,6 @@ def _run_file(paper: str, fname: str, path: str, out: str, tex: bool, memo: dict
     """One scheme or claims file, as verify does it, in this process: what it wrote and found (picklable).
     ``memo``: results already computed for this file in other processes ({"smoothness": regions, "holder":
     Hölder bounds}, see _ahead), the same answers the searches here would give."""
-    from .analysis import smoothness
-    from .analysis.regularity import engine
-
     lines = _Lines()
     run = _Run(out, lines)
     index: dict[str, str] = {}
@@ -240,9 +244,6 @@ def _is_claims(path: str) -> bool:
 
 
 def _scheme(run: _Run, path: str, paper: str, fname: str, data: dict, index: dict) -> None:
-    from .certify import producers
-    from .report.tables import write_tables
-
     scheme = scheme_from_dict(data, file=path)
     an = analyze(scheme)
     results = check_facts(scheme)
@@ -279,9 +280,6 @@ def _regularity_certificate(scheme, path: str, rows: list):
     """Hölder bounds of a scheme without parameters, certified (None for a family: no point to take)."""
     if scheme.is_parametric:
         return None
-    from .analysis.regularity import holder_exponent
-    from .certify import producers
-
     h = holder_exponent(scheme)
     rows.append((scheme.name, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf",
                  h.exact))
@@ -297,8 +295,6 @@ def _split(made):
 
 
 def _audit(run: _Run, path: str, paper: str, fname: str, index: dict, tex: bool) -> None:
-    from .review import CertificateSink, build_figures
-
     cert_dir = os.path.join(run.out, paper, "certificates")
     sink = CertificateSink(cert_dir, path)  # each verdict's certificate is written as soon as it is reached
     report = run_audit(path, on_result=sink)
@@ -320,8 +316,6 @@ def _audit(run: _Run, path: str, paper: str, fname: str, index: dict, tex: bool)
 
 def _tex_report(run: _Run, report, paper: str, figures: list, tex: bool, certificates: dict,
                 checked: dict | None = None) -> None:
-    from .report.latex import compile_pdf, render_certificate
-
     folder = os.path.join(run.out, paper)  # beside audit.json, whatever the paper's id says
     path = os.path.join(folder, "certificate.tex")
     write_text(path, render_certificate(report, figures, tex_dir=os.path.abspath(folder),
@@ -345,11 +339,6 @@ def _check_all(run: _Run, workers: int = 1) -> int:
     it verified beside the certificates (``certificates/checked.json``: one object per certificate with
     ``certificate``, ``claim``, ``verdict``, ``ok`` and ``reason``, the statement verified); count those
     that hold. Up to ``workers`` folders are checked at once; the results are read in folder order."""
-    import subprocess
-    from concurrent.futures import ThreadPoolExecutor
-
-    import subcert
-
     env = dict(os.environ)
     src = os.path.dirname(os.path.dirname(os.path.abspath(subcert.__file__)))
     env["PYTHONPATH"] = src + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")

@@ -31,6 +31,9 @@ from typing import Iterable, Mapping, Sequence
 import flint
 from flint import fmpq, fmpq_mat, fmpq_mpoly, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly, fmpz_poly
 
+from .. import __version__
+from ..exact.algebraic import real_roots, simplest_between, split_square
+
 FORMAT = "subcert-certificate/1"
 NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_claim", "holder_order", "boundary_line",
              "no_solution", "effective_parameters", "class_sum", "design_solution", "limit_values")
@@ -601,8 +604,6 @@ def spectral_lower_step(mask, m: int, k: int, size: int, offset: int, product_: 
 
 
 def _bracket_largest_real_root(chi, target: fmpq) -> tuple[fmpq, fmpq]:
-    from ..exact.algebraic import real_roots
-
     roots = real_roots(chi.numer())
     if not roots:
         raise ValueError("the product has no real eigenvalue")
@@ -1005,7 +1006,6 @@ class Quad:
     def canonical(self) -> "Quad":
         """The same number with the radicand a square-free integer (v = 0 when the
         number is rational)."""
-        from ..exact.algebraic import split_square
 
         if self.v == 0 or self.r == 0:
             return Quad(self.u)
@@ -1062,13 +1062,11 @@ class Quad:
         return num(self.u) if self.v == 0 or self.r == 0 else {"u": num(self.u), "v": num(self.v), "r": num(self.r)}
 
 
-def _simplest_between(a: fmpq, b: fmpq) -> fmpq:
-    from ..exact.algebraic import simplest_between
+# ---- the 1-D region proof -------------------------------------------------------------------------------------
 
+def _simplest_between(a: fmpq, b: fmpq) -> fmpq:
     return simplest_between(a, b)
 
-
-# ---- the 1-D region proof -------------------------------------------------------------------------------------
 
 def criterion_polys(mask_polys, den, m: int, n: int, L: int):
     """(D, {residue r: [N_e for e ≡ r mod m^L, N_e ≠ 0, increasing e]}) as fmpq_poly in p: the coefficients
@@ -1111,7 +1109,6 @@ def criterion_polys(mask_polys, den, m: int, n: int, L: int):
 def _roots_in(p: fmpq_poly, lo: Quad, hi: Quad, cache: dict) -> list:
     """The distinct real roots (RealAlgebraic) of p strictly inside (lo, hi); ``cache`` keeps all real roots
     of each polynomial."""
-    from ..exact.algebraic import real_roots
 
     key = str(p)
     if key not in cache:
@@ -1414,8 +1411,6 @@ def no_solution_step(quantity: str, family: Family, m: int, value, *, k=None, re
         raise ValueError("the equation holds identically")
     step = _quantity_step("no_solution", quantity, family, m, shift, vn, vd, k, residue)
     if expect == "holds":
-        from ..exact.algebraic import real_roots
-
         if len(family.vars) != 1 or point is not None:
             raise ValueError("a proof of no solution needs a one-variable family and no point")
         if real_roots(fmpq_poly(_upoly(Fq)).numer()):
@@ -1437,7 +1432,6 @@ def no_solution_step(quantity: str, family: Family, m: int, value, *, k=None, re
 def nowhere_divides_step(family: Family, m: int, n: int, fix: Mapping | None = None) -> dict:
     """'nowhere_divides': with the variables in ``fix`` set to rationals and one variable p left, σ_m^n does not
     divide Σ_i N_i z^i at any real p: the remainder's coefficients (polynomials in p) have no common real zero."""
-    from ..exact.algebraic import real_roots
 
     fix = dict(fix or {})
     free = [v for v in family.vars if v not in fix]
@@ -1587,8 +1581,6 @@ def inputs(paths: Iterable[str], root: str | None = None) -> list[dict]:
 
 
 def tool_versions() -> dict:
-    from .. import __version__
-
     v = sys.version_info
     return {"subcert": __version__, "python-flint": flint.__version__, "python": f"{v.major}.{v.minor}.{v.micro}"}
 
