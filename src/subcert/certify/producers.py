@@ -55,7 +55,6 @@ from ..claims.kinds.common import fam_or_mask as _fam_or_mask
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import pencil as _pencil
 from ..claims.kinds.common import poly_dict as _poly_dict
-from ..claims.kinds.common import quantity_step as _quantity_step
 from ..claims.kinds.common import witness as _witness
 from ..claims.registry import PROVING_KINDS
 from ..errors import DomainError
@@ -830,43 +829,6 @@ def _claim_point(claim, verdict, ctx):
     return steps, [claim.scheme]
 
 
-# -- values -------------------------------------------------------------------------------------------------------
-
-def _claim_value(claim, verdict, ctx):
-    """A value claim: steps about the scheme's mask, or with ``at`` about the member's (a numeric mask, or the
-    family in the parameters left free; the checker binds either to the scheme file at the claim's point and
-    computes the quantity itself)."""
-    from ..claims.checks import claim_point as _point
-    from ..exact.ratfunc import RatFunc
-
-    f = claim.fields
-    q = f["quantity"]
-    if verdict.verdict == "undetermined":  # the checker computes the other quantities itself: never undetermined
-        return ([], [claim.scheme], f"undetermined: {verdict.reason}; no steps: no norm value was computed") \
-            if q == "norm" else NoCertificate(f"the checker computes the {q} itself: it cannot print undetermined")
-    s = ctx.scheme(claim)
-    if f.get("at"):
-        s = s.at(_point(s.ring, f["at"], claim.id))
-    m, ring = s.arity, s.ring
-    if q == "norm":
-        return NoCertificate("a norm value claim needs 'at'")
-    if q not in ("tau", "a_at_1", "derivative"):
-        return NoCertificate(f"no certificate form for value claims of quantity {q} yet")
-    is_fam, obj, shift = _fam_or_mask(s)
-    quantity = {"tau": "tau", "a_at_1": "mask_at_one", "derivative": "derivative_at_one"}[q]
-    k = int(f["order"]) if q == "derivative" else None
-    scale = m if q == "derivative" else 1  # the printed value is a^(k)(1)/m
-    printed = RatFunc.parse(ring, str(f["expected"]), allow_z=False) * scale
-    if verdict.verdict == "confirmed":
-        return [_quantity_step(is_fam, obj, m, quantity, printed, shift, k)], [claim.scheme]
-    got = {"tau": s.symbol.derivative_at_one(1) / m if q == "tau" else None, "a_at_1": s.symbol.value_at_one(),
-           "derivative": s.symbol.derivative_at_one(k) if k is not None else None}[q]
-    steps = [_witness(_quantity_step(is_fam, obj, m, quantity, printed, shift, k, expect="fails"))]
-    if verdict.verdict == "corrected":
-        steps.append(_correction(_quantity_step(is_fam, obj, m, quantity, got, shift, k)))
-    return steps, [claim.scheme]
-
-
 def _holder_mask(s, at):
     """(mask or Family, point or None) of the scheme ``s`` at the exact point ``at`` (all parameters fixed),
     or None when ``at`` does not fix every parameter."""
@@ -1437,7 +1399,6 @@ _PRODUCERS = {
     "region": _claim_region,
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
-    "value": _claim_value,
     "boundary": _claim_boundary,
     "interpolatory": _claim_interpolatory,
     "lemma24_lhs": _claim_lemma24_lhs,

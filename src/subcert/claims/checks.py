@@ -1,9 +1,8 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction,
-no_solution, norm_classes, and the structural, reproduction and symbol quantities of ``value``) return their
-verdict with its certificate steps; this module imports them, so that the registry (claims/registry.py) is
-complete once it is imported. The other kinds are decided here and certified afterwards by
+The kinds of claims/kinds/ (value, rules, divides, derivatives, reproduction_rule, effective_parameters,
+max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
+imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
 
 Floats appear only to propose candidate witness points; a witness is accepted only after the printed
@@ -31,11 +30,7 @@ from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
-from .quantities import QUANTITIES, value_count, witness_point
 from . import kinds  # noqa: F401 - importing the package registers its kinds
-from .kinds.reproduction import REPRODUCTION, check_reproduction_degree
-from .kinds.structure import STRUCTURE, check_structure
-from .kinds.symbol import check_symbol
 from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
 
 
@@ -114,65 +109,6 @@ class Context:
         an = analyze(self.effective(sid).reduced, max_L=L, max_n=top)
         have.append((top, L, an))
         return an
-
-
-# ------------------------------------------------------------------------------------------------ value
-@kind("value", required={"quantity", "expected"}, optional={"at", "order", "n", "L", "against"})
-def check_value(claim: Claim, ctx: Context) -> Verdict:
-    f = claim.fields
-    q = f["quantity"]
-    s = ctx.scheme(claim)
-    at = claim_point(s.ring, f.get("at", {}), claim.id)
-    an = ctx.analysis(claim.scheme, at or None, max_L=1, max_n=0)
-    ring = an.scheme.ring
-    if q in ("generation_degree", "sum_rules"):
-        return value_count(claim, an)
-    if q in STRUCTURE:  # sigma_multiplicity, support, symmetry: with their steps (claims/kinds/structure.py)
-        return check_structure(claim, an)
-    if q in REPRODUCTION:  # reproduction_degree, approximation_order: with their steps (claims/kinds/reproduction.py)
-        return check_reproduction_degree(claim, an)
-    if q in ("tau", "a_at_1", "derivative"):
-        if q == "tau":
-            got = an.tau
-        elif q == "a_at_1":
-            got = an.a_at_1
-        else:
-            k = int(f["order"])
-            got = an.scheme.symbol.derivative_at_one(k) / an.scheme.arity
-        exp = RatFunc.parse(ring, str(f["expected"]), allow_z=False)
-        label = {"tau": "tau = a'(1)/m", "a_at_1": "a(1)", "derivative": f"a^({f.get('order')})(1)/m"}[q]
-        if got == exp:
-            return Verdict("confirmed", f"{label} = {got} exactly", {"computed": str(got)})
-        ev = {"computed": str(got), "printed": str(exp)}
-        w = witness_point(ring, got - exp)
-        if w:
-            ev["counterexample"] = {k: str(v) for k, v in w.items()}
-            ev["value"] = {"computed": str(got.value(w)) if ring.nparams else str(got),
-                           "printed": str(exp.value(w)) if ring.nparams else str(exp)}
-        return Verdict("corrected", f"{label} = {got}, not the printed {exp}", ev, correction=f"{label} = {got}")
-    if q == "norm":
-        n, L = int(f["n"]), int(f["L"])
-        at_an = ctx.analysis(claim.scheme, at or None, max_L=L, max_n=n)
-        nf = at_an.norm(n, L)
-        if not nf.is_numeric():
-            return Verdict("undetermined", "a norm value needs every parameter fixed by 'at'; printed residue-class "
-                           "formulas of a family are checked by the kind 'norm_classes'", {})
-        got, exp = nf.value(), _expr.constant(str(f["expected"]))
-        ok = to_fraction(got) == exp
-        return Verdict("confirmed" if ok else "refuted",
-                       f"||(1/m S_{n})^{L}||_inf = {got} exactly" + ("" if ok else f", not {exp}"),
-                       {"computed": str(got)} if ok else {"computed": str(got), "counterexample": {k: str(v) for k, v in at.items()},
-                                                            "value": str(got)})
-    if q == "symbol":  # with its polynomial identities (claims/kinds/symbol.py)
-        return check_symbol(claim, ctx, an)
-    if q in QUANTITIES:  # a quantity of claims/quantities.py without steps of its own
-        return QUANTITIES[q](claim, an)
-    known = sorted(BUILTIN_QUANTITIES + tuple(QUANTITIES))
-    raise InputError(f"unknown quantity {q!r} (known: {', '.join(known)})", key=f"{claim.id}.quantity")
-
-
-BUILTIN_QUANTITIES = ("generation_degree", "reproduction_degree", "sigma_multiplicity", "sum_rules", "tau", "a_at_1",
-                      "derivative", "norm", "symbol")
 
 
 # ------------------------------------------------------------------------------------------ interpolatory

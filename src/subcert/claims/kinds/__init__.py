@@ -11,7 +11,7 @@ kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
 
 from . import (derivatives, divides, effective_parameters, max_reproduction, no_solution, norm_classes,
-               reproduction_rule, rules)
+               reproduction_rule, rules, value)
 
 __all__ = ["derivatives", "divides", "effective_parameters", "max_reproduction", "no_solution", "norm_classes",
-           "reproduction_rule", "rules"]
+           "reproduction_rule", "rules", "value"]
