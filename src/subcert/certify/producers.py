@@ -49,12 +49,14 @@ from typing import Iterable, Mapping
 
 from flint import fmpq, fmpq_poly
 
+from ..claims.kinds.common import CHECK_BUDGET_OPS  # noqa: F401 - public here too (__all__)
 from ..claims.kinds.common import F as _F
 from ..claims.kinds.common import correction as _correction
-from ..claims.kinds.common import fam_or_mask as _fam_or_mask
+from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import pencil as _pencil
 from ..claims.kinds.common import poly_dict as _poly_dict
+from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.common import witness as _witness
 from ..claims.registry import PROVING_KINDS
 from ..errors import DomainError
@@ -70,11 +72,6 @@ __all__ = [
     "repo_root",
     "CHECK_BUDGET_OPS",
 ]
-
-# The standard-library checker does about 5·10^5 exact Fraction products per second on one core of the test
-# machine (measured: the six-ary family of proofs/he2025 at L = 3, 216 residue classes, ~1.4·10^5 products in
-# 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of analysis certificates.
-CHECK_BUDGET_OPS = 450_000
 
 # undetermined verdicts: these producers certify what was tried (steps that hold and decide nothing)
 PARTIAL_KINDS = ("norm_classes", "smoothness", "regularity", "holder_order", "interpolatory", "region",
@@ -129,23 +126,8 @@ def _inputs(paths: Iterable[str | None]) -> list[dict]:
 
 # ---- small exact helpers -----------------------------------------------------------------------------------
 
-def _norm_ops(mask_len: int, m: int, n: int, L: int) -> int:
-    """The number of exact products the checker's norm recomputation does (its schoolbook products)."""
-    s = max(mask_len - 1 - n * (m - 1), 0)  # degree of a^(n)
-    ops, clen = 0, 1
-    for l in range(L):
-        up = s * m**l + 1
-        ops += clen * up
-        clen += up - 1
-    return ops
-
-
 def _fmt(x) -> str:
     return str(_F(x)) if not hasattr(x, "num") else str(x)
-
-
-def _rel(v) -> str:
-    return "<" if v < 1 else ">="
 
 
 # ---- 1. `subcert analyze` ----------------------------------------------------------------------------------
@@ -936,194 +918,6 @@ def _holder_order_tried(claim, ctx):
                                    "decide the order (" + "; ".join(said) + ")")
 
 
-def _lattice_steps(s, an, interpolatory=None, rank_point=None, expect="holds"):
-    """The limit_values step of the audit's exact lattice eigenvector (or a NoCertificate); ``rank_point`` the
-    point of a family where simplicity (and, with expect='fails', the failure of ``interpolatory``) is checked
-    (default: one the writer finds)."""
-    lv = an.lattice
-    if lv is None or lv.values is None:
-        return NoCertificate("the lattice values of phi are not determined")
-    is_fam, obj, shift = _fam_or_mask(s)
-    vals = {Fraction(j, lv.T): (v if is_fam else _F(v.constant_value())) for j, v in zip(lv.indices, lv.values)
-            if not v.is_zero()}
-    try:
-        return W.limit_values_step(obj, s.arity, vals, shift=shift, interpolatory=interpolatory,
-                                   rank_point=rank_point, expect=expect)
-    except ValueError as exc:
-        return NoCertificate(f"the lattice values are not certified ({exc})")
-
-
-CONVERGENCE_MAX_L = 3        # the powers L tried for the C^0 criterion of an interpolatory claim
-CONVERGENCE_TRIES = 400      # the rational points of a family tried for it
-
-
-def _simple_rationals():
-    """0, 1, -1, 2, -2, 1/2, -1/2, 3/2, ..., the dyadic rationals in [-2, 2] of denominator <= 16 by height."""
-    out = []
-    for q in (1, 2, 4, 8, 16):
-        out += [Fraction(sg * p, q) for p in range(0, 2 * q + 1) if math.gcd(p, q) == 1
-                for sg in ((1, -1) if p else (1,))]
-    return out
-
-
-def _convergence_points(names):
-    """Candidate rational points of a family (simplest first): pairs ordered by the larger index."""
-    vals = _simple_rationals()
-    if len(names) == 1:
-        return [{names[0]: v} for v in vals]
-    if len(names) == 2:
-        out = []
-        for top in range(len(vals)):
-            out += [{names[0]: vals[i], names[1]: vals[top]} for i in range(top)]
-            out += [{names[0]: vals[top], names[1]: vals[j]} for j in range(top + 1)]
-        return out
-    return []
-
-
-def _convergence_norm(obj, m, point=None):
-    """A norm step ||(1/m S_1)^L|| < 1 for the smallest L <= CONVERGENCE_MAX_L where it holds, or None."""
-    for L in range(1, CONVERGENCE_MAX_L + 1):
-        if m**L > 256:
-            break
-        try:
-            return W.norm_step(obj, m, 1, L, "<", 1, point=point)
-        except (ValueError, ZeroDivisionError, ArithmeticError):
-            continue
-    return None
-
-
-_LATTICE_NOTE = ("phi(j/T) = the values given, wherever the scheme converges to a continuous limit and the eigenvalue "
-                 "1 of the lattice matrix is simple (checked at the rank point, so outside a proper algebraic subset "
-                 "for a family); convergence itself is the norm step beside this one")
-
-
-_CONVERGENCE_NOTE = ("C^0 by Dyn's criterion (sigma_m | a, a(1) = m, ||(1/m S_1)^L|| < 1): the scheme converges here, "
-                     "so phi is continuous and its lattice values are those of the limit_values step")
-
-
-def _convergent_lattice(s, an, interpolatory=None, expect="holds"):
-    """[limit_values step, C^0 norm step] with notes: the lattice values of phi and a convergence proof (Dyn's
-    criterion) of the mask or, for a family, of the simplest rational member found where it holds (and the
-    limit_values step can be written), which is then the limit_values step's rank point; or a NoCertificate."""
-    is_fam, obj, _ = _fam_or_mask(s)
-    points = _convergence_points(list(obj.vars))[:CONVERGENCE_TRIES] if is_fam else [None]
-    for pt in points:
-        conv = _convergence_norm(obj, s.arity, point=pt)
-        if conv is None:
-            continue
-        step = _lattice_steps(s, an, interpolatory=interpolatory, rank_point=pt, expect=expect)
-        if step:
-            return [{**step, "note": _LATTICE_NOTE}, {**conv, "note": _CONVERGENCE_NOTE}]
-        if not is_fam:
-            return step
-    return NoCertificate("C^0 is not proved by the norm criterion" + (
-        " at any rational member tried (with a simple lattice eigenvalue there)" if is_fam else ""))
-
-
-def _claim_interpolatory(claim, verdict, ctx):
-    """Confirmed: phi(n) = delta_(n,0) on the lattice eigenvector (limit_values) and a C^0 convergence proof (a
-    norm step of Dyn's criterion); for a family at a rational member, which is also the limit_values step's rank
-    point, so that member is proved interpolatory and, generically, every member that converges. Refuted: the same
-    two steps, the limit_values step of the printed kind expecting fails (at the rank point, tau is not of that kind
-    or phi(n) != delta_(n,0) at an integer n: that member is not of the printed kind, nor generically the others).
-    Printed "no": the step of kind "no" (phi(n) != delta_(n,0) at an integer n), holding or expecting fails."""
-    want = str(claim.fields["expected"])
-    if verdict.verdict == "undetermined":
-        return _interpolation_tried(claim, verdict, ctx, want)
-    if verdict.verdict not in ("confirmed", "refuted") or want not in ("primal", "dual", "no"):
-        return NoCertificate(f"an interpolation claim expecting {want!r} with the verdict {verdict.verdict} has no "
-                             "certificate form yet")
-    an = ctx.interpolation_analysis(claim.scheme)  # the analysis the verdict came from
-    if not an.sum_rules:
-        return NoCertificate("the sum rules fail, so the scheme does not converge: no limit function to "
-                             f"{'refute' if verdict.verdict == 'refuted' else 'certify'} with")
-    steps = _convergent_lattice(ctx.scheme(claim), an, interpolatory=want,
-                                expect="holds" if verdict.verdict == "confirmed" else "fails")
-    if steps and verdict.verdict == "refuted" and want != "no":
-        steps[0]["note"] = _not_interpolatory_note(an, want, steps[0]) + "; " + steps[0]["note"]
-    return (steps, [claim.scheme]) if steps else steps
-
-
-def _interpolation_tried(claim, verdict, ctx, want):
-    """An undetermined interpolation claim of a scheme without parameters: the convergence criterion as tried, norm
-    steps ||(1/m S_1)^L|| >= 1 or < 1 (holding) for every L the audit tried (m^L <= 256, L <= CONVERGENCE_MAX_L), and
-    phi's lattice eigenvector (a limit_values step, of the printed kind where it is one) where it is determined.
-    Never both a C^0 proof and a limit_values step of the printed kind, so the checker decides nothing."""
-    an, s = ctx.interpolation_analysis(claim.scheme), ctx.scheme(claim)
-    if s.is_parametric or not an.sum_rules:
-        return NoCertificate(an.interpolatory_reason)
-    mask, steps, vals = _numeric_mask(s)[0], [], []
-    for L in range(1, CONVERGENCE_MAX_L + 1):
-        if s.arity**L > 256 or _norm_ops(len(mask), s.arity, 1, L) > CHECK_BUDGET_OPS:
-            break
-        v = W.norm_value(mask, s.arity, 1, L)
-        steps.append(W.norm_step(mask, s.arity, 1, L, _rel(v), 1))
-        vals.append(f"||(1/m S_1)^{L}|| {_rel(v)} 1")
-    tried = ", ".join(vals)
-    kind = want if _lattice_steps(s, an, interpolatory=want) else None
-    lv = _lattice_steps(s, an, interpolatory=kind)
-    if lv and not (kind and any(st["relation"] == "<" for st in steps)):  # never both halves of the proof
-        steps.insert(0, {**lv, "note": _LATTICE_NOTE.split("; ")[0]})
-        tried += ("; phi's lattice eigenvector (limit_values step)" + (
-            "" if kind is None else " is " + ("not interpolatory" if want == "no" else f"{want} interpolatory")))
-    if not steps:
-        return NoCertificate(an.interpolatory_reason)
-    return steps, [claim.scheme], f"undetermined: {tried} ({an.interpolatory_reason})"
-
-
-def _not_interpolatory_note(an, want: str, step) -> str:
-    """Why the limit_values step of kind ``want`` fails (the checker finds it itself): tau, or the first integer n
-    with phi(n) != delta_(n,0) at the step's rank point."""
-    tau = _F(an.tau.constant_value())
-    if (tau - (0 if want == "primal" else Fraction(1, 2))).denominator != 1:
-        return f"not {want} interpolatory: tau = {tau} is not in {'Z' if want == 'primal' else 'Z + 1/2'}"
-    pt = {k: Fraction(v) for k, v in step.get("rank_point", {}).items()}
-    ints = an.lattice.at_integers()
-    for n in sorted(set(ints) | {0}):
-        v = (ints[n].value(pt) if pt else ints[n].constant_value()) if n in ints else 0
-        if v != int(n == 0):
-            return f"not {want} interpolatory: phi({n}) = {v}, not {int(n == 0)}" + " at the rank point" * bool(pt)
-    return f"not {want} interpolatory"
-
-
-def _claim_prescribed_values(claim, verdict, ctx):
-    """Refuted: phi's lattice values (limit_values) with a C^0 convergence proof at its rank point, and, at one
-    lattice point, prescribed != phi identically."""
-    if verdict.verdict != "refuted":
-        return NoCertificate(f"verdict {verdict.verdict}")
-    from ..analysis.design import substitute_all
-    from ..exact.ratfunc import RatFunc
-
-    design, _ = ctx.design(claim.fields["design"])
-    s = ctx.scheme(claim)
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    if not s.is_parametric:
-        return NoCertificate("only families are handled")
-    lattice = _convergent_lattice(s, an)
-    if not lattice:
-        return lattice
-    step = lattice[0]
-    rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
-    lv = an.lattice
-    fam, _ = W.family_from_laurent(s.symbol)
-    E = {tuple(e): _F(c) for c, e in step["denominator"]}
-    Px = {Fraction(x): {tuple(e): _F(c) for c, e in p} for x, p in step["values"]}
-    for j, phi in zip(lv.indices, lv.values):
-        pv = design.values.get(j, RatFunc.const(design.ring, 0))
-        (pv_s,), _ = substitute_all([pv], design.ring, rel)
-        pv_s = pv_s.substitute(s.ring, {})
-        if pv_s == phi:
-            continue
-        x = Fraction(j, lv.T)
-        n_, d_ = W._ratfunc(pv_s, fam.vars, fam.ctx)
-        ident = W.polynomial_identity_step(list(fam.vars), [[n_, E]],
-                                           [[Px.get(x, {}), d_]], expect="fails")
-        ident["note"] = (f"at x = {x}: the prescribed value Np/Dp = {pv_s} times the common denominator E "
-                         f"of the limit_values step differs from phi's numerator P_x times Dp, so prescribed != phi(x)")
-        return lattice + [_witness(ident)], [claim.scheme]
-    return NoCertificate("no lattice point where the prescribed value differs")
-
-
 # -- boundaries, solutions, parameter counts -----------------------------------------------------------------
 
 def _near_end(e: W.Quad, other: W.Quad, direction: int) -> fmpq:
@@ -1395,12 +1189,10 @@ _PRODUCERS = {
     "smoothness": _claim_smoothness,
     "regularity": _claim_regularity,
     "holder_order": _claim_holder_order,
-    "prescribed_values": _claim_prescribed_values,
     "region": _claim_region,
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "boundary": _claim_boundary,
-    "interpolatory": _claim_interpolatory,
     "lemma24_lhs": _claim_lemma24_lhs,
     "design_families": _claim_design_families,
 }

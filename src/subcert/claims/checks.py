@@ -1,7 +1,7 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (value, rules, divides, derivatives, reproduction_rule, effective_parameters,
-max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
+The kinds of claims/kinds/ (value, interpolatory, prescribed_values, rules, divides, derivatives,
+reproduction_rule, effective_parameters, max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
 
@@ -28,6 +28,7 @@ from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
 from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
+from .kinds.common import first_point
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from . import kinds  # noqa: F401 - importing the package registers its kinds
@@ -109,23 +110,6 @@ class Context:
         an = analyze(self.effective(sid).reduced, max_L=L, max_n=top)
         have.append((top, L, an))
         return an
-
-
-# ------------------------------------------------------------------------------------------ interpolatory
-@kind("interpolatory", required={"expected"})
-def check_interpolatory(claim: Claim, ctx: Context) -> Verdict:
-    an = ctx.interpolation_analysis(claim.scheme)
-    exp = claim.fields["expected"]
-    ev: dict[str, Any] = {"computed": an.interpolatory}
-    if an.lattice is not None and an.lattice.values is not None:
-        T = an.lattice.T
-        ev["phi_lattice"] = {str(Fraction(j, T)): str(v) for j, v in zip(an.lattice.indices, an.lattice.values)}
-    if an.interpolatory == exp:
-        return Verdict("confirmed", f"{an.interpolatory_reason}", ev)
-    if an.interpolatory == "undetermined":
-        return Verdict("undetermined", an.interpolatory_reason, ev)
-    kind = "not interpolatory" if an.interpolatory == "no" else f"{an.interpolatory} interpolatory"  # or shifted
-    return Verdict("refuted", f"the scheme is {kind}: {an.interpolatory_reason}", ev)
 
 
 def claim_branches(claim: Claim, names) -> list[list]:
@@ -877,16 +861,6 @@ def check_lemma24_lhs(claim: Claim, ctx: Context) -> Verdict:
     return Verdict("refuted", "differs from (1/T) sum_x phi(x) z^(mT x)", ev)
 
 
-def first_point(e: RatFunc):
-    from ..analysis.design import first_nonzero_point
-
-    r = first_nonzero_point([e])
-    if r is None:
-        return None
-    pt, ex = r
-    return {k: str(v) for k, v in pt.items()}, str(ex.value(pt))
-
-
 @kind("design_families", required={"design", "families"})
 def check_design_families(claim: Claim, ctx: Context) -> Verdict:
     """Each printed solution family (relations var = expr) substituted into the design equations: a solution iff
@@ -937,41 +911,3 @@ def check_design_families(claim: Claim, ctx: Context) -> Verdict:
         return Verdict("corrected", f"famil{'y' if len(wrong) == 1 else 'ies'} {names} do not solve the design "
                        "equations as printed; each is repaired exactly as stated", ev, correction="; ".join(corrections))
     return Verdict("refuted", f"famil{'y' if len(wrong) == 1 else 'ies'} {names} do not solve the design equations", ev)
-
-
-@kind("prescribed_values", required={"design", "relations"})
-def check_prescribed_values(claim: Claim, ctx: Context) -> Verdict:
-    """Are the prescribed values the values of φ of the resulting scheme (the exact lattice eigenvector)?"""
-    design, _ = ctx.design(claim.fields["design"])
-    s = ctx.scheme(claim)
-    an = ctx.analysis(claim.scheme, max_L=1, max_n=0)
-    lv = an.lattice
-    if lv is None or lv.values is None:
-        return Verdict("undetermined", "the lattice eigenvector is not determined", {})
-    rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
-    from ..analysis.design import substitute_all
-
-    ratios = {}
-    mismatch = None
-    for j, phi in zip(lv.indices, lv.values):
-        pv = design.values.get(j, RatFunc.const(design.ring, 0))
-        (pv_s,), target = substitute_all([pv], design.ring, rel)
-        used = {target.params[i - 1] for mono in list(pv_s.num.monoms()) + list(pv_s.den.monoms())
-                for i, e in enumerate(mono) if i and e}
-        if not used <= set(s.ring.params):
-            return Verdict("undetermined", "the prescribed values involve variables the scheme does not have", {})
-        pv_s = pv_s.substitute(s.ring, {})
-        if not phi.is_zero():
-            ratios[str(Fraction(j, lv.T))] = str(pv_s / phi)
-        if pv_s != phi and mismatch is None:
-            mismatch = (j, pv_s, phi)
-    ev = {"prescribed_over_actual": ratios}
-    if mismatch is None:
-        return Verdict("confirmed", "the prescribed values are exactly the values of phi on the lattice", ev)
-    j, pv, phi = mismatch
-    w = first_point(pv - phi)
-    if w:
-        ev["counterexample"], ev["value"] = w
-    uniq = set(ratios.values())
-    how = f"; prescribed = ({uniq.pop()}) * phi at every lattice point" if len(uniq) == 1 else ""
-    return Verdict("refuted", f"at x = {Fraction(j, lv.T)} the prescribed value is {pv}, phi is {phi}{how}", ev)

@@ -6,8 +6,14 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from ...analysis.design import first_nonzero_point
 from ...certify import writer as W
 from ..model import Proof
+
+# The standard-library checker does about 5·10^5 exact Fraction products per second on one core of the test
+# machine (measured: the six-ary family of proofs/he2025 at L = 3, 216 residue classes, ~1.4·10^5 products in
+# 0.3 s). A norm step whose product count exceeds this budget (≈ 1 s) is left out of certificates.
+CHECK_BUDGET_OPS = 450_000
 
 
 def proved(steps, schemes, scope: str | None = None) -> Proof:
@@ -83,3 +89,41 @@ def pencil(ctx, sid):
     fam, shift = W.family_from_laurent(ctx.schemes[sid].symbol)
     red, _ = W.family_from_laurent(eff.reduced.symbol)
     return fam, shift, red, eff
+
+
+def norm_ops(mask_len: int, m: int, n: int, L: int) -> int:
+    """The number of exact products the checker's norm recomputation does (its schoolbook products)."""
+    s = max(mask_len - 1 - n * (m - 1), 0)  # degree of a^(n)
+    ops, clen = 0, 1
+    for l in range(L):
+        up = s * m**l + 1
+        ops += clen * up
+        clen += up - 1
+    return ops
+
+
+def rel(v) -> str:
+    """The relation of a norm value to 1 that holds: "<" or ">="."""
+    return "<" if v < 1 else ">="
+
+
+def first_point(e):
+    """({name: value}, value of ``e`` there) as strings at the first rational point where the RatFunc ``e`` is
+    nonzero (analysis.design.first_nonzero_point), or None."""
+    r = first_nonzero_point([e])
+    if r is None:
+        return None
+    pt, ex = r
+    return {k: str(v) for k, v in pt.items()}, str(ex.value(pt))
+
+
+def poly_over(p, vars) -> dict:
+    """{exponent tuple over ``vars``: coefficient} of an fmpq_mpoly of any context in which no other variable
+    occurs (e.g. a ring with z); ValueError otherwise."""
+    names, out = p.context().names(), {}
+    for e, c in p.to_dict().items():
+        d = dict(zip(names, (int(x) for x in e)))
+        if any(k and n not in vars for n, k in d.items()):
+            raise ValueError(f"{p} involves a variable outside {list(vars)}")
+        out[tuple(d.get(v, 0) for v in vars)] = c
+    return out
