@@ -123,7 +123,8 @@ MOVED_VALUES = ("sigma_multiplicity", "support", "symmetry", "reproduction_degre
 
 def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
     """A verdict of a proving kind (or a value claim of a quantity whose check builds its steps) carries a Proof,
-    and its certificate's steps are exactly those steps, bound to the schemes the proof names."""
+    and its certificate's steps are exactly those steps, bound to the schemes the proof names (none for a claim of
+    a [[design]] table, which the claims file holds)."""
     seen = 0
     for report, certs in (he_audit, lit_audit):
         for r in report.results:
@@ -141,7 +142,9 @@ def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
                 assert not cert, r.claim.id
                 continue
             assert cert["steps"] == list(proof.steps), r.claim.id
-            assert proof.schemes and all(s in report.schemes for s in proof.schemes), r.claim.id
+            assert all(s in report.schemes for s in proof.schemes), r.claim.id
+            # a claim of a [[design]] table (lemma24_lhs) binds to the claims file only; every other to its schemes
+            assert bool(proof.schemes) == (r.claim.kind != "lemma24_lhs"), r.claim.id
             seen += 1
     assert seen >= 12
 

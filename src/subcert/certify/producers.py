@@ -55,9 +55,9 @@ from ..claims.kinds.common import correction as _correction
 from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import pencil as _pencil
-from ..claims.kinds.common import poly_dict as _poly_dict
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.common import witness as _witness
+from ..claims.kinds.lemma24_lhs import design_values
 from ..claims.registry import PROVING_KINDS
 from ..errors import DomainError
 from . import writer as W
@@ -1034,13 +1034,9 @@ def _design_data(ctx, did: str):
     design, elim = ctx.design(did)
     d = ctx.designs[did]
     names = [str(x) for x in d["unknowns"]] + [str(x) for x in d["parameters"]]
-    if int(d["T"]) != design.tau.denominator:
-        return NoCertificate("the lattice (1/T)Z of the design is not that of tau")
-    values = {}
-    for j, v in sorted(design.values.items()):
-        if not v.den.is_constant():
-            return NoCertificate("a prescribed value is not a polynomial")
-        values[Fraction(j, design.T)] = v.num * (1 / v.den.leading_coefficient())
+    values = design_values(ctx, did, design)
+    if isinstance(values, str):
+        return NoCertificate(values)
     syms = {n: sp.Symbol(n) for n in ["z", *names]}
     expr = sp.sympify(str(d["ansatz"]).replace("^", "**"), locals=syms)
     shift, factors = 0, []
@@ -1057,38 +1053,6 @@ def _design_data(ctx, did: str):
         poly = sp.Poly(base, *syms.values()).as_dict()
         factors += [{k: Fraction(int(c.p), int(c.q)) for k, c in poly.items()}] * int(e)
     return design, names, elim, values, (shift, [factors])
-
-
-def _claim_lemma24_lhs(claim, verdict, ctx):
-    """printed = (1/T) Σ_x φ(x) z^(mT x) (x = j/T, so z^(m j)) with the prescribed values: a polynomial identity after
-    multiplying by z^(-s0); refuted: the identity fails."""
-    from ..exact.laurent import Laurent
-    from ..exact.ratfunc import RatFunc
-
-    dd = _design_data(ctx, str(claim.fields["design"]))
-    if not dd:
-        return dd
-    design, _, _, values, _ = dd
-    ring, m, T = design.ring, design.m, design.T
-    printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(claim.fields["expected"]))).reduced()
-    vars_ = ["z", *ring.params]
-    zk = lambda k: {(k,) + (0,) * len(ring.params): 1}  # noqa: E731
-    s0 = min([printed.shift] + [int(m * x * T) for x in values])
-    lhs = [[_poly_dict(printed.num), zk(printed.shift - s0)]]
-    rhs = [[_poly_dict(p), {(0,) * len(vars_): Fraction(1, T)}, zk(int(m * x * T) - s0), _poly_dict(printed.den)]
-           for x, p in values.items()]
-    try:
-        expect = "holds" if verdict.verdict == "confirmed" else "fails"
-        step = W.polynomial_identity_step(vars_, lhs, rhs, expect=expect)
-    except ValueError as exc:
-        return NoCertificate(f"the identity does not agree with the verdict ({exc})")
-    step["note"] = (f"z^({-s0}) times: lhs = the printed z^{printed.shift} N/D as N z^(shift - s0) (D = "
-                    f"{ring.to_str(printed.den)} moved to the right); rhs = the sum over the prescribed points x of "
-                    f"phi(x) * (1/{T}) * z^({m}*{T}*x - s0) * D, phi(x) handed over as written in the [[design]] table "
-                    f"(x = {', '.join(str(x) for x in values)}; phi = 0 at every other lattice point)")
-    if verdict.verdict != "confirmed":
-        step = _witness(step)
-    return [step], [], "the prescribed values phi(x) are handed over in the step, as in the [[design]] table"
 
 
 def _claim_design_families(claim, verdict, ctx):
@@ -1193,6 +1157,5 @@ _PRODUCERS = {
     "example_interval": _claim_example_interval,
     "point_in_regions": _claim_point,
     "boundary": _claim_boundary,
-    "lemma24_lhs": _claim_lemma24_lhs,
     "design_families": _claim_design_families,
 }

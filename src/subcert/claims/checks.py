@@ -1,6 +1,6 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (value, interpolatory, prescribed_values, rules, divides, derivatives,
+The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, rules, divides, derivatives,
 reproduction_rule, effective_parameters, max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
@@ -28,7 +28,6 @@ from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
 from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
-from .kinds.common import first_point
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from . import kinds  # noqa: F401 - importing the package registers its kinds
@@ -835,30 +834,6 @@ def _build_design(d: dict, did: str):
         values[int(j)] = v
         values[-int(j)] = v  # symmetric prescription, as printed: phi(k/2) for k and -k
     return Design(ring, int(d["arity"]), tau, mask, values, T), elim
-
-
-@kind("lemma24_lhs", required={"design", "expected"})
-def check_lemma24_lhs(claim: Claim, ctx: Context) -> Verdict:
-    """The printed left-hand side of Lemma 2.4 against (1/T) Σ_x φ(x) z^(mT x) built from the prescribed values."""
-    design, _ = ctx.design(claim.fields["design"])
-    ring = design.ring
-    z = RatFunc(ring, ring.z(), reduced=True)
-    mT = design.m * design.T
-    built = RatFunc.const(ring, 0)
-    for j, v in sorted(design.values.items()):
-        built = built + v * z ** (design.m * j) / design.T  # x = j/T, z^(mT x) = z^(m j)
-    printed = RatFunc.parse(ring, str(claim.fields["expected"]))
-    ev = {"built": str(Laurent.from_ratfunc(built).reduced()), "lattice_points": sorted(design.values)}
-    if printed == built:
-        zeros = [str(Fraction(j, design.T)) for j in range(-max(design.values), max(design.values) + 1)
-                 if j not in design.values]
-        return Verdict("confirmed", f"equals (1/T) sum_x phi(x) z^({mT} x) exactly; it prescribes phi = 0 at "
-                       f"x = {', '.join(zeros)}", ev)
-    diff = printed - built
-    w = first_point(diff)
-    if w:
-        ev["counterexample"], ev["value"] = w
-    return Verdict("refuted", "differs from (1/T) sum_x phi(x) z^(mT x)", ev)
 
 
 @kind("design_families", required={"design", "families"})

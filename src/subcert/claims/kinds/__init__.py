@@ -10,8 +10,8 @@ trusted checker (certify/check.py) would reject. Importing this package imports 
 kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
 
-from . import (derivatives, divides, effective_parameters, interpolatory, max_reproduction, no_solution,
-               norm_classes, prescribed_values, reproduction_rule, rules, value)
+from . import (derivatives, divides, effective_parameters, interpolatory, lemma24_lhs, max_reproduction,
+               no_solution, norm_classes, prescribed_values, reproduction_rule, rules, value)
 
-__all__ = ["derivatives", "divides", "effective_parameters", "interpolatory", "max_reproduction", "no_solution",
-           "norm_classes", "prescribed_values", "reproduction_rule", "rules", "value"]
+__all__ = ["derivatives", "divides", "effective_parameters", "interpolatory", "lemma24_lhs", "max_reproduction",
+           "no_solution", "norm_classes", "prescribed_values", "reproduction_rule", "rules", "value"]
