@@ -789,28 +789,6 @@ def _claim_example_interval(claim, verdict, ctx):
     return steps + [_correction(step)], [claim.scheme]
 
 
-def _claim_point(claim, verdict, ctx):
-    from ..claims.checks import claim_point as _point
-
-    s = ctx.scheme(claim)
-    at = _point(s.ring, claim.fields["at"], claim.id)
-    L = int(claim.fields["L"])
-    m = s.arity
-    if s.is_parametric:
-        fam, _ = W.family_from_laurent(s.symbol)
-        mask, pt = fam, {v: at[v] for v in fam.vars}
-    else:
-        mask, pt = _numeric_mask(s)[0], None
-    steps = []
-    for lev in (int(x) for x in claim.fields["smoothness"]):
-        value = W.norm_value(fam.at(pt) if pt else mask, m, lev + 1, L)
-        if value < 1:
-            steps.append(W.norm_step(mask, m, lev + 1, L, "<", 1, point=pt))
-        else:
-            steps.append(_witness(W.norm_step(mask, m, lev + 1, L, "<", 1, expect="fails", point=pt)))
-    return steps, [claim.scheme]
-
-
 def _holder_mask(s, at):
     """(mask or Family, point or None) of the scheme ``s`` at the exact point ``at`` (all parameters fixed),
     or None when ``at`` does not fix every parameter."""
@@ -1155,7 +1133,6 @@ _PRODUCERS = {
     "holder_order": _claim_holder_order,
     "region": _claim_region,
     "example_interval": _claim_example_interval,
-    "point_in_regions": _claim_point,
     "boundary": _claim_boundary,
     "design_families": _claim_design_families,
 }

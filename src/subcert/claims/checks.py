@@ -1,7 +1,7 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, rules, divides, derivatives,
-reproduction_rule, effective_parameters, max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
+The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, rules,
+divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
 
@@ -734,24 +734,6 @@ def _round_down(r, digits: int) -> str:
 def _dec(k: int, digits: int) -> str:
     s = str(abs(k)).rjust(digits + 1, "0")
     return ("-" if k < 0 else "") + s[:-digits] + "." + s[-digits:]
-
-
-@kind("point_in_regions", required={"at", "smoothness", "L"})
-def check_point(claim: Claim, ctx: Context) -> Verdict:
-    """The criterion at one exact point, for each smoothness listed."""
-    s = ctx.scheme(claim)
-    at = claim_point(s.ring, claim.fields["at"], claim.id)
-    L = int(claim.fields["L"])
-    levels = [int(n) for n in claim.fields["smoothness"]]
-    an = ctx.analysis(claim.scheme, at, max_L=L, max_n=max(levels) + 1)
-    vals = {str(n): str(an.norm(n + 1, L).value()) for n in levels}
-    ok = all(an.norm(n + 1, L).value() < 1 for n in levels)
-    ev = {"norms": vals, "at": {k: str(v) for k, v in at.items()}}
-    if ok:
-        return Verdict("confirmed", f"at this point ||(1/m S_(n+1))^{L}|| < 1 exactly for n = {levels}", ev)
-    bad = [n for n in levels if not an.norm(n + 1, L).value() < 1]
-    return Verdict("refuted", f"the criterion fails at this point for n = {bad}",
-                   {**ev, "counterexample": ev["at"], "value": vals[str(bad[0])]})
 
 
 # ------------------------------------------------------------------------------------- regularity

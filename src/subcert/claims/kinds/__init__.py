@@ -11,7 +11,8 @@ kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
 
 from . import (derivatives, divides, effective_parameters, interpolatory, lemma24_lhs, max_reproduction,
-               no_solution, norm_classes, prescribed_values, reproduction_rule, rules, value)
+               no_solution, norm_classes, point_in_regions, prescribed_values, reproduction_rule, rules, value)
 
 __all__ = ["derivatives", "divides", "effective_parameters", "interpolatory", "lemma24_lhs", "max_reproduction",
-           "no_solution", "norm_classes", "prescribed_values", "reproduction_rule", "rules", "value"]
+           "no_solution", "norm_classes", "point_in_regions", "prescribed_values", "reproduction_rule", "rules",
+           "value"]
