@@ -23,6 +23,7 @@ from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.analysis.region import region_1d
 from subcert.claims.checks import CHECKS
+from subcert.claims.kinds import regularity as REG
 from subcert.claims.model import Proof, Verdict
 from subcert.claims.registry import PROVING_KINDS
 from subcert.scheme import load_scheme
@@ -662,9 +663,11 @@ def test_every_verdict_of_a_mini_audit_has_a_checked_certificate(tmp_path):
     got = {r.claim.id: r.verdict.verdict for r in report.results}
     assert got["b4-sigma5"] == "refuted" and got["b4-C1"] == "confirmed", got
     results = list(report.results)
-    # an undetermined regularity verdict (the audit's verdict replaced): the bounds that were tried, nothing more
+    # an undetermined regularity verdict (the audit's verdict replaced, with what the check tries when the bounds do
+    # not decide): the bounds that were tried, nothing more
     und = copy.copy(next(r for r in results if r.claim.id == "b4-C1"))
-    und.verdict = Verdict("undetermined", "the bounds do not decide", {})
+    h = report.context.holder(und.claim.scheme, {})
+    und.verdict = Verdict("undetermined", "the bounds do not decide", {}, proof=REG.tried(und.claim, h))
     results.append(und)
     for r in results:
         c = P.claim_certificate(r, report, claims)
@@ -677,4 +680,5 @@ def test_every_verdict_of_a_mini_audit_has_a_checked_certificate(tmp_path):
                 bad["subject"]["verdict"] = v
                 assert C.verify(bad, root)[0], (r.claim.id, v)
         if r is und:
+            assert c["steps"] and "[undetermined: the certified bounds of alpha" in c["subject"]["statement"]
             assert {st["kind"] for st in c["steps"]} <= {"spectral_lower", "polytope_upper", "norms_upper"}

@@ -26,6 +26,7 @@ from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
+from subcert.claims.kinds import holder_order as HO
 from subcert.claims.model import Verdict
 from subcert.cli import main
 from subcert.errors import DomainError
@@ -378,17 +379,19 @@ def test_writer_and_format_allow_no_step_only_when_undetermined():
         C.check_header(c)
 
 
-def test_an_engine_error_while_recomputing_what_was_tried_gives_no_steps(audit, monkeypatch):
-    """The Hölder bounds of an undetermined order recomputed for its certificate raise: the certificate then has no
-    steps and says why (the audit does not stop), and the checker reads it as undetermined."""
+def test_an_engine_error_while_building_what_was_tried_gives_no_steps(audit, monkeypatch):
+    """The checker steps of the Hölder bounds of an undetermined order raise while its check builds them: the
+    verdict stays undetermined, its certificate has no steps and says why (the audit does not stop), and the checker
+    reads it as undetermined."""
     root, claims, _, _, _ = audit
-    report = run_audit(claims, only=["order"])
-    (r,) = report.results
 
     def fails(*args, **kwargs):
         raise DomainError("a pole at the point")
 
-    monkeypatch.setattr(report.context, "holder", fails)
+    monkeypatch.setattr(HO, "holder_steps", fails)
+    report = run_audit(claims, only=["order"])
+    (r,) = report.results
+    assert r.verdict.verdict == "undetermined" and r.verdict.reason == "the certified intervals overlap"
     c = P.claim_certificate(r, report, claims)
     assert c and c["steps"] == [] and "DomainError: a pole at the point" in c["subject"]["statement"]
     failures, _, statement = verify(root, json.loads(W.dumps(c)))

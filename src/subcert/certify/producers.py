@@ -41,7 +41,6 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
 from __future__ import annotations
 
 import copy
-import math
 import os
 from dataclasses import dataclass
 from fractions import Fraction
@@ -57,6 +56,7 @@ from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import pencil as _pencil
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.common import witness as _witness
+from ..claims.kinds.holder import holder_steps
 from ..claims.kinds.lemma24_lhs import design_values
 from ..claims.registry import PROVING_KINDS
 from ..errors import DomainError
@@ -262,160 +262,11 @@ def regularity_certificate(scheme, result, path: str | None = None) -> dict | No
             why = f"a(1) = {sum(mask)} != {m}"
         return W.certificate(W.subject("regularity", name, f"{name}: {why}, so the scheme does not converge "
                                        "(no Hölder exponent)", "holds"), _inputs([path]), [step])
-    hs = _holder_steps(result)
+    hs = holder_steps(result)
     if not hs.steps:
         return NoCertificate("neither bound of the engine's certificate has a checker step")
     statement = f"{name} ({m}-ary, sigma_{m}^{k} || a): " + hs.summary()
     return W.certificate(W.subject("regularity", name, statement, "holds"), _inputs([path]), hs.steps)
-
-
-@dataclass
-class _HolderSteps:
-    m: int
-    k: int
-    steps: list
-    said: list
-    alpha_lower: Fraction | None = None  # proved α ≥ this (None: not certified)
-    alpha_upper: Fraction | None = None  # proved α ≤ this
-    exact: str | None = None
-
-    def summary(self) -> str:
-        head = f"alpha = {self.k} - 1 - log_{self.m} rho(T_0..T_{self.m - 1}) "
-        if self.alpha_lower is not None and self.alpha_upper is not None:
-            head += f"satisfies {self.alpha_lower} <= alpha <= {self.alpha_upper}"
-        elif self.alpha_lower is not None:
-            head += f"satisfies alpha >= {self.alpha_lower}"
-        elif self.alpha_upper is not None:
-            head += f"satisfies alpha <= {self.alpha_upper}"
-        if self.exact:
-            head += f"; the two rho bounds coincide, so alpha = {self.exact} exactly"
-        return head + " (" + "; ".join(self.said) + ")"
-
-
-def _holder_steps(result, lower_side: bool = True, upper_side: bool = True) -> _HolderSteps:
-    """The checker steps of a convergent HolderResult: ``upper_side`` the ρ upper bound (α ≥ lower),
-    ``lower_side`` the ρ lower bound (α ≤ upper)."""
-    cert = result.certificate
-    m, k = cert["m"], cert["k"]
-    mask = [_F(c) for c in cert["mask"]]
-    N = cert["index_range"]["N"]
-    T = W.transition_matrices(mask, m, k, N, 0)
-    if [[[W.num(x) for x in row] for row in Te] for Te in T] != cert["matrices"]:
-        raise ValueError("the engine's transition matrices differ from the certificate convention")
-    out = _HolderSteps(m, k, [], [])
-    lower = cert.get("lower")
-    if not lower_side:
-        pass
-    elif lower and lower.get("kind") == "real" and result.upper is not None:
-        x0, x1 = (_F(x) for x in lower["bracket"])
-        if x0 == x1:  # a rational eigenvalue: chi(x0) = 0
-            x0, x1 = (x0, x0 + 1) if x0 > 0 else (x0 - 1, x0)
-        au = _outward(result.upper, True)
-        out.steps.append(W.spectral_lower_step(mask, m, k, N, 0, lower["product"], _F(lower["rho"]), (x0, x1),
-                                               alpha_upper=au))
-        out.alpha_upper = au
-        out.said.append(f"rho >= {lower['rho']} from an eigenvalue of the product {lower['product']}, so alpha <= "
-                        f"{au}" + (f" (the engine's {result.upper} rounded up for the checker)" if au != result.upper
-                                   else ""))
-    elif lower:
-        out.said.append(f"the engine's lower bound of rho (kind {lower.get('kind')!r}) has no checker step, so only "
-                        "the lower bound of alpha is certified")
-    else:
-        out.said.append("no lower bound of rho was found, so only the lower bound of alpha is certified")
-    upper = cert.get("upper") if upper_side else None
-    if upper and upper.get("kind") == "polytope":
-        K = len(upper["vertices"])
-        dense = [[[Fraction(0)] * K for _ in range(K)] for _ in range(m)]
-        for e, j, cs in upper["combinations"]:
-            for t, c in cs:
-                dense[e][j][t] = _F(c)
-        rho = _F(upper["rho"])
-        al = _outward(result.lower, False)
-        try:
-            step = W.polytope_upper_step(mask, m, k, N, 0, rho, upper["vertices"], dense, alpha_lower=al)
-        except ValueError:  # the writer's basis makes the residual test weaker: fall back to norms
-            step = None
-            upper = {"kind": "norms", "length": max(1, min(8, int(math.log(4000) / math.log(m))))}
-        if step is not None:
-            out.steps.append(step)
-            out.alpha_lower = al
-            out.said.append(f"rho <= {rho} by an invariant polytope with {K} vertices, so alpha >= {al}"
-                            + (f" (the engine's {result.lower} rounded down for the checker)" if al != result.lower
-                               else ""))
-    if upper and upper.get("kind") == "norms":
-        length = int(upper["length"])
-        step = None
-        if "rho" in upper:
-            rho = _F(upper["rho"])
-            al = _outward(result.lower, False)
-            try:
-                step = W.norms_upper_step(mask, m, k, N, 0, length, rho, alpha_lower=al)
-                out.alpha_lower = al
-            except ValueError:
-                step = None
-        if step is None:  # the checker takes max row sums: its own rho and alpha bounds
-            rho = _root_above(_max_row_norm(T, length), length)
-            out.alpha_lower = _alpha_below(rho, k, m)
-            step = W.norms_upper_step(mask, m, k, N, 0, length, rho, alpha_lower=out.alpha_lower)
-        out.steps.append(step)
-        out.said.append(f"rho <= {rho} by the norms of all products of length {length}, so alpha >= "
-                        f"{out.alpha_lower}")
-    rhos = {st["rho"] for st in out.steps}
-    if out.alpha_lower is not None and out.alpha_upper is not None and result.exact and len(rhos) == 1:
-        out.exact = result.exact
-    return out
-
-
-ALPHA_MAX_DEN = 10_000  # the checker refuses alpha bounds with larger denominators
-
-
-def _outward(x: Fraction, up: bool) -> Fraction:
-    """The tightest simple rational beyond x (>= x if ``up``, else <=) with denominator <= ALPHA_MAX_DEN."""
-    from ..analysis.regularity import simplest_between
-
-    x = _F(x)
-    if x.denominator <= ALPHA_MAX_DEN:
-        return x
-    for e in range(9, 3, -1):
-        w = Fraction(1, 10**e)
-        c = simplest_between(x, x + w) if up else simplest_between(x - w, x)
-        if c.denominator <= ALPHA_MAX_DEN:
-            return c
-    return Fraction(math.ceil(x * ALPHA_MAX_DEN) if up else math.floor(x * ALPHA_MAX_DEN), ALPHA_MAX_DEN)
-
-
-def _max_row_norm(T, length: int) -> fmpq:
-    from flint import fmpq_mat
-
-    mats = [fmpq_mat(t) for t in T]
-    N = len(T[0])
-    level = [fmpq_mat(N, N, [int(i == j) for i in range(N) for j in range(N)])]
-    for _ in range(length):
-        level = [P * t for P in level for t in mats]
-    return max(max(sum((abs(P[i, j]) for j in range(N)), fmpq(0)) for i in range(N)) for P in level)
-
-
-def _root_above(x, n: int) -> Fraction:
-    """A simple rational r with r^n >= x (x >= 0), within a relative 1e-9."""
-    x = _F(x)
-    if x == 0:
-        return Fraction(1, 10**12)
-    r = Fraction(float(x) ** (1.0 / n)).limit_denominator(10**9) * (1 + Fraction(1, 10**9))
-    while r**n < x:
-        r *= 1 + Fraction(1, 10**8)
-    return r
-
-
-def _alpha_below(rho: Fraction, k: int, m: int) -> Fraction:
-    """A rational a/b with rho^b <= m^((k−1)b − a), i.e. a/b <= k − 1 − log_m rho."""
-    target = (k - 1) - math.log(rho) / math.log(m)
-    for den in (10**4, 10**3, 100, 10):
-        a = Fraction(math.floor(target * den) - 1, den)
-        b = a.denominator
-        lhs, rhs = rho**b, Fraction(m) ** ((k - 1) * b - a.numerator)
-        if lhs <= rhs:
-            return a
-    return Fraction(math.floor(target) - 1)
 
 
 # ---- 3. one-parameter regions ------------------------------------------------------------------------------
@@ -789,113 +640,6 @@ def _claim_example_interval(claim, verdict, ctx):
     return steps + [_correction(step)], [claim.scheme]
 
 
-def _holder_mask(s, at):
-    """(mask or Family, point or None) of the scheme ``s`` at the exact point ``at`` (all parameters fixed),
-    or None when ``at`` does not fix every parameter."""
-    if not s.is_parametric:
-        return _numeric_mask(s)[0], None
-    fam, _ = W.family_from_laurent(s.symbol)
-    if set(at) != set(fam.vars):
-        return None
-    return fam, {v: at[v] for v in fam.vars}
-
-
-def _claim_regularity(claim, verdict, ctx):
-    """C^n, or α >= a, at an exact point: a holder_claim step, proved by a certified lower bound of α (an upper
-    bound of ρ) or, refuted (expect "fails"), by a certified upper bound of α (a spectral lower bound of ρ)."""
-    from ..claims.checks import claim_point as _point
-    from ..exact import expr as _expr
-
-    if verdict.verdict not in ("confirmed", "refuted", "undetermined"):
-        return NoCertificate(f"verdict {verdict.verdict}")
-    if not hasattr(ctx, "holder"):
-        return NoCertificate("the audit context has no Hölder engine")
-    s = ctx.scheme(claim)
-    at = _point(s.ring, claim.fields.get("at", {}), claim.id)
-    mp = _holder_mask(s, at)
-    if mp is None:
-        return NoCertificate("the point does not fix every parameter")
-    h = ctx.holder(claim.scheme, at)
-    if not h.convergent:
-        return NoCertificate("the member does not converge (no Hölder claim step for that)")
-    if verdict.verdict == "undetermined":  # what was tried: the engine's bounds of alpha, which decide nothing
-        hs = _holder_steps(h)
-        if not hs.steps:
-            return NoCertificate("the engine's bounds have no checker step")
-        return hs.steps, [claim.scheme], "undetermined: the certified bounds of alpha, " + hs.summary()
-    confirm = verdict.verdict == "confirmed"
-    hs = _holder_steps(h, lower_side=not confirm, upper_side=confirm)
-    if not hs.steps:
-        return NoCertificate("the engine's bound has no checker step")
-    if "smoothness" in claim.fields:
-        what, bound = "C^n", Fraction(int(claim.fields["smoothness"]))
-    else:
-        what, bound = "alpha >=", _F(W.q(_expr.constant(str(claim.fields["holder_at_least"]))))
-    try:
-        step = W.holder_claim_step(mp[0], s.arity, what, bound, hs.steps, point=mp[1],
-                                   expect="holds" if confirm else "fails")
-    except ValueError as exc:
-        return NoCertificate(f"the checkable bounds do not decide the claim ({exc})")
-    fixed = ", ".join(f"{k} = {v}" for k, v in at.items())
-    step["note"] = ((f"the member {fixed} of {s.name!r}: " if fixed else "") + hs.summary()
-                    + ("" if confirm else "; C^n would need alpha >= n"))
-    return [step if confirm else _witness(step)], [claim.scheme]
-
-
-def _claim_holder_order(claim, verdict, ctx):
-    """"Smoother nearer": alpha(nearer) >= alpha(farther), a holder_order step; refuted (expect "fails") by
-    alpha(nearer) <= u1 < l2 <= alpha(farther) (a spectral bound at nearer, a polytope/norms bound at farther)."""
-    from ..claims.checks import claim_point as _point
-
-    if verdict.verdict == "undetermined":
-        return _holder_order_tried(claim, ctx)
-    if verdict.verdict not in ("confirmed", "refuted"):
-        return NoCertificate(f"verdict {verdict.verdict}")
-    s = ctx.scheme(claim)
-    sides = []
-    confirm = verdict.verdict == "confirmed"
-    for i, name in enumerate(("nearer", "farther")):
-        at = _point(s.ring, claim.fields[name], f"{claim.id}.{name}")
-        mp = _holder_mask(s, at)
-        h = ctx.holder(claim.scheme, at)
-        if mp is None or not h.convergent:
-            return NoCertificate(f"the {name} point does not give a convergent member")
-        first_upper = (i == 0) != confirm  # refuted: nearer's alpha upper bound, farther's lower bound
-        hs = _holder_steps(h, lower_side=first_upper, upper_side=not first_upper)
-        if not hs.steps:
-            return NoCertificate(f"the engine's bound at the {name} point has no checker step")
-        sides.append((mp[0], mp[1], hs.steps))
-    try:
-        step = W.holder_order_step(s.arity, ">=", sides[0], sides[1], expect="holds" if confirm else "fails")
-    except ValueError as exc:
-        return NoCertificate(f"the checkable bounds do not decide the order ({exc})")
-    step["note"] = "first = the nearer point, second = the farther one; the claim: alpha(nearer) >= alpha(farther)"
-    return [step if confirm else _witness(step)], [claim.scheme]
-
-
-def _holder_order_tried(claim, ctx):
-    """An undetermined order: at each point a holder_claim step alpha >= (its certified lower bound) carrying every
-    certified bound there, so both intervals of alpha are re-checked; they overlap, or they separate where phi's
-    shifts at nearer are not proved stable (neither is a holder_order step: the checker decides nothing)."""
-    from ..claims.checks import claim_point as _point
-
-    s, steps, said = ctx.scheme(claim), [], []
-    for name in ("nearer", "farther"):
-        at = _point(s.ring, claim.fields[name], f"{claim.id}.{name}")
-        mp, h = _holder_mask(s, at), ctx.holder(claim.scheme, at)
-        hs = _holder_steps(h) if mp is not None and mp[1] is not None and h.convergent else None
-        if hs is None or hs.alpha_lower is None:
-            return NoCertificate(f"the {name} point has no certified lower bound of alpha in a checker step")
-        try:
-            step = W.holder_claim_step(mp[0], s.arity, "alpha >=", hs.alpha_lower, hs.steps, point=mp[1])
-        except ValueError as exc:
-            return NoCertificate(f"the bounds at the {name} point do not hold as a holder_claim ({exc})")
-        steps.append({**step, "note": f"the {name} point {claim.fields[name]}: {hs.summary()}"})
-        said.append(f"at {name}, {hs.summary()}")
-    return steps, [claim.scheme], ("undetermined: the certified bounds of alpha at the two points, which do not "
-                                   "decide the order (" + "; ".join(said) + ")")
-
-
 # -- boundaries, solutions, parameter counts -----------------------------------------------------------------
 
 def _near_end(e: W.Quad, other: W.Quad, direction: int) -> fmpq:
@@ -1129,8 +873,6 @@ def _claim_smoothness(claim, verdict, ctx):
 
 _PRODUCERS = {
     "smoothness": _claim_smoothness,
-    "regularity": _claim_regularity,
-    "holder_order": _claim_holder_order,
     "region": _claim_region,
     "example_interval": _claim_example_interval,
     "boundary": _claim_boundary,

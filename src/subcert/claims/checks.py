@@ -1,7 +1,8 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
-The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, rules,
-divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
+The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, regularity,
+holder_order, rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution,
+norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
 
@@ -28,6 +29,7 @@ from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
 from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
+from .kinds.holder import holder_evidence
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from . import kinds  # noqa: F401 - importing the package registers its kinds
@@ -436,13 +438,6 @@ def _lengths(claim, p: str, certified, claimed) -> dict:
             "printed_not_certified": length(minus(claimed, certified))}
 
 
-def holder_evidence(h) -> dict:
-    return {"lower": None if h.lower is None else str(h.lower), "upper": None if h.upper is None else str(h.upper),
-            "lower_float": h.lower_float, "upper_float": h.upper_float, "closed_form": h.exact,
-            "method": h.method, "product": list(h.product), "smoothness_proved": h.smoothness_proved,
-            "smoothness_refuted": h.smoothness_refuted}
-
-
 def _holder_at_witness(ctx, sid: str, point: dict, n: int) -> tuple[dict, str]:
     """What the regularity engine says at a witness of the norm criterion: is the printed C^n itself false
     there (certified α < n), true (α > n, beyond what the criterion proves), or undecided?"""
@@ -734,63 +729,6 @@ def _round_down(r, digits: int) -> str:
 def _dec(k: int, digits: int) -> str:
     s = str(abs(k)).rjust(digits + 1, "0")
     return ("-" if k < 0 else "") + s[:-digits] + "." + s[-digits:]
-
-
-# ------------------------------------------------------------------------------------- regularity
-# an upper bound of the exponent is phi's only when phi's integer shifts are stable (docs/smoothness.md)
-_UNSTABLE = ("the certified upper bound {:.9f} is the difference scheme's; the integer shifts of phi are not proved "
-             "stable (exact test on the symbol), so it does not bound phi's Hölder exponent")
-@kind("regularity", required={"at"}, optional={"smoothness", "holder_at_least"})
-def check_regularity(claim: Claim, ctx: Context) -> Verdict:
-    """"C^n" or "Hölder exponent ≥ a" at an exact point, by the certified Hölder bounds (joint spectral
-    radius): confirmed by a lower bound above the claim, refuted by an upper bound below it."""
-    s = ctx.scheme(claim)
-    at = claim_point(s.ring, claim.fields["at"], claim.id)
-    if "smoothness" not in claim.fields and "holder_at_least" not in claim.fields:
-        raise InputError("a regularity claim needs 'smoothness' or 'holder_at_least'", key=claim.id)
-    h = ctx.holder(claim.scheme, at)
-    ev = {"at": {k: str(v) for k, v in at.items()}, "holder": holder_evidence(h)}
-    if "smoothness" in claim.fields:
-        n = int(claim.fields["smoothness"])
-        if h.lower is not None and h.lower > n:
-            return Verdict("confirmed", f"the certified Hölder exponent is at least {h.lower_float:.9f} > {n}: C^{n}", ev)
-        if h.convergent and h.upper is not None and h.upper < n and h.stable_shifts is not True:
-            return Verdict("undetermined", _UNSTABLE.format(h.upper_float), ev)
-        if not h.convergent or (h.upper is not None and h.upper < n):
-            return Verdict("refuted", (f"not convergent: {h.reason}" if not h.convergent else
-                                       f"the certified Hölder exponent is at most {h.upper_float:.9f} < {n}: not C^{n}"),
-                           {**ev, "counterexample": ev["at"]})
-        return Verdict("undetermined", f"the certified bounds [{h.lower_float:.9f}, {h.upper_float:.9f}] do not decide "
-                       f"C^{n} (the exponent may equal {n})", ev)
-    a = _expr.constant(str(claim.fields["holder_at_least"]))
-    if h.lower is not None and h.lower >= a:
-        return Verdict("confirmed", f"the certified Hölder exponent is at least {h.lower_float:.9f} >= {a}", ev)
-    if h.upper is not None and h.upper < a and h.stable_shifts is not True:
-        return Verdict("undetermined", _UNSTABLE.format(h.upper_float), ev)
-    if h.upper is not None and h.upper < a:
-        return Verdict("refuted", f"the certified Hölder exponent is at most {h.upper_float:.9f} < {a}",
-                       {**ev, "counterexample": ev["at"]})
-    return Verdict("undetermined", "the certified bounds do not decide the printed bound", ev)
-
-
-@kind("holder_order", required={"nearer", "farther"})
-def check_holder_order(claim: Claim, ctx: Context) -> Verdict:
-    """"Smoother nearer a point": the Hölder exponent at ``nearer`` is at least the one at ``farther``.
-    Refuted when the certified upper bound at ``nearer`` is below the certified lower bound at ``farther``."""
-    s = ctx.scheme(claim)
-    p1 = claim_point(s.ring, claim.fields["nearer"], claim.id + ".nearer")
-    p2 = claim_point(s.ring, claim.fields["farther"], claim.id + ".farther")
-    h1, h2 = ctx.holder(claim.scheme, p1), ctx.holder(claim.scheme, p2)
-    ev = {"nearer": {"at": {k: str(v) for k, v in p1.items()}, "holder": holder_evidence(h1)},
-          "farther": {"at": {k: str(v) for k, v in p2.items()}, "holder": holder_evidence(h2)}}
-    if h1.upper is not None and h2.lower is not None and h1.upper < h2.lower and h1.stable_shifts is not True:
-        return Verdict("undetermined", "at nearer: " + _UNSTABLE.format(h1.upper_float), ev)
-    if h1.upper is not None and h2.lower is not None and h1.upper < h2.lower:
-        return Verdict("refuted", f"alpha(nearer) <= {h1.upper_float:.9f} < {h2.lower_float:.9f} <= alpha(farther): "
-                       "the farther point is strictly smoother", {**ev, "counterexample": ev["farther"]["at"]})
-    if h1.lower is not None and h2.upper is not None and h1.lower >= h2.upper:
-        return Verdict("confirmed", f"alpha(nearer) >= {h1.lower_float:.9f} >= {h2.upper_float:.9f} >= alpha(farther)", ev)
-    return Verdict("undetermined", "the certified intervals overlap", ev)
 
 
 # ------------------------------------------------------------------------------------- the derivation
