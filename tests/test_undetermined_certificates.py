@@ -26,8 +26,8 @@ from subcert.certify import check as C
 from subcert.certify import producers as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
+from subcert.claims.kinds import example_interval as EI
 from subcert.claims.kinds import holder_order as HO
-from subcert.claims.model import Verdict
 from subcert.cli import main
 from subcert.errors import DomainError
 
@@ -406,7 +406,7 @@ def test_an_example_interval_left_undetermined_certifies_the_criterion_intervals
     assert certs["interval"]["subject"]["verdict"] == "corrected"
     report = run_audit(claims, only=["interval"])
     (r,) = report.results
-    r.verdict = Verdict("undetermined", "the printed interval leaves the exact one", {})
+    r.verdict = EI.undetermined(r.claim, report.context, "the printed interval leaves the exact one")
     c = json.loads(W.dumps(P.claim_certificate(r, report, claims)))
     assert [s["kind"] for s in c["steps"]] == ["criterion_on_interval"]
     failures, _, statement = verify(root, c)

@@ -588,58 +588,6 @@ def _region_pencil(claim, verdict, ctx, s, branches, n, L):
     return steps + [rep] + corr, [claim.scheme]
 
 
-def _claim_example_interval(claim, verdict, ctx):
-    from ..analysis.region1d import criterion_region
-    from ..claims.checks import claim_point as _point
-    from ..exact import expr as _expr
-    from ..exact.ratfunc import to_fmpq
-
-    s = ctx.scheme(claim)
-    at = _point(s.ring, claim.fields["at"], claim.id)
-    p = claim.fields["param"]
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
-    lo, hi = (_expr.constant(str(v)) for v in claim.fields["interval"])
-    m = s.arity
-    member = s.at(at)
-    if member.params != (p,):
-        return NoCertificate("fixing 'at' does not leave exactly the parameter 'param'")
-    mfam, _ = W.family_from_laurent(member.symbol)
-    fixed = ", ".join(f"{k} = {v}" for k, v in at.items())
-    note = (f"the member {fixed} of the family {s.name!r} (its coefficients with {fixed} substituted exactly), "
-            f"a family in {p}")
-    if verdict.verdict == "undetermined":  # what was compared: the exact criterion intervals that meet the print
-        reg = criterion_region(ctx.analysis(claim.scheme, at, max_L=L, max_n=n + 1).norm(n + 1, L))
-        steps = [{**W.criterion_interval_step(mfam, m, n + 1, L, iv.lower, iv.upper), "note": note}
-                 for iv in reg.intervals if _quad_ok(iv.lower) and _quad_ok(iv.upper)
-                 and iv.lower.cmp_rational(to_fmpq(hi)) < 0 and iv.upper.cmp_rational(to_fmpq(lo)) > 0]
-        return (steps, [claim.scheme], f"undetermined: {verdict.reason}; the criterion holds on the intervals of the "
-                "steps, none of which contains the printed one") if steps else NoCertificate(verdict.reason)
-    if verdict.verdict == "confirmed":
-        step = {**W.criterion_interval_step(mfam, m, n + 1, L, lo, hi), "note": note}
-        return [step], [claim.scheme]
-    pt = _point_of(verdict.evidence, s.params)
-    if pt is None:
-        return NoCertificate("the refutation has no rational witness point")
-    fam, _ = W.family_from_laurent(s.symbol)
-    conds = [{"u": {tuple(int(v == name) for v in fam.vars): 1, (0,) * len(fam.vars): -Fraction(val)},
-              "relation": "="} for name, val in at.items()]
-    e_p = tuple(int(v == p) for v in fam.vars)
-    conds += [{"u": {e_p: 1, (0,) * len(fam.vars): -lo}, "relation": ">"},
-              {"u": {e_p: 1, (0,) * len(fam.vars): -hi}, "relation": "<"}]
-    steps = [_witness(W.point_in_set_step(list(fam.vars), [pt[v] for v in fam.vars], conds)),
-             _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
-    if verdict.verdict == "refuted":
-        return steps, [claim.scheme]
-    an = ctx.analysis(claim.scheme, at, max_L=L, max_n=n + 1)
-    reg = criterion_region(an.norm(n + 1, L))
-    host = next((iv for iv in reg.intervals if iv.contains_rational(to_fmpq(lo))
-                 or iv.contains_rational(to_fmpq(hi))), reg.intervals[0] if reg.intervals else None)
-    if host is None or not (_quad_ok(host.lower) and _quad_ok(host.upper)):
-        return NoCertificate("the exact interval has an unbounded end or an end of degree > 2")
-    step = {**W.criterion_interval_step(mfam, m, n + 1, L, host.lower, host.upper), "note": note}
-    return steps + [_correction(step)], [claim.scheme]
-
-
 # -- boundaries, solutions, parameter counts -----------------------------------------------------------------
 
 def _near_end(e: W.Quad, other: W.Quad, direction: int) -> fmpq:
@@ -874,7 +822,6 @@ def _claim_smoothness(claim, verdict, ctx):
 _PRODUCERS = {
     "smoothness": _claim_smoothness,
     "region": _claim_region,
-    "example_interval": _claim_example_interval,
     "boundary": _claim_boundary,
     "design_families": _claim_design_families,
 }

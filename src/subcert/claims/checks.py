@@ -1,7 +1,7 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
 The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, regularity,
-holder_order, rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution,
+holder_order, example_interval, rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution,
 norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
 certify/producers.py.
@@ -29,7 +29,8 @@ from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
 from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
-from .kinds.holder import holder_evidence
+from .kinds.common import interval_evidence as _iv
+from .kinds.holder import holder_at_witness
 from .model import Claim, Verdict
 from .schema import MAX_AUTO_L
 from . import kinds  # noqa: F401 - importing the package registers its kinds
@@ -438,29 +439,8 @@ def _lengths(claim, p: str, certified, claimed) -> dict:
             "printed_not_certified": length(minus(claimed, certified))}
 
 
-def _holder_at_witness(ctx, sid: str, point: dict, n: int) -> tuple[dict, str]:
-    """What the regularity engine says at a witness of the norm criterion: is the printed C^n itself false
-    there (certified α < n), true (α > n, beyond what the criterion proves), or undecided?"""
-    h = ctx.holder(sid, {k: Fraction(v) for k, v in point.items()})
-    ev = holder_evidence(h)
-    if not h.convergent:
-        return ev, " The scheme does not even converge there, so the printed C^%d is false at this point." % n
-    if h.upper is not None and h.upper < n:
-        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at most {h.upper_float:.6f} < {n}, "
-                    f"so the printed C^{n} is false at this point.")
-    if h.lower is not None and h.lower > n:
-        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at least {h.lower_float:.6f} > {n}, "
-                    f"so the scheme is C^{n} at this point; the print is true there but not proved by its criterion.")
-    return ev, " The regularity engine does not decide C^%d at this point." % n
-
-
 def _apex(eff) -> str:
     return ", ".join(f"{k} = {v}" for k, v in eff.apex.items())
-
-
-def _iv(iv) -> dict:
-    return {"lower": None if iv.lower is None else iv.lower.as_dict(),
-            "upper": None if iv.upper is None else iv.upper.as_dict()}
 
 
 def _contains(iv, a, b) -> bool:
@@ -471,7 +451,7 @@ def _contains(iv, a, b) -> bool:
 
 def _refuted_region(claim, ctx, witness, ev, eff, reg, x, y, L) -> Verdict:
     ev.update(witness)
-    ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, witness["counterexample"],
+    ev["holder_at_counterexample"], beyond = holder_at_witness(ctx, claim.scheme, witness["counterexample"],
                                                                 int(claim.fields["smoothness"]))
     lines = []
     for iv in reg.intervals:
@@ -641,96 +621,6 @@ def _diff_forms(p, q, rp, rq) -> list[str]:
 
 
 # -------------------------------------------------------------------------------- example intervals
-@kind("example_interval", required={"at", "param", "interval", "smoothness", "L"})
-def check_example_interval(claim: Claim, ctx: Context) -> Verdict:
-    """The printed decimal interval for one parameter (others fixed) against the exact criterion region."""
-    s = ctx.scheme(claim)
-    at = claim_point(s.ring, claim.fields["at"], claim.id)
-    p = claim.fields["param"]
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
-    lo, hi = (_expr.constant(str(v)) for v in claim.fields["interval"])
-    member = s.at(at)
-    an = analyze(member, max_L=L, max_n=n + 1)
-    reg = criterion_region(an.norm(n + 1, L))
-    ev: dict[str, Any] = {"certified": [_iv(iv) for iv in reg.intervals],
-                          "printed": [str(lo), str(hi)]}
-    host = next((iv for iv in reg.intervals if iv.contains_rational(to_fmpq(lo))
-                 or iv.contains_rational(to_fmpq(hi))), None)
-    if host is None:
-        host = reg.intervals[0] if reg.intervals else None
-    if host is not None and not (host.lower is not None and host.lower.cmp_rational(to_fmpq(lo)) > 0) \
-            and not (host.upper is not None and host.upper.cmp_rational(to_fmpq(hi)) < 0):
-        return Verdict("confirmed", f"[{lo}, {hi}] lies inside the exact criterion interval", ev)
-    if host is None:
-        return Verdict("refuted", "the criterion holds nowhere on this line", ev)
-    # a rational witness in the printed interval outside the certified one
-    if host.lower is not None and host.lower.cmp_rational(to_fmpq(lo)) > 0:
-        wq = _between(lo, host.lower)
-    else:
-        wq = _between_upper(host.upper, hi)
-    v = to_fraction(analyze(member.at({p: wq}), max_L=L, max_n=n + 1).norm(n + 1, L).value())
-    if v < 1:  # the witness must fail the criterion exactly; never report one that does not
-        return Verdict("undetermined", f"the printed interval leaves the exact one, but {p} = {wq} is in another "
-                       "certified interval", ev)
-    digits = max(len(str(claim.fields["interval"][0]).split(".")[-1]), len(str(claim.fields["interval"][1]).split(".")[-1]))
-    inward = (_round_up(host.lower, digits), _round_down(host.upper, digits))
-    while not Fraction(inward[0]) < Fraction(inward[1]):  # as many digits as a nonempty inward interval needs
-        digits += 1
-        inward = (_round_up(host.lower, digits), _round_down(host.upper, digits))
-    ev["counterexample"] = {p: str(wq), **{k: str(v2) for k, v2 in at.items()}}
-    ev["value"] = str(v)
-    ev["holder_at_counterexample"], beyond = _holder_at_witness(ctx, claim.scheme, {**at, p: wq}, n)
-    return Verdict("corrected", f"{p} = {wq} lies in the printed interval but the exact norm there is {v} >= 1: the "
-                   f"printed decimals are rounded outward; exact interval ({host.lower}, {host.upper})." + beyond, ev,
-                   correction=f"{inward[0]} < {p} < {inward[1]} (the exact interval rounded inward to {digits} "
-                              f"digits; exactly ({host.lower}, {host.upper}) ≈ ({float(host.lower):.8f}, "
-                              f"{float(host.upper):.8f}))")
-
-
-def _between(q: Fraction, r) -> Fraction:
-    """A simple rational strictly between the rational q and the algebraic r > q."""
-    d = 10
-    while True:
-        c = Fraction(int(q * d) + 1, d)
-        if q < c and r.cmp_rational(to_fmpq(c)) > 0:
-            return c
-        d *= 10
-
-
-def _between_upper(r, q: Fraction) -> Fraction:
-    d = 10
-    while True:
-        c = Fraction(-int(-q * d) - 1, d)
-        if c < q and r.cmp_rational(to_fmpq(c)) < 0:
-            return c
-        d *= 10
-
-
-def _round_up(r, digits: int) -> str:
-    d = 10**digits
-    k = int(float(r) * d)
-    while r.cmp_rational(fmpq(k, d)) >= 0:
-        k += 1
-    while r.cmp_rational(fmpq(k - 1, d)) < 0:
-        k -= 1
-    return _dec(k, digits)
-
-
-def _round_down(r, digits: int) -> str:
-    d = 10**digits
-    k = int(float(r) * d) + 1
-    while r.cmp_rational(fmpq(k, d)) <= 0:
-        k -= 1
-    while r.cmp_rational(fmpq(k + 1, d)) > 0:
-        k += 1
-    return _dec(k, digits)
-
-
-def _dec(k: int, digits: int) -> str:
-    s = str(abs(k)).rjust(digits + 1, "0")
-    return ("-" if k < 0 else "") + s[:-digits] + "." + s[-digits:]
-
-
 # ------------------------------------------------------------------------------------- the derivation
 def _build_design(d: dict, did: str):
     from ..analysis.design import Design

@@ -127,3 +127,9 @@ def poly_over(p, vars) -> dict:
             raise ValueError(f"{p} involves a variable outside {list(vars)}")
         out[tuple(d.get(v, 0) for v in vars)] = c
     return out
+
+
+def interval_evidence(iv) -> dict:
+    """An interval of an exact criterion region (ends RealAlgebraic or None) as a verdict's evidence."""
+    return {"lower": None if iv.lower is None else iv.lower.as_dict(),
+            "upper": None if iv.upper is None else iv.upper.as_dict()}

@@ -183,3 +183,19 @@ def holder_evidence(h) -> dict:
             "lower_float": h.lower_float, "upper_float": h.upper_float, "closed_form": h.exact,
             "method": h.method, "product": list(h.product), "smoothness_proved": h.smoothness_proved,
             "smoothness_refuted": h.smoothness_refuted}
+
+
+def holder_at_witness(ctx, sid: str, point: dict, n: int) -> tuple[dict, str]:
+    """What the regularity engine says at a witness of the norm criterion: is the printed C^n itself false
+    there (certified α < n), true (α > n, beyond what the criterion proves), or undecided?"""
+    h = ctx.holder(sid, {k: Fraction(v) for k, v in point.items()})
+    ev = holder_evidence(h)
+    if not h.convergent:
+        return ev, " The scheme does not even converge there, so the printed C^%d is false at this point." % n
+    if h.upper is not None and h.upper < n:
+        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at most {h.upper_float:.6f} < {n}, "
+                    f"so the printed C^{n} is false at this point.")
+    if h.lower is not None and h.lower > n:
+        return ev, (f" Beyond the criterion: the certified Hölder exponent there is at least {h.lower_float:.6f} > {n}, "
+                    f"so the scheme is C^{n} at this point; the print is true there but not proved by its criterion.")
+    return ev, " The regularity engine does not decide C^%d at this point." % n
