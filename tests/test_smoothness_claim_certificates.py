@@ -1,4 +1,4 @@
-"""Certificates of `smoothness` claim verdicts (certify/producers.py ``_claim_smoothness``): audit-claim
+"""Certificates of `smoothness` claim verdicts (the steps its check builds, claims/kinds/smoothness.py): audit-claim
 certificates whose steps are the holder_interval steps of the true region's pieces (plus a reparametrisation
 step for a pencil family read in its invariant t), and the checker's obligation (obligations.py): the genuine
 certificates are accepted; the verdict swapped, a piece removed so the cover breaks, the refuting piece

@@ -1,4 +1,4 @@
-"""The claim kind `smoothness` (claims/smoothness.py): confirmed, corrected (with an exact point of the printed
+"""The claim kind `smoothness` (claims/kinds/smoothness.py): confirmed, corrected (with an exact point of the printed
 set where C^n is refuted and the true region), undetermined; compared with the point engine at the witness."""
 
 from __future__ import annotations

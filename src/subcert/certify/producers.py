@@ -782,45 +782,7 @@ def _claim_design_families(claim, verdict, ctx):
                        "and that a repair is the only one, is not certified")
 
 
-def _claim_smoothness(claim, verdict, ctx):
-    """The certificate steps of a smoothness verdict: (steps, [scheme id]) or a NoCertificate(reason).
-
-    The steps are the holder_interval steps of every decided piece of the region the verdict rests on (each
-    proves C^n, "below", or not C^n, "above", on a whole closed interval of the free parameter; checked by
-    certify/holder_interval.py); for ``invariant = true`` a reparametrisation step comes first (the mask is
-    c_i(t) with t the pencil's invariant, so the pieces' family in t is bound to the scheme file). Roles: a
-    refuted or corrected verdict's "above" pieces are witnesses, a corrected verdict's "below" pieces the
-    correction; except for a correction (the true region on the whole window) only the pieces that meet a printed
-    interval are kept. The region is claims/smoothness.py ``verdict_region``."""
-    from ..analysis.smoothness import certificate_steps as holder_steps
-    from ..claims.smoothness import verdict_region
-
-    got = verdict_region(claim, verdict, ctx)
-    if isinstance(got, str):
-        return NoCertificate(got)
-    region, printed = got
-    steps = []
-    for st, piece in zip(holder_steps(region), region.pieces):
-        meets = any(lo.cmp_rational(piece.upper) <= 0 and hi.cmp_rational(piece.lower) >= 0 for lo, hi in printed)
-        if verdict.verdict != "corrected" and not meets:
-            continue  # only a correction (the true region on the window) needs the pieces off the printed set
-        if verdict.verdict in ("refuted", "corrected") and st["verdict"] == "above":
-            st = W.with_role(st, "witness")
-        elif verdict.verdict == "corrected" and st["verdict"] == "below":
-            st = W.with_role(st, "correction")
-        steps.append(st)
-    if claim.fields.get("invariant") is True:
-        eff = ctx.effective(claim.scheme)
-        if eff.reduced is None or eff.invariant is None:
-            return NoCertificate("the pencil family has no exact invariant")
-        fam, _ = W.family_from_laurent(ctx.schemes[claim.scheme].symbol)
-        red, _ = W.family_from_laurent(eff.reduced.symbol)
-        steps.insert(0, W.reparametrisation_step(fam, red, eff.invariant))
-    return steps, [claim.scheme]
-
-
 _PRODUCERS = {
-    "smoothness": _claim_smoothness,
     "region": _claim_region,
     "boundary": _claim_boundary,
     "design_families": _claim_design_families,

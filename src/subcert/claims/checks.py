@@ -1,10 +1,10 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
 The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, regularity,
-holder_order, example_interval, rules, divides, derivatives, reproduction_rule, effective_parameters, max_reproduction, no_solution,
-norm_classes) return their verdict with its certificate steps; this module
-imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds are decided here and certified afterwards by
-certify/producers.py.
+holder_order, example_interval, smoothness, rules, divides, derivatives, reproduction_rule, effective_parameters,
+max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
+imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds
+(region, boundary, design_families) are decided here and certified afterwards by certify/producers.py.
 
 Floats appear only to propose candidate witness points; a witness is accepted only after the printed
 condition is decided rigorously at the rational point and the criterion is evaluated exactly there.
@@ -29,6 +29,8 @@ from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
 from ..scheme.model import Scheme
 from .conditions import Undecided, parse_conditions
 from .lines import Line, line_through, read_line
+from .kinds.branches import claim_branches, printed_interval  # noqa: F401 - read from here by review.py
+from .kinds.branches import line_of as _line_of
 from .kinds.common import interval_evidence as _iv
 from .kinds.holder import holder_at_witness
 from .model import Claim, Verdict
@@ -114,23 +116,6 @@ class Context:
         return an
 
 
-def claim_branches(claim: Claim, names) -> list[list]:
-    f = claim.fields
-    if "any_of" in f:
-        groups = f["any_of"]
-    elif "condition" in f:
-        groups = [f["condition"]]
-    else:
-        raise InputError("a region needs 'condition' or 'any_of'", key=claim.id)
-    out = []
-    for g in groups:
-        conds = []
-        for c in g:
-            conds.extend(parse_conditions(str(c), names))
-        out.append(conds)
-    return out
-
-
 def wedge(conds, x: str, y: str, apex) -> tuple[int, list[tuple[str, Line]]] | None:
     """Read a conjunction [x > x*] (or x < x*) and bounds on y as (side, [(kind, line)]) or None."""
     side, bounds = 0, []
@@ -152,12 +137,6 @@ def wedge(conds, x: str, y: str, apex) -> tuple[int, list[tuple[str, Line]]] | N
         else:
             return None
     return (side, bounds) if side and bounds else None
-
-
-def _line_of(tree, x) -> Line:
-    from .lines import read_line_tree
-
-    return read_line_tree(tree, x)
 
 
 def slope_interval(side: int, bounds, apex, x, y):
@@ -324,28 +303,6 @@ def _box_areas(claim, s, eff, reg, branches) -> dict:
         return None
 
     return printed_areas(in_printed, apex, spans, w)
-
-
-def printed_interval(conds, p: str, cid: str):
-    """A printed conjunction of constant bounds on the one parameter p as (lo, hi): exact numbers of degree
-    <= 2, None for a missing side. InputError for a condition that is not a constant bound on p."""
-    from .lines import quadratic_number
-
-    lo = hi = None
-    for c in conds:
-        if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
-            bound, is_upper = c.rhs, c.op in ("<", "<=")
-        elif c.rhs == ("name", p) and p not in _expr.names_in(c.lhs):
-            bound, is_upper = c.lhs, c.op in (">", ">=")
-        else:
-            raise InputError(f"expected bounds on {p}, got {c.text!r}", key=cid)
-        line = _line_of(bound, p)
-        v = quadratic_number(line.a0, line.b0, line.r)
-        if is_upper:
-            hi = v if hi is None or v < hi else hi
-        else:
-            lo = v if lo is None or v > lo else lo
-    return lo, hi
 
 
 def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:

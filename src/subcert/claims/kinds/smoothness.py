@@ -13,22 +13,29 @@ Verdicts (each printed interval taken closed, [lo, hi]):
   region on the window, its ends as intervals;
 * refuted: as corrected, but the search was partial, so only the witness is certain;
 * undetermined: otherwise (a printed end lies in an undecided interval, or the budget ran out).
+
+Each verdict carries the holder_interval steps of the decided pieces of the very region it was decided on (see
+:func:`check_smoothness`).
 """
 
 from __future__ import annotations
 
-import weakref
 from fractions import Fraction
 from typing import Any
 
-from ..analysis.regularity import simplest_between
-from ..analysis.smoothness import smoothness_region, statement
-from ..errors import InputError
-from ..exact import expr as _expr
-from .checks import Context, kind, printed_interval
-from .checks import claim_branches as _branches
-from .checks import claim_point as _point
-from .model import Claim, Verdict
+from ...analysis.regularity import simplest_between
+from ...analysis.smoothness import certificate_steps, smoothness_region, statement
+from ...certify import writer as W
+from ...errors import DomainError, InputError
+from ...exact import expr as _expr
+from ...options import parse_window
+from ..conditions import Undecided
+from ..model import Claim, Verdict
+from ..registry import claim_point as _point
+from ..registry import kind
+from .branches import claim_branches as _branches
+from .branches import printed_interval
+from .common import proved, unproved
 
 
 def _F(q) -> Fraction:
@@ -40,20 +47,60 @@ def _iv(a, b) -> list[str]:
 
 
 @kind("smoothness", required={"smoothness"},
-      optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"})
-def check_smoothness(claim: Claim, ctx: Context) -> Verdict:
+      optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"}, proves=True)
+def check_smoothness(claim: Claim, ctx) -> Verdict:
     """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module.
-    The region computed is kept for this audit context, so that ``verdict_region`` re-uses it."""
-    verdict, region, printed = _decide(claim, ctx)
-    _REGIONS.setdefault(ctx, {})[claim.id] = (verdict, region, printed)
+
+    Proof: the holder_interval steps of every decided piece of the region the verdict rests on (each proves C^n,
+    "below", or not C^n, "above", on a whole closed interval of the free parameter; checked by
+    certify/holder_interval.py); for ``invariant = true`` a reparametrisation step comes first (the mask is
+    c_i(t) with t the pencil's invariant, so the pieces' family in t is bound to the scheme file). Roles: a
+    refuted or corrected verdict's "above" pieces are witnesses, a corrected verdict's "below" pieces the
+    correction; except for a correction (the true region on the whole window) only the pieces that meet a printed
+    interval are kept. No steps when no piece was decided. An engine error is an undetermined verdict with its
+    message as the reason and no steps."""
+    try:
+        verdict, region, printed = _decide(claim, ctx)
+    except (Undecided, DomainError) as exc:
+        return Verdict("undetermined", str(exc), proof=_no_form(exc))
+    if verdict.verdict != "undetermined":
+        verdict.proof = _steps(claim, ctx, verdict.verdict, region, printed)
+        return verdict
+    try:  # what was tried: an engine error there is a reason, not a crash
+        verdict.proof = _steps(claim, ctx, verdict.verdict, region, printed)
+    except (Undecided, DomainError, ValueError, ArithmeticError) as exc:
+        verdict.proof = _no_form(exc)
     return verdict
 
 
-# {audit context: {claim id: (verdict, SmoothnessRegion or None, printed intervals)}}: the verdicts given so far
-_REGIONS: "weakref.WeakKeyDictionary[Context, dict]" = weakref.WeakKeyDictionary()
+def _no_form(exc):
+    return unproved(f"what was tried has no step form ({type(exc).__name__}: {exc})")
 
 
-def _decide(claim: Claim, ctx: Context):
+def _steps(claim, ctx, verdict: str, region, printed):
+    if region is None or not region.pieces:
+        return unproved("no piece of the smoothness region was decided")
+    steps = []
+    for st, piece in zip(certificate_steps(region), region.pieces):
+        meets = any(lo.cmp_rational(piece.upper) <= 0 and hi.cmp_rational(piece.lower) >= 0 for lo, hi in printed)
+        if verdict != "corrected" and not meets:
+            continue  # only a correction (the true region on the window) needs the pieces off the printed set
+        if verdict in ("refuted", "corrected") and st["verdict"] == "above":
+            st = W.with_role(st, "witness")
+        elif verdict == "corrected" and st["verdict"] == "below":
+            st = W.with_role(st, "correction")
+        steps.append(st)
+    if claim.fields.get("invariant") is True:
+        eff = ctx.effective(claim.scheme)
+        if eff.reduced is None or eff.invariant is None:
+            return unproved("the pencil family has no exact invariant")
+        fam, _ = W.family_from_laurent(ctx.schemes[claim.scheme].symbol)
+        red, _ = W.family_from_laurent(eff.reduced.symbol)
+        steps.insert(0, W.reparametrisation_step(fam, red, eff.invariant))
+    return proved(steps, [claim.scheme])
+
+
+def _decide(claim: Claim, ctx):
     """(verdict, the SmoothnessRegion it rests on or None when no region was searched, the printed closed
     intervals as (lo, hi) RealAlgebraic pairs)."""
     s = ctx.scheme(claim)
@@ -79,8 +126,6 @@ def _decide(claim: Claim, ctx: Context):
         printed.append((lo, hi))
     win = claim.fields.get("window", {})
     if win:
-        from ..options import parse_window
-
         if set(win) != {p}:
             raise InputError(f"the window must be a table {{ {p} = \"lo:hi\" }}", key=f"{claim.id}.window")
         wlo, whi = parse_window(str(win[p]))
@@ -136,20 +181,3 @@ def _decide(claim: Claim, ctx: Context):
                       for label, ivs in (("C^%d proved" % n, r.proved), ("refuted", r.refuted)) if ivs)
     return Verdict("undetermined", "a printed end lies in an undecided interval or outside the proved region"
                    + (f" ({r.reason})" if r.partial else "") + (f"; {found}" if found else ""), ev), r, printed
-
-
-def verdict_region(claim: Claim, verdict: Verdict, ctx: Context):
-    """The smoothness region ``verdict`` rests on, with the printed intervals as exact real numbers:
-    (region, printed), or the reason (a string) when there is none to certify. The region is the one computed
-    for ``verdict`` in this audit context; when there is none it is recomputed, and a recomputed verdict that
-    differs (another time budget) gives a reason instead."""
-    got = _REGIONS.get(ctx, {}).get(claim.id)
-    if got is None or got[0] is not verdict:
-        again, region, printed = _decide(claim, ctx)
-        if again.verdict != verdict.verdict:
-            return f"the recomputed region gives {again.verdict}, not {verdict.verdict}"
-    else:
-        _, region, printed = got
-    if region is None or not region.pieces:
-        return "no piece of the smoothness region was decided"
-    return region, printed
