@@ -46,7 +46,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Iterable, Mapping
 
-from flint import fmpq, fmpq_poly
+from flint import fmpq_poly
 
 from ..claims.kinds.common import CHECK_BUDGET_OPS  # noqa: F401 - public here too (__all__)
 from ..claims.kinds.common import F as _F
@@ -590,109 +590,6 @@ def _region_pencil(claim, verdict, ctx, s, branches, n, L):
 
 # -- boundaries, solutions, parameter counts -----------------------------------------------------------------
 
-def _near_end(e: W.Quad, other: W.Quad, direction: int) -> fmpq:
-    """A simple rational strictly between the end e and the other end (on side ``direction`` of e), near e."""
-    lo, hi = e.bounds(64)
-    ol, oh = other.bounds(64)
-    if direction > 0:
-        return W._simplest_between(hi + (ol - hi) / 16, hi + (ol - hi) / 8)
-    return W._simplest_between(lo - (lo - oh) / 8, lo - (lo - oh) / 16)
-
-
-def _end_steps(red, m, n, L, reg, end):
-    """[criterion_on_interval beside the exact region end ``end`` (inside), criterion_fails beside it (outside)]."""
-    for iv in reg.intervals:
-        for e, o, inside_dir in ((iv.lower, iv.upper, 1), (iv.upper, iv.lower, -1)):
-            if e is None or o is None or not (e == end) or not _quad_ok(e) or not _quad_ok(o):
-                continue
-            eq, oq = W.Quad.of(e).canonical(), W.Quad.of(o).canonical()
-            near = _near_end(eq, oq, inside_dir)
-            inside = W.criterion_interval_step(red, m, n, L, *((eq, near) if inside_dir > 0 else (near, eq)))
-            outside = W.criterion_fails_beside(red, m, n, L, eq, -inside_dir)
-            return [inside, outside]
-    return None
-
-
-def _around(red, m, n, L, reg, t0: W.Quad):
-    """A criterion step on a small rational interval around t0 (holds or fails there), or None."""
-    lo0, hi0 = t0.bounds(64)
-    for k in range(4, 40, 3):
-        w = fmpq(1, 2**k)
-        a, b = W._simplest_between(lo0 - 2 * w, lo0 - w), W._simplest_between(hi0 + w, hi0 + 2 * w)
-        try:
-            return W.criterion_interval_step(red, m, n, L, a, b)
-        except W.CriterionFails:
-            pass
-        try:
-            return W.criterion_fails_step(red, m, n, L, a, b)
-        except ValueError:
-            pass
-    return None
-
-
-def _claim_boundary(claim, verdict, ctx):
-    """Each printed branch curve as a boundary_line step: on the boundary (the line t = T through the apex, the
-    criterion holding on one side of T and failing on the other), or refuted by a point of the curve whose t lies
-    inside an interval where the criterion holds or fails throughout; corrections are the true lines."""
-    from ..claims.lines import line_through, read_line
-
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None:
-        return NoCertificate("boundaries are certified only for verified pencil families (exact in t)")
-    fam, _, red, eff = pen
-    s = ctx.scheme(claim)
-    x, y = s.params
-    n, L = int(claim.fields["smoothness"]) + 1, int(claim.fields["L"])
-    m = s.arity
-    xs, ys = eff.apex[x], eff.apex[y]
-    reg, _ = ctx.t_region(claim.scheme, n, L)
-    ends = [e for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None]
-    steps = [W.reparametrisation_step(fam, red, eff.invariant)]
-    by_verdict = {e["curve"]: e for e in verdict.evidence.get("branches", [])}
-    for br in claim.fields["branches"]:
-        curve = str(br["curve"])
-        side = 1 if any(">" in str(w) for w in br.get("where", [])) else -1
-        line = read_line(curve.partition("=")[2], x, s.params)
-        lt = (line.a0, line.a1, line.b0, line.b1, line.r)
-        a, b = line.at(xs)
-        match = next((e for e in ends if e == line.slope()), None) if a == ys and b == 0 else None
-        note = f"the printed branch {curve} for {', '.join(map(str, br.get('where', [])))}"
-        if match is not None:
-            es = _end_steps(red, m, n, L, reg, match)
-            if es is None:
-                return NoCertificate("a region end has no certificate form (degree > 2 or unbounded)")
-            steps.append({**W.boundary_line_step([x, y], (xs, ys), side, lt, es), "note": note})
-            continue
-        ev = by_verdict.get(curve, {})
-        if "corrected_curve" not in ev and verdict.verdict == "corrected":
-            return NoCertificate("a wrong branch has no correction in the evidence")
-        wit = None
-        for dx in (1, 2, 3, 5, 7, 10):
-            x0 = Fraction(xs) + side * dx
-            u, v = line.at(x0)
-            t0 = W.Quad((u - ys) / (x0 - xs), v / (x0 - xs), line.r)
-            if line.r == 1 or t0.v == 0:
-                t0 = W.Quad(t0.u + t0.v * (1 if line.r == 1 else 0))
-            st = _around(red, m, n, L, reg, t0)
-            if st is not None:
-                wit = _witness({**W.boundary_line_step([x, y], (xs, ys), side, lt, [st], x=x0, expect="fails"),
-                                "note": note + f": at {x} = {x0} its t lies inside an interval of constant status"})
-                break
-        if wit is None:
-            return NoCertificate("no point of a wrong branch was placed in an interval of constant status")
-        steps.append(wit)
-        if verdict.verdict == "corrected":
-            nearest = min(ends, key=lambda e: (line_through(xs, ys, e).r != line.r, abs(float(e) - float(line.slope()))))
-            good = line_through(xs, ys, nearest)
-            es = _end_steps(red, m, n, L, reg, nearest)
-            if es is None:
-                return NoCertificate("the true boundary end has no certificate form")
-            steps.append({**_correction(W.boundary_line_step([x, y], (xs, ys), side,
-                                                             (good.a0, good.a1, good.b0, good.b1, good.r), es)),
-                          "note": f"the corrected branch {ev.get('corrected_curve')}"})
-    return steps, [claim.scheme]
-
-
 # -- the design problem (a [[design]] table): the Lemma 2.4 left-hand side and the printed solution families -------
 
 def _design_data(ctx, did: str):
@@ -784,6 +681,5 @@ def _claim_design_families(claim, verdict, ctx):
 
 _PRODUCERS = {
     "region": _claim_region,
-    "boundary": _claim_boundary,
     "design_families": _claim_design_families,
 }

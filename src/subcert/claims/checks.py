@@ -1,10 +1,10 @@
 """One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
 
 The kinds of claims/kinds/ (value, interpolatory, prescribed_values, lemma24_lhs, point_in_regions, regularity,
-holder_order, example_interval, smoothness, rules, divides, derivatives, reproduction_rule, effective_parameters,
+holder_order, example_interval, smoothness, boundary, rules, divides, derivatives, reproduction_rule, effective_parameters,
 max_reproduction, no_solution, norm_classes) return their verdict with its certificate steps; this module
 imports them, so that the registry (claims/registry.py) is complete once it is imported. The other kinds
-(region, boundary, design_families) are decided here and certified afterwards by certify/producers.py.
+(region, design_families) are decided here and certified afterwards by certify/producers.py.
 
 Floats appear only to propose candidate witness points; a witness is accepted only after the printed
 condition is decided rigorously at the rational point and the criterion is evaluated exactly there.
@@ -21,16 +21,18 @@ from ..analysis import analyze
 from ..analysis.effective import effective_parameters
 from ..analysis.printed_sets import affine_printed_areas
 from ..analysis.region1d import criterion_region
-from ..errors import DomainError, InputError
+from ..errors import InputError
 from ..exact import expr as _expr
 from ..exact.algebraic import simplest_between
 from ..exact.laurent import Laurent
-from ..exact.ratfunc import RatFunc, to_fmpq, to_fraction
+from ..exact.ratfunc import RatFunc, to_fmpq
 from ..scheme.model import Scheme
-from .conditions import Undecided, parse_conditions
-from .lines import Line, line_through, read_line
+from .conditions import Undecided
+from .lines import Line, line_through
 from .kinds.branches import claim_branches, printed_interval  # noqa: F401 - read from here by review.py
 from .kinds.branches import line_of as _line_of
+from .kinds.common import apex_str as _apex
+from .kinds.common import criterion_at as _criterion_at
 from .kinds.common import interval_evidence as _iv
 from .kinds.holder import holder_at_witness
 from .model import Claim, Verdict
@@ -396,10 +398,6 @@ def _lengths(claim, p: str, certified, claimed) -> dict:
             "printed_not_certified": length(minus(claimed, certified))}
 
 
-def _apex(eff) -> str:
-    return ", ".join(f"{k} = {v}" for k, v in eff.apex.items())
-
-
 def _contains(iv, a, b) -> bool:
     lo_ok = iv.lower is None or not (a < iv.lower)
     hi_ok = iv.upper is None or not (iv.upper < b)
@@ -469,112 +467,6 @@ def _search_witness(ctx, sid, branches, n, L):
                 if v is not None and v >= 1:
                     return {"counterexample": {k: str(val) for k, val in pt.items()}, "value": str(v)}
     return None
-
-
-def _criterion_at(ctx, sid, pt, n, L, eff):
-    """‖(1/m S_{n+1})^L‖∞ exactly at a rational point (None at a pole)."""
-    try:
-        an = ctx.analysis(sid, pt, max_L=L, max_n=n + 1)
-    except DomainError:
-        return None
-    if an.sigma_multiplicity < n + 1:
-        return None
-    return to_fraction(an.norm(n + 1, L).value())
-
-
-@kind("boundary", required={"branches", "smoothness", "L"})
-def check_boundary(claim: Claim, ctx: Context) -> Verdict:
-    """Each printed branch curve y = f(x) (on ``where``) lies on the boundary of the criterion set: exactly,
-    for a pencil family, iff it is the line through the apex with a slope equal to an exact endpoint of the
-    criterion region in t."""
-    s = ctx.scheme(claim)
-    x, y = s.params
-    n, L = int(claim.fields["smoothness"]), int(claim.fields["L"])
-    eff = ctx.effective(claim.scheme)
-    if eff.reduced is None:
-        return Verdict("undetermined", "the family is not a verified pencil; 2-D boundaries need `subcert region`",
-                       {})
-    reg, _ = ctx.t_region(claim.scheme, n + 1, L)
-    ends = [e for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None]
-    ev: dict[str, Any] = {"certified_t_endpoints": [e.as_dict() for e in ends], "branches": []}
-    wrong = []
-    for br in claim.fields["branches"]:
-        curve = str(br["curve"])
-        lhs, _, rhs = curve.partition("=")
-        if lhs.strip() != y:
-            raise InputError(f"a curve must read '{y} = ...'", key=f"{claim.id}.branches")
-        line = read_line(rhs, x, s.params)
-        a, b = line.at(eff.apex[x])
-        through = a == eff.apex[y] and b == 0
-        slope = line.slope()
-        match = next((e for e in ends if e == slope), None) if through else None
-        entry = {"where": br.get("where", []), "curve": curve, "through_apex": through,
-                 "printed_form": list(line.printed_form())}
-        if match is not None:
-            entry["verdict"] = "on the boundary"
-        else:
-            # the boundary line the print most likely meant: same radicand first, then the nearest slope
-            nearest = min(ends, key=lambda e: (line_through(eff.apex[x], eff.apex[y], e).r != line.r,
-                                               abs(float(e) - float(slope)))) if ends else None
-            entry["verdict"] = "not on the boundary"
-            if nearest is not None:
-                good = line_through(eff.apex[x], eff.apex[y], nearest)
-                entry["corrected_curve"] = f"{y} = {good.to_str(x)}"
-                entry["differences"] = _diff_forms(line.printed_form(), good.printed_form(), line.r, good.r)
-                w = _between_lines(ctx, claim.scheme, br, line, good, eff, n, L)
-                if w is not None:
-                    entry["witness"] = w
-                    ev.setdefault("counterexample", w["point"])
-                    ev.setdefault("value", w["value"])
-            wrong.append(entry)
-        ev["branches"].append(entry)
-    if not wrong:
-        return Verdict("confirmed", f"every printed branch is the line through the apex {_apex(eff)} whose slope is an "
-                       "exact endpoint of the criterion region in t", ev)
-    w = wrong[0]
-    if "corrected_curve" in w:
-        reason = (f"{w['curve']} is not on the boundary of the criterion set; the boundary line is "
-                  f"{w['corrected_curve']} ({'; '.join(w['differences'])})")
-        corr = "; ".join(f"{e['where']}: {e['corrected_curve']}" for e in wrong)
-        return Verdict("corrected", reason, ev, correction=corr)
-    return Verdict("refuted", f"{w['curve']} is not on the boundary of the criterion set", ev)
-
-
-def _between_lines(ctx, sid, br, printed: Line, true: Line, eff, n, L):
-    """An exact rational point strictly between the printed curve and the true boundary line, on the branch,
-    with the exact criterion value there: the criterion's status is constant between the two lines, so the
-    point shows on which side the printed curve errs."""
-    from .lines import quadratic_number
-
-    s = ctx.schemes[sid]
-    x, y = s.params
-    conds = [c for w in br.get("where", []) for c in parse_conditions(str(w), s.params)]
-    for dx in (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-1, 2), Fraction(5), Fraction(-5)):
-        xv = eff.apex[x] + dx
-        try:
-            if not all(c.holds_at({x: xv, y: Fraction(0)}) for c in conds):
-                continue
-        except Undecided:
-            continue
-        v1, v2 = quadratic_number(*printed.at(xv), printed.r), quadratic_number(*true.at(xv), true.r)
-        if v1 == v2:
-            continue
-        lo, hi = (v1, v2) if v1 < v2 else (v2, v1)
-        q = lo.rational_between(hi)
-        yq = Fraction(int(q.p), int(q.q))
-        val = _criterion_at(ctx, sid, {x: xv, y: yq}, n, L, eff)
-        if val is not None:
-            return {"point": {x: str(xv), y: str(yq)}, "value": str(val),
-                    "criterion_holds": val < 1}
-    return None
-
-
-def _diff_forms(p, q, rp, rq) -> list[str]:
-    names = ["constant", "sqrt coefficient", "x coefficient", "sqrt*x coefficient", "denominator"]
-    out = [f"{nm}: printed {a}, correct {b}" for nm, a, b in zip(names, p, q) if a != b]
-    if rp != rq:
-        out.append(f"radicand: printed {rp}, correct {rq}")
-    return out or ["same form"]
 
 
 # -------------------------------------------------------------------------------- example intervals

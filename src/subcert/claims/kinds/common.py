@@ -8,6 +8,8 @@ from fractions import Fraction
 
 from ...analysis.design import first_nonzero_point
 from ...certify import writer as W
+from ...errors import DomainError
+from ...exact.ratfunc import to_fraction
 from ..model import Proof
 
 # The standard-library checker does about 5·10^5 exact Fraction products per second on one core of the test
@@ -133,3 +135,19 @@ def interval_evidence(iv) -> dict:
     """An interval of an exact criterion region (ends RealAlgebraic or None) as a verdict's evidence."""
     return {"lower": None if iv.lower is None else iv.lower.as_dict(),
             "upper": None if iv.upper is None else iv.upper.as_dict()}
+
+
+def apex_str(eff) -> str:
+    """The apex of a pencil family's effective parameters, as "x = a, y = b"."""
+    return ", ".join(f"{k} = {v}" for k, v in eff.apex.items())
+
+
+def criterion_at(ctx, sid, pt, n, L, eff):
+    """‖(1/m S_{n+1})^L‖∞ exactly at a rational point (None at a pole)."""
+    try:
+        an = ctx.analysis(sid, pt, max_L=L, max_n=n + 1)
+    except DomainError:
+        return None
+    if an.sigma_multiplicity < n + 1:
+        return None
+    return to_fraction(an.norm(n + 1, L).value())
