@@ -217,8 +217,8 @@ def _holder_curve(f: dict, scheme, figdir: str, paper_out: str):
 
 
 def _region_figures(report, figdir: str, paper_out: str) -> list:
-    from .claims.checks import chosen_L
-    from .claims.checks import claim_branches as _branches
+    from .claims.kinds.branches import claim_branches as _branches
+    from .claims.kinds.region import chosen_L
     from .report.latex import Figure
     from .report.region_figures import pencil_region_figure
 

@@ -44,7 +44,7 @@ import copy
 import os
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Iterable, Mapping
+from typing import Iterable
 
 from flint import fmpq_poly
 
@@ -53,7 +53,6 @@ from ..claims.kinds.common import F as _F
 from ..claims.kinds.common import correction as _correction
 from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
-from ..claims.kinds.common import pencil as _pencil
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.common import witness as _witness
 from ..claims.kinds.holder import holder_steps
@@ -403,193 +402,6 @@ def _named_schemes(claim) -> list:
     return [x for x in [claim.scheme, f.get("against"), *f.get("witnesses", [])] if isinstance(x, str)]
 
 
-def _point_of(ev: Mapping, names) -> dict[str, Fraction] | None:
-    ce = ev.get("counterexample")
-    if not isinstance(ce, dict) or set(ce) != set(names):
-        return None
-    return {v: Fraction(str(ce[v])) for v in names}
-
-
-def _condition_json(cond, vars: list[str]) -> dict:
-    """A printed condition lhs OP rhs as a point_in_set condition u + v·sqrt(r) OP 0 (u, v polynomials over
-    ``vars``); ValueError when it is not of that form (a variable in a denominator, two radicands, '!=')."""
-    import sympy as sp
-
-    if cond.op not in ("<", "<=", "=", ">=", ">"):
-        raise ValueError(f"relation {cond.op!r} has no point_in_set form")
-    lhs, rhs = cond.sides_sympy()
-    e = sp.expand(lhs - rhs)
-    by_name = {str(s): s for s in e.free_symbols}
-    if set(by_name) - set(vars):
-        raise ValueError(f"{cond.text!r} involves {sorted(set(by_name) - set(vars))}")
-    syms = [by_name.get(v, sp.Symbol(v)) for v in vars]
-    rads = {p.base for p in e.atoms(sp.Pow) if p.exp == sp.Rational(1, 2) and p.base.is_Rational}
-    others = [p for p in e.atoms(sp.Pow) if not p.exp.is_Integer and not (p.exp == sp.Rational(1, 2)
-                                                                          and p.base.is_Rational)]
-    if others or len(rads) > 1:
-        raise ValueError(f"{cond.text!r} is not u + v*sqrt(r) with one rational radicand")
-    S = sp.Symbol("__sqrt_r")
-    r = rads.pop() if rads else None
-    if r is not None:
-        e = sp.expand(e.subs(sp.sqrt(r), S))
-    poly = sp.Poly(e, *syms, S)
-    u: dict = {}
-    v: dict = {}
-    for exps, c in poly.terms():
-        if not c.is_Rational:
-            raise ValueError(f"{cond.text!r} has a non-rational coefficient")
-        if exps[-1] > 1:
-            raise ValueError(f"{cond.text!r} has sqrt(r) squared")
-        (v if exps[-1] else u)[tuple(int(x) for x in exps[:-1])] = Fraction(int(c.p), int(c.q))
-    out = {"u": u, "relation": cond.op}
-    if v:
-        out["v"], out["r"] = v, Fraction(int(r.p), int(r.q))
-    return out
-
-
-def _point_in_set(vars, point: Mapping, conds) -> dict:
-    return W.point_in_set_step(list(vars), [point[v] for v in vars], [_condition_json(c, list(vars)) for c in conds])
-
-
-# -- regions ----------------------------------------------------------------------------------------------------
-
-def _claim_region(claim, verdict, ctx):
-    from ..claims.checks import chosen_L
-    from ..claims.checks import claim_branches as _branches
-
-    s = ctx.scheme(claim)
-    if verdict.verdict == "undetermined":
-        return _region_tried(claim, verdict, ctx, s)
-    n, L = int(claim.fields["smoothness"]), chosen_L(claim, verdict)  # L = "auto": the L the check chose
-    branches = _branches(claim, s.params)
-    if len(s.params) == 1:
-        return _region_one(claim, verdict, ctx, s, branches, n, L)
-    if len(s.params) == 2:
-        return _region_pencil(claim, verdict, ctx, s, branches, n, L)
-    return NoCertificate("regions in more than two parameters have no certificate form yet")
-
-
-def _region_tried(claim, verdict, ctx, s):
-    """An undetermined region of a pencil family: the exact criterion region in t it was compared with (a
-    reparametrisation step and a criterion step on each bounded interval with ends of degree <= 2); no wedge step
-    and no witness, so the checker decides nothing. Elsewhere a NoCertificate (then no steps)."""
-    L = verdict.evidence.get("L", claim.fields["L"])  # L = "auto": the largest L tried
-    pen = _pencil(ctx, claim.scheme) if len(s.params) == 2 and L != "auto" else None
-    if pen is None:
-        return NoCertificate("of an undetermined region, only a pencil family's exact region in t has a step form")
-    fam, _, red, eff = pen
-    n = int(claim.fields["smoothness"]) + 1
-    reg, _ = ctx.t_region(claim.scheme, n, int(L))
-    steps = [W.criterion_interval_step(red, s.arity, n, int(L), iv.lower, iv.upper) for iv in reg.intervals
-             if _quad_ok(iv.lower) and _quad_ok(iv.upper)]
-    if not steps:
-        return NoCertificate("the exact region in t has no bounded interval with ends of degree <= 2")
-    return [W.reparametrisation_step(fam, red, eff.invariant)] + steps, [claim.scheme], (
-        f"undetermined: what was compared, ||(1/m S_{n})^{L}|| < 1 on the intervals of t = {eff.invariant_str()} of "
-        "the criterion steps (the exact region in t); the printed set is not a union of wedges through the apex, "
-        "and no exact witness of failure was found")
-
-
-def _printed_interval(conds, p):
-    """The printed conjunction of constant bounds on p as (lo, hi) RealAlgebraic numbers (degree <= 2), or None."""
-    from ..claims.checks import printed_interval
-    from ..errors import InputError
-
-    try:
-        lo, hi = printed_interval(conds, p, "")
-    except InputError:
-        return None
-    return (lo, hi) if lo is not None and hi is not None and lo < hi else None
-
-
-def _region_one(claim, verdict, ctx, s, branches, n, L):
-    m = s.arity
-    fam, _ = W.family_from_laurent(s.symbol)
-    if verdict.verdict == "confirmed":
-        steps = []
-        for conds in branches:
-            iv = _printed_interval(conds, s.params[0])
-            if iv is None:
-                return NoCertificate("a printed interval is not a bounded conjunction of constant bounds")
-            steps.append(W.criterion_interval_step(fam, m, n + 1, L, iv[0], iv[1]))
-        return steps, [claim.scheme]
-    if verdict.verdict in ("refuted", "corrected"):
-        steps = _region_witness(verdict, s, branches, fam, m, n, L)
-        if isinstance(steps, NoCertificate):
-            return steps
-        if verdict.verdict == "corrected":
-            return NoCertificate("one-parameter region corrections have no certificate form yet")
-        return steps, [claim.scheme]
-    return NoCertificate(f"verdict {verdict.verdict}")
-
-
-def _region_witness(verdict, s, branches, fam, m, n, L):
-    """The witness steps of a refuted region: the exact point lies in a printed branch, and there the
-    printed criterion ‖(1/m S_(n+1))^L‖∞ < 1 fails (expect = "fails"); NoCertificate when there is none."""
-    pt = _point_of(verdict.evidence, s.params)
-    if pt is None:
-        return NoCertificate("the refutation has no rational witness point")
-    conds = next((c for c in branches if all(x.holds_at(pt) for x in c)), None)
-    if conds is None:
-        return NoCertificate("the witness lies in no printed branch")
-    return [_witness(_point_in_set(s.params, pt, conds)),
-            _witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
-
-
-def _quad_ok(e) -> bool:
-    return e is not None and e.degree <= 2
-
-
-def _region_pencil(claim, verdict, ctx, s, branches, n, L):
-    from ..claims.checks import slope_interval as _slope_interval
-    from ..claims.checks import wedge as _wedge
-
-    pen = _pencil(ctx, claim.scheme)
-    if pen is None:
-        return NoCertificate("two-parameter regions are certified only for verified pencil families (exact in t)")
-    fam, _, red, eff = pen
-    x, y = s.params
-    m = s.arity
-    apex = (eff.apex[x], eff.apex[y])
-    rep = W.reparametrisation_step(fam, red, eff.invariant)
-    if verdict.verdict == "confirmed":
-        steps, done = [rep], []
-        for conds in branches:
-            w = _wedge(conds, x, y, eff.apex)
-            if w is None:
-                return NoCertificate("a printed branch is not a wedge through the apex")
-            side, bounds = w
-            lo, hi = _slope_interval(side, bounds, eff.apex, x, y)
-            if not (_quad_ok(lo) and _quad_ok(hi)):
-                return NoCertificate("a printed branch has no t-interval with ends of degree <= 2")
-            steps.append(W.wedge_step([x, y], apex, side, (lo, hi),
-                                      [(kd, (ln.a0, ln.a1, ln.b0, ln.b1, ln.r)) for kd, ln in bounds]))
-            if not any(lo == a and hi == b for a, b in done):
-                steps.append(W.criterion_interval_step(red, m, n + 1, L, lo, hi))
-                done.append((lo, hi))
-        return steps, [claim.scheme]
-    if verdict.verdict not in ("refuted", "corrected"):
-        return NoCertificate(f"verdict {verdict.verdict}")
-    steps = _region_witness(verdict, s, branches, fam, m, n, L)
-    if isinstance(steps, NoCertificate):
-        return steps
-    if verdict.verdict == "refuted":
-        return steps, [claim.scheme]
-    reg, _ = ctx.t_region(claim.scheme, n + 1, L)
-    corr = []
-    for iv in reg.intervals:
-        if not (_quad_ok(iv.lower) and _quad_ok(iv.upper)):
-            continue
-        for side in (1, -1):
-            corr.append(_correction(W.wedge_step([x, y], apex, side, (iv.lower, iv.upper))))
-        corr.append(_correction(W.criterion_interval_step(red, m, n + 1, L, iv.lower, iv.upper)))
-    if not corr:
-        return NoCertificate("the exact region in t has no bounded interval with ends of degree <= 2")
-    return steps + [rep] + corr, [claim.scheme]
-
-
-# -- boundaries, solutions, parameter counts -----------------------------------------------------------------
-
 # -- the design problem (a [[design]] table): the Lemma 2.4 left-hand side and the printed solution families -------
 
 def _design_data(ctx, did: str):
@@ -680,6 +492,5 @@ def _claim_design_families(claim, verdict, ctx):
 
 
 _PRODUCERS = {
-    "region": _claim_region,
     "design_families": _claim_design_families,
 }

@@ -12,8 +12,8 @@ kinds, which registers them (claims/registry.py); claims.checks imports it.
 
 from . import (boundary, derivatives, divides, effective_parameters, example_interval, holder_order,
                interpolatory, lemma24_lhs, max_reproduction, no_solution, norm_classes, point_in_regions,
-               prescribed_values, regularity, reproduction_rule, rules, smoothness, value)
+               prescribed_values, region, regularity, reproduction_rule, rules, smoothness, value)
 
 __all__ = ["boundary", "derivatives", "divides", "effective_parameters", "example_interval", "holder_order",
            "interpolatory", "lemma24_lhs", "max_reproduction", "no_solution", "norm_classes", "point_in_regions",
-           "prescribed_values", "regularity", "reproduction_rule", "rules", "smoothness", "value"]
+           "prescribed_values", "region", "regularity", "reproduction_rule", "rules", "smoothness", "value"]
