@@ -17,25 +17,15 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   states, where check.py has a step for them (real spectral brackets, invariant polytopes, norms of products).
 - ``region_certificate``: the norm criterion on every bounded interval of an exact one-parameter region whose
   ends are of degree <= 2 (the criterion *holds* there; maximality of the region is not certified).
-- ``claim_certificate`` / ``audit_certificates``: the audit verdicts whose check built their steps (the kinds of
-  claims/kinds/: the verdict's ``proof``, whose guarantees those modules state), and those of the kinds that
-  have a producer in ``claim_certificate`` (regularity
-  and holder_order as holder_claim / holder_order steps that the certified α bounds prove or refute; interpolatory
-  as limit_values plus a C^0 norm step (Dyn's criterion) of the mask or, for a family, of a rational member that is
-  the limit_values rank point (that member proved; the others where they converge, generically); rules as
-  refinement_rules; a refuted prescribed_values as limit_values plus a failing polynomial identity; lemma24_lhs as
-  a polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) with the prescribed values handed over; design_families as
-  one design_solution step per printed family, the checker recomputing the design equations from the printed ansatz
-  and the prescribed values, and one per repaired family; completeness of the printed list and uniqueness of a
-  repair are not certified); smoothness as the holder_interval steps of the true region's decided pieces
-  (plus a reparametrisation step for a pencil family read in its invariant t).
-- undetermined verdicts (``claim_certificate``): what was tried, as steps that hold and decide nothing -- the
-  certified Hölder bounds (regularity; holder_order: at each point a holder_claim "alpha >=" its lower bound carrying
-  both bounds), the C^0 criterion as tried (norm steps ||(1/m S_1)^L|| >= 1) with phi's lattice values
-  (interpolatory), the exact criterion region in t (a two-parameter region), the criterion intervals that meet the
-  print (example_interval), the decided pieces (smoothness), the legible classes (norm_classes) -- or no steps
-  where nothing with a step form was computed (the statement says so). check.py accepts such a certificate only as
-  undetermined, and only when its steps discharge neither the confirmed nor the refuted obligation of the claim.
+- ``claim_certificate`` / ``audit_certificates``: the audit verdicts whose check built their steps (every kind of
+  claims/kinds/: the verdict's ``proof``, whose guarantees those modules state), and those of design_families,
+  the one kind with a producer left here: one design_solution step per printed family, the checker recomputing
+  the design equations from the printed ansatz and the prescribed values, and one per repaired family
+  (completeness of the printed list and uniqueness of a repair are not certified).
+- undetermined verdicts (``claim_certificate``): what the check tried, as steps that hold and decide nothing (the
+  kinds of PARTIAL_KINDS, their modules say which), or no steps where nothing with a step form was computed (the
+  statement says so). check.py accepts such a certificate only as undetermined, and only when its steps
+  discharge neither the confirmed nor the refuted obligation of the claim.
 """
 
 from __future__ import annotations

@@ -43,8 +43,9 @@ class Proof:
 class Verdict:
     """confirmed: proved by exact arithmetic or rigorous enclosures; refuted: an exact witness is in
     ``evidence``; corrected: refuted, and ``correction`` is proved instead; undetermined: ``reason`` says why.
-    ``proof``: the certificate steps the check built with the verdict (a :class:`Proof`), or None for the kinds
-    whose certificate is still produced afterwards by certify/producers.py."""
+    ``proof``: the certificate steps the check built with the verdict (a :class:`Proof`), or None for
+    design_families (whose certificate certify/producers.py still produces afterwards) and for a verdict the
+    audit made of an error the check raised."""
 
     verdict: str
     reason: str

@@ -1,6 +1,6 @@
-"""What the kind modules share: exact helpers to state a scheme's mask for the step builders, and the
-:class:`~subcert.claims.model.Proof` constructors (certify/producers.py imports the helpers for the kinds it
-still certifies afterwards)."""
+"""What the kind modules share: the :class:`~subcert.claims.model.Proof` constructors, exact helpers to state a
+scheme's mask for the step builders, and small exact helpers several kinds use (certify/producers.py imports some
+of them too)."""
 
 from __future__ import annotations
 
