@@ -48,7 +48,6 @@ from ..claims.kinds.common import witness as _witness
 from ..claims.kinds.holder import holder_steps
 from ..claims.kinds.lemma24_lhs import design_values
 from ..claims.registry import PROVING_KINDS
-from ..errors import DomainError
 from . import writer as W
 
 __all__ = [
@@ -62,7 +61,7 @@ __all__ = [
     "CHECK_BUDGET_OPS",
 ]
 
-# undetermined verdicts: these producers certify what was tried (steps that hold and decide nothing)
+# undetermined verdicts: the checks of these kinds certify what was tried (steps that hold and decide nothing)
 PARTIAL_KINDS = ("norm_classes", "smoothness", "regularity", "holder_order", "interpolatory", "region",
                  "example_interval", "value")
 # undetermined verdicts of these kinds, where no step was produced, get a certificate without steps: the checker's
@@ -341,21 +340,11 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
                              "and scheme files (a certificate could not print undetermined)")
     if fn is None or verdict.proof is not None:  # the steps the check built with its verdict (claims/kinds/)
         made = _carried(verdict, stepless=undetermined and claim.kind not in PARTIAL_KINDS)
-    else:
+    else:  # design_families: its producer, on a decided verdict (an undetermined one has no certificate, above)
         ctx = report.context
         if ctx is None:
             return NoCertificate("the report carries no audit context")
-        if not undetermined:
-            made = fn(claim, verdict, ctx)
-        elif claim.kind not in PARTIAL_KINDS:
-            made = NoCertificate("nothing with a step form was computed")
-        else:  # what was tried, recomputed from the audit's context: an engine error there is a reason, not a crash
-            from ..claims.conditions import Undecided  # lazily, as every import from claims/ here
-
-            try:
-                made = fn(claim, verdict, ctx)
-            except (Undecided, DomainError, ValueError, ArithmeticError) as exc:
-                made = NoCertificate(f"what was tried has no step form ({type(exc).__name__}: {exc})")
+        made = fn(claim, verdict, ctx)
     if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
         made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
     if isinstance(made, NoCertificate):
