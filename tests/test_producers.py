@@ -23,6 +23,7 @@ from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.analysis.region import region_1d
 from subcert.claims.checks import CHECKS
+from subcert.claims.kinds import regularity as REG
 from subcert.claims.model import Proof, Verdict
 from subcert.claims.registry import PROVING_KINDS
 from subcert.scheme import load_scheme
@@ -123,7 +124,8 @@ MOVED_VALUES = ("sigma_multiplicity", "support", "symmetry", "reproduction_degre
 
 def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
     """A verdict of a proving kind (or a value claim of a quantity whose check builds its steps) carries a Proof,
-    and its certificate's steps are exactly those steps, bound to the schemes the proof names."""
+    and its certificate's steps are exactly those steps, bound to the schemes the proof names (none for a claim of
+    a [[design]] table, which the claims file holds)."""
     seen = 0
     for report, certs in (he_audit, lit_audit):
         for r in report.results:
@@ -141,7 +143,9 @@ def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
                 assert not cert, r.claim.id
                 continue
             assert cert["steps"] == list(proof.steps), r.claim.id
-            assert proof.schemes and all(s in report.schemes for s in proof.schemes), r.claim.id
+            assert all(s in report.schemes for s in proof.schemes), r.claim.id
+            # a claim of a [[design]] table (lemma24_lhs) binds to the claims file only; every other to its schemes
+            assert bool(proof.schemes) == (r.claim.kind != "lemma24_lhs"), r.claim.id
             seen += 1
     assert seen >= 12
 
@@ -659,9 +663,11 @@ def test_every_verdict_of_a_mini_audit_has_a_checked_certificate(tmp_path):
     got = {r.claim.id: r.verdict.verdict for r in report.results}
     assert got["b4-sigma5"] == "refuted" and got["b4-C1"] == "confirmed", got
     results = list(report.results)
-    # an undetermined regularity verdict (the audit's verdict replaced): the bounds that were tried, nothing more
+    # an undetermined regularity verdict (the audit's verdict replaced, with what the check tries when the bounds do
+    # not decide): the bounds that were tried, nothing more
     und = copy.copy(next(r for r in results if r.claim.id == "b4-C1"))
-    und.verdict = Verdict("undetermined", "the bounds do not decide", {})
+    h = report.context.holder(und.claim.scheme, {})
+    und.verdict = Verdict("undetermined", "the bounds do not decide", {}, proof=REG.tried(und.claim, h))
     results.append(und)
     for r in results:
         c = P.claim_certificate(r, report, claims)
@@ -674,4 +680,5 @@ def test_every_verdict_of_a_mini_audit_has_a_checked_certificate(tmp_path):
                 bad["subject"]["verdict"] = v
                 assert C.verify(bad, root)[0], (r.claim.id, v)
         if r is und:
+            assert c["steps"] and "[undetermined: the certified bounds of alpha" in c["subject"]["statement"]
             assert {st["kind"] for st in c["steps"]} <= {"spectral_lower", "polytope_upper", "norms_upper"}

@@ -10,8 +10,10 @@ trusted checker (certify/check.py) would reject. Importing this package imports 
 kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
 
-from . import (derivatives, divides, effective_parameters, max_reproduction, no_solution, norm_classes,
-               reproduction_rule, rules)
+from . import (boundary, derivatives, divides, effective_parameters, example_interval, holder_order,
+               interpolatory, lemma24_lhs, max_reproduction, no_solution, norm_classes, point_in_regions,
+               prescribed_values, region, regularity, reproduction_rule, rules, smoothness, value)
 
-__all__ = ["derivatives", "divides", "effective_parameters", "max_reproduction", "no_solution", "norm_classes",
-           "reproduction_rule", "rules"]
+__all__ = ["boundary", "derivatives", "divides", "effective_parameters", "example_interval", "holder_order",
+           "interpolatory", "lemma24_lhs", "max_reproduction", "no_solution", "norm_classes", "point_in_regions",
+           "prescribed_values", "region", "regularity", "reproduction_rule", "rules", "smoothness", "value"]
