@@ -23,8 +23,12 @@ from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc
 from ..scheme.model import Scheme
 from .model import Claim, Verdict
-from . import kinds  # noqa: F401 - importing the package registers its kinds
-from .registry import CHECKS, KINDS, claim_point, kind  # noqa: F401 - the registry, read from here by audit.py
+from . import kinds  # importing the package registers its kinds
+from .registry import CHECKS, KINDS, kind
+
+# What the audit reads from here: the registry, complete once this module is imported (every kind of
+# claims/kinds/ and design_families below), and the audit's shared Context.
+__all__ = ["CHECKS", "KINDS", "Context", "kinds"]
 
 
 class Context:
