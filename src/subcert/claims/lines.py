@@ -16,6 +16,7 @@ from flint import fmpz_poly
 from ..errors import InputError
 from ..exact import expr as _expr
 from ..exact.algebraic import RealAlgebraic, real_roots, split_square
+from ..exact.sqrt_polys import SqrtPolys
 from ..exact.ratfunc import to_fmpq
 
 
@@ -82,96 +83,23 @@ def read_line(text: str, x: str, names) -> Line:
 def read_line_tree(tree: tuple, x: str, text: str | None = None) -> Line:
     """The Line of a parsed expression tree (InputError if it is not affine in x with one integer sqrt).
 
-    Exact: the tree is evaluated in Q[x](√r) (:class:`_LineAlgebra`), the square root of a rational q = a/b
-    written k√r/b with a·b = k²r (r square-free of small squares); two different radicands, a square root of
-    anything but a non-negative rational, a name other than x, or a divisor with x are refused."""
+    Exact: the tree is evaluated in Q[x](√r) (exact.sqrt_polys: the square root of a rational q = a/b is
+    k√r/b with a·b = k²r, r square-free); two different radicands, a square root of anything but a
+    non-negative rational, a name other than x, or a divisor with x are refused."""
     text = text or "the bound"
-    c, r = _expr.evaluate(tree, _LineAlgebra(x, text))
+    c, r = _expr.evaluate(tree, SqrtPolys([x], text, InputError, LINE_WHY))
     if any(i > 1 for i, _ in c):
-        raise InputError(f"not affine in {x} (with one square root): {text!r}")
+        raise InputError(f"{text!r} is not affine in {x} (with one square root)")
     if not any(j for _, j in c):
         r = 1  # the radicals cancelled
     return Line(c.get((0, 0), Fraction(0)), c.get((1, 0), Fraction(0)), c.get((0, 1), Fraction(0)),
                 c.get((1, 1), Fraction(0)), r)
 
 
-class _LineAlgebra(_expr.Algebra):
-    """Values ({(i, j): q}, r): the sum of q x^i (√r)^j over the dict (j in {0, 1}), r = 1 while no radical
-    has occurred. Exact rational arithmetic; (√r)^2 = r."""
-
-    def __init__(self, x: str, text: str):
-        self.x, self.text = x, text
-
-    def _refuse(self, why: str):
-        raise InputError(f"{why}: {self.text!r}")
-
-    def num(self, q):
-        return ({(0, 0): q} if q else {}), 1
-
-    def name(self, n):
-        if n != self.x:
-            self._refuse(f"a bound may only involve {self.x}")
-        return {(1, 0): Fraction(1)}, 1
-
-    def _radicand(self, r1: int, r2: int) -> int:
-        if r1 != 1 and r2 != 1 and r1 != r2:
-            self._refuse("not a line with one square root of an integer")
-        return max(r1, r2)
-
-    def add(self, a, b):
-        out = dict(a[0])
-        for m, q in b[0].items():
-            v = out.get(m, 0) + q
-            if v:
-                out[m] = v
-            else:
-                out.pop(m, None)
-        return out, self._radicand(a[1], b[1])
-
-    def neg(self, a):
-        return {m: -q for m, q in a[0].items()}, a[1]
-
-    def sub(self, a, b):
-        return self.add(a, self.neg(b))
-
-    def mul(self, a, b):
-        r = self._radicand(a[1], b[1])
-        out: dict = {}
-        for (i, j), p in a[0].items():
-            for (k, l), q in b[0].items():
-                m, v = ((i + k, 0), p * q * r) if j + l == 2 else ((i + k, j + l), p * q)
-                v += out.get(m, 0)
-                if v:
-                    out[m] = v
-                else:
-                    out.pop(m, None)
-        return out, r
-
-    def div(self, a, b):
-        if any(i for i, _ in b[0]):
-            self._refuse(f"not affine in {self.x} (with one square root)")
-        c, d = b[0].get((0, 0), Fraction(0)), b[0].get((0, 1), Fraction(0))
-        norm = c * c - d * d * b[1]  # (c + d√r)(c − d√r); nonzero unless c = d = 0, as r is not a square
-        if norm == 0:
-            self._refuse("division by zero")
-        return self.mul(a, ({m: q / norm for m, q in (((0, 0), c), ((0, 1), -d)) if q}, b[1]))
-
-    def pow(self, a, e: int):
-        out = self.num(Fraction(1))
-        for _ in range(abs(e)):
-            out = self.mul(out, a)
-        return self.div(self.num(Fraction(1)), out) if e < 0 else out
-
-    def sqrt(self, a):
-        if a[1] != 1 or set(a[0]) - {(0, 0)}:
-            self._refuse("not a line with one square root of an integer")
-        q = a[0].get((0, 0), Fraction(0))
-        if q < 0:
-            self._refuse("sqrt of a negative number")
-        if q == 0:
-            return {}, 1
-        k, r = split_square(q.numerator * q.denominator)  # √(n/d) = √(n d)/d = k√r/d
-        return {(0, 0 if r == 1 else 1): Fraction(k, q.denominator)}, r
+# a printed bound's refusals, in the words of a bound (y = a line in x)
+LINE_WHY = {"name": "may only involve {vars}", "radicand": "is not a line with one square root of an integer",
+            "denominator": "is not affine in {vars} (with one square root)", "zero": "divides by zero",
+            "negative": "takes a sqrt of a negative number"}
 
 
 def line_through(apex_x: Fraction, apex_y: Fraction, slope: RealAlgebraic) -> Line:

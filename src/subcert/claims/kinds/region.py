@@ -16,8 +16,9 @@ from ...analysis.wedges import Window, area_dict, compare_on_window, minus, prin
 from ...certify import writer as W
 from ...errors import DomainError, InputError
 from ...exact import expr as _expr
-from ...exact.algebraic import RealAlgebraic, simplest_between, split_square
+from ...exact.algebraic import RealAlgebraic, simplest_between
 from ...exact.ratfunc import to_fmpq
+from ...exact.sqrt_polys import SqrtPolys
 from ...options import parse_window
 from ..conditions import Undecided
 from ..lines import Line, line_through
@@ -421,7 +422,7 @@ def _condition_json(cond, vars: list[str]) -> dict:
     variable in a denominator, two radicands, '!=')."""
     if cond.op not in ("<", "<=", "=", ">=", ">"):
         raise ValueError(f"relation {cond.op!r} has no point_in_set form")
-    alg = _SqrtPolys(list(vars), cond.text)
+    alg = SqrtPolys(list(vars), cond.text)
     terms, r = alg.sub(_expr.evaluate(cond.lhs, alg), _expr.evaluate(cond.rhs, alg))
     u = {e[:-1]: c for e, c in terms.items() if not e[-1]}
     v = {e[:-1]: c for e, c in terms.items() if e[-1]}
@@ -429,89 +430,6 @@ def _condition_json(cond, vars: list[str]) -> dict:
     if v:
         out["v"], out["r"] = v, Fraction(r)
     return out
-
-
-class _SqrtPolys(_expr.Algebra):
-    """Values ({exponents over vars + (j,): q}, r): the sum of q vars^e (√r)^j (j in {0, 1}), r = 1 while no
-    radical has occurred. Exact rational arithmetic; (√r)^2 = r; ValueError for what has no such form."""
-
-    def __init__(self, vars: list[str], text: str):
-        self.vars, self.text = vars, text
-        self.one = (0,) * (len(vars) + 1)
-
-    def _refuse(self, why: str):
-        raise ValueError(f"{self.text!r} {why}")
-
-    def num(self, q):
-        return ({self.one: Fraction(q)} if q else {}), 1
-
-    def name(self, n):
-        if n not in self.vars:
-            self._refuse(f"involves {[n]}")
-        return {tuple(int(v == n) for v in self.vars) + (0,): Fraction(1)}, 1
-
-    def _radicand(self, r1: int, r2: int) -> int:
-        if r1 != 1 and r2 != 1 and r1 != r2:
-            self._refuse("is not u + v*sqrt(r) with one rational radicand")
-        return max(r1, r2)
-
-    def add(self, a, b):
-        out = dict(a[0])
-        for m, q in b[0].items():
-            v = out.get(m, 0) + q
-            if v:
-                out[m] = v
-            else:
-                out.pop(m, None)
-        return out, self._radicand(a[1], b[1])
-
-    def neg(self, a):
-        return {m: -q for m, q in a[0].items()}, a[1]
-
-    def sub(self, a, b):
-        return self.add(a, self.neg(b))
-
-    def mul(self, a, b):
-        r = self._radicand(a[1], b[1])
-        out: dict = {}
-        for ea, p in a[0].items():
-            for eb, q in b[0].items():
-                e = tuple(i + k for i, k in zip(ea[:-1], eb[:-1]))
-                j = ea[-1] + eb[-1]
-                m, v = (e + (0,), p * q * r) if j == 2 else (e + (j,), p * q)
-                v += out.get(m, 0)
-                if v:
-                    out[m] = v
-                else:
-                    out.pop(m, None)
-        return out, r
-
-    def div(self, a, b):
-        if any(any(e[:-1]) for e in b[0]):
-            self._refuse("has a variable in a denominator")
-        c, d = b[0].get(self.one, Fraction(0)), b[0].get(self.one[:-1] + (1,), Fraction(0))
-        norm = c * c - d * d * b[1]  # (c + d√r)(c − d√r); nonzero unless c = d = 0, as r is not a square
-        if norm == 0:
-            self._refuse("divides by zero")
-        inv = {m: q / norm for m, q in ((self.one, c), (self.one[:-1] + (1,), -d)) if q}
-        return self.mul(a, (inv, b[1]))
-
-    def pow(self, a, e: int):
-        out = self.num(Fraction(1))
-        for _ in range(abs(e)):
-            out = self.mul(out, a)
-        return self.div(self.num(Fraction(1)), out) if e < 0 else out
-
-    def sqrt(self, a):
-        if a[1] != 1 or set(a[0]) - {self.one}:
-            self._refuse("is not u + v*sqrt(r) with one rational radicand")
-        q = a[0].get(self.one, Fraction(0))
-        if q < 0:
-            self._refuse("has a non-rational coefficient")
-        if q == 0:
-            return {}, 1
-        k, r = split_square(q.numerator * q.denominator)  # √(n/d) = √(n d)/d = k√r/d
-        return {self.one[:-1] + (0 if r == 1 else 1,): Fraction(k, q.denominator)}, r
 
 
 def _point_in_set(vars, point: Mapping, conds) -> dict:
