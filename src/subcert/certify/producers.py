@@ -38,6 +38,8 @@ from typing import Iterable
 
 from flint import fmpq_poly
 
+from ..analysis.design import fix_one_relation, solve_missing
+from ..analysis.design import lift_to_ring as _lift
 from ..claims.kinds.common import CHECK_BUDGET_OPS  # noqa: F401 - public here too (__all__)
 from ..claims.kinds.common import F as _F
 from ..claims.kinds.common import correction as _correction
@@ -48,6 +50,7 @@ from ..claims.kinds.common import witness as _witness
 from ..claims.kinds.holder import holder_steps
 from ..claims.kinds.lemma24_lhs import design_values
 from ..claims.registry import PROVING_KINDS
+from ..exact.ratfunc import RatFunc
 from . import writer as W
 
 __all__ = [
@@ -417,10 +420,6 @@ def _claim_design_families(claim, verdict, ctx):
     """Each printed family: a design_solution step (holds: a solution; fails: not one, a witness), and for each
     family that is not one the repair the audit found (fix_one_relation / solve_missing, recomputed here) as a
     design_solution correction."""
-    from ..analysis.design import fix_one_relation, solve_missing
-    from ..analysis.design import lift_to_ring as _lift
-    from ..exact.ratfunc import RatFunc
-
     did = str(claim.fields["design"])
     dd = _design_data(ctx, did)
     if not dd:

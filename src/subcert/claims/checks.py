@@ -15,12 +15,14 @@ from fractions import Fraction
 from typing import Any
 
 from ..analysis import analyze
+from ..analysis.design import Design, first_nonzero_point, fix_one_relation, solve_missing, substitute_all
 from ..analysis.effective import effective_parameters
 from ..analysis.region1d import criterion_region
+from ..analysis.regularity import holder_exponent
 from ..errors import InputError
 from ..exact import expr as _expr
 from ..exact.laurent import Laurent
-from ..exact.ratfunc import RatFunc
+from ..exact.ratfunc import RatFunc, Ring
 from ..scheme.model import Scheme
 from .model import Claim, Verdict
 from . import kinds  # importing the package registers its kinds
@@ -79,8 +81,6 @@ class Context:
 
     def holder(self, sid: str, at: dict):
         """Certified Hölder bounds of the member at the exact point ``at`` (cached)."""
-        from ..analysis.regularity import holder_exponent
-
         key = (sid, tuple(sorted((k, Fraction(v)) for k, v in at.items())))
         if key not in self._holder:
             self._holder[key] = holder_exponent(self.schemes[sid].at(at) if at else self.schemes[sid])
@@ -111,9 +111,6 @@ class Context:
 # -------------------------------------------------------------------------------- example intervals
 # ------------------------------------------------------------------------------------- the derivation
 def _build_design(d: dict, did: str):
-    from ..analysis.design import Design
-    from ..exact.ratfunc import Ring
-
     names = [str(x) for x in d["unknowns"]] + [str(x) for x in d["parameters"]]
     full = Ring(tuple(names))
     ring = Ring(tuple(n for n in names if n not in d.get("eliminate", {})))  # eliminated unknowns are gone
@@ -139,8 +136,6 @@ def check_design_families(claim: Claim, ctx: Context) -> Verdict:
     """Each printed solution family (relations var = expr) substituted into the design equations: a solution iff
     every equation vanishes identically. A family that fails is repaired, when possible, by the smallest exact
     change: one constant of a relation changed, or missing relations solved for (unique linear solution)."""
-    from ..analysis.design import first_nonzero_point, fix_one_relation, solve_missing, substitute_all
-
     design, elim = ctx.design(claim.fields["design"])
     ring = design.ring
     eqs = design.equations()
