@@ -105,18 +105,24 @@ def _mask(mask) -> fmpq_poly:
 
 # ---- parametric families ----------------------------------------------------------------------------------
 
+def exponents_over(p, vars) -> dict:
+    """{exponent tuple over ``vars``: fmpq coefficient} of an fmpq_mpoly/fmpz_mpoly of any context in which no
+    other variable occurs (e.g. a Laurent ring with z); ValueError otherwise."""
+    names, out = p.context().names(), {}
+    for e, c in p.to_dict().items():
+        d = dict(zip(names, (int(x) for x in e)))
+        if any(k and n not in vars for n, k in d.items()):
+            raise ValueError(f"{p} involves a variable outside {list(vars)}")
+        out[tuple(d.get(v, 0) for v in vars)] = q(c)
+    return out
+
+
 def _mp(p, vars: tuple, ctx) -> fmpq_mpoly:
     """``p`` as an fmpq_mpoly over ``vars``: an fmpq_mpoly/fmpz_mpoly over any context in which no other
     variable occurs (e.g. a Laurent ring with z), a dict {exponent tuple over vars: coefficient}, or a
     rational constant."""
     if isinstance(p, (fmpq_mpoly, fmpz_mpoly)):
-        names, out = p.context().names(), {}
-        for e, c in p.to_dict().items():
-            d = dict(zip(names, (int(x) for x in e)))
-            if any(k and n not in vars for n, k in d.items()):
-                raise ValueError(f"{p} involves a variable outside {list(vars)}")
-            out[tuple(d.get(v, 0) for v in vars)] = q(c)
-        return ctx.from_dict(out)
+        return ctx.from_dict(exponents_over(p, vars))
     if isinstance(p, dict):
         return ctx.from_dict({tuple(int(x) for x in e): q(c) for e, c in p.items()})
     return ctx.constant(q(p))
@@ -1064,10 +1070,6 @@ class Quad:
 
 # ---- the 1-D region proof -------------------------------------------------------------------------------------
 
-def _simplest_between(a: fmpq, b: fmpq) -> fmpq:
-    return simplest_between(a, b)
-
-
 def criterion_polys(mask_polys, den, m: int, n: int, L: int):
     """(D, {residue r: [N_e for e ≡ r mod m^L, N_e ≠ 0, increasing e]}) as fmpq_poly in p: the coefficients
     c_e = N_e(p)/D(p) of Π_l a^(n)(z^(m^l))/m with a^(n) = m^n a/σ_m^n, a_i = mask_polys[i](p)/den(p)."""
@@ -1145,7 +1147,7 @@ def _rational_inside(a: Quad, b: Quad) -> fmpq:
         _, ah = a.bounds(bits)
         bl, _ = b.bounds(bits)
         if ah < bl:
-            x = _simplest_between(ah, bl) if (ah != bl) else ah
+            x = simplest_between(ah, bl) if (ah != bl) else ah
             if a.cmp(x) < 0 and b.cmp(x) > 0:
                 return x
     raise ArithmeticError("empty interval")
@@ -1229,8 +1231,8 @@ def _breakpoints(roots, lo: Quad, hi: Quad, attempt: int) -> list[fmpq]:
             r.refine()
             left = out[-1] if out else lo.bounds(200)[1]
             right = roots[i + 1].lo if i + 1 < len(roots) else hi.bounds(200)[0]
-        a = _simplest_between(max(left, r.lo - w), r.lo) if max(left, r.lo - w) < r.lo else r.lo
-        b = _simplest_between(r.hi, min(right, r.hi + w)) if r.hi < min(right, r.hi + w) else r.hi
+        a = simplest_between(max(left, r.lo - w), r.lo) if max(left, r.lo - w) < r.lo else r.lo
+        b = simplest_between(r.hi, min(right, r.hi + w)) if r.hi < min(right, r.hi + w) else r.hi
         out += [a, b]
     return out
 
@@ -1317,7 +1319,7 @@ def criterion_fails_beside(mask_polys, m: int, n: int, L: int, end, direction: i
     for k in range(40):
         w = q(width) / 2**k
         lo_, hi_ = e.bounds(64)
-        other = _simplest_between(lo_ - w, lo_ - w / 2) if direction < 0 else _simplest_between(hi_ + w / 2, hi_ + w)
+        other = simplest_between(lo_ - w, lo_ - w / 2) if direction < 0 else simplest_between(hi_ + w / 2, hi_ + w)
         try:
             return criterion_fails_step(mask_polys, m, n, L, *((other, e) if direction < 0 else (e, other)), den=den)
         except ValueError:

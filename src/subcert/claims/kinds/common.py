@@ -119,18 +119,6 @@ def first_point(e):
     return {k: str(v) for k, v in pt.items()}, str(ex.value(pt))
 
 
-def poly_over(p, vars) -> dict:
-    """{exponent tuple over ``vars``: coefficient} of an fmpq_mpoly of any context in which no other variable
-    occurs (e.g. a ring with z); ValueError otherwise."""
-    names, out = p.context().names(), {}
-    for e, c in p.to_dict().items():
-        d = dict(zip(names, (int(x) for x in e)))
-        if any(k and n not in vars for n, k in d.items()):
-            raise ValueError(f"{p} involves a variable outside {list(vars)}")
-        out[tuple(d.get(v, 0) for v in vars)] = c
-    return out
-
-
 def interval_evidence(iv) -> dict:
     """An interval of an exact criterion region (ends RealAlgebraic or None) as a verdict's evidence."""
     return {"lower": None if iv.lower is None else iv.lower.as_dict(),

@@ -11,7 +11,7 @@ from ...certify import writer as W
 from ...exact.ratfunc import RatFunc
 from ..model import Claim, Verdict
 from ..registry import kind
-from .common import F, first_point, poly_over, proved, unproved, witness
+from .common import F, first_point, proved, unproved, witness
 from .lattice import convergent_lattice
 
 
@@ -72,7 +72,7 @@ def _refuted(claim, s, an, x: Fraction, pv):
     fam, _ = W.family_from_laurent(s.symbol)
     E = {tuple(e): F(c) for c, e in step["denominator"]}
     Px = {Fraction(v): {tuple(e): F(c) for c, e in p} for v, p in step["values"]}
-    n_, d_ = poly_over(pv.num, fam.vars), poly_over(pv.den, fam.vars)
+    n_, d_ = W.exponents_over(pv.num, fam.vars), W.exponents_over(pv.den, fam.vars)
     ident = W.polynomial_identity_step(list(fam.vars), [[n_, E]], [[Px.get(x, {}), d_]], expect="fails")
     ident["note"] = (f"at x = {x}: the prescribed value Np/Dp = {pv} times the common denominator E "
                      f"of the limit_values step differs from phi's numerator P_x times Dp, so prescribed != phi(x)")
