@@ -23,9 +23,11 @@ from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.analysis.region import region_1d
 from subcert.claims.checks import CHECKS
+from subcert.claims.kinds import design_families as DF
 from subcert.claims.kinds import regularity as REG
 from subcert.claims.model import Proof, Verdict
 from subcert.claims.registry import PROVING_KINDS
+from subcert.exact.ratfunc import RatFunc, Ring
 from subcert.scheme import load_scheme
 
 from .conftest import HE2025_GROUP, checked
@@ -112,11 +114,11 @@ def test_literature_audit_certificates(lit_audit):
     assert (hc["kind"], hc["claim"], hc["bound"], hc.get("expect", "holds")) == ("holder_claim", "C^n", "1", "holds")
 
 
-def test_a_kind_is_certified_by_its_check_or_by_a_producer_never_both():
-    """The kinds of claims/kinds/ build their steps with their verdict: none of them has a producer left to
-    recompute the case split, and each is a registered kind."""
-    assert PROVING_KINDS and not PROVING_KINDS & set(P._PRODUCERS), PROVING_KINDS & set(P._PRODUCERS)
-    assert PROVING_KINDS <= set(CHECKS)
+def test_every_kind_is_certified_by_its_check():
+    """Every registered kind builds its steps with its verdict (claims/kinds/): no producer is left to recompute
+    a case split."""
+    assert PROVING_KINDS and PROVING_KINDS == set(CHECKS), set(CHECKS) - PROVING_KINDS
+    assert all(fn.__module__.startswith("subcert.claims.kinds.") for fn in CHECKS.values())
 
 
 MOVED_VALUES = ("sigma_multiplicity", "support", "symmetry", "reproduction_degree", "approximation_order", "symbol")
@@ -144,8 +146,9 @@ def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
                 continue
             assert cert["steps"] == list(proof.steps), r.claim.id
             assert all(s in report.schemes for s in proof.schemes), r.claim.id
-            # a claim of a [[design]] table (lemma24_lhs) binds to the claims file only; every other to its schemes
-            assert bool(proof.schemes) == (r.claim.kind != "lemma24_lhs"), r.claim.id
+            # a claim of a [[design]] table (lemma24_lhs, design_families) binds to the claims file only; every
+            # other to its schemes
+            assert bool(proof.schemes) == (r.claim.kind not in ("lemma24_lhs", "design_families")), r.claim.id
             seen += 1
     assert seen >= 12
 
@@ -340,6 +343,26 @@ def test_boundary_and_new_statements_tampered_rejected(he_audit):
     wit = c["steps"][0]
     wit["terms"] = good["terms"]
     assert not accepts(c)
+
+
+def test_the_ansatz_is_read_as_its_printed_product():
+    """The design_families steps' ansatz: the rational constant first, z^k as the shift, each other factor of the
+    top-level product in printed order (a power repeated), their product the printed ansatz exactly; a factor
+    that is not a polynomial, or a power beyond the degree limit, is refused with the reason."""
+    names = ["b0", "b1", "w"]
+    ring = Ring(tuple(names))
+    for text, shift, lens in [("z^(-13)*(1+z+z^2)^2*(b0 + b1*z)/216", -13, [1, 3, 3, 2]),
+                              ("-(z^2*(1+z))^2/(3*z)*2", 3, [1, 2, 2]),
+                              ("(b0 - b0 + 2)*(1 + w*z)*z^0", 0, [1, 2]), ("b0 + z*b1", 0, [2])]:
+        got_shift, factors = DF.ansatz_product(text, names)
+        assert (got_shift, [len(f) for f in factors]) == (shift, lens)  # a dict: the constant, else an fmpq_mpoly
+        prod = RatFunc(ring, ring.z()) ** shift
+        for f in factors:
+            prod = prod * (RatFunc.const(ring, f[(0,) * 4]) if isinstance(f, dict) else RatFunc(ring, f))
+        assert prod == RatFunc.parse(ring, text), text
+    assert DF.ansatz_product("(1+z)/(b0+z)", names) == "a factor of the ansatz is not a polynomial"
+    assert DF.ansatz_product("1 + 1/z", names) == "a factor of the ansatz is not a polynomial"
+    assert "degree limit" in DF.ansatz_product("((1+z)^1000)^3", names)
 
 
 def test_design_certificates_tampered_rejected(he_audit):

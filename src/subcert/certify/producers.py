@@ -17,11 +17,8 @@ Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
   states, where check.py has a step for them (real spectral brackets, invariant polytopes, norms of products).
 - ``region_certificate``: the norm criterion on every bounded interval of an exact one-parameter region whose
   ends are of degree <= 2 (the criterion *holds* there; maximality of the region is not certified).
-- ``claim_certificate`` / ``audit_certificates``: the audit verdicts whose check built their steps (every kind of
-  claims/kinds/: the verdict's ``proof``, whose guarantees those modules state), and those of design_families,
-  the one kind with a producer left here: one design_solution step per printed family, the checker recomputing
-  the design equations from the printed ansatz and the prescribed values, and one per repaired family
-  (completeness of the printed list and uniqueness of a repair are not certified).
+- ``claim_certificate`` / ``audit_certificates``: the audit verdicts, with the steps their check built (every kind
+  of claims/kinds/: the verdict's ``proof``, whose guarantees those modules state).
 - undetermined verdicts (``claim_certificate``): what the check tried, as steps that hold and decide nothing (the
   kinds of PARTIAL_KINDS, their modules say which), or no steps where nothing with a step form was computed (the
   statement says so). check.py accepts such a certificate only as undetermined, and only when its steps
@@ -38,19 +35,13 @@ from typing import Iterable
 
 from flint import fmpq_poly
 
-from ..analysis.design import fix_one_relation, solve_missing
-from ..analysis.design import lift_to_ring as _lift
 from ..claims.kinds.common import CHECK_BUDGET_OPS  # noqa: F401 - public here too (__all__)
 from ..claims.kinds.common import F as _F
-from ..claims.kinds.common import correction as _correction
 from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import rel as _rel
-from ..claims.kinds.common import witness as _witness
 from ..claims.kinds.holder import holder_steps
-from ..claims.kinds.lemma24_lhs import design_values
 from ..claims.registry import PROVING_KINDS
-from ..exact.ratfunc import RatFunc
 from . import writer as W
 
 __all__ = [
@@ -329,25 +320,18 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
     computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
     are the ones the verdict carries (``verdict.proof``, built by the check of a kind in claims/kinds/ from the
-    objects that decided it), else those of the kind's producer below. An undetermined verdict of a
+    objects that decided it). An undetermined verdict of a
     PARTIAL_KINDS kind certifies what was tried; of a STEPLESS_KINDS kind without steps produced, it is a
     certificate without steps whose statement says why; of another kind (the checker computes those itself) it
     has none."""
     claim, verdict = result.claim, result.verdict
-    fn = _PRODUCERS.get(claim.kind)
-    if fn is None and claim.kind not in PROVING_KINDS:
+    if claim.kind not in PROVING_KINDS:
         return NoCertificate(f"no certificate form for kind {claim.kind} yet")
     undetermined = verdict.verdict == "undetermined"
     if undetermined and claim.kind not in PARTIAL_KINDS + STEPLESS_KINDS:
         return NoCertificate("the verdict is undetermined, and the checker decides this kind itself from the claims "
                              "and scheme files (a certificate could not print undetermined)")
-    if fn is None or verdict.proof is not None:  # the steps the check built with its verdict (claims/kinds/)
-        made = _carried(verdict, stepless=undetermined and claim.kind not in PARTIAL_KINDS)
-    else:  # design_families: its producer, on a decided verdict (an undetermined one has no certificate, above)
-        ctx = report.context
-        if ctx is None:
-            return NoCertificate("the report carries no audit context")
-        made = fn(claim, verdict, ctx)
+    made = _carried(verdict, stepless=undetermined and claim.kind not in PARTIAL_KINDS)
     if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
         made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
     if isinstance(made, NoCertificate):
@@ -382,93 +366,3 @@ def _named_schemes(claim) -> list:
     """The scheme ids a claim names (its scheme, the `against` and `witnesses` schemes): a certificate's inputs."""
     f = claim.fields
     return [x for x in [claim.scheme, f.get("against"), *f.get("witnesses", [])] if isinstance(x, str)]
-
-
-# -- the design problem (a [[design]] table): the Lemma 2.4 left-hand side and the printed solution families -------
-
-def _design_data(ctx, did: str):
-    """(design, names, eliminate {var: RatFunc}, values {x: polynomial}, (shift, ansatz products)) or NoCertificate.
-    The ansatz is the printed expression's top-level product (sympy): z^k gives the shift, each other factor (a
-    polynomial over z and the unknowns and parameters, a power repeated) is one factor of the one product."""
-    import sympy as sp
-
-    design, elim = ctx.design(did)
-    d = ctx.designs[did]
-    names = [str(x) for x in d["unknowns"]] + [str(x) for x in d["parameters"]]
-    values = design_values(ctx, did, design)
-    if isinstance(values, str):
-        return NoCertificate(values)
-    syms = {n: sp.Symbol(n) for n in ["z", *names]}
-    expr = sp.sympify(str(d["ansatz"]).replace("^", "**"), locals=syms)
-    shift, factors = 0, []
-    for f in sp.Mul.make_args(expr):
-        if f.is_Rational:
-            factors.append({(0,) * (len(names) + 1): Fraction(int(f.p), int(f.q))})
-            continue
-        base, e = f.as_base_exp()
-        if base == syms["z"] and e.is_integer:
-            shift += int(e)
-            continue
-        if not (e.is_integer and e > 0) or not base.is_polynomial(*syms.values()):
-            return NoCertificate("a factor of the ansatz is not a polynomial")
-        poly = sp.Poly(base, *syms.values()).as_dict()
-        factors += [{k: Fraction(int(c.p), int(c.q)) for k, c in poly.items()}] * int(e)
-    return design, names, elim, values, (shift, [factors])
-
-
-def _claim_design_families(claim, verdict, ctx):
-    """Each printed family: a design_solution step (holds: a solution; fails: not one, a witness), and for each
-    family that is not one the repair the audit found (fix_one_relation / solve_missing, recomputed here) as a
-    design_solution correction."""
-    did = str(claim.fields["design"])
-    dd = _design_data(ctx, did)
-    if not dd:
-        return dd
-    design, names, elim, values, (shift, ansatz) = dd
-    ring, eqs = design.ring, design.equations()
-    params = [str(p) for p in ctx.designs[did]["parameters"]]
-    rows = {r["family"]: r for r in verdict.evidence.get("families", [])}
-    steps = []
-
-    src = (f"; the checker recomputes the equations from the printed ansatz (one product of its factors, "
-           f"z^{shift}), the elimination {', '.join(f'{k} = {v}' for k, v in elim.items())} and the prescribed "
-           f"values, phi(-x) = phi(x) as the [[design]] table prescribes them, phi = 0 at the other lattice points")
-
-    def step(rel, note, expect="holds"):
-        st = W.design_solution_step(names, design.m, design.tau, shift, ansatz, values, rel,
-                                    eliminate=elim, expect=expect)
-        return {**st, "note": note + src}
-
-    for fam in claim.fields["families"]:
-        name = str(fam["name"])
-        rel = {k: RatFunc.parse(ring, str(v), allow_z=False) for k, v in fam["relations"].items()}
-        row = rows.get(name, {})
-        try:
-            if row.get("verdict") == "solution":
-                steps.append(step(rel, f"family {name} as printed solves every design equation"))
-                continue
-            steps.append(_witness(step(rel, f"family {name} as printed: some design equation does not vanish "
-                                            "identically", "fails")))
-            if "correction" not in row:
-                continue
-            fix = fix_one_relation(eqs, ring, rel)
-            if fix is not None:
-                text = f"{fix[0]} = {fix[1]} (printed {rel[fix[0]]})"
-                good = {**rel, fix[0]: RatFunc.const(ring, fix[1])}
-            else:
-                sol = solve_missing(eqs, ring, rel, [p for p in params if p not in rel]) or {}
-                text = "add " + ", ".join(f"{k} = {v}" for k, v in sol.items())
-                good = {**rel, **{k: _lift(v, ring) for k, v in sol.items()}}
-            if text != row["correction"]:
-                return NoCertificate(f"family {name}: the recomputed repair differs from the verdict's")
-            steps.append(_correction(step(good, f"family {name} repaired: {text}")))
-        except ValueError as exc:
-            return NoCertificate(f"family {name}: the design_solution step does not agree with the verdict ({exc})")
-    return steps, [], ("each family is substituted into the design equations, which the checker recomputes from the "
-                       "printed ansatz, its elimination and the prescribed values; that the list holds every solution, "
-                       "and that a repair is the only one, is not certified")
-
-
-_PRODUCERS = {
-    "design_families": _claim_design_families,
-}

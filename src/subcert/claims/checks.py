@@ -1,21 +1,16 @@
-"""One check per claim kind. Each returns a Verdict resting on exact arithmetic or rigorous enclosures.
+"""The audit's shared Context of cached computations, and the complete registry of claim checks.
 
-Every claim kind but one lives in claims/kinds/, whose checks return their verdict with its certificate steps;
-this module holds the audit's shared Context, imports claims/kinds/ (so that the registry, claims/registry.py,
-is complete once it is imported) and decides design_families, whose certificate certify/producers.py still
-produces afterwards (its steps read the printed ansatz with SymPy, which the audit does not import).
-
-Floats appear only to propose candidate witness points; a witness is accepted only after the printed
-condition is decided rigorously at the rational point and the criterion is evaluated exactly there.
+Every claim kind lives in claims/kinds/, whose checks return their verdict with its certificate steps; this
+module holds the Context they share (analyses, effective parameters, exact regions, Hölder bounds, built
+designs) and imports claims/kinds/, so that the registry (claims/registry.py) is complete once it is imported.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import Any
 
 from ..analysis import analyze
-from ..analysis.design import Design, first_nonzero_point, fix_one_relation, solve_missing, substitute_all
+from ..analysis.design import Design
 from ..analysis.effective import effective_parameters
 from ..analysis.region1d import criterion_region
 from ..analysis.regularity import holder_exponent
@@ -24,12 +19,12 @@ from ..exact import expr as _expr
 from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc, Ring
 from ..scheme.model import Scheme
-from .model import Claim, Verdict
+from .model import Claim
 from . import kinds  # importing the package registers its kinds
-from .registry import CHECKS, KINDS, kind
+from .registry import CHECKS, KINDS
 
 # What the audit reads from here: the registry, complete once this module is imported (every kind of
-# claims/kinds/ and design_families below), and the audit's shared Context.
+# claims/kinds/), and the audit's shared Context.
 __all__ = ["CHECKS", "KINDS", "Context", "kinds"]
 
 
@@ -108,9 +103,9 @@ class Context:
         return an
 
 
-# -------------------------------------------------------------------------------- example intervals
-# ------------------------------------------------------------------------------------- the derivation
 def _build_design(d: dict, did: str):
+    """(Design, eliminations) of a [[design]] table: the ansatz with the eliminated unknowns substituted, the
+    prescribed values at j (x = j/T) and at -j; InputError keyed by the design for a value off the lattice."""
     names = [str(x) for x in d["unknowns"]] + [str(x) for x in d["parameters"]]
     full = Ring(tuple(names))
     ring = Ring(tuple(n for n in names if n not in d.get("eliminate", {})))  # eliminated unknowns are gone
@@ -129,53 +124,3 @@ def _build_design(d: dict, did: str):
         values[int(j)] = v
         values[-int(j)] = v  # symmetric prescription, as printed: phi(k/2) for k and -k
     return Design(ring, int(d["arity"]), tau, mask, values, T), elim
-
-
-@kind("design_families", required={"design", "families"})
-def check_design_families(claim: Claim, ctx: Context) -> Verdict:
-    """Each printed solution family (relations var = expr) substituted into the design equations: a solution iff
-    every equation vanishes identically. A family that fails is repaired, when possible, by the smallest exact
-    change: one constant of a relation changed, or missing relations solved for (unique linear solution)."""
-    design, elim = ctx.design(claim.fields["design"])
-    ring = design.ring
-    eqs = design.equations()
-    params = [str(p) for p in ctx.designs[claim.fields["design"]]["parameters"]]
-    rows, corrections = [], []
-    for fam in claim.fields["families"]:
-        name = str(fam["name"])
-        rel = {k: RatFunc.parse(ring, str(v), allow_z=False) for k, v in fam["relations"].items()}
-        sub, target = substitute_all(eqs, ring, rel)
-        bad = [e for e in sub if not e.is_zero()]
-        row: dict[str, Any] = {"family": name, "relations": {k: str(v) for k, v in rel.items()}}
-        if not bad:
-            row["verdict"] = "solution"
-            rows.append(row)
-            continue
-        row["verdict"] = "not a solution"
-        w = first_nonzero_point(bad)
-        if w:
-            pt, e = w
-            row["counterexample"] = {k: str(v) for k, v in pt.items()}
-            row["value"] = str(e.value(pt))
-        fix = fix_one_relation(eqs, ring, rel)
-        if fix is not None:
-            row["correction"] = f"{fix[0]} = {fix[1]} (printed {rel[fix[0]]})"
-        else:
-            missing = solve_missing(eqs, ring, rel, [p for p in params if p not in rel])
-            if missing is not None:
-                row["correction"] = "add " + ", ".join(f"{k} = {v}" for k, v in missing.items())
-        if "correction" in row:
-            corrections.append(f"family {name}: {row['correction']}")
-        rows.append(row)
-    ev = {"families": rows, "equations": len(eqs)}
-    wrong = [r for r in rows if r["verdict"] != "solution"]
-    if not wrong:
-        return Verdict("confirmed", "every printed family satisfies every design equation identically", ev)
-    names = ", ".join(r["family"] for r in wrong)
-    first = next((r for r in wrong if "counterexample" in r), None)
-    if first:
-        ev["counterexample"], ev["value"] = first["counterexample"], first["value"]
-    if len(corrections) == len(wrong):
-        return Verdict("corrected", f"famil{'y' if len(wrong) == 1 else 'ies'} {names} do not solve the design "
-                       "equations as printed; each is repaired exactly as stated", ev, correction="; ".join(corrections))
-    return Verdict("refuted", f"famil{'y' if len(wrong) == 1 else 'ies'} {names} do not solve the design equations", ev)

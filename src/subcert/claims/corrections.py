@@ -1,7 +1,7 @@
 """Corrections in the paper's form: the minimal change to a printed formula (a missing factor, a digit, a
 coefficient, a sign), stated on the printed formula itself, factored where the print is factored.
 
-The audit (claims/checks.py) proves what is true; this module only says how little of the print has to change
+The audit (the checks of claims/kinds/) proves what is true; this module only says how little of the print has to change
 to say it. Guarantees of :func:`erratum`:
 - a change found here (a missing denominator factor, one integer of a printed term) is re-checked exactly here,
   with FLINT rational functions: the corrected printed formula equals the exact value the audit computed

@@ -43,9 +43,8 @@ class Proof:
 class Verdict:
     """confirmed: proved by exact arithmetic or rigorous enclosures; refuted: an exact witness is in
     ``evidence``; corrected: refuted, and ``correction`` is proved instead; undetermined: ``reason`` says why.
-    ``proof``: the certificate steps the check built with the verdict (a :class:`Proof`), or None for
-    design_families (whose certificate certify/producers.py still produces afterwards) and for a verdict the
-    audit made of an error the check raised."""
+    ``proof``: the certificate steps the check built with the verdict (a :class:`Proof`), or None for a verdict
+    the audit made of an error the check raised."""
 
     verdict: str
     reason: str

@@ -2,8 +2,8 @@
 
 ``KINDS`` maps a kind to its (required, optional) field names, ``CHECKS`` to its check, a function
 ``(Claim, Context) -> Verdict``; ``PROVING_KINDS`` the kinds whose check returns the verdict with its
-certificate steps (claims/kinds/). The checks live in claims/checks.py and in the kind modules of claims/kinds/;
-importing claims.checks imports them all, so that both tables are complete.
+certificate steps (claims/kinds/). The checks live in the kind modules of claims/kinds/; importing claims.checks
+imports them all, so that the tables are complete.
 """
 
 from __future__ import annotations

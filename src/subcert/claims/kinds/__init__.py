@@ -10,10 +10,11 @@ trusted checker (certify/check.py) would reject. Importing this package imports 
 kinds, which registers them (claims/registry.py); claims.checks imports it.
 """
 
-from . import (boundary, derivatives, divides, effective_parameters, example_interval, holder_order,
-               interpolatory, lemma24_lhs, max_reproduction, no_solution, norm_classes, point_in_regions,
-               prescribed_values, region, regularity, reproduction_rule, rules, smoothness, value)
+from . import (boundary, derivatives, design_families, divides, effective_parameters, example_interval,
+               holder_order, interpolatory, lemma24_lhs, max_reproduction, no_solution, norm_classes,
+               point_in_regions, prescribed_values, region, regularity, reproduction_rule, rules, smoothness, value)
 
-__all__ = ["boundary", "derivatives", "divides", "effective_parameters", "example_interval", "holder_order",
-           "interpolatory", "lemma24_lhs", "max_reproduction", "no_solution", "norm_classes", "point_in_regions",
-           "prescribed_values", "region", "regularity", "reproduction_rule", "rules", "smoothness", "value"]
+__all__ = ["boundary", "derivatives", "design_families", "divides", "effective_parameters", "example_interval",
+           "holder_order", "interpolatory", "lemma24_lhs", "max_reproduction", "no_solution", "norm_classes",
+           "point_in_regions", "prescribed_values", "region", "regularity", "reproduction_rule", "rules",
+           "smoothness", "value"]
