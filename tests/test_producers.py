@@ -26,7 +26,6 @@ from subcert.claims.checks import CHECKS
 from subcert.claims.kinds import design_families as DF
 from subcert.claims.kinds import regularity as REG
 from subcert.claims.model import Proof, Verdict
-from subcert.claims.registry import PROVING_KINDS
 from subcert.exact.ratfunc import RatFunc, Ring
 from subcert.scheme import load_scheme
 
@@ -115,26 +114,17 @@ def test_literature_audit_certificates(lit_audit):
 
 
 def test_every_kind_is_certified_by_its_check():
-    """Every registered kind builds its steps with its verdict (claims/kinds/): no producer is left to recompute
-    a case split."""
-    assert PROVING_KINDS and PROVING_KINDS == set(CHECKS), set(CHECKS) - PROVING_KINDS
-    assert all(fn.__module__.startswith("subcert.claims.kinds.") for fn in CHECKS.values())
-
-
-MOVED_VALUES = ("sigma_multiplicity", "support", "symmetry", "reproduction_degree", "approximation_order", "symbol")
+    """Every registered kind's check is one of claims/kinds/, which build their steps with their verdict (the next
+    test: every verdict of both audits carries its Proof): no producer is left to recompute a case split."""
+    assert CHECKS and all(fn.__module__.startswith("subcert.claims.kinds.") for fn in CHECKS.values())
 
 
 def test_verdicts_carry_the_steps_of_their_certificates(he_audit, lit_audit):
-    """A verdict of a proving kind (or a value claim of a quantity whose check builds its steps) carries a Proof,
-    and its certificate's steps are exactly those steps, bound to the schemes the proof names (none for a claim of
-    a [[design]] table, which the claims file holds)."""
+    """Every verdict carries a Proof, and its certificate's steps are exactly those steps, bound to the schemes the
+    proof names (none for a claim of a [[design]] table, which the claims file holds)."""
     seen = 0
     for report, certs in (he_audit, lit_audit):
         for r in report.results:
-            q = r.claim.fields.get("quantity")
-            if r.claim.kind not in PROVING_KINDS and not (r.claim.kind == "value" and q in MOVED_VALUES):
-                assert r.verdict.proof is None, r.claim.id
-                continue
             proof = r.verdict.proof
             assert isinstance(proof, Proof), r.claim.id
             cert = certs[r.claim.id]

@@ -41,7 +41,6 @@ from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.holder import holder_steps
-from ..claims.registry import PROVING_KINDS
 from . import writer as W
 
 __all__ = [
@@ -319,47 +318,37 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
 
     ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
     computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
-    are the ones the verdict carries (``verdict.proof``, built by the check of a kind in claims/kinds/ from the
-    objects that decided it). An undetermined verdict of a
-    PARTIAL_KINDS kind certifies what was tried; of a STEPLESS_KINDS kind without steps produced, it is a
-    certificate without steps whose statement says why; of another kind (the checker computes those itself) it
-    has none."""
+    are the ones the verdict carries (``verdict.proof``, built by the check of its kind in claims/kinds/ from the
+    objects that decided it). An undetermined verdict of a PARTIAL_KINDS kind certifies what was tried; of a
+    STEPLESS_KINDS kind without steps produced, it is a certificate without steps whose statement says why; of
+    another kind (the checker computes those itself) it has none."""
     claim, verdict = result.claim, result.verdict
-    if claim.kind not in PROVING_KINDS:
-        return NoCertificate(f"no certificate form for kind {claim.kind} yet")
     undetermined = verdict.verdict == "undetermined"
     if undetermined and claim.kind not in PARTIAL_KINDS + STEPLESS_KINDS:
         return NoCertificate("the verdict is undetermined, and the checker decides this kind itself from the claims "
                              "and scheme files (a certificate could not print undetermined)")
-    made = _carried(verdict, stepless=undetermined and claim.kind not in PARTIAL_KINDS)
-    if isinstance(made, NoCertificate) and undetermined and claim.kind in STEPLESS_KINDS:
-        made = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {made.reason}"
-    if isinstance(made, NoCertificate):
-        return made
-    steps, used, *scope = made  # an optional third entry: what the steps certify, appended to the statement
+    proof = verdict.proof
+    if undetermined and claim.kind not in PARTIAL_KINDS:
+        why = "nothing with a step form was computed"
+    elif proof is None:  # a verdict the audit made of an exception the check raised
+        why = "the check built no certificate steps for this verdict"
+    else:
+        why = proof.reason
+    if why is None:  # the certificate never shares a step dict with the verdict
+        steps, used, scope = copy.deepcopy(list(proof.steps)), proof.schemes, proof.scope
+    elif undetermined and claim.kind in STEPLESS_KINDS:
+        steps, used, scope = [], _named_schemes(claim), f"undetermined: {verdict.reason}; no steps: {why}"
+    else:
+        return NoCertificate(why)
     statement = claim.statement
     if verdict.correction:
         statement += f" -- correction: {verdict.correction}"
-    if scope:
-        statement += f" [{scope[0]}]"
+    if scope is not None:  # what the steps certify
+        statement += f" [{scope}]"
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
     return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
                          _inputs(files), steps)
-
-
-def _carried(verdict, stepless: bool):
-    """The steps a verdict carries (``verdict.proof``) as a producer returns them, or NoCertificate(why none);
-    ``stepless``: an undetermined verdict of a kind whose undetermined certificate has no steps."""
-    proof = verdict.proof
-    if stepless:
-        return NoCertificate("nothing with a step form was computed")
-    if proof is None:  # a verdict the audit made of an exception the check raised
-        return NoCertificate("the check built no certificate steps for this verdict")
-    if proof.reason is not None:
-        return NoCertificate(proof.reason)
-    steps = copy.deepcopy(list(proof.steps))  # the certificate never shares a step dict with the verdict
-    return (steps, list(proof.schemes)) + ((proof.scope,) if proof.scope is not None else ())
 
 
 def _named_schemes(claim) -> list:

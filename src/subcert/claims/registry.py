@@ -1,9 +1,9 @@
 """The registry of claim kinds: each check registers itself under its kind's name with :func:`kind`.
 
 ``KINDS`` maps a kind to its (required, optional) field names, ``CHECKS`` to its check, a function
-``(Claim, Context) -> Verdict``; ``PROVING_KINDS`` the kinds whose check returns the verdict with its
-certificate steps (claims/kinds/). The checks live in the kind modules of claims/kinds/; importing claims.checks
-imports them all, so that the tables are complete.
+``(Claim, Context) -> Verdict`` that returns the verdict with its certificate steps or the reason it has none
+(``Verdict.proof``). The checks live in the kind modules of claims/kinds/; importing claims.checks imports them
+all, so that both tables are complete.
 """
 
 from __future__ import annotations
@@ -15,17 +15,14 @@ from ..scheme.io import parse_point
 
 KINDS: dict[str, tuple[set, set]] = {}
 CHECKS: dict[str, Callable] = {}
-PROVING_KINDS: set[str] = set()  # kinds whose check builds its verdict's certificate steps (Verdict.proof)
 
 
-def kind(name: str, required=(), optional=(), proves: bool = False):
-    """Register the decorated check as the one of claim kind ``name``, with its field names; ``proves``: the
-    check attaches to every verdict it returns its certificate steps or the reason it has none (a Proof)."""
+def kind(name: str, required=(), optional=()):
+    """Register the decorated check as the one of claim kind ``name``, with its field names; the check attaches
+    to every verdict it returns its certificate steps or the reason it has none (a Proof)."""
     def deco(fn):
         KINDS[name] = (set(required), set(optional))
         CHECKS[name] = fn
-        if proves:
-            PROVING_KINDS.add(name)
         return fn
     return deco
 

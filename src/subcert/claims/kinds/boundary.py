@@ -20,7 +20,7 @@ from .common import apex_str as _apex
 from .common import correction, criterion_at, pencil, proved, unproved, witness
 
 
-@kind("boundary", required={"branches", "smoothness", "L"}, proves=True)
+@kind("boundary", required={"branches", "smoothness", "L"})
 def check_boundary(claim: Claim, ctx) -> Verdict:
     """Each printed branch curve y = f(x) (on ``where``) lies on the boundary of the criterion set: exactly,
     for a pencil family, iff it is the line through the apex with a slope equal to an exact endpoint of the

@@ -10,7 +10,7 @@ from ..registry import kind
 from .common import correction, fam_or_mask, proved, quantity_step, witness
 
 
-@kind("derivatives", required={"values"}, proves=True)
+@kind("derivatives", required={"values"})
 def check_derivatives(claim: Claim, ctx) -> Verdict:
     """Printed a^(k)(1)/m for several k, each compared exactly (and with τ(τ−1)…(τ−k+1), for reference).
 

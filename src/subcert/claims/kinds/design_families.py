@@ -21,7 +21,7 @@ SCOPE = ("each family is substituted into the design equations, which the checke
          "is the only one, is not certified")
 
 
-@kind("design_families", required={"design", "families"}, proves=True)
+@kind("design_families", required={"design", "families"})
 def check_design_families(claim: Claim, ctx) -> Verdict:
     """Each printed solution family (relations var = expr) substituted into the design equations: a solution iff
     every equation vanishes identically. A family that fails is repaired, when possible, by the smallest exact

@@ -12,7 +12,7 @@ from ..registry import claim_point, kind
 from .common import poly_dict, proved, witness
 
 
-@kind("divides", required={"factor"}, optional={"at"}, proves=True)
+@kind("divides", required={"factor"}, optional={"at"})
 def check_divides(claim: Claim, ctx) -> Verdict:
     """Exact division of the numerator of a(z) by the printed factor (free of the parameters), over
     Q[parameters][z]; with ``at``, of the numerator of a(z) specialised exactly at that point (some or all

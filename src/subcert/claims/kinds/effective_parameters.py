@@ -12,7 +12,7 @@ from ..registry import kind
 from .common import correction, pencil, probe_point, proved, unproved, witness
 
 
-@kind("effective_parameters", required={"count"}, proves=True)
+@kind("effective_parameters", required={"count"})
 def check_effective(claim: Claim, ctx) -> Verdict:
     """The printed number of parameters the mask depends on, against the rank of its exact Jacobian.
 

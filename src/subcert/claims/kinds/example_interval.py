@@ -49,7 +49,7 @@ class _Read:
         return {**W.criterion_interval_step(mfam, self.s.arity, self.n + 1, self.L, lo, hi), "note": self.note}
 
 
-@kind("example_interval", required={"at", "param", "interval", "smoothness", "L"}, proves=True)
+@kind("example_interval", required={"at", "param", "interval", "smoothness", "L"})
 def check_example_interval(claim: Claim, ctx) -> Verdict:
     """The printed decimal interval for one parameter (others fixed) against the exact criterion region.
 

@@ -14,7 +14,7 @@ from .holder import UNSTABLE, holder_evidence, holder_mask, holder_steps
 from .regularity import ENGINE_ERRORS
 
 
-@kind("holder_order", required={"nearer", "farther"}, proves=True)
+@kind("holder_order", required={"nearer", "farther"})
 def check_holder_order(claim: Claim, ctx) -> Verdict:
     """"Smoother nearer a point": the Hölder exponent at ``nearer`` is at least the one at ``farther``.
     Refuted when the certified upper bound at ``nearer`` is below the certified lower bound at ``farther``.

@@ -16,7 +16,7 @@ from .common import CHECK_BUDGET_OPS, F, norm_ops, numeric_mask, proved, rel, un
 from .lattice import CONVERGENCE_MAX_L, LATTICE_NOTE, convergent_lattice, lattice_step
 
 
-@kind("interpolatory", required={"expected"}, proves=True)
+@kind("interpolatory", required={"expected"})
 def check_interpolatory(claim: Claim, ctx) -> Verdict:
     """The printed kind (primal, dual, no) against the analysis's: confirmed when equal, undetermined when the
     analysis cannot tell, else refuted.

@@ -27,7 +27,7 @@ def design_values(ctx, did: str, design) -> dict | str:
     return values
 
 
-@kind("lemma24_lhs", required={"design", "expected"}, proves=True)
+@kind("lemma24_lhs", required={"design", "expected"})
 def check_lemma24_lhs(claim: Claim, ctx) -> Verdict:
     """The printed left-hand side of Lemma 2.4 against (1/T) Σ_x φ(x) z^(mT x) built from the prescribed values.
 

@@ -14,7 +14,7 @@ from ..registry import kind
 from .common import UNDETERMINED, pencil, proved, unproved
 
 
-@kind("max_reproduction", required={"degree"}, proves=True)
+@kind("max_reproduction", required={"degree"})
 def check_max_reproduction(claim: Claim, ctx) -> Verdict:
     """Reproduction degree <= d at every admissible parameter point: degree d+1 needs σ_m^(d+2) | a, whose
     jump conditions (exact polynomials) must have no common real zero; decided in the invariant t of a pencil.

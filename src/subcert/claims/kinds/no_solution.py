@@ -25,7 +25,7 @@ def _quantity(ctx, claim, text: str) -> RatFunc:
     return RatFunc.parse(s.ring, text, allow_z=False)
 
 
-@kind("no_solution", required={"equation"}, proves=True)
+@kind("no_solution", required={"equation"})
 def check_no_solution(claim: Claim, ctx) -> Verdict:
     """The printed equation lhs = rhs (in the parameters, a(z)-derived quantities given as expressions) has no
     admissible real solution: decided exactly in t for a pencil family.

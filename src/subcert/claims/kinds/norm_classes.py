@@ -67,7 +67,7 @@ def _coeff_pairs(ring, p, q):
         yield mono, dp.get(e, 0), dq.get(e, 0)
 
 
-@kind("norm_classes", required={"n", "L", "classes"}, optional={"denominator"}, proves=True)
+@kind("norm_classes", required={"n", "L", "classes"}, optional={"denominator"})
 def check_norm_classes(claim: Claim, ctx) -> Verdict:
     """The printed residue-class sums of ‖(1/m S_n)^L‖∞ against the exact ones, class by class.
 

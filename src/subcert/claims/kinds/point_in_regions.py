@@ -9,7 +9,7 @@ from ..registry import claim_point, kind
 from .common import numeric_mask, proved, witness
 
 
-@kind("point_in_regions", required={"at", "smoothness", "L"}, proves=True)
+@kind("point_in_regions", required={"at", "smoothness", "L"})
 def check_point(claim: Claim, ctx) -> Verdict:
     """The criterion at one exact point, for each smoothness listed: confirmed when it holds for every one.
 

@@ -15,7 +15,7 @@ from .common import F, first_point, proved, unproved, witness
 from .lattice import convergent_lattice
 
 
-@kind("prescribed_values", required={"design", "relations"}, proves=True)
+@kind("prescribed_values", required={"design", "relations"})
 def check_prescribed_values(claim: Claim, ctx) -> Verdict:
     """Are the prescribed values the values of φ of the resulting scheme (the exact lattice eigenvector)?
 

@@ -95,8 +95,7 @@ def slope_interval(side: int, bounds, apex, x, y):
     return t_lo, t_hi
 
 
-@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window", "max_L"},
-      proves=True)
+@kind("region", required={"smoothness", "L"}, optional={"condition", "any_of", "beyond_L", "window", "max_L"})
 def check_region(claim: Claim, ctx) -> Verdict:
     """Soundness: every point of the printed set (where the mask is defined) satisfies
     ‖(1/m S_{n+1})^L‖∞ < 1. Decided exactly in the invariant t when the family is a pencil; otherwise a

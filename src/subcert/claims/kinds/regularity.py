@@ -18,7 +18,7 @@ from .holder import UNSTABLE, holder_evidence, holder_mask, holder_steps
 ENGINE_ERRORS = (Undecided, DomainError, ValueError, ArithmeticError)  # what was tried then has no step form
 
 
-@kind("regularity", required={"at"}, optional={"smoothness", "holder_at_least"}, proves=True)
+@kind("regularity", required={"at"}, optional={"smoothness", "holder_at_least"})
 def check_regularity(claim: Claim, ctx) -> Verdict:
     """"C^n" or "Hölder exponent ≥ a" at an exact point, by the certified Hölder bounds (joint spectral
     radius): confirmed by a lower bound above the claim, refuted by an upper bound below it.

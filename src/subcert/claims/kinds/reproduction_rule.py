@@ -15,7 +15,7 @@ from ..registry import kind
 from .common import UNDETERMINED, correction, numeric_mask, proved, witness
 
 
-@kind("reproduction_rule", required={"factor", "witnesses"}, proves=True)
+@kind("reproduction_rule", required={"factor", "witnesses"})
 def check_reproduction_rule(claim: Claim, ctx) -> Verdict:
     """The printed reproduction condition a^(k)(1) = m Π_{l<k} factor(τ, l), tested on exact schemes whose
     reproduction degree is decided exactly (Conti–Hormann) and confirmed by one exact subdivision step.

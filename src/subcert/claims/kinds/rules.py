@@ -11,7 +11,7 @@ from .common import fam_or_mask, proved, unproved
 REFUTED = unproved("refuted refinement rules have no certificate form yet")
 
 
-@kind("rules", required={"rules", "support"}, proves=True)
+@kind("rules", required={"rules", "support"})
 def check_rules(claim: Claim, ctx) -> Verdict:
     """The printed refinement rules p^{k+1}_{m i + r} = Σ a_idx p^k_{i + off} against p^{k+1}_i = Σ_j a_{i−mj} p^k_j.
 

@@ -47,7 +47,7 @@ def _iv(a, b) -> list[str]:
 
 
 @kind("smoothness", required={"smoothness"},
-      optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"}, proves=True)
+      optional={"condition", "any_of", "at", "window", "tol", "max_seconds", "invariant"})
 def check_smoothness(claim: Claim, ctx) -> Verdict:
     """C^n on the printed set against the true region: proved and refuted intervals (exact), see the module.
 

@@ -23,7 +23,7 @@ BUILTIN_QUANTITIES = ("generation_degree", "reproduction_degree", "sigma_multipl
 _STEP_QUANTITY = {"tau": "tau", "a_at_1": "mask_at_one", "derivative": "derivative_at_one"}
 
 
-@kind("value", required={"quantity", "expected"}, optional={"at", "order", "n", "L", "against"}, proves=True)
+@kind("value", required={"quantity", "expected"}, optional={"at", "order", "n", "L", "against"})
 def check_value(claim: Claim, ctx) -> Verdict:
     """The printed ``expected`` against the exact quantity of the scheme (of its member at ``at``).
 
