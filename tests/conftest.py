@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from subcert.analysis import smoothness
 from subcert.certify import check
-from subcert.certify.producers import audit_certificates
+from subcert.certify.assemble import audit_certificates
 from subcert.certify.writer import dumps
 from subcert.claims.audit import run_audit
 from subcert.exact.laurent import Laurent

@@ -20,7 +20,7 @@ import pytest
 
 from subcert.analysis import analyze
 from subcert.certify import check as C
-from subcert.certify import producers
+from subcert.certify import assemble
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.cli import main
@@ -65,7 +65,7 @@ def made(tmp_path_factory):
     claims = str(root / "s" / "claims.toml")
     assert main(["audit", claims, "--quiet", "--certificates", str(root / "certs")]) == 0
     report = run_audit(claims)
-    got = producers.audit_certificates(report, claims)
+    got = assemble.audit_certificates(report, claims)
     certs = {cid: c for cid, c in got.items() if isinstance(c, dict)}
     for cid, c in certs.items():  # the audit command wrote the same certificates
         assert json.loads((root / "certs" / f"{cid}.cert.json").read_text())["steps"] == c["steps"], cid

@@ -79,7 +79,7 @@ def certs(he2025_audit, he2025_certificates, tmp_path_factory):
     roots, out = {}, {}
     for r in he2025_audit.results:
         if r.claim.id in HE:
-            c = he2025_certificates[r.claim.id]  # producers.claim_certificate(r, he2025_audit, HE2025_CLAIMS)
+            c = he2025_certificates[r.claim.id]  # assemble.claim_certificate(r, he2025_audit, HE2025_CLAIMS)
             if c:  # a NoCertificate is falsy: test_every_claim_has_a_certificate then fails
                 out[r.claim.id] = json.loads(W.dumps(c))  # the bytes `audit --certificates` writes
                 roots[r.claim.id] = ROOT

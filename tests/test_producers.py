@@ -18,7 +18,7 @@ from subcert.analysis import analyze
 from subcert.analysis.regularity import holder_exponent
 from subcert.analysis.regularity.engine import _norm_bound
 from subcert.certify import check as C
-from subcert.certify import producers as P
+from subcert.certify import assemble as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.analysis.region import region_1d

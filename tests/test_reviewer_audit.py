@@ -61,16 +61,16 @@ def test_certificates_are_written_as_each_verdict_is_reached(tmp_path, monkeypat
 
 
 def test_certificates_index_says_which_verdicts_have_none_and_why(tmp_path, monkeypatch, capsys):
-    from subcert.certify import producers
+    from subcert.certify import assemble
 
-    real = producers.claim_certificate
+    real = assemble.claim_certificate
 
     def fewer(result, report, path):
         if result.claim.id == "dlg-tau":
-            return producers.NoCertificate("planted: no form for this one")
+            return assemble.NoCertificate("planted: no form for this one")
         return real(result, report, path)
 
-    monkeypatch.setattr(producers, "claim_certificate", fewer)
+    monkeypatch.setattr(assemble, "claim_certificate", fewer)
     certs = tmp_path / "certs"
     assert main(["audit", LIT, "--quiet", "--certificates", str(certs), "--only", "dlg-tau,dlg-C1-L2"]) == 0
     index = json.loads((certs / "index.json").read_text())

@@ -10,13 +10,13 @@ import pytest
 
 from subcert.analysis import analyze
 from subcert.analysis.regularity import holder_exponent
-from subcert.certify import producers
+from subcert.certify import assemble
 from subcert.claims.audit import run_audit
 from subcert.scheme import load_scheme
 
 from .conftest import LITERATURE
 
-SCHEMA = os.path.join(os.path.dirname(producers.__file__), "schema.json")
+SCHEMA = os.path.join(os.path.dirname(assemble.__file__), "schema.json")
 
 
 @pytest.fixture(scope="module")
@@ -33,11 +33,11 @@ def _certificates():
     for f in ("dubuc-deslauriers-4point.toml", "dubuc-deslauriers-6point.toml", "chaikin.toml",
               "dyn-levin-gregory-4point-family.toml"):
         s = load_scheme(os.path.join(LITERATURE, f))
-        out.append(producers.analysis_certificate(s, analyze(s), s.path))
+        out.append(assemble.analysis_certificate(s, analyze(s), s.path))
         if not s.is_parametric:
-            out.append(producers.regularity_certificate(s, holder_exponent(s), s.path))
+            out.append(assemble.regularity_certificate(s, holder_exponent(s), s.path))
     claims = os.path.join(LITERATURE, "claims.toml")
-    out += list(producers.audit_certificates(run_audit(claims), claims).values())
+    out += list(assemble.audit_certificates(run_audit(claims), claims).values())
     return [c for c in out if isinstance(c, dict)]
 
 

@@ -15,7 +15,7 @@ from types import SimpleNamespace
 import pytest
 
 from subcert.certify import check as C
-from subcert.certify import producers as P
+from subcert.certify import assemble as P
 from subcert.certify import writer as W
 
 from .conftest import HE2025_GROUP, LITERATURE, ROOT, checked

@@ -23,7 +23,7 @@ import jsonschema
 import pytest
 
 from subcert.certify import check as C
-from subcert.certify import producers as P
+from subcert.certify import assemble as P
 from subcert.certify import writer as W
 from subcert.claims.audit import run_audit
 from subcert.claims.kinds import example_interval as EI

@@ -51,9 +51,9 @@ def test_verify_is_deterministic_and_passes(tmp_path):
 def test_a_tampered_certificate_fails_verify(tmp_path, monkeypatch):
     """verify re-checks what it wrote with the independent checker: a producer bug (here, a tampered step) fails
     the run and names the file."""
-    from subcert.certify import producers
+    from subcert.certify import assemble
 
-    real = producers.analysis_certificate
+    real = assemble.analysis_certificate
 
     def tampered(scheme, an, path=None):
         cert = real(scheme, an, path)
@@ -63,7 +63,7 @@ def test_a_tampered_certificate_fails_verify(tmp_path, monkeypatch):
                 break
         return cert
 
-    monkeypatch.setattr(producers, "analysis_certificate", tampered)
+    monkeypatch.setattr(assemble, "analysis_certificate", tampered)
     proofs = tmp_path / "proofs" / "lit"
     proofs.mkdir(parents=True)
     shutil.copy(os.path.join(LITERATURE, "dubuc-deslauriers-4point.toml"), proofs)

@@ -25,7 +25,7 @@ from .atomic import make_folder, safe_filename, write_text, write_text_atomic
 from .certify.check import Malformed as CheckMalformed
 from .certify.check import parse as parse_certificate
 from .certify.check import verify as verify_certificate
-from .certify.producers import repo_root
+from .certify.assemble import repo_root
 from .claims.audit import claim_progress, parse_only, run_audit
 from .errors import InputError
 
@@ -64,7 +64,7 @@ class CertificateSink:
         self.written: list[str] = []
 
     def __call__(self, result, report) -> None:
-        from .certify.producers import claim_certificate
+        from .certify.assemble import claim_certificate
         from .certify.writer import dumps
 
         cid = result.claim.id

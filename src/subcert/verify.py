@@ -29,8 +29,8 @@ import subcert
 
 from .analysis import analyze, smoothness
 from .analysis.regularity import engine, holder_exponent
-from .certify import producers
-from .certify.producers import repo_root
+from .certify import assemble
+from .certify.assemble import repo_root
 from .certify.writer import dumps
 from .atomic import safe_filename as _safe
 from .atomic import write_text
@@ -258,7 +258,7 @@ def _scheme(run: _Run, path: str, paper: str, fname: str, data: dict, index: dic
                       {"analysis": analysis_dict(an), "facts": [r.as_dict() for r in results]})
     cert_dir = os.path.join(run.out, paper, "certificates")
     holder_rows = []
-    for what, make in (("analysis", lambda: producers.analysis_certificate(scheme, an, path)),
+    for what, make in (("analysis", lambda: assemble.analysis_certificate(scheme, an, path)),
                        ("regularity", lambda: _regularity_certificate(scheme, path, holder_rows))):
         cert, why = _split(make())
         key = f"{stem}.{what}"
@@ -283,7 +283,7 @@ def _regularity_certificate(scheme, path: str, rows: list):
     h = holder_exponent(scheme)
     rows.append((scheme.name, h.lower if h.lower is not None else "-inf", h.upper if h.upper is not None else "inf",
                  h.exact))
-    return producers.regularity_certificate(scheme, h, path)
+    return assemble.regularity_certificate(scheme, h, path)
 
 
 def _split(made):

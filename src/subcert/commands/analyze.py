@@ -28,7 +28,7 @@ def run(args) -> int:
     except (DomainError, ResourceError) as e:
         raise InputError(str(e), file=args.file, key="--at" if isinstance(e, DomainError) else "--max-L") from None
     if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
-        from ..certify.producers import analysis_certificate  # only with --cert
+        from ..certify.assemble import analysis_certificate  # only with --cert
 
         write_cert(analysis_certificate(scheme, an, args.file), args.cert, "analysis")
     if args.json:

@@ -87,7 +87,7 @@ def run(args) -> int:
                 with naming("--plot"):
                     out["plot"] = plot_1d(reg, formula, plot, window)
             if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
-                from ..certify.producers import region_certificate  # only with --cert
+                from ..certify.assemble import region_certificate  # only with --cert
 
                 write_cert(region_certificate(scheme, reg, args.file, n, args.L),
                            suffixed(args.cert, n, several, ".cert.json"), "region")

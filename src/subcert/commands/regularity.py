@@ -73,7 +73,7 @@ def run(args) -> int:
     except InputError as e:
         raise e.located(file=args.file) from None
     if args.cert is not None:  # before the output: a closed pipe must not lose the certificate
-        from ..certify.producers import regularity_certificate  # only with --cert
+        from ..certify.assemble import regularity_certificate  # only with --cert
 
         write_cert(regularity_certificate(scheme, h, args.file), args.cert, "result")
     print(json.dumps(holder_json(h), indent=2) if args.json else holder_text(h))

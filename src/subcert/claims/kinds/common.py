@@ -1,5 +1,5 @@
 """What the kind modules share: the :class:`~subcert.claims.model.Proof` constructors, exact helpers to state a
-scheme's mask for the step builders, and small exact helpers several kinds use (certify/producers.py imports some
+scheme's mask for the step builders, and small exact helpers several kinds use (certify/assemble.py imports some
 of them too)."""
 
 from __future__ import annotations

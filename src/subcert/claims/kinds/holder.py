@@ -1,4 +1,4 @@
-"""What the ``regularity`` and ``holder_order`` kinds (and certify/producers.py's regularity_certificate) share:
+"""What the ``regularity`` and ``holder_order`` kinds (and certify/assemble.py's regularity_certificate) share:
 the checker steps of the certified Hölder bounds of a :class:`~subcert.analysis.regularity.HolderResult` (its
 engine certificate turned into spectral_lower, polytope_upper and norms_upper steps, alpha bounds rounded outward
 to the denominators the checker accepts), and the evidence a verdict reports of them."""

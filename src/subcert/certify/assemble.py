@@ -1,11 +1,12 @@
-"""Producers: the results subcert computes, turned into re-checkable certificates.
+"""Assembly of certificates: the results subcert computes, turned into re-checkable certificates.
 
-Each producer takes one computed result (an :class:`~subcert.analysis.analyze.Analysis`, a
-:class:`~subcert.analysis.regularity.HolderResult`, a :class:`~subcert.analysis.region1d.Region1D`, or a verdict
-of ``subcert audit``) and returns a certificate (``writer.certificate(...)``) whose ``subject.statement`` says what
-the result says and whose steps are exactly the data that re-check it -- or a falsy :class:`NoCertificate` with a
-short reason when that result has no checkable form yet. The steps are built by ``writer``'s builders, which
-recompute every statement with FLINT and refuse false ones; so a producer never returns a certificate that the
+Each function here decides nothing: it takes one computed result (an
+:class:`~subcert.analysis.analyze.Analysis`, a :class:`~subcert.analysis.regularity.HolderResult`, a
+:class:`~subcert.analysis.region1d.Region1D`, or a verdict of ``subcert audit`` with the steps its check built)
+and returns a certificate (``writer.certificate(...)``) whose ``subject.statement`` says what the result says and
+whose steps are exactly the data that re-check it -- or a falsy :class:`NoCertificate` with a short reason when
+that result has no checkable form yet. The steps are built by ``writer``'s builders, which
+recompute every statement with FLINT and refuse false ones; so it never returns a certificate that the
 independent checker (``check.py``) rejects (the test suite re-checks every one).
 
 Guarantees (what a produced certificate proves, once ``check.py`` accepts it):
