@@ -317,8 +317,8 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     """The certificate of one audit verdict (subject kind "audit-claim", id = the claim id, statement = the
     printed statement and the verdict's correction, verdict = the audit's), or NoCertificate(reason).
 
-    ``result`` is a ClaimResult of ``report`` (an AuditReport whose ``context`` holds the audit's cached
-    computations); ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
+    ``result`` is a ClaimResult of ``report`` (an AuditReport, whose ``schemes`` name the scheme files);
+    ``claims_path`` the claims file, recorded with the scheme files the claim uses. The steps
     are the ones the verdict carries (``verdict.proof``, built by the check of its kind in claims/kinds/ from the
     objects that decided it). An undetermined verdict of a PARTIAL_KINDS kind certifies what was tried; of a
     STEPLESS_KINDS kind without steps produced, it is a certificate without steps whose statement says why; of
