@@ -43,8 +43,10 @@ AREA_CLAIMS = ("thm-3.1-C1", "thm-3.1-C2")
 # Run under each source tree: times the area step only (the t-regions are computed first, then cached).
 AREA_SNIPPET = r"""
 import sys, time
-from subcert.claims.checks import CHECKS, KINDS, Context, _box_areas
-from subcert.claims.checks import claim_branches as _branches
+from subcert.claims.checks import Context
+from subcert.claims.kinds.branches import claim_branches as _branches
+from subcert.claims.kinds.region import _box_areas
+from subcert.claims.registry import KINDS
 from subcert.claims.io import load_claims
 cf = load_claims(sys.argv[1], KINDS)
 ctx = Context(cf.schemes, cf.designs)
