@@ -3,8 +3,9 @@
 A two-parameter family that is a pencil (effective.py) carries its criterion region as a set T of values
 of t = (y − y*)/(x − x*); in the (x, y) plane that is the double wedge of the lines through the apex
 (x*, y*) with slopes in T. A printed region made of one-sided wedges (x > x* with t in (a, b), say) is
-compared with it exactly in t (checks.py); this module measures the difference as an area on a bounded
-window, with a rigorous arb enclosure. Interval ends are exact (RealAlgebraic) or None for ±∞.
+compared with it exactly in t (the region claim kind, claims/kinds/region.py); this module measures the
+difference as an area on a bounded window, with a rigorous arb enclosure. Interval ends are exact
+(RealAlgebraic) or None for ±∞.
 """
 
 from __future__ import annotations
