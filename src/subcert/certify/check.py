@@ -43,6 +43,8 @@ NEGATABLE = ("norm", "value", "polynomial_identity", "family_value", "holder_cla
 MASK = ("mask", "family", "point")  # a step's mask: "mask", or "family" evaluated at "point"
 ARITY, ORDER = (2, 64), (0, 200)  # the ranges of m and n
 SIGNS = {"+": 1, "-": -1}
+CRITERIA = ("criterion_on_interval", "criterion_fails_on_interval")
+CRITERION = ("kind", "m", "n", "L", "mask", "den", "interval")  # the keys both criterion steps require first
 
 # ---- field readers (the resource limits, errors and arithmetic are kernel.py's) -----------------------------
 
@@ -62,6 +64,11 @@ def rationals(x, key, min_len=0, n=None) -> list:
     if n is not None and len(v) != n:
         raise Malformed(key, f"expected {n} entries")
     return v
+
+
+def ends(x, key) -> list:
+    """[lo, hi] of the pair ``x``, each end a rational or u + v·sqrt(r) (lo >= hi: the interval is empty)."""
+    return [quad(e, f"{key}[{i}]") for i, e in enumerate(pair(x, key))]
 
 
 def mnL(s, key, top_L=30) -> tuple:
@@ -87,11 +94,9 @@ def mask_of(step, key):
         raise Malformed(f"{key}.point", "a point without a family")
     vs, nums, den = coefficient_polys(step, key)
     x = point(field(step, "point", key), f"{key}.point", vs) if "family" in step else []
-    d = mp_eval(den, x)
-    if not d:
+    if not (d := mp_eval(den, x)):
         raise Fails("the family's denominator vanishes at the point")
-    a = trim([mp_eval(p, x) / d for p in nums])
-    if not a:
+    if not (a := trim([mp_eval(p, x) / d for p in nums])):
         raise (Fails("the family is the zero mask at the point") if "family" in step
                else Malformed(f"{key}.mask", "the zero mask"))
     return a
@@ -149,8 +154,7 @@ def check_norm(s, key):
     m, n, L = mnL(s, key)
     a, value, bound = mask_of(s, key), num(s["value"], f"{key}.value"), num(s["bound"], f"{key}.bound")
     rel = relation(s["relation"], f"{key}.relation")
-    got = norm_value(a, m, n, L)
-    if got != value:
+    if (got := norm_value(a, m, n, L)) != value:
         raise Fails(f"the norm is {got}, not {value}")
     if not holds(value, rel, bound):
         raise Refuted(f"not {value} {rel} {bound}")
@@ -165,17 +169,14 @@ def check_polynomial_identity(s, key):
 
 def check_point_in_set(s, key):
     keys(s, key, ("kind", "vars", "point", "conditions"), ("note",))
-    nv = len(variables(s, key))
-    pt = rationals(s["point"], f"{key}.point")
+    nv, pt = len(variables(s, key)), rationals(s["point"], f"{key}.point")
     if len(pt) != nv:
         raise Malformed(f"{key}.point", f"expected {nv} coordinates")
     for i, c in enumerate(lst(s["conditions"], f"{key}.conditions", 1)):
         k = f"{key}.conditions[{i}]"
         keys(c, k, ("u", "relation"), ("v", "r"))
-        u = mp_eval(mpoly(c["u"], f"{k}.u", nv), pt)
-        v = mp_eval(mpoly(c.get("v", []), f"{k}.v", nv), pt)
-        r = num(c.get("r", "0"), f"{k}.r")
-        if r < 0:
+        u, v = (mp_eval(mpoly(c.get(f, []), f"{k}.{f}", nv), pt) for f in ("u", "v"))
+        if (r := num(c.get("r", "0"), f"{k}.r")) < 0:
             raise Malformed(f"{k}.r", "the radicand must be >= 0")
         rel = relation(c["relation"], f"{k}.relation")
         if not holds(qsign(u, v, r), rel, 0):
@@ -183,48 +184,43 @@ def check_point_in_set(s, key):
 
 
 def criterion_terms(s, key):
-    """(D, {residue: [N_e, ...]}, lo, hi) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m on
-    the step's interval [lo, hi]."""
+    """(D, [[N_e, ...] per residue], lo, hi) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m
+    on the step's interval [lo, hi]."""
     m, n, L = mnL(s, key)
     A = [upoly(c, f"{key}.mask[{i}]") for i, c in enumerate(lst(s["mask"], f"{key}.mask", 1))]
-    den = upoly(s["den"], f"{key}.den")
-    if not den:
+    if not (den := upoly(s["den"], f"{key}.den")):
         raise Malformed(f"{key}.den", "the zero polynomial")
     if n < 1 or reduce(add, A, []) != scale(den, Fraction(m)):  # Dyn's criterion: C^(n-1) only if a(1) = m, n >= 1
         raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
                     "criterion proves no smoothness")
     A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
     iterated_degree(len(A) - 1, m, L, key)
-    C = iterate([scale(c, Fraction(m) ** n) for c in A], m, L, [Fraction(1)], add, mul)
-    M = m**L
-    classes = {r: [c for c in C[r::M] if c] for r in range(M)}
-    iv = pair(s["interval"], f"{key}.interval")
-    lo, hi = quad(iv[0], f"{key}.interval[0]"), quad(iv[1], f"{key}.interval[1]")
-    return scale(power(den, L), Fraction(M)), classes, lo, hi
+    C, M = iterate([scale(c, Fraction(m) ** n) for c in A], m, L, [Fraction(1)], add, mul), m**L
+    lo, hi = ends(s["interval"], f"{key}.interval")
+    return scale(power(den, L), Fraction(M)), [[c for c in C[r::M] if c] for r in range(M)], lo, hi
 
 
-def sample_in(D, a, b, x, cell: str) -> int:
-    """The sign of D on the open interval (a, b), after checking a < x < b and that D has no root there."""
+def sample_in(D, a, b, s, key, cell: str = "") -> tuple:
+    """(x, the sign of D on the open interval (a, b)) of the rational x = s["sample"], after checking a < x < b
+    and that D has no root there."""
+    x, where = num(s["sample"], f"{key}.sample"), "cell" if cell else "interval"
     if not (qcmp(a, rational(x)) < 0 and qcmp(rational(x), b) < 0):
-        raise Fails(f"{cell}the sample {x} is not inside the {cell and 'cell' or 'interval'} (or the ends are not "
-                    "increasing)")
+        raise Fails(f"{cell}the sample {x} is not inside the {where} (or the ends are not increasing)")
     sD = sign(evaluate(D, x))
     if not sD or not positive_on(scale(D, sD), a, b, x):
-        raise Fails(f"{cell}the denominator D(p) vanishes in the {cell and 'cell' or 'interval'}")
-    return sD
+        raise Fails(f"{cell}the denominator D(p) vanishes in the {where}")
+    return x, sD
 
 
 def check_criterion_on_interval(s, key):
-    keys(s, key, ("kind", "m", "n", "L", "mask", "den", "interval", "breakpoints", "cells"),
-         ("param", "shift", "note", "reparametrisation_of"))
+    keys(s, key, CRITERION + ("breakpoints", "cells"), ("param", "shift", "note", "reparametrisation_of"))
     if not isinstance(s.get("reparametrisation_of", ""), str):
         raise Malformed(f"{key}.reparametrisation_of", "expected a string (a note)")
     D, classes, lo, hi = criterion_terms(s, key)
-    bps = rationals(s["breakpoints"], f"{key}.breakpoints")
-    cells = lst(s["cells"], f"{key}.cells")
+    bps, cells = rationals(s["breakpoints"], f"{key}.breakpoints"), lst(s["cells"], f"{key}.cells")
     if len(cells) != len(bps) + 1:
         raise Malformed(f"{key}.cells", f"expected {len(bps) + 1} cells for {len(bps)} breakpoints")
-    ends = [lo] + [rational(x) for x in bps] + [hi]
+    cuts = [lo] + [rational(x) for x in bps] + [hi]
     tests = 0  # counted before any sign test: fixed terms once, free terms 2^free times
     for i, cell in enumerate(cells):
         for r, sig in enumerate(cell.get("signs", []) if isinstance(cell, dict) else []):
@@ -233,17 +229,13 @@ def check_criterion_on_interval(s, key):
                 limit(free, 16, "MAX_SIGN_CHOICES", f"{key}.cells[{i}].signs[{r}]", "free terms (at most 16)")
                 tests += len(sig) - free + 2**free
     limit(tests, MAX_SIGN_CHOICES, "MAX_SIGN_CHOICES", f"{key}.cells", "number of sign tests")
-    for i, cell in enumerate(cells):
+    for i, (cell, a, b) in enumerate(zip(cells, cuts, cuts[1:])):
         k = f"{key}.cells[{i}]"
         keys(cell, k, ("sample", "signs"))
-        x = num(cell["sample"], f"{k}.sample")
-        a, b = ends[i], ends[i + 1]
-        sD = sample_in(D, a, b, x, f"cell {i}: ")
-        signs = lst(cell["signs"], f"{k}.signs")
-        if len(signs) != len(classes):
+        x, sD = sample_in(D, a, b, cell, k, f"cell {i}: ")
+        if len(signs := lst(cell["signs"], f"{k}.signs")) != len(classes):
             raise Malformed(f"{k}.signs", f"expected {len(classes)} sign strings (one per residue)")
-        for r, terms in classes.items():
-            sig = signs[r]
+        for r, (terms, sig) in enumerate(zip(classes, signs)):
             if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-?"):
                 raise Malformed(f"{k}.signs[{r}]", f"expected a string of {len(terms)} of '+', '-', '?'")
             for j, (t, ch) in enumerate(zip(terms, sig)):
@@ -257,10 +249,22 @@ def check_criterion_on_interval(s, key):
                     raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
                                 f"(free signs {ts})")
     for i, x in enumerate(bps):
-        d = abs(evaluate(D, x))
-        for r, terms in classes.items():
-            if not sum((abs(evaluate(t, x)) for t in terms), Fraction(0)) < d:
+        for r, terms in enumerate(classes):
+            if not sum((abs(evaluate(t, x)) for t in terms), Fraction(0)) < abs(evaluate(D, x)):
                 raise Fails(f"breakpoint {i} ({x}): the norm at residue {r} is not < 1")
+
+
+def check_criterion_fails_on_interval(s, key):
+    keys(s, key, CRITERION + ("residue", "signs", "sample"), ("param", "shift", "note"))
+    D, classes, a, b = criterion_terms(s, key)
+    x, sD = sample_in(D, a, b, s, key)
+    r = integer(s["residue"], f"{key}.residue", 0, len(classes) - 1)
+    sig, terms = s["signs"], classes[r]
+    if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
+        raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
+    # h = Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
+    if not positive_on(reduce(add, (scale(t, SIGNS[ch]) for t, ch in zip(terms, sig)), scale(D, -sD)), a, b, x):
+        raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
 
 
 # ---- parametric families: identities in Q[params], no evaluation ---------------------------------------------
@@ -268,14 +272,7 @@ def check_criterion_on_interval(s, key):
 def check_family_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("note",))
     m, n = ints(s, key, m=ARITY, n=ORDER)
-    _, nums, _ = family(s["family"], f"{key}.family")
-    zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))
-
-
-def check_family_value(s, key):
-    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note"))
-    if quantity_equation(s, key)[3]:
-        raise Refuted(f"{s['quantity']} differs from the stated value (the cross-multiplied identity fails)")
+    zdiv_sigma(family(s["family"], f"{key}.family")[1], m, n, lambda a, b: mp_add(a, b, -1))
 
 
 def check_reparametrisation(s, key):
@@ -284,32 +281,24 @@ def check_reparametrisation(s, key):
     ws, Cs, E = family(s["reduced"], f"{key}.reduced")
     if len(ws) != 1:
         raise Malformed(f"{key}.reduced.vars", "expected one variable")
-    nv = len(vs)
-    P, Q = ratfunc(s["t"], f"{key}.t", nv)
+    P, Q = ratfunc(s["t"], f"{key}.t", len(vs))
     if len(A) != len(Cs):
         raise Fails(f"the supports differ: {len(A)} and {len(Cs)} coefficients")
-    deg = max((e[0] for p in Cs + [E] for e in p), default=0)
-    one = {(0,) * nv: Fraction(1)}
+    deg, one = max((e[0] for p in Cs + [E] for e in p), default=0), {(0,) * len(vs): Fraction(1)}
     Pk, Qk = (list(accumulate([X] * deg, mp_mul, initial=one)) for X in (P, Q))  # P^k and Q^k, k <= deg
-    PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]
-
-    def hom(c):  # Q^deg · c(P/Q)
-        return reduce(mp_add, (mp_scale(PQ[k], a) for (k,), a in c.items()), {})
-
-    Eh = hom(E)
+    PQ = [mp_mul(Pk[k], Qk[deg - k]) for k in range(deg + 1)]  # Q^deg · c(P/Q) = Σ_k c_k P^k Q^(deg − k)
+    Eh, *Ch = (reduce(mp_add, (mp_scale(PQ[k], a) for (k,), a in c.items()), {}) for c in [E] + Cs)
     if not Eh:
         raise Fails("the reduced family's denominator vanishes identically at t = P/Q")
-    for i, (a, c) in enumerate(zip(A, Cs)):
-        if mp_add(mp_mul(a, Eh), mp_mul(hom(c), D), -1):
+    for i, (a, c) in enumerate(zip(A, Ch)):
+        if mp_add(mp_mul(a, Eh), mp_mul(c, D), -1):
             raise Fails(f"coefficient {i}: a_{i} != c_{i}(P/Q)")
 
 
 def check_wedge(s, key):
     keys(s, key, ("kind", "vars", "apex", "side", "bounds", "t_interval"), ("note",))
     xs, ys, side = apex_side(s, key)
-    iv = pair(s["t_interval"], f"{key}.t_interval")
-    ends = [quad(iv[0], f"{key}.t_interval[0]"), quad(iv[1], f"{key}.t_interval[1]")]  # lo >= hi: both empty
-    seen = set()
+    t_ends, seen = ends(s["t_interval"], f"{key}.t_interval"), set()
     for i, b in enumerate(lst(s["bounds"], f"{key}.bounds", 2)):
         k = f"{key}.bounds[{i}]"
         keys(b, k, ("kind", "line"))
@@ -319,7 +308,7 @@ def check_wedge(s, key):
         if not through:
             raise Fails(f"bound {i} does not pass through the apex")
         low_t = (b["kind"] == "lower") == (side == 1)  # for x < x*, a lower bound in y is an upper one in t
-        if qcmp(slope, ends[0 if low_t else 1]) != 0:
+        if qcmp(slope, t_ends[not low_t]) != 0:
             raise Fails(f"bound {i}: its slope is not the {'lower' if low_t else 'upper'} end of the t-interval")
         seen.add(low_t)
     if seen != {True, False}:
@@ -327,22 +316,6 @@ def check_wedge(s, key):
 
 
 # ---- boundaries, solutions and parameter counts (negatable: a witness in the step refutes them) -------------
-
-def check_criterion_fails_on_interval(s, key):
-    keys(s, key, ("kind", "m", "n", "L", "mask", "den", "interval", "residue", "signs", "sample"),
-         ("param", "shift", "note"))
-    D, classes, a, b = criterion_terms(s, key)
-    x = num(s["sample"], f"{key}.sample")
-    sD = sample_in(D, a, b, x, "")
-    r = integer(s["residue"], f"{key}.residue", 0, len(classes) - 1)
-    sig, terms = s["signs"], classes[r]
-    if not isinstance(sig, str) or len(sig) != len(terms) or set(sig) - set("+-"):
-        raise Malformed(f"{key}.signs", f"expected a string of {len(terms)} of '+', '-'")
-    # h = Σ s_j N_j − |D|; |N_j| >= s_j N_j whatever the signs, so h > 0 gives Σ|N_j| > |D|
-    h = reduce(add, (scale(t, SIGNS[ch]) for t, ch in zip(terms, sig)), scale(D, -sD))
-    if not positive_on(h, a, b, x):
-        raise Fails(f"residue {r}: sum of s_j N_j - |D| is not > 0 on the whole interval")
-
 
 def decide(proved: bool, refuted: bool, refutation: str, undecided: str, what: str = "the bounds") -> None:
     """The end of a step that proves or refutes by its own data: it holds when proved, is Refuted when refuted,
@@ -375,14 +348,11 @@ def apex_side(s, key) -> tuple:
     return num(ap[0], f"{key}.apex[0]"), num(ap[1], f"{key}.apex[1]"), s["side"]
 
 
-CRITERIA = ("criterion_on_interval", "criterion_fails_on_interval")
-
-
 def check_boundary_line(s, key):
     keys(s, key, ("kind", "vars", "apex", "side", "line", "steps"), ("x", "note"))
     xs, ys, side = apex_side(s, key)
     through, slope, (a0, a1, b0, b1, r) = slope_line(s, key, xs, ys)
-    ivs, same = [], None
+    ivs = []  # (the criterion holds?, lo, hi) of each step
     for i, st in enumerate(lst(s["steps"], f"{key}.steps", 1)):
         k = f"{key}.steps[{i}]"
         if not isinstance(st, dict) or st.get("kind") not in CRITERIA:
@@ -391,11 +361,9 @@ def check_boundary_line(s, key):
             STEPS[st["kind"]](st, k)
         except Fails as exc:
             raise Fails(f"steps[{i}] ({st['kind']}): {exc}") from None
-        fam = [st.get(f) for f in ("m", "n", "L", "mask", "den")]
-        if same is not None and fam != same:
+        if any(st.get(f) != s["steps"][0].get(f) for f in ("m", "n", "L", "mask", "den")):
             raise Fails(f"steps[{i}] is about another family or criterion than steps[0]")
-        same = fam
-        ivs.append((st["kind"] == CRITERIA[0], quad(st["interval"][0], k), quad(st["interval"][1], k)))
+        ivs.append((st["kind"] == CRITERIA[0], *ends(st["interval"], k)))
     # proved: through the apex, and the slope ends an interval where the criterion holds and, on the other
     # side, one where it fails
     proved = through and any(h and not g and (qcmp(slope, a) == 0 and qcmp(slope, d) == 0
@@ -403,8 +371,7 @@ def check_boundary_line(s, key):
                              for h, a, b in ivs for g, c, d in ivs)
     refuted = False
     if "x" in s:  # a point of the branch whose t lies strictly inside an interval: interior, not boundary
-        x0 = num(s["x"], f"{key}.x")
-        if side * (x0 - xs) <= 0:
+        if side * ((x0 := num(s["x"], f"{key}.x")) - xs) <= 0:
             raise Fails(f"x = {x0} is not on the branch side of x* = {xs}")
         t0 = ((a0 + a1 * x0 - ys) / (x0 - xs), (b0 + b1 * x0) / (x0 - xs), r)
         refuted = any(qcmp(a, t0) < 0 < qcmp(b, t0) for _, a, b in ivs)
@@ -429,18 +396,23 @@ def family_quantity(s, key, nums, den, residue=None) -> tuple:
     return top, ({e: m * c for e, c in den.items()} if qty == "tau" else den)
 
 
-def quantity_equation(s, key) -> tuple:
-    """(vars, B, vd, F) for the step's family quantity T/B and value vn/vd: F = T vd − vn B, so quantity = value
-    exactly where F = 0 and B, vd != 0."""
+def quantity_equation(s, key, optional: tuple) -> tuple:
+    """(vars, B, vd, F) of a step with these optional keys, for its family quantity T/B and value vn/vd:
+    F = T vd − vn B, so quantity = value exactly where F = 0 and B, vd != 0."""
+    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "note") + optional)
     vs, nums, den = family(s["family"], f"{key}.family")
     top, bot = family_quantity(s, key, nums, den)
     vn, vd = ratfunc(s["value"], f"{key}.value", len(vs))
     return vs, bot, vd, mp_add(mp_mul(top, vd), mp_mul(vn, bot), -1)
 
 
+def check_family_value(s, key):
+    if quantity_equation(s, key, ())[3]:
+        raise Refuted(f"{s['quantity']} differs from the stated value (the cross-multiplied identity fails)")
+
+
 def check_no_solution(s, key):
-    keys(s, key, ("kind", "quantity", "family", "m", "value"), ("shift", "k", "residue", "point", "note"))
-    vs, bot, vd, F = quantity_equation(s, key)
+    vs, bot, vd, F = quantity_equation(s, key, ("point",))
     if not F:
         raise Refuted("the equation holds identically")
     if "point" not in s:  # proof: one variable, F has no real root at all
@@ -449,14 +421,12 @@ def check_no_solution(s, key):
         if real_root_count(univariate(F, 0)):
             raise Fails("the equation has real solutions")
         return
-    pt = field(s, "point", key)
-    keys(pt, f"{key}.point", tuple(vs))
-    xs = [quad(pt[v], f"{key}.point.{v}") for v in vs]
-    rads = {x[2] for x in xs if x[1] and x[2]}
-    if len(rads) > 1:
+    keys(s["point"], f"{key}.point", tuple(vs))
+    xs = [quad(s["point"][v], f"{key}.point.{v}") for v in vs]
+    if len(rads := {x[2] for x in xs if x[1] and x[2]}) > 1:
         raise Malformed(f"{key}.point", "all coordinates must use one radicand")
-    r = rads.pop() if rads else Fraction(0)
-    xs = [(x[0], x[1] if x[2] else Fraction(0)) for x in xs]
+    (r,) = rads or {Fraction(0)}
+    xs = [(u, v if rd else Fraction(0)) for u, v, rd in xs]
     for p, what in ((bot, "the family's denominator"), (vd, "the value's denominator")):
         if qsign(*qmp_eval(p, xs, r), r) == 0:
             raise Fails(f"{what} vanishes at the point")
