@@ -120,8 +120,7 @@ def check_divides(s, key):
         raise Fails("the remainder is zero")
     if len(r) > n * (m - 1):
         raise Fails(f"the remainder has degree >= {n * (m - 1)} = deg sigma_{m}^{n}")
-    prod_ = sigma_power_times(q, m, n, len(a) + len(r))
-    if prod_ is None or add(prod_, r) != a:
+    if (prod_ := sigma_power_times(q, m, n, len(a) + len(r))) is None or add(prod_, r) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient" + " + remainder" * bool(rem))
 
 
@@ -201,8 +200,7 @@ def criterion_terms(s, key):
 
 
 def sample_in(D, a, b, s, key, cell: str = "") -> tuple:
-    """(x, the sign of D on the open interval (a, b)) of the rational x = s["sample"], after checking a < x < b
-    and that D has no root there."""
+    """(x, the sign of D on (a, b)) for x = s["sample"]: Fails unless a < x < b and D has no root in (a, b)."""
     x, where = num(s["sample"], f"{key}.sample"), "cell" if cell else "interval"
     if not (qcmp(a, rational(x)) < 0 and qcmp(rational(x), b) < 0):
         raise Fails(f"{cell}the sample {x} is not inside the {where} (or the ends are not increasing)")
@@ -248,10 +246,9 @@ def check_criterion_on_interval(s, key):
                 if not positive_on(reduce(add, (scale(t, -tj) for t, tj in zip(free, ts)), base), a, b, x):
                     raise Fails(f"cell {i}, residue {r}: the sum of |c_j| is not < 1 on the whole cell "
                                 f"(free signs {ts})")
-    for i, x in enumerate(bps):
-        for r, terms in enumerate(classes):
-            if not sum((abs(evaluate(t, x)) for t in terms), Fraction(0)) < abs(evaluate(D, x)):
-                raise Fails(f"breakpoint {i} ({x}): the norm at residue {r} is not < 1")
+    for (i, x), (r, terms) in product(enumerate(bps), enumerate(classes)):
+        if not sum((abs(evaluate(t, x)) for t in terms), Fraction(0)) < abs(evaluate(D, x)):
+            raise Fails(f"breakpoint {i} ({x}): the norm at residue {r} is not < 1")
 
 
 def check_criterion_fails_on_interval(s, key):
@@ -318,8 +315,7 @@ def check_wedge(s, key):
 # ---- boundaries, solutions and parameter counts (negatable: a witness in the step refutes them) -------------
 
 def decide(proved: bool, refuted: bool, refutation: str, undecided: str, what: str = "the bounds") -> None:
-    """The end of a step that proves or refutes by its own data: it holds when proved, is Refuted when refuted,
-    and Fails when both (``what`` contradict each other) or neither."""
+    """The end of a step deciding by its own data: holds if proved, Refuted if only refuted, else Fails."""
     if proved and refuted:
         raise Fails(f"{what} contradict each other")
     if refuted:
@@ -330,8 +326,7 @@ def decide(proved: bool, refuted: bool, refutation: str, undecided: str, what: s
 
 def slope_line(s, key, xs, ys) -> tuple:
     """(through the apex?, slope a1 + b1 sqrt(r), (a0, a1, b0, b1, r)) of s["line"]."""
-    ln = s["line"]
-    keys(ln, f"{key}.line", ("a0", "a1", "b0", "b1", "r"))
+    keys(ln := s["line"], f"{key}.line", ("a0", "a1", "b0", "b1", "r"))
     a0, a1, b0, b1, r = (num(ln[c], f"{key}.line.{c}") for c in ("a0", "a1", "b0", "b1", "r"))
     if r < 0:
         raise Malformed(f"{key}.line.r", "the radicand must be >= 0")
