@@ -366,7 +366,8 @@ def check_boundary_line(s, key):
                              for h, a, b in ivs for g, c, d in ivs)
     refuted = False
     if "x" in s:  # a point of the branch whose t lies strictly inside an interval: interior, not boundary
-        if side * ((x0 := num(s["x"], f"{key}.x")) - xs) <= 0:
+        x0 = num(s["x"], f"{key}.x")
+        if side * (x0 - xs) <= 0:
             raise Fails(f"x = {x0} is not on the branch side of x* = {xs}")
         t0 = ((a0 + a1 * x0 - ys) / (x0 - xs), (b0 + b1 * x0) / (x0 - xs), r)
         refuted = any(qcmp(a, t0) < 0 < qcmp(b, t0) for _, a, b in ivs)
