@@ -431,20 +431,6 @@ def check_no_solution(s, key):
     raise Refuted("the point solves the equation")
 
 
-def divmod_sigma(A: list, m: int, n: int) -> list:
-    """The remainder of Σ_i A[i] z^i (A[i] univariate polynomials) modulo the monic σ_m^n, over Q[p]."""
-    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
-    limit(len(A) * n * (m - 1), MAX_DEGREE**2, "MAX_DEGREE", "family", "length times degree of sigma_m^n")
-    S = [int(c) for c in power([Fraction(1)] * m, n)]
-    A, d = [list(c) for c in A], len(S) - 1
-    for i in range(len(A) - 1, d - 1, -1):
-        c = A[i]
-        if c:
-            for j, sj in enumerate(S):
-                A[i - d + j] = add(A[i - d + j], scale(c, -sj))
-    return A[:d]
-
-
 def check_nowhere_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("fix", "note"))
     m, n = ints(s, key, m=ARITY, n=(1, 200))
@@ -459,7 +445,13 @@ def check_nowhere_divides(s, key):
         return univariate({e: c * math.prod(x**k for j, (x, k) in enumerate(zip(pt, e)) if j != i)
                            for e, c in p.items()}, i)
 
-    rem = [r for r in divmod_sigma([restrict(p) for p in nums], m, n) if r]
+    A = [restrict(p) for p in nums]  # the numerator Σ_i A_i z^i, the A_i polynomials in the free variable t
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    limit(len(A) * n * (m - 1), MAX_DEGREE**2, "MAX_DEGREE", "family", "length times degree of sigma_m^n")
+    w, S = max(map(len, A)), power([Fraction(1)] * m, n)
+    # its remainder modulo the monic σ_m^n, one power t^k at a time; rem = its nonzero coefficients of z^j, in Q[t]
+    R = [divmod_poly(list(c), S)[1] for c in zip(*(Ai + [0] * (w - len(Ai)) for Ai in A))]
+    rem = [r for r in (trim(list(c)) for c in zip(*(Rk + [0] * (len(S) - 1 - len(Rk)) for Rk in R))) if r]
     if not rem:
         raise Fails(f"sigma_{m}^{n} divides the numerator identically")
     g, Dp = reduce(gcd_poly, rem), restrict(den)  # g = gcd of the remainders, then free of the factors shared with D
