@@ -465,8 +465,7 @@ def check_effective_parameters(s, key):
     keys(s, key, ("kind", "family", "count"), ("point", "rows", "cols", "reduced", "t", "note"))
     vs, nums, den = family(s["family"], f"{key}.family")
     k = integer(s["count"], f"{key}.count", 1, len(vs))
-    proved = refuted = False
-    if "point" in s:
+    if "point" in s:  # proof: a nonzero k x k minor of the Jacobian at the point
         x = point(s["point"], f"{key}.point", vs)
         rows = integers(s["rows"], f"{key}.rows", 0, len(nums) - 1)
         cols = integers(s["cols"], f"{key}.cols", 0, len(vs) - 1)
@@ -481,17 +480,15 @@ def check_effective_parameters(s, key):
         # the minor of the Jacobian (∂a_i/∂v_j) of a_i = N_i/D at x (the quotient rule, exact) is nonzero
         J = [[(mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x)) / Dx**2
               for j in cols] for i in rows]
-        proved = echelon(J)[0] == k
-        if not proved:
+        if echelon(J)[0] != k:
             raise Fails("the Jacobian minor vanishes at the point")
-    if "reduced" in s:
+    if "reduced" in s:  # refutation: the family is a function of one combination t
         check_reparametrisation({"kind": "reparametrisation", "family": s["family"], "reduced": s["reduced"],
                                  "t": field(s, "t", key)}, key)
-        refuted = k >= 2
-        if not refuted:
+        if k < 2:
             raise Fails("a reparametrisation through one variable does not refute one parameter")
-    decide(proved, refuted, f"the family is a function of one combination t, so it has fewer than {k} parameters",
-           "neither a nonzero Jacobian minor nor a reparametrisation is given", "the data")
+    decide("point" in s, "reduced" in s, f"the family is a function of one combination t, so it has fewer than {k} "
+           "parameters", "neither a nonzero Jacobian minor nor a reparametrisation is given", "the data")
 
 
 def class_sums(a, m: int, n: int, L: int) -> list:
@@ -507,39 +504,37 @@ def check_class_sum(s, key):
     vs, nums, den = family(s["family"], f"{key}.family")
     nv = len(vs)
     m, n, L = mnL(s, key, 3)
-    terms = []
+    terms = []  # the printed sum Σ_k w_k |P_k / Q_k|
     for i, t in enumerate(lst(s["terms"], f"{key}.terms", 1)):
         k = f"{key}.terms[{i}]"
         if not isinstance(t, list) or len(t) != 3:
             raise Malformed(k, "expected [weight, P, Q]")
-        w, P, Q = num(t[0], f"{k}[0]"), mpoly(t[1], f"{k}[1]", nv), mpoly(t[2], f"{k}[2]", nv)
-        if w <= 0 or not Q:
+        terms.append((num(t[0], f"{k}[0]"), mpoly(t[1], f"{k}[1]", nv), mpoly(t[2], f"{k}[2]", nv)))
+        if terms[-1][0] <= 0 or not terms[-1][2]:
             raise Malformed(k, "expected a weight > 0 and Q not identically zero")
-        terms.append((w, P, Q))
     if "point" in s:  # refutation: at the point, the printed sum is none of the residue-class sums
         x = point(s["point"], f"{key}.point", vs)
         if not mp_eval(den, x) or any(not mp_eval(Q, x) for _, _, Q in terms):
             raise Fails("a denominator vanishes at the point")
         got = sum(w * abs(mp_eval(P, x) / mp_eval(Q, x)) for w, P, Q in terms)
         sums = class_sums(trim([mp_eval(p, x) / mp_eval(den, x) for p in nums]), m, n, L)
-        if got in sums:
-            raise Fails(f"the printed sum {got} equals a residue-class sum at the point")
-        raise Refuted(f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})")
+        decide(False, got not in sums, f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})",
+               f"the printed sum {got} equals a residue-class sum at the point")
+        return
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
     q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
     C = iterate(q, m, L, {(0,) * nv: Fraction(1)}, mp_add, mp_mul)
     Dn = reduce(mp_mul, [den] * L, {(0,) * nv: Fraction(m) ** L})
     r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)
-    exact = [c for e, c in enumerate(C) if e % m**L == r and c]
+    exact = [c for c in C[r::m**L] if c]
     match = lst(field(s, "match", key), f"{key}.match")
     if len(match) != len(exact):
         raise Fails(f"residue {r} has {len(exact)} terms, the match lists {len(match)}")
     tot = [Fraction(0)] * len(terms)
     for j, (Nj, mt) in enumerate(zip(exact, match)):
-        if not isinstance(mt, list) or len(mt) != 2:
-            raise Malformed(f"{key}.match[{j}]", "expected [k, lambda]")
+        mt = pair(mt, f"{key}.match[{j}]", "[k, lambda]")
         kk, lam = integer(mt[0], f"{key}.match[{j}][0]", 0, len(terms) - 1), num(mt[1], f"{key}.match[{j}][1]")
-        w, P, Q = terms[kk]
+        _, P, Q = terms[kk]
         if mp_add(mp_mul(Nj, Q), mp_scale(mp_mul(P, Dn), lam), -1):
             raise Fails(f"exact term {j} of residue {r} is not {lam} times printed term {kk}")
         tot[kk] += abs(lam)
