@@ -544,12 +544,20 @@ def check_class_sum(s, key):
 
 # ---- the joint spectral radius of the transition matrices, and the Hölder exponent --------------------------
 
-TRANSITION = ("kind", "m", "k", "mask", "size", "offset", "matrices")  # the keys of a step on T_0..T_{m-1}
+# An upper bound of the joint spectral radius bounds the Hölder exponent from below unconditionally; a lower bound
+# bounds it from above only when the integer shifts of phi are stable, which these steps do not test (no symmetric
+# zeros is not enough: 1 + z^3 of arity 2 has unstable shifts), so every refutation resting on it says so.
+STABILITY = "(assuming the integer shifts of phi are stable; stability is not verified)"
+ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
+HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
 
 
-def transition_matrices(s, key):
-    """(m, k, N, T_0..T_{m-1}): the canonical transition matrices of d = m^(k−1) a/σ_m^k, derived here from
-    the mask alone; the step's size, offset and matrices must be exactly these (docs/certificates.md)."""
+def transition_matrices(s, key, fields: tuple):
+    """(m, k, N, T_0..T_{m-1}) of a step with the keys ``fields`` and the optional bound ALPHA_STEPS[kind]: the
+    canonical transition matrices of d = m^(k−1) a/σ_m^k, derived here from the mask alone; the step's size, offset
+    and matrices must be exactly these (docs/certificates.md)."""
+    keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices") + fields,
+         (ALPHA_STEPS[s["kind"]], "shift", "note"))
     m, k = ints(s, key, m=ARITY, k=(1, 200))
     a = lstrip0(mask_of(s, key))
     if sum(a, Fraction(0)) != m:  # the sum rules, hypotheses of every convergence and Hölder theorem used here
@@ -574,12 +582,13 @@ def transition_matrices(s, key):
     return m, k, N, T
 
 
-def alpha_bound(s, key, m, k, rho, upper: bool):
-    """α ≤ a/b (upper) from ρ ≥ rho: m^((k−1)b − a) ≤ rho^b; α ≥ a/b (lower) from ρ ≤ rho: rho^b ≤ m^(...)."""
-    name = "alpha_upper" if upper else "alpha_lower"
+def alpha_bound(s, key, m, k, rho):
+    """The step's optional bound ALPHA_STEPS[kind] = a/b: α ≤ a/b from ρ ≥ rho (m^((k−1)b − a) ≤ rho^b) or α ≥ a/b
+    from ρ ≤ rho (rho^b ≤ m^((k−1)b − a))."""
+    name = ALPHA_STEPS[s["kind"]]
     if name not in s:
         return
-    al = num(s[name], f"{key}.{name}")
+    upper, al = name == "alpha_upper", num(s[name], f"{key}.{name}")
     if al.denominator > 10_000 or abs(al) > 1000:
         raise Malformed(f"{key}.{name}", "denominator above 10000 or |alpha| above 1000")
     lhs, rhs = Fraction(m) ** ((k - 1) * al.denominator - al.numerator), rho**al.denominator
@@ -588,28 +597,24 @@ def alpha_bound(s, key, m, k, rho, upper: bool):
 
 
 def check_spectral_lower(s, key):
-    keys(s, key, TRANSITION + ("product", "bracket", "rho"), ("alpha_upper", "shift", "note"))
-    m, k, N, T = transition_matrices(s, key)
+    m, k, N, T = transition_matrices(s, key, ("product", "bracket", "rho"))
     prod_ = integers(s["product"], f"{key}.product", 0, m - 1, 1)
     limit(len(prod_), MAX_PRODUCT, "MAX_PRODUCT", f"{key}.product", "product length")
     limit((len(prod_) + N) * N**3, MAX_WORK, "MAX_WORK", f"{key}.product", "matrix work (length + N) N^3")
-    P = reduce(matmul, [T[e] for e in prod_])
     br = lst(s["bracket"], f"{key}.bracket", 2)
-    x0, x1 = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]")
-    rho = num(s["rho"], f"{key}.rho")
+    x0, x1, rho = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]"), num(s["rho"], f"{key}.rho")
     if not (rho > 0 and x0 < x1 and (x0 > 0 or x1 < 0)):
         raise Fails("need rho > 0, x0 < x1 and 0 not in [x0, x1]")
-    chi = charpoly(P)
+    chi = charpoly(reduce(matmul, [T[e] for e in prod_]))  # of the product
     if evaluate(chi, x0) * evaluate(chi, x1) > 0:
         raise Fails("the characteristic polynomial of the product has no sign change on the bracket")
     if min(abs(x0), abs(x1)) < rho ** len(prod_):
         raise Fails(f"min(|x0|, |x1|) < rho^{len(prod_)}")
-    alpha_bound(s, key, m, k, rho, upper=True)
+    alpha_bound(s, key, m, k, rho)
 
 
 def check_polytope_upper(s, key):
-    keys(s, key, TRANSITION + ("rho", "vertices", "basis", "beta", "coefficients"), ("alpha_lower", "shift", "note"))
-    m, k, N, T = transition_matrices(s, key)
+    m, k, N, T = transition_matrices(s, key, ("rho", "vertices", "basis", "beta", "coefficients"))
     rho = num(s["rho"], f"{key}.rho")
     if rho <= 0:
         raise Fails("rho must be > 0")
@@ -623,29 +628,26 @@ def check_polytope_upper(s, key):
     for i, row in enumerate(matmul(beta, [V[t] for t in basis])):  # e_i = Σ_k beta_ik v_{basis_k}
         if row != [int(c == i) for c in range(N)]:
             raise Fails(f"beta row {i} does not express e_{i} in the basis vertices")
-    coef = lst(s["coefficients"], f"{key}.coefficients")
+    coef, Vt, beta_t = lst(s["coefficients"], f"{key}.coefficients"), list(zip(*V)), list(zip(*beta))
     if len(coef) != m:
         raise Malformed(f"{key}.coefficients", f"expected {m} lists (one per matrix)")
-    for e in range(m):
-        ce = lst(coef[e], f"{key}.coefficients[{e}]")
-        if len(ce) != K:
+    for e, ce in enumerate(coef):
+        if len(lst(ce, f"{key}.coefficients[{e}]")) != K:
             raise Malformed(f"{key}.coefficients[{e}]", f"expected {K} coefficient vectors")
-        for j in range(K):
-            c = rationals(ce[j], f"{key}.coefficients[{e}][{j}]", n=K)
-            img = matvec(T[e], V[j])
-            res = [img[i] - rho * sum((c[t] * V[t][i] for t in range(K)), Fraction(0)) for i in range(N)]
+        for j, c in enumerate(ce):
+            c = rationals(c, f"{key}.coefficients[{e}][{j}]", n=K)
+            res = [x - rho * y for x, y in zip(matvec(T[e], V[j]), matvec(Vt, c))]  # T_e v_j − rho Σ_t c_t v_t
             w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
-            for t in range(N):
-                w[basis[t]] += sum((res[i] * beta[i][t] for i in range(N)), Fraction(0)) / rho
+            for t, x in enumerate(matvec(beta_t, res)):
+                w[basis[t]] += x / rho
             if sum(abs(x) for x in w) > 1:
                 raise Fails(f"T_{e} v_{j} is not in rho * absconv(vertices): l1 norm of its coefficients "
                             f"{sum(abs(x) for x in w)} > 1")
-    alpha_bound(s, key, m, k, rho, upper=False)
+    alpha_bound(s, key, m, k, rho)
 
 
 def check_norms_upper(s, key):
-    keys(s, key, TRANSITION + ("length", "value", "rho"), ("alpha_lower", "shift", "note"))
-    m, k, N, T = transition_matrices(s, key)
+    m, k, N, T = transition_matrices(s, key, ("length", "value", "rho"))
     ell = integer(s["length"], f"{key}.length", 1, 64)
     limit(m**ell, MAX_CLASSES, "MAX_CLASSES", f"{key}.length", "m^length")
     limit(m**ell * N**3, MAX_WORK, "MAX_WORK", f"{key}.length", "matrix work m^length N^3")
@@ -658,15 +660,7 @@ def check_norms_upper(s, key):
         raise Fails(f"the largest infinity norm of the products is {best}, not {value}")
     if rho <= 0 or value > rho**ell:
         raise Fails(f"not {value} <= rho^{ell}")
-    alpha_bound(s, key, m, k, rho, upper=False)
-
-
-# An upper bound of the joint spectral radius bounds the Hölder exponent from below unconditionally; a lower bound
-# bounds it from above only when the integer shifts of phi are stable, which these steps do not test (no symmetric
-# zeros is not enough: 1 + z^3 of arity 2 has unstable shifts), so every refutation resting on it says so.
-STABILITY = "(assuming the integer shifts of phi are stable; stability is not verified)"
-ALPHA_STEPS = {"spectral_lower": "alpha_upper", "polytope_upper": "alpha_lower", "norms_upper": "alpha_lower"}
-HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
+    alpha_bound(s, key, m, k, rho)
 
 
 def alpha_interval(s, key, m: int) -> tuple:
