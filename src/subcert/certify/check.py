@@ -666,26 +666,21 @@ def check_norms_upper(s, key):
 def alpha_interval(s, key, m: int) -> tuple:
     """(lo, hi): the bounds lo <= α <= hi (None: unbounded) that the steps in ``s["bounds"]``, each checked in
     full and about the mask of ``s`` up to leading zeros, prove."""
-    a = lstrip0(mask_of(s, key))
-    lo = hi = None
+    a, got = lstrip0(mask_of(s, key)), {"alpha_lower": [], "alpha_upper": []}
     for i, b in enumerate(lst(field(s, "bounds", key), f"{key}.bounds", 1)):
         k = f"{key}.bounds[{i}]"
         kind = b.get("kind") if isinstance(b, dict) else None
         if kind not in ALPHA_STEPS:
             raise Malformed(f"{k}.kind", f"expected one of {sorted(ALPHA_STEPS)}")
         name = ALPHA_STEPS[kind]
-        v = num(field(b, name, k), f"{k}.{name}")
+        got[name].append(num(field(b, name, k), f"{k}.{name}"))
         try:
             STEPS[kind](b, k)
         except Fails as exc:
             raise Fails(f"bounds[{i}] ({kind}): {exc}") from None
         if integer(b["m"], f"{k}.m", *ARITY) != m or lstrip0(upoly(b["mask"], f"{k}.mask")) != a:
             raise Fails(f"bounds[{i}] is about another mask or arity than the step")
-        if name == "alpha_upper":
-            hi = v if hi is None else min(hi, v)
-        else:
-            lo = v if lo is None else max(lo, v)
-    return lo, hi
+    return max(got["alpha_lower"], default=None), min(got["alpha_upper"], default=None)
 
 
 def check_holder_claim(s, key):
@@ -720,8 +715,7 @@ def check_holder_order(s, key):
 
 
 def check_holder_step(s, key) -> None:
-    """A "holder_interval" step: C^n proved (ρ < θ) or refuted (ρ > θ) on a whole parameter interval, by the
-    rule of holder_interval.py."""
+    """A "holder_interval" step: C^n proved (ρ < θ) or refuted (ρ > θ) on a parameter interval (holder_interval.py)."""
     try:
         check_holder_interval(s)
     except HolderIntervalError as exc:
