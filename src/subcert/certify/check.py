@@ -760,12 +760,10 @@ def check_limit_values(s, key):
     E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
     if not E:
         raise Fails("the common denominator of the values is identically zero")
-    P: dict = {}
+    P: dict = {}  # P_j / E = φ(j/T)
     for i, item in enumerate(lst(s["values"], f"{key}.values", 1)):
         k = f"{key}.values[{i}]"
-        if not isinstance(item, list) or len(item) != 2:
-            raise Malformed(k, "expected [x, numerator]")
-        x = num(item[0], f"{k}[0]")
+        x = num(pair(item, k, "[x, numerator]")[0], f"{k}[0]")
         j = x * T
         if j.denominator != 1 or j not in window:
             raise Fails(f"values[{i}]: {x} is not a point of (1/{T})Z strictly inside the support")
@@ -786,31 +784,30 @@ def check_limit_values(s, key):
         raise Fails("a denominator vanishes at the rank point")
     a, pos = [mp_eval(p, pt) / d for p in N], {j: c for c, j in enumerate(window)}
     M = [[-Fraction(int(r == c)) for c in range(len(window))] for r in range(len(window))]
-    for r, j in enumerate(window):  # the lattice matrix at the rank point, minus the identity
-        for idx, c in enumerate(a):
-            i = m * j + int(tau * T) - (shift + idx) * T
-            if i in pos:
-                M[r][pos[i]] += c
+    for (r, j), (idx, c) in product(enumerate(window), enumerate(a)):  # the lattice matrix at the rank point, − I
+        if (i := m * j + int(tau * T) - (shift + idx) * T) in pos:
+            M[r][pos[i]] += c
     if echelon(M)[0] != len(window) - 1:
         raise Fails("the eigenvalue 1 of the lattice matrix is not simple (geometrically) at the rank point")
     kind = s.get("interpolatory")
-    if kind is not None:  # Refuted (what expect = "fails" asks) only where false at the rank point
-        if kind not in ("primal", "dual", "no"):
-            raise Malformed(f"{key}.interpolatory", "expected primal, dual or no")
-        diff = {j // T: mp_add(P.get(j, {}), E if j == 0 else {}, -1) for j in window if j % T == 0}
-        bad = sorted((not mp_eval(p, pt), n) for n, p in diff.items() if p)  # nonzero at the rank point first
-        if kind == "no":  # the negation, whatever tau: 0 outside the support, or phi(n) != delta at the rank point
-            if 0 in pos and not (bad and not bad[0][0]):
-                raise (Fails if bad else Refuted)("phi(n) = delta_(n,0) at every integer n"
-                                                  + " at the rank point (not identically)" * bool(bad))
-            return
-        if (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
-            raise Refuted(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
-        if 0 not in pos:
-            raise Refuted("0 is not inside the support, so phi(0) = 0")
-        if bad:
-            raise (Fails if bad[0][0] else Refuted)(f"phi({bad[0][1]}) is not {int(bad[0][1] == 0)}"
-                                                    + " (identically; at the rank point it is)" * bad[0][0])
+    if kind is None:
+        return
+    if kind not in ("primal", "dual", "no"):  # Refuted (what expect = "fails" asks) only where false at the rank point
+        raise Malformed(f"{key}.interpolatory", "expected primal, dual or no")
+    diff = {j // T: mp_add(P.get(j, {}), E if j == 0 else {}, -1) for j in window if j % T == 0}
+    bad = sorted((not mp_eval(p, pt), n) for n, p in diff.items() if p)  # nonzero at the rank point first
+    if kind == "no":  # the negation, whatever tau: 0 outside the support, or phi(n) != delta at the rank point
+        if 0 in pos and not (bad and not bad[0][0]):
+            raise (Fails if bad else Refuted)("phi(n) = delta_(n,0) at every integer n"
+                                              + " at the rank point (not identically)" * bool(bad))
+        return
+    if (tau - (0 if kind == "primal" else Fraction(1, 2))).denominator != 1:
+        raise Refuted(f"tau = {tau} is not {'an integer' if kind == 'primal' else 'in Z + 1/2'}")
+    if 0 not in pos:
+        raise Refuted("0 is not inside the support, so phi(0) = 0")
+    if bad:
+        raise (Fails if bad[0][0] else Refuted)(f"phi({bad[0][1]}) is not {int(bad[0][1] == 0)}"
+                                                + " (identically; at the rank point it is)" * bad[0][0])
 
 
 def check_refinement_rules(s, key):
@@ -827,9 +824,7 @@ def check_refinement_rules(s, key):
         r = integer(rule["residue"], f"{k}.residue", 0, m - 1)
         residues.append(r)
         for t, term in enumerate(lst(rule["terms"], f"{k}.terms")):
-            if not isinstance(term, list) or len(term) != 2:
-                raise Malformed(f"{k}.terms[{t}]", "expected [index, offset]")
-            idx, off = integers(term, f"{k}.terms[{t}]", -LIMIT, LIMIT)
+            idx, off = integers(pair(term, f"{k}.terms[{t}]", "[index, offset]"), f"{k}.terms[{t}]", -LIMIT, LIMIT)
             if idx != r - m * off:
                 raise Fails(f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), the convention puts a_{r - m * off}")
             used.append(idx)
@@ -844,11 +839,9 @@ def substitute(p: dict, rels: dict) -> dict:
     identically under the substitution (the Q_i are not identically zero)."""
     d = {i: max((e[i] for e in p), default=0) for i in rels}
     out: dict = {}
-    for e, c in p.items():
-        t = {tuple(0 if i in rels else x for i, x in enumerate(e)): c}
-        for i, (P, Q) in rels.items():
-            t = reduce(mp_mul, [P] * e[i] + [Q] * (d[i] - e[i]), t)
-        out = mp_add(out, t)
+    for e, c in p.items():  # c Π_i P_i^(e_i) Q_i^(d_i − e_i), times the variables not substituted
+        fs = [X for i, (P, Q) in rels.items() for X in [P] * e[i] + [Q] * (d[i] - e[i])]
+        out = mp_add(out, reduce(mp_mul, fs, {tuple(0 if i in rels else x for i, x in enumerate(e)): c}))
     return out
 
 
@@ -886,9 +879,7 @@ def check_design_solution(s, key):
     T, window = lattice_window(min(a), max(a), m, tau)
     v: dict = {}  # v_j = the prescribed φ(j/T) (a polynomial), 0 at the other points of the window
     for i, it in enumerate(lst(s["values"], f"{key}.values")):
-        if not isinstance(it, list) or len(it) != 2:
-            raise Malformed(f"{key}.values[{i}]", "expected [x, polynomial]")
-        j = num(it[0], f"{key}.values[{i}][0]") * T
+        j = num(pair(it, f"{key}.values[{i}]", "[x, polynomial]")[0], f"{key}.values[{i}][0]") * T
         if j.denominator != 1 or j not in window or int(j) in v:
             raise Fails(f"values[{i}]: {it[0]} is not a new point of (1/{T})Z strictly inside the support")
         v[int(j)] = mpoly(it[1], f"{key}.values[{i}][1]", nv)
