@@ -438,14 +438,9 @@ def check_nowhere_divides(s, key):
     fix = s.get("fix", {})
     if not isinstance(fix, dict) or set(fix) - set(vs) or len(vs) - len(fix) != 1:
         raise Malformed(f"{key}.fix", "fix {name: rational} must leave exactly one free variable")
-    i = next(j for j, v in enumerate(vs) if v not in fix)
-    pt = [num(fix[v], f"{key}.fix.{v}") if v in fix else Fraction(1) for v in vs]
-
-    def restrict(p):  # the fixed variables substituted: a polynomial in the free one
-        return univariate({e: c * math.prod(x**k for j, (x, k) in enumerate(zip(pt, e)) if j != i)
-                           for e, c in p.items()}, i)
-
-    A = [restrict(p) for p in nums]  # the numerator Σ_i A_i z^i, the A_i polynomials in the free variable t
+    i, one = next(j for j, v in enumerate(vs) if v not in fix), {(0,) * len(vs): Fraction(1)}
+    fixed = {j: (mp_scale(one, num(fix[v], f"{key}.fix.{v}")), one) for j, v in enumerate(vs) if v in fix}
+    A = [univariate(substitute(p, fixed), i) for p in nums]  # the numerator Σ_i A_i z^i, A_i in Q[t], t the free one
     limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
     limit(len(A) * n * (m - 1), MAX_DEGREE**2, "MAX_DEGREE", "family", "length times degree of sigma_m^n")
     w, S = max(map(len, A)), power([Fraction(1)] * m, n)
@@ -454,7 +449,8 @@ def check_nowhere_divides(s, key):
     rem = [r for r in (trim(list(c)) for c in zip(*(Rk + [0] * (len(S) - 1 - len(Rk)) for Rk in R))) if r]
     if not rem:
         raise Fails(f"sigma_{m}^{n} divides the numerator identically")
-    g, Dp = reduce(gcd_poly, rem), restrict(den)  # g = gcd of the remainders, then free of the factors shared with D
+    # g = the gcd of the remainders, then free of the factors it shares with D
+    g, Dp = reduce(gcd_poly, rem), univariate(substitute(den, fixed), i)
     while len(gcd_poly(g, Dp)) > 1:
         g = divmod_poly(g, gcd_poly(g, Dp))[0]
     if real_root_count(g):
