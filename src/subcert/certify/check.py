@@ -881,11 +881,9 @@ def check_design_solution(s, key):
         v[int(j)] = mpoly(it[1], f"{key}.values[{i}][1]", nv)
     if any(e[x] for p in v.values() for e in p for x in elim):
         raise Malformed(f"{key}.values", "a value uses an eliminated variable")
-    eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", res)
-           for j, res in eigen_residuals(a, v, one, m, tau, window)]
-    for r in range(m):  # Σ_(k ≡ r) a_k − 1
-        eqs.append((f"the sum rule of residue {r}", reduce(mp_add, (a[k] for k in a if (k - r) % m == 0),
-                                                          mp_add({}, one, -1))))
+    eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", r) for j, r in eigen_residuals(a, v, one, m, tau, window)]
+    eqs += [(f"the sum rule of residue {r}", reduce(mp_add, (a[k] for k in a if (k - r) % m == 0), mp_scale(one, -1)))
+            for r in range(m)]  # Σ_(k ≡ r) a_k − 1
     bad = [label for label, p in eqs if substitute(p, rels)]
     if bad:
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
