@@ -549,9 +549,8 @@ HOLDER_CLAIMS = ("C^n", "alpha >", "alpha >=")
 
 
 def transition_matrices(s, key, fields: tuple):
-    """(m, k, N, T_0..T_{m-1}) of a step with the keys ``fields`` and the optional bound ALPHA_STEPS[kind]: the
-    canonical transition matrices of d = m^(k−1) a/σ_m^k, derived here from the mask alone; the step's size, offset
-    and matrices must be exactly these (docs/certificates.md)."""
+    """(m, k, N, T_0..T_{m-1}) of a step with the keys ``fields`` (and its bound ALPHA_STEPS[kind]): the canonical
+    transition matrices of d = m^(k−1) a/σ_m^k from the mask alone, which its size, offset and matrices must be."""
     keys(s, key, ("kind", "m", "k", "mask", "size", "offset", "matrices") + fields,
          (ALPHA_STEPS[s["kind"]], "shift", "note"))
     m, k = ints(s, key, m=ARITY, k=(1, 200))
@@ -579,8 +578,8 @@ def transition_matrices(s, key, fields: tuple):
 
 
 def alpha_bound(s, key, m, k, rho):
-    """The step's optional bound ALPHA_STEPS[kind] = a/b: α ≤ a/b from ρ ≥ rho (m^((k−1)b − a) ≤ rho^b) or α ≥ a/b
-    from ρ ≤ rho (rho^b ≤ m^((k−1)b − a))."""
+    """The step's bound ALPHA_STEPS[kind] = a/b, if any: α ≤ a/b from ρ ≥ rho: m^((k−1)b − a) ≤ rho^b; α ≥ a/b from
+    ρ ≤ rho: rho^b ≤ m^((k−1)b − a)."""
     name = ALPHA_STEPS[s["kind"]]
     if name not in s:
         return
