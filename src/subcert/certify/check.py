@@ -632,12 +632,10 @@ def check_polytope_upper(s, key):
         for j, c in enumerate(ce):
             c = rationals(c, f"{key}.coefficients[{e}][{j}]", n=K)
             res = [x - rho * y for x, y in zip(matvec(T[e], V[j]), matvec(Vt, c))]  # T_e v_j − rho Σ_t c_t v_t
-            w = list(c)  # T_e v_j = rho Σ_t w_t v_t exactly, with the residual expressed in the basis
-            for t, x in enumerate(matvec(beta_t, res)):
-                w[basis[t]] += x / rho
-            if sum(abs(x) for x in w) > 1:
-                raise Fails(f"T_{e} v_{j} is not in rho * absconv(vertices): l1 norm of its coefficients "
-                            f"{sum(abs(x) for x in w)} > 1")
+            by = dict(zip(basis, matvec(beta_t, res)))  # the residual's coordinates in the basis vertices
+            l1 = sum(abs(x + by.get(t, 0) / rho) for t, x in enumerate(c))  # w = c + by/rho, T_e v_j = rho Σ w_t v_t
+            if l1 > 1:
+                raise Fails(f"T_{e} v_{j} is not in rho * absconv(vertices): l1 norm of its coefficients {l1} > 1")
     alpha_bound(s, key, m, k, rho)
 
 
