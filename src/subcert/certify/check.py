@@ -505,18 +505,19 @@ def check_class_sum(s, key):
         k = f"{key}.terms[{i}]"
         if not isinstance(t, list) or len(t) != 3:
             raise Malformed(k, "expected [weight, P, Q]")
-        terms.append((num(t[0], f"{k}[0]"), mpoly(t[1], f"{k}[1]", nv), mpoly(t[2], f"{k}[2]", nv)))
-        if terms[-1][0] <= 0 or not terms[-1][2]:
+        w, P, Q = num(t[0], f"{k}[0]"), mpoly(t[1], f"{k}[1]", nv), mpoly(t[2], f"{k}[2]", nv)
+        if w <= 0 or not Q:
             raise Malformed(k, "expected a weight > 0 and Q not identically zero")
+        terms.append((w, P, Q))
     if "point" in s:  # refutation: at the point, the printed sum is none of the residue-class sums
         x = point(s["point"], f"{key}.point", vs)
         if not mp_eval(den, x) or any(not mp_eval(Q, x) for _, _, Q in terms):
             raise Fails("a denominator vanishes at the point")
         got = sum(w * abs(mp_eval(P, x) / mp_eval(Q, x)) for w, P, Q in terms)
         sums = class_sums(trim([mp_eval(p, x) / mp_eval(den, x) for p in nums]), m, n, L)
-        decide(False, got not in sums, f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})",
-               f"the printed sum {got} equals a residue-class sum at the point")
-        return
+        if got in sums:
+            raise Fails(f"the printed sum {got} equals a residue-class sum at the point")
+        raise Refuted(f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})")
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
     q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
     C = iterate(q, m, L, {(0,) * nv: Fraction(1)}, mp_add, mp_mul)
