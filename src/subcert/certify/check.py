@@ -473,9 +473,8 @@ def check_effective_parameters(s, key):
 
         def d(p, j):  # ∂p/∂v_j
             return {tuple(c - (t == j) for t, c in enumerate(e)): a * e[j] for e, a in p.items() if e[j]}
-        # the minor of the Jacobian (∂a_i/∂v_j) of a_i = N_i/D at x (the quotient rule, exact) is nonzero
-        J = [[(mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x)) / Dx**2
-              for j in cols] for i in rows]
+        # the minor of D(x)^2 times the Jacobian (∂a_i/∂v_j) of a_i = N_i/D at x (the quotient rule) is nonzero
+        J = [[mp_eval(d(nums[i], j), x) * Dx - mp_eval(nums[i], x) * mp_eval(d(den, j), x) for j in cols] for i in rows]
         if echelon(J)[0] != k:
             raise Fails("the Jacobian minor vanishes at the point")
     if "reduced" in s:  # refutation: the family is a function of one combination t
