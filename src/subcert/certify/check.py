@@ -435,8 +435,7 @@ def check_nowhere_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("fix", "note"))
     m, n = ints(s, key, m=ARITY, n=(1, 200))
     vs, nums, den = family(s["family"], f"{key}.family")
-    fix = s.get("fix", {})
-    if not isinstance(fix, dict) or set(fix) - set(vs) or len(vs) - len(fix) != 1:
+    if not isinstance(fix := s.get("fix", {}), dict) or set(fix) - set(vs) or len(vs) - len(fix) != 1:
         raise Malformed(f"{key}.fix", "fix {name: rational} must leave exactly one free variable")
     i, one = next(j for j, v in enumerate(vs) if v not in fix), {(0,) * len(vs): Fraction(1)}
     fixed = {j: (mp_scale(one, num(fix[v], f"{key}.fix.{v}")), one) for j, v in enumerate(vs) if v in fix}
@@ -467,8 +466,7 @@ def check_effective_parameters(s, key):
         cols = integers(s["cols"], f"{key}.cols", 0, len(vs) - 1)
         if len(rows) != k or len(cols) != k or len(set(cols)) != k:
             raise Malformed(f"{key}.rows", f"expected {k} rows and {k} distinct columns")
-        Dx = mp_eval(den, x)
-        if not Dx:
+        if not (Dx := mp_eval(den, x)):
             raise Fails("the denominator vanishes at the point")
 
         def d(p, j):  # ∂p/∂v_j
@@ -513,8 +511,7 @@ def check_class_sum(s, key):
         if not mp_eval(den, x) or any(not mp_eval(Q, x) for _, _, Q in terms):
             raise Fails("a denominator vanishes at the point")
         got = sum(w * abs(mp_eval(P, x) / mp_eval(Q, x)) for w, P, Q in terms)
-        sums = class_sums(trim([mp_eval(p, x) / mp_eval(den, x) for p in nums]), m, n, L)
-        if got in sums:
+        if got in (sums := class_sums(trim([mp_eval(p, x) / mp_eval(den, x) for p in nums]), m, n, L)):
             raise Fails(f"the printed sum {got} equals a residue-class sum at the point")
         raise Refuted(f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})")
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
@@ -523,8 +520,7 @@ def check_class_sum(s, key):
     Dn = reduce(mp_mul, [den] * L, {(0,) * nv: Fraction(m) ** L})
     r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)
     exact = [c for c in C[r::m**L] if c]
-    match = lst(field(s, "match", key), f"{key}.match")
-    if len(match) != len(exact):
+    if len(match := lst(field(s, "match", key), f"{key}.match")) != len(exact):
         raise Fails(f"residue {r} has {len(exact)} terms, the match lists {len(match)}")
     tot = [Fraction(0)] * len(terms)
     for j, (Nj, mt) in enumerate(zip(exact, match)):
@@ -610,8 +606,7 @@ def check_spectral_lower(s, key):
 
 def check_polytope_upper(s, key):
     m, k, N, T = transition_matrices(s, key, ("rho", "vertices", "basis", "beta", "coefficients"))
-    rho = num(s["rho"], f"{key}.rho")
-    if rho <= 0:
+    if (rho := num(s["rho"], f"{key}.rho")) <= 0:
         raise Fails("rho must be > 0")
     V = [rationals(v, f"{key}.vertices[{i}]", n=N) for i, v in enumerate(lst(s["vertices"], f"{key}.vertices", 1))]
     K = len(V)
@@ -632,9 +627,8 @@ def check_polytope_upper(s, key):
         for j, c in enumerate(ce):
             c = rationals(c, f"{key}.coefficients[{e}][{j}]", n=K)
             res = [x - rho * y for x, y in zip(matvec(T[e], V[j]), matvec(Vt, c))]  # T_e v_j − rho Σ_t c_t v_t
-            by = dict(zip(basis, matvec(beta_t, res)))  # the residual's coordinates in the basis vertices
-            l1 = sum(abs(x + by.get(t, 0) / rho) for t, x in enumerate(c))  # w = c + by/rho, T_e v_j = rho Σ w_t v_t
-            if l1 > 1:
+            by = dict(zip(basis, matvec(beta_t, res)))  # its coordinates in the basis: T_e v_j = rho Σ_t w_t v_t
+            if (l1 := sum(abs(x + by.get(t, 0) / rho) for t, x in enumerate(c))) > 1:  # w = c + by/rho
                 raise Fails(f"T_{e} v_{j} is not in rho * absconv(vertices): l1 norm of its coefficients {l1} > 1")
     alpha_bound(s, key, m, k, rho)
 
@@ -648,8 +642,7 @@ def check_norms_upper(s, key):
     level = [[[Fraction(int(i == j)) for j in range(N)] for i in range(N)]]
     for _ in range(ell):
         level = [matmul(P, t) for P in level for t in T]
-    best = max(sum(abs(x) for x in row) for P in level for row in P)
-    if best != value:
+    if (best := max(sum(abs(x) for x in row) for P in level for row in P)) != value:
         raise Fails(f"the largest infinity norm of the products is {best}, not {value}")
     if rho <= 0 or value > rho**ell:
         raise Fails(f"not {value} <= rho^{ell}")
@@ -662,8 +655,7 @@ def alpha_interval(s, key, m: int) -> tuple:
     a, got = lstrip0(mask_of(s, key)), {"alpha_lower": [], "alpha_upper": []}
     for i, b in enumerate(lst(field(s, "bounds", key), f"{key}.bounds", 1)):
         k = f"{key}.bounds[{i}]"
-        kind = b.get("kind") if isinstance(b, dict) else None
-        if kind not in ALPHA_STEPS:
+        if (kind := b.get("kind") if isinstance(b, dict) else None) not in ALPHA_STEPS:
             raise Malformed(f"{k}.kind", f"expected one of {sorted(ALPHA_STEPS)}")
         name = ALPHA_STEPS[kind]
         got[name].append(num(field(b, name, k), f"{k}.{name}"))
@@ -750,15 +742,13 @@ def check_limit_values(s, key):
     limit(len(window), MAX_DIM, "MAX_DIM", f"{key}.tau", "points of the lattice window")
     if "denominator" in s and not nv:
         raise Malformed(f"{key}.denominator", "the values of a numeric mask are rationals (no denominator)")
-    E = mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}
-    if not E:
+    if not (E := mpoly(s["denominator"], f"{key}.denominator", nv) if nv else {(): Fraction(1)}):
         raise Fails("the common denominator of the values is identically zero")
     P: dict = {}  # P_j / E = φ(j/T)
     for i, item in enumerate(lst(s["values"], f"{key}.values", 1)):
         k = f"{key}.values[{i}]"
         x = num(pair(item, k, "[x, numerator]")[0], f"{k}[0]")
-        j = x * T
-        if j.denominator != 1 or j not in window:
+        if (j := x * T).denominator != 1 or j not in window:
             raise Fails(f"values[{i}]: {x} is not a point of (1/{T})Z strictly inside the support")
         if int(j) in P:
             raise Malformed(f"{k}[0]", "a point given twice")
@@ -782,8 +772,7 @@ def check_limit_values(s, key):
             M[r][pos[i]] += c
     if echelon(M)[0] != len(window) - 1:
         raise Fails("the eigenvalue 1 of the lattice matrix is not simple (geometrically) at the rank point")
-    kind = s.get("interpolatory")
-    if kind is None:
+    if (kind := s.get("interpolatory")) is None:
         return
     if kind not in ("primal", "dual", "no"):  # Refuted (what expect = "fails" asks) only where false at the rank point
         raise Malformed(f"{key}.interpolatory", "expected primal, dual or no")
@@ -814,8 +803,7 @@ def check_refinement_rules(s, key):
     for i, rule in enumerate(lst(s["rules"], f"{key}.rules", 1)):
         k = f"{key}.rules[{i}]"
         keys(rule, k, ("residue", "terms"))
-        r = integer(rule["residue"], f"{k}.residue", 0, m - 1)
-        residues.append(r)
+        residues.append(r := integer(rule["residue"], f"{k}.residue", 0, m - 1))
         for t, term in enumerate(lst(rule["terms"], f"{k}.terms")):
             idx, off = integers(pair(term, f"{k}.terms[{t}]", "[index, offset]"), f"{k}.terms[{t}]", -LIMIT, LIMIT)
             if idx != r - m * off:
@@ -866,8 +854,7 @@ def check_design_solution(s, key):
     coef: dict = {}  # a_k = the coefficient of z^(k − shift) of the ansatz, with the eliminations substituted
     for e, c in mp_sum_of_products(s["ansatz"], f"{key}.ansatz", nv + 1).items():
         coef.setdefault(e[0] + shift, {})[e[1:]] = c
-    a = {k: q for k, q in ((k, substitute(p, elim)) for k, p in sorted(coef.items())) if q}
-    if not a:
+    if not (a := {k: q for k, q in ((k, substitute(p, elim)) for k, p in sorted(coef.items())) if q}):
         raise Fails("the ansatz vanishes identically")
     T, window = lattice_window(min(a), max(a), m, tau)
     v: dict = {}  # v_j = the prescribed φ(j/T) (a polynomial), 0 at the other points of the window
@@ -881,8 +868,7 @@ def check_design_solution(s, key):
     eqs = [(f"the eigen-equation at x = {Fraction(j, T)}", r) for j, r in eigen_residuals(a, v, one, m, tau, window)]
     eqs += [(f"the sum rule of residue {r}", reduce(mp_add, (a[k] for k in a if (k - r) % m == 0), mp_scale(one, -1)))
             for r in range(m)]  # Σ_(k ≡ r) a_k − 1
-    bad = [label for label, p in eqs if substitute(p, rels)]
-    if bad:
+    if bad := [label for label, p in eqs if substitute(p, rels)]:
         raise Refuted(f"{bad[0]} (and {len(bad) - 1} more of {len(eqs)}) does not vanish under the relations")
 
 
