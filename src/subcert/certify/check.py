@@ -576,8 +576,7 @@ def transition_matrices(s, key, fields: tuple):
 def alpha_bound(s, key, m, k, rho):
     """The step's bound ALPHA_STEPS[kind] = a/b, if any: α ≤ a/b from ρ ≥ rho: m^((k−1)b − a) ≤ rho^b; α ≥ a/b from
     ρ ≤ rho: rho^b ≤ m^((k−1)b − a)."""
-    name = ALPHA_STEPS[s["kind"]]
-    if name not in s:
+    if (name := ALPHA_STEPS[s["kind"]]) not in s:
         return
     upper, al = name == "alpha_upper", num(s[name], f"{key}.{name}")
     if al.denominator > 10_000 or abs(al) > 1000:
