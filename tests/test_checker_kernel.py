@@ -58,7 +58,7 @@ def test_sigma_division(q, m, n):
     sig = fmpq_poly([1] * m)
     a = as_fractions(fpoly(q) * sig**n)
     assert K.divide_sigma(a, m, n) == q
-    assert K.zdiv_sigma([[x] if x else [] for x in a], m, n, lambda x, y: K.add(x, K.scale(y, -1))) == \
+    assert K.divide_sigma([[x] if x else [] for x in a], m, n) == \
         [[x] if x else [] for x in q]
     if n:
         bad = K.add(a, [F(1)])  # a + 1 is not divisible by sigma_m (its value at a primitive m-th root is 1)

@@ -26,7 +26,7 @@ from .kernel import (
     matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
     MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mp_sum_of_products, mpoly, mul,
     num, pair, point, positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted,
-    relation, reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables, zdiv_sigma)
+    relation, reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables)
 from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged
 from .obligations_kinds import derive
@@ -192,7 +192,7 @@ def criterion_terms(s, key):
     if n < 1 or reduce(add, A, []) != scale(den, Fraction(m)):  # Dyn's criterion: C^(n-1) only if a(1) = m, n >= 1
         raise Fails(f"the family's a(1) is not m = {m} identically in p (or n < 1): the sum rules fail, so the "
                     "criterion proves no smoothness")
-    A = zdiv_sigma(A, m, n, lambda x, y: add(x, scale(y, -1)))  # exact division in z over Q[p]
+    A = divide_sigma(A, m, n)  # exact division in z over Q[p]
     iterated_degree(len(A) - 1, m, L, key)
     C, M = iterate([scale(c, Fraction(m) ** n) for c in A], m, L, [Fraction(1)], add, mul), m**L
     lo, hi = ends(s["interval"], f"{key}.interval")
@@ -269,7 +269,7 @@ def check_criterion_fails_on_interval(s, key):
 def check_family_divides(s, key):
     keys(s, key, ("kind", "m", "n", "family"), ("note",))
     m, n = ints(s, key, m=ARITY, n=ORDER)
-    zdiv_sigma(family(s["family"], f"{key}.family")[1], m, n, lambda a, b: mp_add(a, b, -1))
+    divide_sigma(family(s["family"], f"{key}.family")[1], m, n)
 
 
 def check_reparametrisation(s, key):
@@ -515,7 +515,7 @@ def check_class_sum(s, key):
             raise Fails(f"the printed sum {got} equals a residue-class sum at the point")
         raise Refuted(f"at the point the printed sum is {got}, no residue-class sum ({_fmt(sums)})")
     # proof: residue r; c_j = N_j / (m^L D^L) = lam_j P_k / Q_k for match[j] = [k, lam_j], Σ_(j→k) |lam_j| = w_k
-    q = [mp_scale(c, Fraction(m) ** n) for c in zdiv_sigma(nums, m, n, lambda a, b: mp_add(a, b, -1))]
+    q = [mp_scale(c, Fraction(m) ** n) for c in divide_sigma(nums, m, n)]
     C = iterate(q, m, L, {(0,) * nv: Fraction(1)}, mp_add, mp_mul)
     Dn = reduce(mp_mul, [den] * L, {(0,) * nv: Fraction(m) ** L})
     r = integer(field(s, "residue", key), f"{key}.residue", 0, m**L - 1)

@@ -11,7 +11,7 @@ from fractions import Fraction
 from functools import reduce
 
 from .kernel import (Fails, Malformed, add, echelon, evaluate, integer, lst, matmul, matvec, num, scale, tail, taylor,
-                     transition, upoly, zdiv_sigma)
+                     transition, upoly, divide_sigma)
 
 # size bounds, checked before any arithmetic
 MAX_DIGITS = 2000  # digits of a numerator or a denominator
@@ -61,7 +61,7 @@ def _family(fam) -> tuple[int, int, list[list[Fraction]], list[Fraction]]:
         raise Fails("family: the denominator is zero")
     if reduce(add, A, []) != scale(q, Fraction(m)):
         raise Fails("family: the mask does not sum to m for every parameter (a(1) != m)")
-    d = [scale(x, Fraction(m) ** (k - 1)) for x in zdiv_sigma(A, m, k, lambda x, y: add(x, scale(y, -1)))]
+    d = [scale(x, Fraction(m) ** (k - 1)) for x in divide_sigma(A, m, k)]
     nz = [t for t, x in enumerate(d) if x]  # identically zero end coefficients removed (a(1) = m q != 0: d != 0)
     return m, k, d[nz[0]: nz[-1] + 1], q
 

@@ -201,8 +201,10 @@ def point(pt, key, vs) -> list:
 
 # ---- univariate polynomials over Q (lists, lowest degree first, no trailing zeros) -----------------------
 
-def trim(p: list) -> list:
-    while p and p[-1] == 0:
+def trim(p) -> list:
+    """p (any iterable) as a list without trailing zeros (zero numbers, or zero polynomials in a list of them)."""
+    p = list(p)
+    while p and not p[-1]:
         p.pop()
     return p
 
@@ -480,37 +482,25 @@ def real_root_count(p) -> int:
     return at(-1) - at(1)
 
 
-# ---- division by sigma_m = 1 + z + ... + z^(m-1) -------------------------------------------------------------
-
-def zdiv_sigma(A: list, m: int, n: int, sub) -> list:
-    """The quotient of Σ_i A[i] z^i by σ_m^n over a coefficient ring (sub(a, b) = a − b; a falsy coefficient
-    is zero), by long division (σ_m is monic in z); Fails unless the division is exact."""
-    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
-    limit(n * len(A) * m, MAX_WORK // 10, "MAX_WORK", "n", "division work n * length * m")
-    A = list(A)
-    for _ in range(n):
-        while A and not A[-1]:
-            A.pop()
-        if len(A) < m:
-            raise Fails(f"sigma_{m}^{n} does not divide the mask")
-        q = [None] * (len(A) - m + 1)
-        for i in range(len(A) - 1, m - 2, -1):
-            c = q[i - m + 1] = A[i]
-            for t in range(m):
-                A[i - m + 1 + t] = sub(A[i - m + 1 + t], c)
-        if any(A[: m - 1]):
-            raise Fails(f"sigma_{m}^{n} does not divide the mask")
-        A = q
-    return A
-
+# ---- multiplication and division by sigma_m = 1 + z + ... + z^(m-1) ------------------------------------------
 
 def mul_sigma(p, m: int) -> list:
     """p · σ_m by running sums (linear time: no power of σ_m is ever formed)."""
     out, run = [], Fraction(0)
     for k in range(len(p) + m - 1 if p else 0):
-        run += (p[k] if k < len(p) else 0) - (p[k - m] if 0 <= k - m < len(p) else 0)
+        run += (p[k] if k < len(p) else 0) - (p[k - m] if k >= m else 0)
         out.append(run)
     return trim(out)
+
+
+def sigma_power_times(q, m: int, n: int, cap: int) -> list | None:
+    """σ_m^n · q, or None as soon as its length exceeds cap (then it cannot equal a polynomial that short)."""
+    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    for _ in range(n):
+        q = mul_sigma(q, m)
+        if len(q) > cap:
+            return None
+    return q
 
 
 def div_sigma(a, m: int):
@@ -525,30 +515,32 @@ def div_sigma(a, m: int):
     return q if mul_sigma(q, m) == a else None
 
 
-def sigma_power_times(q, m: int, n: int, cap: int) -> list | None:
-    """σ_m^n · q, or None as soon as its length exceeds cap (then it cannot equal a polynomial that short)."""
+def divide_sigma(A: list, m: int, n: int) -> list:
+    """Σ_i A[i] z^i / σ_m^n, which must be exact (else Fails), for A[i] in Q, or in Q[p] (lists) or Q[vars] (dicts):
+    those are divided power by power of p (monomial by monomial: σ_m is rational), within n·len·m <= MAX_WORK/10,
+    and their zero polynomial fails (n >= 1)."""
     limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
+    if any(isinstance(c, (list, dict)) for c in A):
+        limit(n * len(A) * m, MAX_WORK // 10, "MAX_WORK", "n", "division work n * length * m")
+        dicts, A = any(isinstance(c, dict) for c in A), trim(A)
+        if n and not A:
+            raise Fails(f"sigma_{m}^{n} does not divide the mask")
+        terms, out = [c if dicts else dict(enumerate(c)) for c in A], [{} for _ in range(len(A) - n * (m - 1))]
+        for e in {e for t in terms for e, c in t.items() if c}:
+            for i, c in enumerate(divide_sigma(trim(t.get(e, 0) for t in terms), m, n)):
+                if c:
+                    out[i][e] = c
+        return out if dicts else [trim(r.get(j, 0) for j in range(max(r, default=-1) + 1)) for r in out]
     for _ in range(n):
-        q = mul_sigma(q, m)
-        if len(q) > cap:
-            return None
-    return q
-
-
-def divide_sigma(a, m: int, n: int, what: str = "mask"):
-    """a / σ_m^n, which must be exact."""
-    limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
-    for _ in range(n):
-        a = div_sigma(a, m)
-        if a is None:
-            raise Fails(f"sigma_{m}^{n} does not divide the {what}")
-    return a
+        if (A := div_sigma(A, m)) is None:
+            raise Fails(f"sigma_{m}^{n} does not divide the mask")
+    return A
 
 
 def difference_mask(a, m: int, k: int):
     """The coefficients of (m z/σ_m)^k a(z)/m (shift dropped), requiring σ_m^k || a exactly."""
     q = divide_sigma(a, m, k)
-    if not divmod_poly(q, [Fraction(1)] * m)[1]:
+    if div_sigma(q, m) is not None:
         raise Fails(f"sigma_{m}^{k + 1} divides the mask: k is not the exact multiplicity")
     d = scale(q, Fraction(m) ** (k - 1))  # the transition matrices' entries, bounded before their products
     limit(_digits(d), MAX_MATRIX_DIGITS, "MAX_MATRIX_DIGITS", "mask",
