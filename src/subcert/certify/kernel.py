@@ -249,10 +249,9 @@ def divmod_poly(p, q):
     return trim(out), trim(p[: len(q) - 1])
 
 
-def gcd_poly(f, g):
-    while g:
-        f, g = g, divmod_poly(f, g)[1]
-    return f
+def gcd_poly(f, g) -> list:
+    """A gcd of f and g (an integer multiple: the last of their remainders)."""
+    return remainders(f, g)[-1]
 
 
 def deriv(p):
@@ -392,16 +391,11 @@ def rational(x) -> tuple:
     return (x, Fraction(0), Fraction(0))
 
 
-def primitive(p: list) -> list:
-    """p over Z divided by the gcd of its coefficients (a positive number: signs are kept)."""
-    g = math.gcd(*p)
-    return [c // g for c in p] if g > 1 else p
-
-
 def integral(p: list) -> list:
-    """A positive multiple of p with integer coefficients (the same roots and signs)."""
+    """The primitive integer polynomial that is a positive multiple of p (the same roots and signs)."""
     den = math.lcm(*(c.denominator for c in p))
-    return primitive([int(c * den) for c in p])
+    g = math.gcd(*(p := [int(c * den) for c in p]))
+    return [c // g for c in p] if g > 1 else p
 
 
 def prem(a: list, b: list) -> list:
@@ -413,17 +407,22 @@ def prem(a: list, b: list) -> list:
         a = [x * abs(lb) for x in a]
         for j, bj in enumerate(b):
             a[shift + j] -= c * sb * bj
-        while a and not a[-1]:
-            a.pop()
+        a = trim(a)
     return a
 
 
+def remainders(f, g, sgn: int = 1) -> list:
+    """f, g and their remainders over Z up to a gcd, each a primitive positive multiple of the classical remainder
+    times sgn (-1: Sturm's sequence)."""
+    seq = [integral(trim(f)), integral(trim(g))]
+    while seq[-1]:
+        seq.append(integral([sgn * c for c in prem(seq[-2], seq[-1])]))
+    return seq[:-1]
+
+
 def squarefree(p):
-    """p / gcd(p, p′) for deg p >= 1 (the same real roots, simple), the gcd by a primitive remainder sequence."""
-    g, h = integral(p), integral(deriv(p))
-    while h:
-        g, h = h, primitive(prem(g, h))
-    return divmod_poly(p, [Fraction(c) for c in g])[0]
+    """p / gcd(p, p′) for deg p >= 1 (the same real roots, simple)."""
+    return divmod_poly(p, gcd_poly(p, deriv(p)))[0]
 
 
 _sturm_cache: dict = {}
@@ -446,11 +445,8 @@ def sturm(p):
         _root_work[0] += (len(p) - 1) ** 3 * digits**2  # the measured cost of the sequence (bench_checker)
         limit(int(_root_work[0]), MAX_ROOT_WORK, "MAX_ROOT_WORK", "(the certificate's root counting)",
               "work deg^3 * digits^2 summed over its Sturm sequences")
-        g = integral(squarefree(p))  # nonconstant; its sequence ends with a nonzero constant
-        seq = [g, integral(deriv(g))]
-        while len(seq[-1]) > 1:
-            seq.append(primitive([-c for c in prem(seq[-2], seq[-1])]))
-        _sturm_cache[key] = [[Fraction(c) for c in f] for f in seq]
+        g = squarefree(p)  # nonconstant; its sequence ends with a nonzero constant
+        _sturm_cache[key] = [[Fraction(c) for c in f] for f in remainders(g, deriv(g), -1)]
     return _sturm_cache[key]
 
 

@@ -11,23 +11,16 @@ from functools import reduce
 from itertools import chain, combinations
 from math import gcd
 
-from .kernel import divmod_poly, gcd_poly, qeval_sign, variations
+from .kernel import deriv, div_sigma, divmod_poly, gcd_poly, lstrip0, qeval_sign, remainders, trim, variations
 from .problem import Unreadable, p_mul
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
 _CYCLO = {1: [-1, 1]}
 
 
-def _trim(p) -> list:
-    p = list(p)
-    while p and not p[-1]:  # a zero coefficient, or a zero polynomial in a list of them
-        p.pop()
-    return p
-
-
 def _gcd(p, q) -> list:
     """The monic gcd of p and q (not both zero)."""
-    g = gcd_poly(_trim(p), _trim(q))
+    g = gcd_poly(p, q)
     return [Fraction(c) / g[-1] for c in g]
 
 
@@ -54,11 +47,9 @@ def _phi(n: int) -> int:
 
 def _has_root(p, lo, hi) -> bool:
     """Whether p has a real root in [lo, hi] (the zero polynomial has), by Sturm's theorem."""
-    if len(p := _trim(p)) < 2 or not qeval_sign(p, lo) or not qeval_sign(p, hi):
+    if len(p := trim(p)) < 2 or not qeval_sign(p, lo) or not qeval_sign(p, hi):
         return len(p) != 1
-    chain = [p, _trim(i * c for i, c in enumerate(p))[1:]]
-    while len(chain[-1]) > 1 and (r := divmod_poly(chain[-2], chain[-1])[1]):
-        chain.append([-c / abs(r[-1]) for c in r])  # a positive scale keeps the signs and the numbers small
+    chain = remainders(p, deriv(p), -1)
     return variations(chain, lo) != variations(chain, hi)
 
 
@@ -72,21 +63,21 @@ def _res(f, g) -> Fraction:
 
 def _sigma_free(a, m, k=-1) -> list:
     """a / sigma_m^k (k = -1: the largest k), a nonzero; sigma_m = 1 + z + ... + z^(m-1)."""
-    while k and not (qr := divmod_poly(a, [1] * m))[1]:
-        a, k = qr[0], k - 1
+    while k and (q := div_sigma(a, m)) is not None:
+        a, k = q, k - 1
     return a
 
 
 def _circle_root(g) -> bool:
     """Whether g (rational) has a root of modulus 1: such a root is one of h = gcd(g, reversed g), palindromic
     once w = 1, -1 are excluded, h(w) = w^e H(w + 1/w), and then H has the root 2 cos(theta) in (-2, 2)."""
-    if len(g := _trim(g)) < 2 or not qeval_sign(g, (1, 0, 0)) or not qeval_sign(g, (-1, 0, 0)):
+    if len(g := trim(g)) < 2 or not qeval_sign(g, (1, 0, 0)) or not qeval_sign(g, (-1, 0, 0)):
         return len(g) > 1
-    h = _gcd(g, _trim(g[::-1]))
+    h = _gcd(g, g[::-1])
     e = (len(h) - 1) // 2
     H, D = [h[e]], ([2], [0, 1])  # D_k(w + 1/w) = w^k + w^-k
     for k in range(1, e + 1):
-        H = _trim(x + h[e + k] * y for x, y in zip(H + [0] * len(D[1]), D[1] + [0] * len(H)))
+        H = trim(x + h[e + k] * y for x, y in zip(H + [0] * len(D[1]), D[1] + [0] * len(H)))
         D = (D[1], [y - x for x, y in zip(D[0] + [0, 0], [0] + D[1])])
     return e > 0 and _has_root(H, (-2, 0, 0), (2, 0, 0))
 
@@ -94,7 +85,7 @@ def _circle_root(g) -> bool:
 def stable_shifts(mask: list, m: int) -> bool:
     """Whether the integer shifts of phi (of the rational ``mask`` of arity m; its power of z is irrelevant) are
     stable, exactly. ValueError beyond MAX_DEGREE, for an arity outside 2..64, or when a(1) != m."""
-    a = _trim(_trim(Fraction(c) for c in reversed(mask))[::-1])
+    a = lstrip0(trim(Fraction(c) for c in mask))
     if not a or len(a) > MAX_DEGREE + 1 or not 2 <= m <= 64 or sum(a) != m:
         raise ValueError(f"expected a mask of degree <= {MAX_DEGREE}, an arity 2..64 and a(1) = m")
     b, g = _sigma_free(a, m), []
@@ -117,7 +108,7 @@ def _interpolate(xs, ys) -> list:
         for k in range(len(p) - 1):
             p[k] -= xs[i] * p[k + 1]
         p[0] += c[i]
-    return _trim(p)
+    return trim(p)
 
 
 def _at(nums, ts) -> list:
@@ -139,18 +130,18 @@ def stable_on(nums: list, den: list, m: int, lo: tuple, hi: tuple) -> bool:
     (rational coefficient lists in t) has den(t) != 0, a(1) = m and stable shifts. False: not proved (an unstable
     t, or inconclusive: the sufficient test asks resultants in t to have no root in [lo, hi]). ValueError beyond
     the caps, before the arithmetic."""
-    nums, den = _trim([_trim(map(Fraction, q)) for q in nums]), _trim(map(Fraction, den))
+    nums, den = trim([trim(map(Fraction, q)) for q in nums]), trim(map(Fraction, den))
     dt = max(map(len, nums + [den])) - 1
     if len(nums) > MAX_DEGREE + 1 or dt > MAX_T_DEGREE // 8 or not 2 <= m <= 64:
         raise ValueError(f"a family of degree > {MAX_DEGREE} in z or > {MAX_T_DEGREE // 8} in t, or arity > 64")
     one = [sum(q[i] for q in nums if i < len(q)) - m * (den[i] if i < len(den) else 0) for i in range(dt + 1)]
-    if not den or _has_root(den, lo, hi) or _trim(one):
+    if not den or _has_root(den, lo, hi) or trim(one):
         return False
     ts = [t for t in range(2 * dt + 2) if _at([den], [t])[0][0]][:dt + 1]
-    A = [_trim(a) for a in _at(nums, ts)]  # a(1) = m den(t) != 0 there: no sample is the zero mask
+    A = [trim(a) for a in _at(nums, ts)]  # a(1) = m den(t) != 0 there: no sample is the zero mask
     k = min(len(a) - len(_sigma_free(a, m)) for a in A) // (m - 1)  # sigma^k | a at dt + 1 points: at all t
     A = [_sigma_free(a, m, k) for a in A]
-    B = _trim([_interpolate(ts, [a[j] if j < len(a) else 0 for a in A]) for j in range(len(nums) - k * (m - 1))])
+    B = trim([_interpolate(ts, [a[j] if j < len(a) else 0 for a in A]) for j in range(len(nums) - k * (m - 1))])
     db, P = len(B) - 1, (len(B) - 1) // (m - 1)  # a cycle of period p needs (m - 1) p zeros of b
     if m ** P > 4 * MAX_T_DEGREE ** 2:  # then phi(m (m^P - 1)) > MAX_T_DEGREE
         raise ValueError(f"a norm polynomial of degree > {MAX_T_DEGREE} in t")
@@ -162,14 +153,14 @@ def stable_on(nums: list, den: list, m: int, lo: tuple, hi: tuple) -> bool:
                 Ms.add(n * m)
     if any(_phi(M) * dt > MAX_T_DEGREE for M in Ms):
         raise ValueError(f"a norm polynomial of degree > {MAX_T_DEGREE} in t")
-    comps = [c[min(i for i, q in enumerate(c) if q):] for c in (_trim(B[r::m]) for r in range(m)) if c]
+    comps = [c[min(i for i, q in enumerate(c) if q):] for c in (trim(B[r::m]) for r in range(m)) if c]
     # (i): a component without a zero, or a pair of components, or one and its reverse (on the circle conj(w) =
     # 1/w), without a common root; (ii): the product of b over the primitive M-th roots of unity
     long = [c for c in comps if len(c) > 1]
     tests = (c[0] if len(c) == 1 else _pair_resultant(c, c[::-1]) for c in comps)
     return (db < m or any(not _has_root(p, lo, hi) for p in chain(
         tests, (_pair_resultant(f, g) for f, g in combinations(long, 2))))) and \
-        not any(_has_root(_interpolate(range(_phi(M) * dt + 1), [_res(_cyclotomic(M), _trim(b)) for b in
+        not any(_has_root(_interpolate(range(_phi(M) * dt + 1), [_res(_cyclotomic(M), trim(b)) for b in
                                                                  _at(B, range(_phi(M) * dt + 1))]), lo, hi) for M in Ms)
 
 
