@@ -26,7 +26,7 @@ from .kernel import (
     matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
     MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mp_sum_of_products, mpoly, mul,
     num, pair, point, positive_on, power, qcmp, qmp_eval, qsign, quad, ratfunc, rational, real_root_count, Refuted,
-    relation, reset_work, scale, sigma_power_times, sign, transition, trim, univariate, upoly, variables)
+    relation, reset_work, scale, mul_sigma, sign, transition, trim, univariate, upoly, variables)
 from .holder_interval import HolderIntervalError, check_holder_interval
 from .obligations import NotDischarged
 from .obligations_kinds import derive
@@ -120,7 +120,7 @@ def check_divides(s, key):
         raise Fails("the remainder is zero")
     if len(r) > n * (m - 1):
         raise Fails(f"the remainder has degree >= {n * (m - 1)} = deg sigma_{m}^{n}")
-    if (prod_ := sigma_power_times(q, m, n, len(a) + len(r))) is None or add(prod_, r) != a:
+    if (prod_ := mul_sigma(q, m, n, len(a) + len(r))) is None or add(prod_, r) != a:
         raise Fails(f"mask != sigma_{m}^{n} * quotient" + " + remainder" * bool(rem))
 
 

@@ -210,7 +210,8 @@ def trim(p) -> list:
 
 
 def lstrip0(a: list) -> list:
-    return a[next((i for i, c in enumerate(a) if c != 0), len(a)):]
+    """a without its leading zeros (zero numbers, or zero polynomials in a list of them)."""
+    return a[next((i for i, c in enumerate(a) if c), len(a)):]
 
 
 def add(p, q):
@@ -469,34 +470,25 @@ def positive_on(p, a: tuple, b: tuple, sample: Fraction) -> bool:
 
 
 def real_root_count(p) -> int:
-    """The number of distinct real roots of p != 0 (Sturm between -oo and +oo)."""
-    if len(p) <= 1:
-        return 0
-    seq = sturm(p)
-    at = lambda inf: sum(1 for a, b in zip(seq, seq[1:])  # noqa: E731
-                         if sign(a[-1]) * inf ** (len(a) - 1) != sign(b[-1]) * inf ** (len(b) - 1))
-    return at(-1) - at(1)
+    """The number of distinct real roots of p != 0: all lie in (-B, B), B = 1 + max |p_i / p_deg| (Cauchy)."""
+    B = 1 + max((abs(Fraction(c) / p[-1]) for c in p), default=0)
+    return roots_in(p, rational(-B), rational(B))
 
 
 # ---- multiplication and division by sigma_m = 1 + z + ... + z^(m-1) ------------------------------------------
 
-def mul_sigma(p, m: int) -> list:
-    """p · σ_m by running sums (linear time: no power of σ_m is ever formed)."""
-    out, run = [], Fraction(0)
-    for k in range(len(p) + m - 1 if p else 0):
-        run += (p[k] if k < len(p) else 0) - (p[k - m] if k >= m else 0)
-        out.append(run)
-    return trim(out)
-
-
-def sigma_power_times(q, m: int, n: int, cap: int) -> list | None:
-    """σ_m^n · q, or None as soon as its length exceeds cap (then it cannot equal a polynomial that short)."""
+def mul_sigma(p, m: int, n: int = 1, cap: float = math.inf) -> list | None:
+    """σ_m^n · p by running sums (linear time per factor: no power of σ_m is ever formed), or None as soon as its
+    length exceeds cap (then it cannot equal a polynomial that short)."""
     limit(n * (m - 1), MAX_DEGREE, "MAX_DEGREE", "n", "degree n(m-1) of sigma_m^n")
     for _ in range(n):
-        q = mul_sigma(q, m)
-        if len(q) > cap:
+        out, run = [], Fraction(0)
+        for k in range(len(p) + m - 1 if p else 0):
+            run += (p[k] if k < len(p) else 0) - (p[k - m] if k >= m else 0)
+            out.append(run)
+        if len(p := trim(out)) > cap:
             return None
-    return q
+    return p
 
 
 def div_sigma(a, m: int):
