@@ -8,10 +8,10 @@ verdict: docs/certificates.md, "holder_interval".
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import reduce
+from functools import partial, reduce
 
-from .kernel import (Fails, Malformed, add, echelon, evaluate, integer, lst, matmul, matvec, num, scale, tail, taylor,
-                     transition, upoly, divide_sigma)
+from .kernel import (Fails, Malformed, add, divide_sigma, echelon, evaluate, integer, lst, lstrip0, matmul, matvec, num,
+                     scale, tail, taylor, transition, upoly)
 
 # size bounds, checked before any arithmetic
 MAX_DIGITS = 2000  # digits of a numerator or a denominator
@@ -31,16 +31,8 @@ class HolderIntervalError(ValueError):
     """The step does not hold (or is malformed); the message says which check failed."""
 
 
-def _q(x, where: str) -> Fraction:
-    return num(x, where, MAX_DIGITS, ints=True)
-
-
-def _poly(x, max_len: int, where: str) -> list[Fraction]:
-    return upoly(x, where, max_len - 1, digits=MAX_DIGITS, ints=True)
-
-
-def _const(a) -> Fraction:
-    return a[0] if a else Fraction(0)
+_q = partial(num, digits=MAX_DIGITS, ints=True)  # a number of the step: _q(x, key)
+_poly = partial(upoly, digits=MAX_DIGITS, ints=True)  # a polynomial: _poly(x, key, max_degree)
 
 
 def _compound2(A):
@@ -55,15 +47,14 @@ def _family(fam) -> tuple[int, int, list[list[Fraction]], list[Fraction]]:
     m = integer(fam.get("m"), "family.m", 2, MAX_ARITY)
     k = integer(fam.get("k"), "family.k", 1, MAX_K)
     nums = lst(fam.get("mask_numerators"), "family.mask_numerators", 1, MAX_MASK)
-    A = [_poly(a, MAX_DEGREE + 1, f"family.mask_numerators[{i}]") for i, a in enumerate(nums)]
-    q = _poly(fam.get("mask_denominator"), MAX_DEGREE + 1, "family.mask_denominator")
+    A = [_poly(a, f"family.mask_numerators[{i}]", MAX_DEGREE) for i, a in enumerate(nums)]
+    q = _poly(fam.get("mask_denominator"), "family.mask_denominator", MAX_DEGREE)
     if not q:
         raise Fails("family: the denominator is zero")
     if reduce(add, A, []) != scale(q, Fraction(m)):
         raise Fails("family: the mask does not sum to m for every parameter (a(1) != m)")
     d = [scale(x, Fraction(m) ** (k - 1)) for x in divide_sigma(A, m, k)]
-    nz = [t for t, x in enumerate(d) if x]  # identically zero end coefficients removed (a(1) = m q != 0: d != 0)
-    return m, k, d[nz[0]: nz[-1] + 1], q
+    return m, k, lstrip0(d), q  # identically zero low coefficients removed (a(1) = m q != 0: d != 0)
 
 
 def _combination(x, nv: int, where: str) -> list[tuple[int, Fraction]]:
@@ -98,12 +89,11 @@ def _check(step: dict) -> None:
     N = max(1, -(-(len(D) - 1) // (m - 1)))
     if N > MAX_N:
         raise Fails(f"the transition matrices have dimension {N} > {MAX_N}")
-    c, delta = _q(step.get("centre"), "centre"), _q(step.get("radius"), "radius")
-    lower, upper = _q(step.get("lower"), "lower"), _q(step.get("upper"), "upper")
+    c, delta, lower, upper = (_q(step.get(f), f) for f in ("centre", "radius", "lower", "upper"))
     if delta < 0 or not (c - delta <= lower < upper <= c + delta):
         raise Fails("the piece [lower, upper] is not a nonempty part of [centre - radius, centre + radius]")
     qs = taylor(q, c)
-    q0 = _const(qs)
+    q0 = evaluate(qs, 0)
     if not abs(q0) > tail(qs, delta):
         raise Fails("the denominator of the family may vanish on the interval")
     Ds = [taylor(x, c) for x in D]
@@ -134,7 +124,7 @@ def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
         raise Fails("polytope.beta: the basis vectors are not expressed exactly")  # e_i = Σ_k beta[i][k] v_basis[k]
     b = [sum((abs(x) for x in row), Fraction(0)) for row in beta]
     B = max(b)
-    T = transition([_const(x) / q0 for x in Ds], m, N)
+    T = transition([evaluate(x, 0) / q0 for x in Ds], m, N)
     seen: dict[tuple[int, int], Fraction] = {}
     for t, item in enumerate(lst(poly.get("combinations"), "polytope.combinations", 0, m * nv)):
         item = lst(item, f"polytope.combinations[{t}]", 3, 3)
@@ -145,7 +135,7 @@ def _check_below(poly, m, N, Ds, qs, q0, delta, theta) -> None:
         raise Fails("polytope.combinations: not one combination for every (e, vertex)")
     base = max(seen.values())
     # the Taylor coefficients of the numerator of d_t(c + h) − d_t(c) over q(c + h) q(c)
-    nums = [add(scale(x, q0), scale(qs, -_const(x))) for x in Ds]  # no constant term
+    nums = [add(scale(x, q0), scale(qs, -evaluate(x, 0))) for x in Ds]  # no constant term
     R = max([len(x) - 1 for x in nums] + [0])
     given: dict[tuple[int, int, int], list[tuple[int, Fraction]]] = {}
     for t, item in enumerate(lst(poly.get("perturbation", []), "polytope.perturbation", 0, m * nv * max(R, 1))):
@@ -186,7 +176,7 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
     if work > MAX_ABOVE_WORK:  # before the evaluations: a matrix product and two determinants at each h
         raise Fails(f"product: the work (D + 1)((l - 1) N^3 + 2 dim^3) = {work} exceeds the limit MAX_ABOVE_WORK = "
                     f"{MAX_ABOVE_WORK}")
-    G = [_poly(g, D + 1, f"product.polynomials[{i}]")
+    G = [_poly(g, f"product.polynomials[{i}]", D)
          for i, g in enumerate(lst(prod.get("polynomials"), "product.polynomials", 2, 2))]
     for h in range(D + 1):
         Tt = transition([evaluate(x, Fraction(h)) for x in Ds], m, N)
@@ -197,7 +187,7 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
             A = [[(x * qe if i == j else Fraction(0)) - M[i][j] for j in range(dim)] for i in range(dim)]
             if echelon(A)[1] != evaluate(g, Fraction(h)):
                 raise Fails(f"product.polynomials: G differs from the determinant at h = {h}")
-    g0 = [_const(g) for g in G]
+    g0 = [evaluate(g, 0) for g in G]
     if not g0[0] * g0[1] < 0:
         raise Fails("product.polynomials: no sign change at the centre")
     for g, v in zip(G, g0):
