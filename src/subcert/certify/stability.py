@@ -11,17 +11,12 @@ from functools import reduce
 from itertools import chain, combinations
 from math import gcd
 
-from .kernel import deriv, div_sigma, divmod_poly, gcd_poly, lstrip0, qeval_sign, remainders, trim, variations
+from .kernel import (add, deriv, div_sigma, divmod_poly, evaluate, gcd_poly, lstrip0, qeval_sign, remainders, scale,
+                     trim, univariate, variations)
 from .problem import Unreadable, p_mul
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
 _CYCLO = {1: [-1, 1]}
-
-
-def _gcd(p, q) -> list:
-    """The monic gcd of p and q (not both zero)."""
-    g = gcd_poly(p, q)
-    return [Fraction(c) / g[-1] for c in g]
 
 
 def _cyclotomic(n: int) -> list:
@@ -57,8 +52,9 @@ def _res(f, g) -> Fraction:
     """Res(f, g) = lc(f)^deg g times the product of g over the roots of f (f nonconstant, both trimmed)."""
     if len(g) < 2:
         return Fraction(g[0] if g else 0) ** (len(f) - 1)
-    h = divmod_poly(f, g)[1]
-    return Fraction(0) if not h else (-1) ** ((len(f) - 1) * (len(g) - 1)) * Fraction(g[-1]) ** (len(f) - len(h)) * _res(g, h)
+    if not (h := divmod_poly(f, g)[1]):
+        return Fraction(0)
+    return (-1) ** ((len(f) - 1) * (len(g) - 1)) * Fraction(g[-1]) ** (len(f) - len(h)) * _res(g, h)
 
 
 def _sigma_free(a, m, k=-1) -> list:
@@ -73,7 +69,7 @@ def _circle_root(g) -> bool:
     once w = 1, -1 are excluded, h(w) = w^e H(w + 1/w), and then H has the root 2 cos(theta) in (-2, 2)."""
     if len(g := trim(g)) < 2 or not qeval_sign(g, (1, 0, 0)) or not qeval_sign(g, (-1, 0, 0)):
         return len(g) > 1
-    h = _gcd(g, g[::-1])
+    h = gcd_poly(g, g[::-1])
     e = (len(h) - 1) // 2
     H, D = [h[e]], ([2], [0, 1])  # D_k(w + 1/w) = w^k + w^-k
     for k in range(1, e + 1):
@@ -90,7 +86,7 @@ def stable_shifts(mask: list, m: int) -> bool:
         raise ValueError(f"expected a mask of degree <= {MAX_DEGREE}, an arity 2..64 and a(1) = m")
     b, g = _sigma_free(a, m), []
     for r in range(m):  # (z^m - w) divides b iff every polyphase component b[r::m] vanishes at w
-        g = _gcd(g, b[r::m])
+        g = gcd_poly(g, b[r::m])
     d = len(b) - 1  # (ii) for rational b: a zero at one primitive N-th root is one at all, Phi_N | b
     return not _circle_root(g) and not any(
         gcd(n, m) == 1 and _phi(n * m) <= d and all(not divmod_poly(b, _cyclotomic(n * e))[1] for e in range(2, m + 1)
@@ -112,7 +108,7 @@ def _interpolate(xs, ys) -> list:
 
 
 def _at(nums, ts) -> list:
-    return [[sum(c * t ** i for i, c in enumerate(q)) for q in nums] for t in ts]
+    return [[evaluate(q, t) for q in nums] for t in ts]
 
 
 def _pair_resultant(f, g) -> list:
@@ -120,7 +116,7 @@ def _pair_resultant(f, g) -> list:
     deg = (max(map(len, f)) - 1) * (len(g) - 1) + (max(map(len, g)) - 1) * (len(f) - 1)
     if deg > MAX_T_DEGREE:
         raise ValueError(f"a resultant of degree > {MAX_T_DEGREE} in t")
-    ts = [t for t in range(deg + 2 * max(map(len, f + g)) + 1) if all(_at([x[-1]], [t])[0][0] for x in (f, g))]
+    ts = [t for t in range(deg + 2 * max(map(len, f + g)) + 1) if evaluate(f[-1], t) and evaluate(g[-1], t)]
     return _interpolate(ts[:deg + 1], [_res(F, G) if len(F) > 1 else F[0] ** (len(G) - 1)
                                        for F, G in zip(_at(f, ts[:deg + 1]), _at(g, ts[:deg + 1]))])
 
@@ -134,10 +130,9 @@ def stable_on(nums: list, den: list, m: int, lo: tuple, hi: tuple) -> bool:
     dt = max(map(len, nums + [den])) - 1
     if len(nums) > MAX_DEGREE + 1 or dt > MAX_T_DEGREE // 8 or not 2 <= m <= 64:
         raise ValueError(f"a family of degree > {MAX_DEGREE} in z or > {MAX_T_DEGREE // 8} in t, or arity > 64")
-    one = [sum(q[i] for q in nums if i < len(q)) - m * (den[i] if i < len(den) else 0) for i in range(dt + 1)]
-    if not den or _has_root(den, lo, hi) or trim(one):
+    if not den or _has_root(den, lo, hi) or reduce(add, nums, scale(den, -m)):  # a(1) != m somewhere
         return False
-    ts = [t for t in range(2 * dt + 2) if _at([den], [t])[0][0]][:dt + 1]
+    ts = [t for t in range(2 * dt + 2) if evaluate(den, t)][:dt + 1]
     A = [trim(a) for a in _at(nums, ts)]  # a(1) = m den(t) != 0 there: no sample is the zero mask
     k = min(len(a) - len(_sigma_free(a, m)) for a in A) // (m - 1)  # sigma^k | a at dt + 1 points: at all t
     A = [_sigma_free(a, m, k) for a in A]
@@ -178,7 +173,7 @@ def scheme_stable(S, at: dict | None, piece: tuple | None = None) -> bool:
         dens = list({tuple(sorted(d.items())): d for _, d in S.coeffs}.values())
         nums = [reduce(p_mul, (e for e in dens if e != d), dict(n)) for n, d in S.coeffs]
         den = reduce(p_mul, dens, {(0,): Fraction(1)})
-        lst = [[p.get((i,), 0) for i in range(max([e[0] for e in p] + [0]) + 1)] for p in nums + [den]]
+        lst = [univariate(p, 0) for p in nums + [den]]
         return stable_on(lst[:-1], lst[-1], S.m, *piece)
     except (ValueError, ArithmeticError, Unreadable):
         return False
