@@ -165,9 +165,8 @@ def _check_above(prod, m, N, Ds, qs, delta, theta, deg) -> None:
         raise Fails("product.matrix: no second compound of a 1x1 matrix")
     e = len(word) * (1 if kind == "product" else 2)
     dim = N if kind == "product" else N * (N - 1) // 2
-    br = lst(prod.get("bracket"), "product.bracket", 2, 2)
-    x0, x1 = _q(br[0], "product.bracket[0]"), _q(br[1], "product.bracket[1]")
-    if (x0 > 0) != (x1 > 0) or x0 == 0 or x1 == 0 or not min(abs(x0), abs(x1)) > theta**e:
+    x0, x1 = (_q(x, f"product.bracket[{i}]") for i, x in enumerate(lst(prod.get("bracket"), "product.bracket", 2, 2)))
+    if x0 * x1 <= 0 or not min(abs(x0), abs(x1)) > theta**e:
         raise Fails("product.bracket: not of one sign beyond theta^e")
     D = dim * e * deg
     if D + 1 > MAX_POLY:

@@ -11,9 +11,9 @@ from functools import reduce
 from itertools import chain, combinations
 from math import gcd
 
-from .kernel import (add, deriv, div_sigma, divmod_poly, evaluate, gcd_poly, lstrip0, qeval_sign, remainders, scale,
-                     trim, univariate, variations)
-from .problem import Unreadable, p_mul
+from .kernel import (add, deriv, div_sigma, divmod_poly, evaluate, gcd_poly, lstrip0, mp_mul, qeval_sign, remainders,
+                     scale, trim, univariate, variations)
+from .problem import Unreadable
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
 _CYCLO = {1: [-1, 1]}
@@ -171,9 +171,8 @@ def scheme_stable(S, at: dict | None, piece: tuple | None = None) -> bool:
         if len(S.params) != 1:
             return False
         dens = list({tuple(sorted(d.items())): d for _, d in S.coeffs}.values())
-        nums = [reduce(p_mul, (e for e in dens if e != d), dict(n)) for n, d in S.coeffs]
-        den = reduce(p_mul, dens, {(0,): Fraction(1)})
-        lst = [univariate(p, 0) for p in nums + [den]]
-        return stable_on(lst[:-1], lst[-1], S.m, *piece)
+        nums = [reduce(mp_mul, (e for e in dens if e != d), dict(n)) for n, d in S.coeffs]
+        den = reduce(mp_mul, dens, {(0,): Fraction(1)})
+        return stable_on([univariate(p, 0) for p in nums], univariate(den, 0), S.m, *piece)
     except (ValueError, ArithmeticError, Unreadable):
         return False
