@@ -7,7 +7,7 @@ kinds of zero it excludes are tested on b = a / sigma_m^k (k maximal), none bein
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import reduce
+from functools import cache, reduce
 from itertools import chain, combinations
 from math import gcd
 
@@ -16,16 +16,14 @@ from .kernel import (add, deriv, div_sigma, divmod_poly, evaluate, gcd_poly, lst
 from .problem import Unreadable
 
 MAX_DEGREE, MAX_T_DEGREE = 64, 400  # degree in z of a mask; in t of a polynomial the interval test builds
-_CYCLO = {1: [-1, 1]}
 
 
+@cache
 def _cyclotomic(n: int) -> list:
-    if n not in _CYCLO:
-        p = [-1] + [0] * (n - 1) + [1]
-        for d in (d for d in range(1, n) if n % d == 0):
-            p = divmod_poly(p, _cyclotomic(d))[0]
-        _CYCLO[n] = p
-    return _CYCLO[n]
+    p = [-1] + [0] * (n - 1) + [1]
+    for d in (d for d in range(1, n) if n % d == 0):
+        p = divmod_poly(p, _cyclotomic(d))[0]
+    return p
 
 
 def _phi(n: int) -> int:
@@ -148,7 +146,7 @@ def stable_on(nums: list, den: list, m: int, lo: tuple, hi: tuple) -> bool:
                 Ms.add(n * m)
     if any(_phi(M) * dt > MAX_T_DEGREE for M in Ms):
         raise ValueError(f"a norm polynomial of degree > {MAX_T_DEGREE} in t")
-    comps = [c[min(i for i, q in enumerate(c) if q):] for c in (trim(B[r::m]) for r in range(m)) if c]
+    comps = [lstrip0(c) for c in (trim(B[r::m]) for r in range(m)) if c]
     # (i): a component without a zero, or a pair of components, or one and its reverse (on the circle conj(w) =
     # 1/w), without a common root; (ii): the product of b over the primitive M-th roots of unity
     long = [c for c in comps if len(c) > 1]
