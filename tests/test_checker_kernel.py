@@ -32,7 +32,8 @@ def test_rank_det_charpoly_match_flint(rows):
     rank, det = K.echelon(A)
     assert rank == M.rank()
     assert det == F(int(M.det().p), int(M.det().q))
-    assert K.charpoly(A) == as_fractions(M.charpoly())
+    want = [M.charpoly()(t) for t in range(len(A) + 1)]  # N + 1 values: the whole characteristic polynomial
+    assert [K.char_at(A, F(t)) for t in range(len(A) + 1)] == [F(int(v.p), int(v.q)) for v in want]
 
 
 @settings(max_examples=60, deadline=None)

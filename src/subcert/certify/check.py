@@ -21,7 +21,7 @@ from functools import reduce
 from itertools import accumulate, product
 
 from .kernel import (
-    add, as_mp, charpoly, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
+    add, as_mp, char_at, difference_mask, div_sigma, divide_sigma, divmod_poly, echelon, evaluate, Fails, family,
     field, gcd_poly, holds, integer, iterate, iterated_degree, join, keys, LIMIT, limit, lst, lstrip0, Malformed,
     matmul, matvec, MAX_BYTES, MAX_CLASSES, MAX_DEGREE, MAX_DEPTH, MAX_DIGITS, MAX_DIM, MAX_LIST, MAX_PRODUCT,
     MAX_ROOT_DEGREE, MAX_SIGN_CHOICES, MAX_WORK, mp_add, mp_eval, mp_mul, mp_scale, mp_sum_of_products, mpoly, mul,
@@ -595,8 +595,8 @@ def check_spectral_lower(s, key):
     x0, x1, rho = num(br[0], f"{key}.bracket[0]"), num(br[1], f"{key}.bracket[1]"), num(s["rho"], f"{key}.rho")
     if not (rho > 0 and x0 < x1 and (x0 > 0 or x1 < 0)):
         raise Fails("need rho > 0, x0 < x1 and 0 not in [x0, x1]")
-    chi = charpoly(reduce(matmul, [T[e] for e in prod_]))  # of the product
-    if evaluate(chi, x0) * evaluate(chi, x1) > 0:
+    P = reduce(matmul, [T[e] for e in prod_])  # the product
+    if char_at(P, x0) * char_at(P, x1) > 0:
         raise Fails("the characteristic polynomial of the product has no sign change on the bracket")
     if min(abs(x0), abs(x1)) < rho ** len(prod_):
         raise Fails(f"min(|x0|, |x1|) < rho^{len(prod_)}")

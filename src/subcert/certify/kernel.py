@@ -421,11 +421,6 @@ def remainders(f, g, sgn: int = 1) -> list:
     return seq[:-1]
 
 
-def squarefree(p):
-    """p / gcd(p, p′) for deg p >= 1 (the same real roots, simple)."""
-    return divmod_poly(p, gcd_poly(p, deriv(p)))[0]
-
-
 _sturm_cache: dict = {}
 _root_work = [0]  # reset for every certificate (reset_work)
 
@@ -446,7 +441,7 @@ def sturm(p):
         _root_work[0] += (len(p) - 1) ** 3 * digits**2  # the measured cost of the sequence (bench_checker)
         limit(int(_root_work[0]), MAX_ROOT_WORK, "MAX_ROOT_WORK", "(the certificate's root counting)",
               "work deg^3 * digits^2 summed over its Sturm sequences")
-        g = squarefree(p)  # nonconstant; its sequence ends with a nonzero constant
+        g = divmod_poly(p, gcd_poly(p, deriv(p)))[0]  # p's squarefree part: its sequence ends with a constant
         _sturm_cache[key] = [[Fraction(c) for c in f] for f in remainders(g, deriv(g), -1)]
     return _sturm_cache[key]
 
@@ -597,18 +592,9 @@ def echelon(A) -> tuple:
     return r, det
 
 
-def charpoly(A) -> list:
-    """det(x I − A), lowest degree first (Faddeev–LeVerrier over Q); its matrices' entries grow to about N times
-    the digits of A's, which is bounded by MAX_CHARPOLY_DIGITS before the arithmetic."""
-    N = len(A)
-    limit(N * _digits(x for row in A for x in row), MAX_CHARPOLY_DIGITS, "MAX_CHARPOLY_DIGITS",
+def char_at(A, t) -> Fraction:
+    """det(t I − A), by elimination over Q; its pivots are ratios of minors, of about N times the digits of A's
+    entries, which is bounded by MAX_CHARPOLY_DIGITS before the arithmetic."""
+    limit(len(A) * _digits(x for row in A for x in row), MAX_CHARPOLY_DIGITS, "MAX_CHARPOLY_DIGITS",
           "(a characteristic polynomial)", "size N times the digits (about) of the matrix")
-    c = [Fraction(0)] * N + [Fraction(1)]
-    Mk = [[Fraction(0)] * N for _ in range(N)]
-    for k in range(1, N + 1):
-        Mk = matmul(A, Mk)
-        for i in range(N):
-            Mk[i][i] += c[N - k + 1]
-        AM = matmul(A, Mk)
-        c[N - k] = -sum(AM[i][i] for i in range(N)) / k
-    return c
+    return echelon([[(t if i == j else 0) - x for j, x in enumerate(row)] for i, row in enumerate(A)])[1]
