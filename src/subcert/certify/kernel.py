@@ -465,9 +465,13 @@ def positive_on(p, a: tuple, b: tuple, sample: Fraction) -> bool:
 
 
 def real_root_count(p) -> int:
-    """The number of distinct real roots of p != 0: all lie in (-B, B), B = 1 + max |p_i / p_deg| (Cauchy)."""
-    B = 1 + max((abs(Fraction(c) / p[-1]) for c in p), default=0)
-    return roots_in(p, rational(-B), rational(B))
+    """The number of distinct real roots of p != 0 (Sturm between -oo and +oo)."""
+    if len(p) <= 1:
+        return 0
+    seq = sturm(p)
+    at = lambda inf: sum(1 for a, b in zip(seq, seq[1:])  # noqa: E731
+                         if sign(a[-1]) * inf ** (len(a) - 1) != sign(b[-1]) * inf ** (len(b) - 1))
+    return at(-1) - at(1)
 
 
 # ---- multiplication and division by sigma_m = 1 + z + ... + z^(m-1) ------------------------------------------
