@@ -251,7 +251,7 @@ def divmod_poly(p, q):
 
 
 def gcd_poly(f, g) -> list:
-    """A gcd of f and g (an integer multiple: the last of their remainders)."""
+    """A gcd of f and g: the last of their remainders, a primitive integer polynomial ([] when both are zero)."""
     return remainders(f, g)[-1]
 
 
