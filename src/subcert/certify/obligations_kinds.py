@@ -38,10 +38,7 @@ def _eq(a, b) -> bool:
 
 def _mp(x, perm=None) -> dict:
     """A certificate's multivariate polynomial [[c, [e...]], ...], its exponents reordered by ``perm``."""
-    out: dict = {}
-    for c, e in x:
-        out = p_add(out, {tuple(e[j] for j in perm) if perm is not None else tuple(e): Fraction(c)})
-    return out
+    return reduce(p_add, ({tuple(e[j] for j in perm) if perm is not None else tuple(e): Fraction(c)} for c, e in x), {})
 
 
 def _ratfunc(x, perm=None) -> tuple:
@@ -72,20 +69,12 @@ def _subst(text, rels: dict) -> str:
 
 def _mask(S, at) -> tuple:
     """(first, [N_j], D, params): the scheme's mask a_(first+j) = N_j/D (at ``at``) over one denominator."""
-    if at:
-        S = S.restrict(at)
-    dens: list = []
-    for _, d in S.coeffs:
-        if d not in dens:
-            dens.append(d)
+    S = S.restrict(at) if at else S
+    dens = [d for i, (_, d) in enumerate(S.coeffs) if d not in [e for _, e in S.coeffs[:i]]]
     D = reduce(p_mul, dens, {(0,) * len(S.params): Fraction(1)})
     N = [reduce(p_mul, [x for x in dens if x != d], n) for n, d in S.coeffs]
-    first = S.first
-    while N and not N[0]:
-        N, first = N[1:], first + 1
-    while N and not N[-1]:
-        N.pop()
-    return first, N, D, list(S.params)
+    nz = [j for j, p in enumerate(N) if p] or [len(N)]  # no zero coefficient at either end
+    return S.first + nz[0], N[nz[0]:nz[-1] + 1], D, list(S.params)
 
 
 def _moment(first, N, k) -> dict:
@@ -98,15 +87,11 @@ def _moment(first, N, k) -> dict:
 
 def _quantities(S, at) -> dict:
     """The scheme's exact quantities (at ``at``), as analyze defines them (generically for a family)."""
-    m = S.m
-    first, N, D, params = _mask(S, at)
+    m, (first, N, D, params) = S.m, _mask(S, at)
     one, m_ = {(0,) * len(params): Fraction(1)}, {(0,) * len(params): Fraction(m)}
     k, A = 0, N  # sigma_m^k || sum N_j z^j (sigma_m is monic: exact division)
-    while len(A) >= m:
-        q, rem = _pdiv(A, [Fraction(1)] * m)
-        if any(rem):
-            break
-        k, A = k + 1, q
+    while len(A) >= m and not any((qr := _pdiv(A, [Fraction(1)] * m))[1]):
+        k, A = k + 1, qr[0]
     a1, t1 = (_moment(first, N, 0), D), _moment(first, N, 1)  # tau = t1/(m D)
     mD = {e: m * c for e, c in D.items()}
     rep, fall = -1, m_  # m τ(τ−1)…(τ−j+1) · (mD)^j
@@ -148,10 +133,8 @@ def _value(claim, at, schemes, steps, printed):
     if q in ("norm", "symbol"):
         return (_norm_value if q == "norm" else _symbol)(claim, at, schemes, steps, printed)
     Q, exp = _quantities(S, at), claim.get("expected")
-    got = Q.get(q)
-    if q in ("tau", "a_at_1", "derivative"):
-        if q == "derivative":
-            got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), Q["tau"][1])  # over m D
+    got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), Q["tau"][1]) if q == "derivative" else Q.get(q)
+    if q in ("tau", "a_at_1", "derivative"):  # a derivative over m D
         same = _eq(got, _rf(exp, Q["params"], key))
     elif q in ("sigma_multiplicity", "generation_degree", "reproduction_degree", "approximation_order"):
         same = got == _int(exp, key)
@@ -221,9 +204,7 @@ def _symbol(claim, at, schemes, steps, printed):
     pn, pd = parse_expr(claim.get("expected"), ["z"] + params, key)
     if any(e[0] for e in pd):
         raise Unreadable(key, "z in the denominator")
-    A: dict = {}
-    for j, p in enumerate(N):
-        A = p_add(A, {(first + j,) + e: c for e, c in p.items()})
+    A = {(first + j,) + e: c for j, p in enumerate(N) for e, c in p.items()}
     Dz = {(0,) + e: c for e, c in D.items()}
     what = f"the symbol of {S.name or 'the against scheme'}" if S is not schemes[0] else f"the scheme's{_where(at)}"
     if not p_add(p_mul(pn, Dz), p_mul(A, pd), -1):
@@ -247,29 +228,26 @@ def _norm_value(claim, at, schemes, steps, printed):
 def _rules(claim, at, schemes, steps, printed):
     """The printed rules and support against the scheme file's mask (p_(mi+r) = Σ a_(r−m·off) p_(i+off))."""
     S = schemes[0]
-    first, N, _, _ = _mask(S, at)
+    first, N = _mask(S, at)[:2]
     lo, hi = (_int(x, f"claim {claim.get('id')}: support") for x in claim.get("support", [None, None]))
-    why, used, res = None, [], []
+    whys, used, res = [], [], []
     for rule in claim.get("rules", []):
-        r = _int(rule.get("residue"), "rules.residue")
-        res.append(r)
+        res.append(r := _int(rule.get("residue"), "rules.residue"))
         for idx, off in rule.get("terms", []):
-            idx, off = _int(idx, "rules.terms"), _int(off, "rules.terms")
-            if idx != r - S.m * off:
-                why = why or f"rule {S.m}i+{r}: a_{idx} on p_(i{off:+d}), the convention puts a_{r - S.m * off} there"
-            used.append(idx)
-    if why is None and sorted(res) != list(range(S.m)):
-        why = f"the rules do not cover each residue 0..{S.m - 1} once"
-    if why is None and sorted(used) != list(range(lo, hi + 1)):
-        why = f"the rules do not use each index {lo}..{hi} once"
-    if why is None and [lo, hi] != [first, first + len(N) - 1]:
-        why = f"the mask's support is [{first}, {first + len(N) - 1}], not [{lo}, {hi}]"
-    if why is None:
+            used.append(idx := _int(idx, "rules.terms"))
+            if idx != r - S.m * (off := _int(off, "rules.terms")):
+                whys.append(f"rule {S.m}i+{r}: a_{idx} on p_(i{off:+d}), the convention puts a_{r - S.m * off} there")
+    sup = [first, first + len(N) - 1]
+    whys += [w for bad, w in [
+        (sorted(res) != list(range(S.m)), f"the rules do not cover each residue 0..{S.m - 1} once"),
+        (sorted(used) != list(range(lo, hi + 1)), f"the rules do not use each index {lo}..{hi} once"),
+        ([lo, hi] != sup, f"the mask's support is {sup}, not [{lo}, {hi}]")] if bad]
+    if not whys:
         if not _of(steps, "refinement_rules"):
             raise NotDischarged("no refinement_rules step")
         return "confirmed", (f"the printed rules are the scheme file's: support [{lo}, {hi}] = the mask's, each index "
                              "once, where the convention puts it (checked by the checker)")
-    return _refuted(steps, printed, why + " (checked by the checker against the scheme file)")
+    return _refuted(steps, printed, whys[0] + " (checked by the checker against the scheme file)")
 
 
 def _qstep(s, quantity, k, names):
