@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .kernel import join, quad
+from .kernel import join, quad, rational
 from .problem import Unreadable, condition_holds, constant, interval_of, p_add, parse_expr, qsign
 from .stability import scheme_stable, stable_on
 
@@ -150,6 +150,9 @@ NO_CONVERGENCE = ("no C^0 convergence proof: a holding norm step (n = 1, '<' 1) 
                   "not proved to converge prove nothing)")
 
 
+EIGEN = "phi on the lattice is the simple eigenvector of the lattice map with partition of unity"
+
+
 def _interpolatory(claim, at, schemes, steps, printed):
     """A limit_values step of the printed kind and a C^0 convergence proof (``convergence_proof``) at its rank
     point: confirmed where the step holds; refuted where it expects fails (tau or phi(n) at the rank point).
@@ -167,18 +170,16 @@ def _interpolatory(claim, at, schemes, steps, printed):
             said = (f"phi is interpolatory: phi(n) = delta_(n,0) at every integer n (step {i}, expect fails)" if no
                     else f"phi is not interpolatory: phi(n) != delta_(n,0) at an integer n (step {i}; for a family "
                     "at the rank point, so off the zeros of a nonzero polynomial too)")
-            return printed, (said + "; phi on the lattice is the simple eigenvector of the lattice map with partition "
-                             "of unity: " + convergence_text(proof))
+            return printed, f"{said}; {EIGEN}: {convergence_text(proof)}"
         tau, Z = Fraction(lv["tau"]), "Z" if want == "primal" else "Z + 1/2"
         if proof and no:
             return "refuted", (f"phi is not {want} interpolatory: " + (
                 f"tau = {tau} is not in {Z}" if (tau - Fraction(want == "dual", 2)).denominator != 1 else
                 "phi(n) != delta_(n,0) at an integer n (for a family at the rank point, so off the zeros of the "
-                "nonzero polynomial P_n - E delta_(n,0) too)") + f" (step {i}, expect fails; phi on the lattice is "
-                "the simple eigenvector of the lattice map with partition of unity): " + convergence_text(proof))
+                "nonzero polynomial P_n - E delta_(n,0) too)") + f" (step {i}, expect fails; {EIGEN}): "
+                + convergence_text(proof))
         if proof:
-            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in {Z}); phi on the lattice "
-                                 f"is the simple eigenvector of the lattice map with partition of unity (step {i}): "
+            return "confirmed", (f"phi(n) = delta_(n,0) on the integers ({want}: tau in {Z}); {EIGEN} (step {i}): "
                                  + convergence_text(proof))
     raise NotDischarged(NO_CONVERGENCE)
 
@@ -188,8 +189,7 @@ def _divides(claim, at, schemes, steps, printed):
     S, where = schemes[0], "identically in the parameters"
     if at:
         S = S.restrict(at)
-        where = "at " + ", ".join(f"{k} = {v}" for k, v in at.items()) + \
-            (f", identically in {', '.join(S.params)}" if S.params else "")
+        where = f"at {_said(at)}" + (f", identically in {', '.join(S.params)}" if S.params else "")
     key = f"claim {claim.get('id')}: factor"
     num, den = parse_expr(claim.get("factor"), ["z"], key)
     if set(den) != {(0,)}:
@@ -230,6 +230,9 @@ def _region(claim, at, schemes, steps, printed):
                             "are not bound here): " + got[1])
 
 
+UNBOUND_CORRECTION = "the correction's steps hold as stated, but the correction's obligation is not bound yet"
+
+
 def _region_L(claim, at, schemes, steps, printed, n, L):
     cid = claim.get("id")
     if claim["kind"] == "example_interval":
@@ -240,15 +243,13 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
         branches = claim.get("any_of") or [claim.get("condition", [])]
         params = schemes[0].params
         param = params[0] if len(params) == 1 else None
-    witness = None
-    for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
-        pt = _step_point(s)
-        if _fails(s) and pt is not None and (at is None or all(pt.get(k) == v for k, v in at.items())) and \
-                any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches):
-            witness = (i, "the point " + ", ".join(f"{k} = {v}" for k, v in s["point"].items()))
-            break
+    witness = next(((i, s) for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1")
+                    if (pt := _step_point(s)) is not None and _fails(s)
+                    and all(pt.get(k) == v for k, v in (at or {}).items())
+                    and any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches)), None)
     covered = correction = None
-    if param is not None and len(branches) == 1:
+    one = param is not None and len(branches) == 1  # one interval in the one parameter
+    if one:
         iv = interval_of(branches[0], param, f"claim {cid}: condition")
         for i, s in _of(steps, "criterion_on_interval", n=n, L=L):
             if s.get("param", "p") != param or iv is None:
@@ -258,24 +259,22 @@ def _region_L(claim, at, schemes, steps, printed, n, L):
                 covered = i
             elif _correction(s):
                 correction = (i, s["interval"])
-    if witness and correction:
-        return "corrected", (f"the printed set contains {witness[1]} where the L = {L} criterion for C^{n - 1} "
-                             f"fails (step {witness[0]}); the criterion holds on the interval {correction[1]} "
-                             f"(step {correction[0]}), the correction")
-    if witness and any(_correction(s) for s in steps):
-        return "corrected", (f"the printed set contains {witness[1]} where ||(1/m S_{n})^{L}|| >= 1 "
-                             f"(step {witness[0]}), verified; the correction's steps hold as stated, but the "
-                             "correction's obligation is not bound yet")
     if witness:
-        return "refuted", (f"the printed set contains {witness[1]} where ||(1/m S_{n})^{L}|| >= 1 "
-                           f"(step {witness[0]}): the L = {L} criterion does not give C^{n - 1} there")
+        said = f"the printed set contains the point {_said(witness[1]['point'])} where"
+        if correction:
+            return "corrected", (f"{said} the L = {L} criterion for C^{n - 1} fails (step {witness[0]}); the criterion "
+                                 f"holds on the interval {correction[1]} (step {correction[0]}), the correction")
+        said += f" ||(1/m S_{n})^{L}|| >= 1 (step {witness[0]})"
+        if any(_correction(s) for s in steps):
+            return "corrected", f"{said}, verified; {UNBOUND_CORRECTION}"
+        return "refuted", f"{said}: the L = {L} criterion does not give C^{n - 1} there"
     if covered is not None:
         return "confirmed", (f"||(1/m S_{n})^{L}|| < 1 on an interval containing the printed set (step {covered}): "
                              f"C^{n - 1} by Dyn's criterion")
     if printed in ("refuted", "corrected"):
         raise NotDischarged(f"no norm step (n = {n}, L = {L}, relation '<', bound 1, expected to fail) at a point "
                             "of the printed set: a refutation must be an instance of the printed claim")
-    if param is not None and len(branches) == 1:
+    if one:
         raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
     return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
 
@@ -302,25 +301,22 @@ def _smoothness(claim, at, schemes, steps, printed):
         if fam.get("param", "p") == param and s.get("verdict") in pieces:
             pieces[s["verdict"]].append((Fraction(s["lower"]), Fraction(s["upper"]), i))
     joined = join(pieces["below"])  # closed pieces joined where they touch or overlap: C^n on each union
-    F3 = lambda x: (x, Fraction(0), Fraction(0))  # noqa: E731
-    for lo, hi in ivs:
-        for a, b, i in pieces["above"]:
-            if not qle(hi, F3(a)) and not qle(F3(b), lo):  # a < hi and lo < b: an open overlap
-                # "above" is about the scheme; with stable shifts on the piece (Jia-Wang) it is phi's own
-                phi = ("phi itself is not C^n either: its integer shifts are stable there (exact test on the symbol)"
-                       if _stable_piece(schemes, at, steps[i], invariant, F3(a), F3(b)) else
-                       "a statement about the scheme: stable shifts of phi, which would make it phi's, not proved")
-                what = (f"not C^{n} on [{a}, {b}] (step {i}; {phi}), which meets the printed interval in {param}")
-                below = _of(steps, "holder_interval", verdict="below")
-                if below and all(_correction(s) for _, s in below):
-                    return "corrected", (what + "; the correction's pieces prove C^" + str(n) + " on "
-                                         + ", ".join(f"[{x}, {y}]" for x, y in joined)
-                                         + " (that this is the whole true region is not bound)")
-                return "refuted", what
-    if all(any(qle(F3(x), lo) and qle(hi, F3(y)) for x, y in joined) for lo, hi in ivs):
+    shown = ", ".join(f"[{x}, {y}]" for x, y in joined)
+    for a, b, i in (h for lo, hi in ivs for h in pieces["above"]  # a < hi and lo < b: an open overlap
+                    if not qle(hi, rational(h[0])) and not qle(rational(h[1]), lo)):
+        # "above" is about the scheme; with stable shifts on the piece (Jia-Wang) it is phi's own
+        phi = ("phi itself is not C^n either: its integer shifts are stable there (exact test on the symbol)"
+               if _stable_piece(schemes, at, steps[i], invariant, rational(a), rational(b)) else
+               "a statement about the scheme: stable shifts of phi, which would make it phi's, not proved")
+        what = f"not C^{n} on [{a}, {b}] (step {i}; {phi}), which meets the printed interval in {param}"
+        below = _of(steps, "holder_interval", verdict="below")
+        if below and all(_correction(s) for _, s in below):
+            return "corrected", (f"{what}; the correction's pieces prove C^{n} on {shown} (that this is the whole "
+                                 "true region is not bound)")
+        return "refuted", what
+    if all(any(qle(rational(x), lo) and qle(hi, rational(y)) for x, y in joined) for lo, hi in ivs):
         return "confirmed", (f"C^{n} (the scheme converges to C^{n} limits) at every {param} of each printed "
-                             "interval, taken closed: it lies in the union of certified pieces "
-                             + ", ".join(f"[{x}, {y}]" for x, y in joined)
+                             f"interval, taken closed: it lies in the union of certified pieces {shown}"
                              + (" (t as in the reparametrisation step)" if invariant else ""))
     return "undetermined", (f"the certified pieces neither cover a printed interval by C^{n} pieces nor refute "
                             f"C^{n} inside one: they certify only what was tried")

@@ -13,9 +13,10 @@ from fractions import Fraction
 from functools import reduce
 
 from .kernel import mp_sum_of_products
-from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of, _pdiv,
-                          _region as _region1, _said, _step_point, convergence_proof, convergence_text)
-from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
+from .obligations import (NO_CONVERGENCE, RULES, UNBOUND_CORRECTION, NotDischarged, Untried, _cint, _correction,
+                          _fails, _int, _of, _pdiv, _region as _region1, _said, _step_point, convergence_proof,
+                          convergence_text)
+from .problem import _TOKEN, Scheme, Unreadable, const, constant, p_add, p_mul, parse_expr
 
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
@@ -71,7 +72,7 @@ def _mask(S, at) -> tuple:
     """(first, [N_j], D, params): the scheme's mask a_(first+j) = N_j/D (at ``at``) over one denominator."""
     S = S.restrict(at) if at else S
     dens = [d for i, (_, d) in enumerate(S.coeffs) if d not in [e for _, e in S.coeffs[:i]]]
-    D = reduce(p_mul, dens, {(0,) * len(S.params): Fraction(1)})
+    D = reduce(p_mul, dens, const(1, len(S.params)))
     N = [reduce(p_mul, [x for x in dens if x != d], n) for n, d in S.coeffs]
     nz = [j for j, p in enumerate(N) if p] or [len(N)]  # no zero coefficient at either end
     return S.first + nz[0], N[nz[0]:nz[-1] + 1], D, list(S.params)
@@ -88,7 +89,7 @@ def _moment(first, N, k) -> dict:
 def _quantities(S, at) -> dict:
     """The scheme's exact quantities (at ``at``), as analyze defines them (generically for a family)."""
     m, (first, N, D, params) = S.m, _mask(S, at)
-    one, m_ = {(0,) * len(params): Fraction(1)}, {(0,) * len(params): Fraction(m)}
+    one, m_ = const(1, len(params)), const(m, len(params))
     k, A = 0, N  # sigma_m^k || sum N_j z^j (sigma_m is monic: exact division)
     while len(A) >= m and not any((qr := _pdiv(A, [Fraction(1)] * m))[1]):
         k, A = k + 1, qr[0]
@@ -109,7 +110,7 @@ def _quantities(S, at) -> dict:
 
 
 def _where(at) -> str:
-    return (" at " + ", ".join(f"{k} = {v}" for k, v in at.items())) if at else " identically in the parameters"
+    return f" at {_said(at)}" if at else " identically in the parameters"
 
 
 def _refuted(steps, printed, why, tail="; the correction's steps hold as stated"):
@@ -152,7 +153,7 @@ def _value(claim, at, schemes, steps, printed):
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
     why = f"{what} is {shown}, not the printed {exp}: computed by the checker from the scheme file (exact)"
     if q in STATED:  # the refutation states the true value, and the checker confirms it
-        i = _stated(steps, _encode(q, exp, key), _encode(q, got, key))
+        i = _stated(steps, q, exp, got, key)
         if i is None:
             raise NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
                                 "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
@@ -177,19 +178,16 @@ def _family_value(claim, S, steps):
     raise NotDischarged(f"no family_value step states the printed {qty}")
 
 
-def _encode(q, v, key) -> dict:
-    """A STATED value as a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
-    if q == "symmetry" and v not in SYMMETRY_CODE:
+def _stated(steps, q, printed, true, key) -> int | None:
+    """A polynomial_identity step in one variable expecting fails, its lhs the ``printed`` STATED value and its rhs the
+    ``true`` one, each a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
+    if q == "symmetry" and printed not in SYMMETRY_CODE:
         raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
-    vals = [SYMMETRY_CODE[v]] if q == "symmetry" else [_int(x, key) for x in (v if q == "support" else [v])]
-    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
-
-
-def _stated(steps, printed: dict, true: dict) -> int | None:
-    """A polynomial_identity step in one variable expecting fails, its lhs ``printed`` and rhs ``true``."""
+    sides = [{(e,): Fraction(c) for e, c in enumerate([SYMMETRY_CODE[v]] if q == "symmetry" else
+                                                      [_int(x, key) for x in (v if q == "support" else [v])]) if c}
+             for v in (printed, true)]
     return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
-                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")]
-                 == [printed, true]), None)
+                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")] == sides), None)
 
 
 def _symbol(claim, at, schemes, steps, printed):
@@ -255,8 +253,7 @@ def _qstep(s, quantity, k, names):
     if s.get("quantity") != quantity or (k is not None and s.get("k") != k):
         return None
     if s.get("kind") == "value":
-        zero = (0,) * len(names)
-        return {zero: Fraction(s["value"])} if Fraction(s["value"]) else {}, {zero: Fraction(1)}
+        return const(Fraction(s["value"]), len(names)), const(1, len(names))
     perm = _perm(s["family"]["vars"], names)
     return None if perm is None else _ratfunc(s["value"], perm)
 
@@ -307,7 +304,7 @@ def _no_solution(claim, at, schemes, steps, printed):
     S, k = schemes[0], int(mt.group(1))
     want = _rf(rhs, S.params, f"claim {claim.get('id')}: equation", S.m)
     for i, s in _of(steps, "no_solution", quantity="derivative_at_one", k=k):
-        v = _qstep({**s, "kind": "family_value"}, "derivative_at_one", k, S.params)
+        v = _qstep(s, "derivative_at_one", k, S.params)
         if v is None or not _eq(v, want):
             continue
         if _fails(s):
@@ -359,7 +356,7 @@ def _lemma24_lhs(claim, at, schemes, steps, printed):
     d, names, vals = _design(claim)
     key, m, T = f"claim {claim.get('id')}: expected", _int(d.get("arity"), "design.arity"), _int(d.get("T"), "design.T")
     pn, pd = parse_expr(claim.get("expected"), ["z"] + names, key)
-    rn, rd = {}, {(0,) * (len(names) + 1): Fraction(1)}
+    rn, rd = {}, const(1, len(names) + 1)
     for x, e in vals.items():
         if (x * T).denominator != 1:
             raise Unreadable("design.values", f"{x} is not on the lattice (1/{T})Z")
@@ -383,10 +380,9 @@ def _prescribed_values(claim, at, schemes, steps, printed):
         perm, fam = (_perm(s["family"]["vars"], S.params), True) if "family" in s else ([], False)
         if perm is None:
             continue
-        E = _mp(s["denominator"], perm) if fam else {(): Fraction(1)}
-        phi = {Fraction(x): (_mp(P, perm) if fam else ({(): Fraction(P)} if Fraction(P) else {}), E)
-               for x, P in s["values"]}
-        zero = ({}, {(0,) * len(S.params): Fraction(1)})
+        E = _mp(s["denominator"], perm) if fam else const(1, 0)
+        phi = {Fraction(x): (_mp(P, perm) if fam else const(Fraction(P), 0), E) for x, P in s["values"]}
+        zero = ({}, const(1, len(S.params)))
         proof = convergence_proof(S, at, steps, s)
         if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
             continue
@@ -416,10 +412,10 @@ def _design_why(s, d, vals):
     if set(el) != set(want) or any(not _eq(_ratfunc(el[v]), _rf(want[v], vs, "design.eliminate")) for v in el):
         return "its elimination is not the design's"
     got = {Fraction(x): P for x, P in s["values"]}
-    if set(got) != set(vals) or any(not _eq((_mp(got[x]), {(0,) * len(vs): Fraction(1)}), _rf(vals[x], vs, "design"))
+    if set(got) != set(vals) or any(not _eq((_mp(got[x]), const(1, len(vs))), _rf(vals[x], vs, "design"))
                                     for x in got):
         return "its values are not the design's"
-    A, one = {}, {(0,) * (len(vs) + 1): Fraction(1)}
+    A, one = {}, const(1, len(vs) + 1)
     for prod in s["ansatz"]:
         A = p_add(A, {(e[0] + s["shift"],) + e[1:]: c for e, c in reduce(p_mul, map(_mp, prod), one).items()})
     pn, pd = parse_expr(d.get("ansatz"), ["z"] + vs, "design.ansatz")
@@ -473,15 +469,6 @@ def _max_reproduction(claim, at, schemes, steps, printed):
     """degree d: nowhere_divides steps (σ_m^(d+2)) covering the parameter space: reproduction degree <= d."""
     if printed in ("refuted", "corrected"):
         raise NotDischarged("a refutation of max_reproduction has no step form")
-    try:
-        return _max_reproduction_proof(claim, schemes, steps)
-    except NotDischarged:
-        if printed == "undetermined" and _of(steps, "nowhere_divides"):  # what was tried
-            return "undetermined", "the nowhere_divides steps do not cover the parameter space"
-        raise
-
-
-def _max_reproduction_proof(claim, schemes, steps):
     S, n = schemes[0], _cint(claim, "degree") + 2
     nd = [s for _, s in _of(steps, "nowhere_divides", n=n)]
     full = [s for s in nd if S.same_family(*_fam(s["family"]), None) is None]
@@ -506,6 +493,8 @@ def _max_reproduction_proof(claim, schemes, steps):
             return "confirmed", (f"sigma_m^{n} divides a(z) nowhere: for t = P/Q (every point with {fv[i]} != {x0}, "
                                  f"through the reparametrisation) and on {fv[i]} = {x0}: reproduction degree "
                                  f"<= {n - 2}")
+    if printed == "undetermined" and _of(steps, "nowhere_divides"):  # what was tried
+        return "undetermined", "the nowhere_divides steps do not cover the parameter space"
     raise NotDischarged(f"the nowhere_divides steps (n = {n}) do not cover every point of the parameter space")
 
 
@@ -622,14 +611,11 @@ def _boundary(claim, at, schemes, steps, printed):
 def _region(claim, at, schemes, steps, printed):
     """region: obligations.py's, and in two parameters confirmed when every printed branch is a wedge step."""
     S = schemes[0]
-    if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":
-        try:  # an undetermined print is accepted only when the wedges do not confirm the region
-            return _region(claim, at, schemes, steps, "confirmed")
-        except NotDischarged:
-            got = _region1(claim, at, schemes, steps, printed)
-            if got is None and not _of(steps, "wedge"):
-                raise NotDischarged("no wedge step: nothing was tried on the printed region") from None
-            return got or ("undetermined", "the wedges do not cover the printed region")
+    if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":  # derive: nor confirmed
+        got = _region1(claim, at, schemes, steps, printed)
+        if got is None and not _of(steps, "wedge"):
+            raise NotDischarged("no wedge step: nothing was tried on the printed region")
+        return got or ("undetermined", "the wedges do not cover the printed region")
     if len(S.params) != 2 or printed not in ("confirmed", "corrected") or claim.get("L") == "auto":
         return _region1(claim, at, schemes, steps, printed)
     n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
@@ -639,9 +625,8 @@ def _region(claim, at, schemes, steps, printed):
     if printed == "corrected":  # the refutation as obligations.py binds it; the correction: its wedges' smoothness
         got = _region1(claim, at, schemes, steps, printed)
         wedges = [i for i, w in _of(steps, "wedge") if _correction(w)]
-        tail = "the correction's steps hold as stated, but the correction's obligation is not bound yet"
-        if got and got[0] == "corrected" and wedges and tail in got[1]:
-            return "corrected", got[1].replace(tail, (
+        if got and got[0] == "corrected" and wedges and UNBOUND_CORRECTION in got[1]:
+            return "corrected", got[1].replace(UNBOUND_CORRECTION, (
                 f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion "
                 f"step (n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not "
                 "bound)"))
@@ -683,7 +668,7 @@ def _is_wedge(br, w) -> bool:
 def _norm_classes(claim, at, schemes, steps, printed):
     """Each legible printed class against the class_sum steps whose terms are exactly it, holding or failing."""
     S, n, L = schemes[0], _cint(claim, "n"), _cint(claim, "L")
-    one = {(0,) * len(S.params): Fraction(1)}
+    one = const(1, len(S.params))
     den = _rf(claim.get("denominator", "1"), S.params, f"claim {claim.get('id')}: denominator")
     ok, bad, open_ = [], [], []
     for ci, spec in enumerate(claim.get("classes", [])):
