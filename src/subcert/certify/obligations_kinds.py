@@ -12,7 +12,7 @@ import re
 from fractions import Fraction
 from functools import reduce
 
-from .kernel import mp_sum_of_products
+from .kernel import as_mp, mp_sum_of_products
 from .obligations import (NO_CONVERGENCE, RULES, UNBOUND_CORRECTION, NotDischarged, Untried, _cint, _correction,
                           _fails, _int, _of, _pdiv, _region as _region1, _said, _step_point, convergence_proof,
                           convergence_text)
@@ -325,10 +325,8 @@ def _reproduction_rule(claim, at, schemes, steps, printed):
             continue
         d, tau = Q["reproduction_degree"], Fraction(_moment(Q["first"], Q["N"], 1).get((), 0)) / (S.m * Q["D"][()])
         for k in range(d + 1):
-            rhs = Fraction(S.m)
-            for l_ in range(k):
-                rhs *= constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}),
-                                f"claim {claim.get('id')}: factor")
+            rhs = Fraction(S.m) * math.prod(constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}),
+                                                     f"claim {claim.get('id')}: factor") for l_ in range(k))
             got = Fraction(_moment(Q["first"], Q["N"], k).get((), 0)) / Q["D"][()]
             if got != rhs:
                 return _refuted(steps, printed, (
@@ -376,13 +374,13 @@ def _prescribed_values(claim, at, schemes, steps, printed):
     """The design's values (the printed relations substituted) against φ on the lattice of a convergent scheme."""
     d, names, vals = _design(claim)
     S, rels = schemes[0], claim.get("relations", {})
+    zero = ({}, const(1, len(S.params)))
     for i, s in _of(steps, "limit_values"):
         perm, fam = (_perm(s["family"]["vars"], S.params), True) if "family" in s else ([], False)
         if perm is None:
             continue
         E = _mp(s["denominator"], perm) if fam else const(1, 0)
         phi = {Fraction(x): (_mp(P, perm) if fam else const(Fraction(P), 0), E) for x, P in s["values"]}
-        zero = ({}, const(1, len(S.params)))
         proof = convergence_proof(S, at, steps, s)
         if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
             continue
@@ -570,8 +568,7 @@ def _criterion_bound(s, reds, n, L) -> bool:
     """A (nested) criterion step of the printed n and L whose family is one of ``reds``."""
     if s.get("n") != n or s.get("L") != L:
         return False
-    nums = [{(i,): Fraction(c) for i, c in enumerate(q) if Fraction(c)} for q in s["mask"]]
-    den = {(i,): Fraction(c) for i, c in enumerate(s["den"]) if Fraction(c)}
+    nums, den = [as_mp([Fraction(c) for c in q]) for q in s["mask"]], as_mp([Fraction(c) for c in s["den"]])
     return any(R.same_family([s.get("param", "p")], nums, den, None) is None for R in reds)
 
 
@@ -679,10 +676,8 @@ def _norm_classes(claim, at, schemes, steps, printed):
             want = [(abs(constant(spec["constant"], "classes.constant")), one, one)]
         else:
             sc = constant(spec.get("scale", "1"), "classes.scale")
-            want = []
-            for w, e in spec.get("terms", []):
-                N, D = _rf(e, S.params, "classes.terms")
-                want.append((abs(sc * Fraction(w)), p_mul(N, den[1]), p_mul(D, den[0])))
+            want = [(abs(sc * Fraction(w)), p_mul(N, den[1]), p_mul(D, den[0]))
+                    for w, (N, D) in ((w, _rf(e, S.params, "classes.terms")) for w, e in spec.get("terms", []))]
         hit = next((s for _, s in _of(steps, "class_sum", n=n, L=L) if _is_class(s, want, S.params)), None)
         (bad if hit and _fails(hit) else ok if hit else open_).append(ci)
     if bad:
@@ -702,11 +697,9 @@ def _is_class(s, want, params) -> bool:
     perm = _perm(s["family"]["vars"], params)
     if perm is None or _correction(s) or len(s["terms"]) != len(want):
         return False
-    for (w, P, Q), (w2, P2, Q2) in zip([(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]], want):
-        wP, wP2 = {e: w * c for e, c in P.items()}, {e: w2 * c for e, c in P2.items()}
-        if not any(not p_add(p_mul(wP, Q2), p_mul(wP2, Q), sg) for sg in (1, -1)):
-            return False
-    return True
+    terms = [(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]]
+    return all(any(not p_add(p_mul({e: w * c for e, c in P.items()}, Q2), p_mul({e: w2 * c for e, c in P2.items()}, Q),
+                             sg) for sg in (1, -1)) for (w, P, Q), (w2, P2, Q2) in zip(terms, want))
 
 
 DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives, "point_in_regions": _point_in_regions,
