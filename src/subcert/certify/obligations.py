@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .kernel import join, quad, rational
-from .problem import Unreadable, condition_holds, constant, interval_of, p_add, parse_expr, qsign
+from .kernel import join, rational
+from .problem import Unreadable, constant, interval_of, p_add, parse_expr, qsign
 from .stability import scheme_stable, stable_on
 
 
@@ -210,75 +210,6 @@ def _divides(claim, at, schemes, steps, printed):
     return "confirmed", f"{claim['factor']} divides a(z) {where} (exact division by the checker)"
 
 
-def _region(claim, at, schemes, steps, printed):
-    """region in one parameter, example_interval; L = "auto": confirmed at some L <= max_L, else the L = max_L one."""
-    n = _cint(claim, "smoothness") + 1
-    if claim.get("L") != "auto" or claim["kind"] != "region":
-        return _region_L(claim, at, schemes, steps, printed, n, _cint(claim, "L"))
-    max_L = _cint(claim, "max_L", 8)
-    if printed == "confirmed":
-        for L in sorted({s["L"] for _, s in _of(steps, "criterion_on_interval", n=n)
-                         if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
-            try:
-                got = _region_L(claim, at, schemes, steps, printed, n, L)
-            except NotDischarged:
-                continue
-            if got and got[0] == "confirmed":
-                return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
-    got = _region_L(claim, at, schemes, steps, printed, n, max_L)
-    return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
-                            "are not bound here): " + got[1])
-
-
-UNBOUND_CORRECTION = "the correction's steps hold as stated, but the correction's obligation is not bound yet"
-
-
-def _region_L(claim, at, schemes, steps, printed, n, L):
-    cid = claim.get("id")
-    if claim["kind"] == "example_interval":
-        param = claim.get("param")
-        lo_, hi_ = claim.get("interval", [None, None])
-        branches = [[f"{lo_} < {param}", f"{param} < {hi_}"]]
-    else:
-        branches = claim.get("any_of") or [claim.get("condition", [])]
-        params = schemes[0].params
-        param = params[0] if len(params) == 1 else None
-    witness = next(((i, s) for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1")
-                    if (pt := _step_point(s)) is not None and _fails(s)
-                    and all(pt.get(k) == v for k, v in (at or {}).items())
-                    and any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches)), None)
-    covered = correction = None
-    one = param is not None and len(branches) == 1  # one interval in the one parameter
-    if one:
-        iv = interval_of(branches[0], param, f"claim {cid}: condition")
-        for i, s in _of(steps, "criterion_on_interval", n=n, L=L):
-            if s.get("param", "p") != param or iv is None:
-                continue
-            lo, hi = quad(s["interval"][0], "interval"), quad(s["interval"][1], "interval")
-            if qle(lo, iv[0]) and qle(iv[1], hi):
-                covered = i
-            elif _correction(s):
-                correction = (i, s["interval"])
-    if witness:
-        said = f"the printed set contains the point {_said(witness[1]['point'])} where"
-        if correction:
-            return "corrected", (f"{said} the L = {L} criterion for C^{n - 1} fails (step {witness[0]}); the criterion "
-                                 f"holds on the interval {correction[1]} (step {correction[0]}), the correction")
-        said += f" ||(1/m S_{n})^{L}|| >= 1 (step {witness[0]})"
-        if any(_correction(s) for s in steps):
-            return "corrected", f"{said}, verified; {UNBOUND_CORRECTION}"
-        return "refuted", f"{said}: the L = {L} criterion does not give C^{n - 1} there"
-    if covered is not None:
-        return "confirmed", (f"||(1/m S_{n})^{L}|| < 1 on an interval containing the printed set (step {covered}): "
-                             f"C^{n - 1} by Dyn's criterion")
-    if printed in ("refuted", "corrected"):
-        raise NotDischarged(f"no norm step (n = {n}, L = {L}, relation '<', bound 1, expected to fail) at a point "
-                            "of the printed set: a refutation must be an instance of the printed claim")
-    if one:
-        raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
-    return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
-
-
 def _smoothness(claim, at, schemes, steps, printed):
     """C^n on the printed intervals against the holder_interval pieces ("below": C^n, "above": not C^n there)."""
     cid, n, invariant = claim.get("id"), _cint(claim, "smoothness"), claim.get("invariant") is True
@@ -334,5 +265,5 @@ def _stable_piece(schemes, at, s, invariant, lo, hi) -> bool:
         return False
 
 
-RULES = {"regularity": _regularity, "holder_order": _holder_order, "divides": _divides, "region": _region,
-         "example_interval": _region, "interpolatory": _interpolatory, "smoothness": _smoothness}
+RULES = {"regularity": _regularity, "holder_order": _holder_order, "divides": _divides, "interpolatory": _interpolatory,
+         "smoothness": _smoothness}

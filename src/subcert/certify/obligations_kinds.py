@@ -12,11 +12,11 @@ import re
 from fractions import Fraction
 from functools import reduce
 
-from .kernel import as_mp, mp_sum_of_products
-from .obligations import (NO_CONVERGENCE, RULES, UNBOUND_CORRECTION, NotDischarged, Untried, _cint, _correction,
-                          _fails, _int, _of, _pdiv, _region as _region1, _said, _step_point, convergence_proof,
-                          convergence_text)
-from .problem import _TOKEN, Scheme, Unreadable, const, constant, p_add, p_mul, parse_expr
+from .kernel import as_mp, mp_sum_of_products, quad
+from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of,
+                          _pdiv, _said, _step_point, convergence_proof, convergence_text, qle)
+from .problem import (_TOKEN, Scheme, Unreadable, condition_holds, const, constant, interval_of, p_add, p_mul,
+                      parse_expr)
 
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
@@ -606,28 +606,41 @@ def _boundary(claim, at, schemes, steps, printed):
 
 
 def _region(claim, at, schemes, steps, printed):
-    """region: obligations.py's, and in two parameters confirmed when every printed branch is a wedge step."""
-    S = schemes[0]
-    if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":  # derive: nor confirmed
-        got = _region1(claim, at, schemes, steps, printed)
+    """region (one or two parameters), example_interval: the criterion at the printed L (L = "auto": confirmed at
+    some L <= max_L, else the verdict at L = max_L); in two parameters confirmed when each printed branch is a wedge."""
+    two = claim["kind"] == "region" and len(schemes[0].params) == 2  # (a region's scheme read first)
+    n = _cint(claim, "smoothness") + 1
+    if claim.get("L") == "auto" and claim["kind"] == "region":
+        max_L = _cint(claim, "max_L", 8)
+        if printed == "confirmed":
+            for L in sorted({s["L"] for _, s in _of(steps, "criterion_on_interval", n=n)
+                             if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
+                try:
+                    got = _region_L(claim, at, schemes, steps, printed, n, L)
+                except NotDischarged:
+                    continue
+                if got and got[0] == "confirmed":
+                    return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
+        got = _region_L(claim, at, schemes, steps, printed, n, max_L)
+        return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
+                                "are not bound here): " + got[1])
+    L = _cint(claim, "L")
+    if not two or printed not in ("confirmed", "corrected", "undetermined"):
+        return _region_L(claim, at, schemes, steps, printed, n, L)
+    if printed == "undetermined":  # derive has found the confirmed obligation not discharged
+        got = _region_L(claim, at, schemes, steps, printed, n, L)
         if got is None and not _of(steps, "wedge"):
             raise NotDischarged("no wedge step: nothing was tried on the printed region")
         return got or ("undetermined", "the wedges do not cover the printed region")
-    if len(S.params) != 2 or printed not in ("confirmed", "corrected") or claim.get("L") == "auto":
-        return _region1(claim, at, schemes, steps, printed)
-    n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
     crit = _of(steps, "criterion_on_interval")
     if not crit or any(s.get("n") != n or s.get("L") != L for _, s in crit):
         raise NotDischarged(f"the criterion steps are not all of n = {n}, L = {L}")
-    if printed == "corrected":  # the refutation as obligations.py binds it; the correction: its wedges' smoothness
-        got = _region1(claim, at, schemes, steps, printed)
+    if printed == "corrected":  # the refutation as in one parameter; the correction: its wedges' smoothness
         wedges = [i for i, w in _of(steps, "wedge") if _correction(w)]
-        if got and got[0] == "corrected" and wedges and UNBOUND_CORRECTION in got[1]:
-            return "corrected", got[1].replace(UNBOUND_CORRECTION, (
-                f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion "
-                f"step (n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not "
-                "bound)"))
-        return got
+        return _region_L(claim, at, schemes, steps, printed, n, L, (
+            f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion step "
+            f"(n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not bound)")
+            if wedges else None)
     used = []
     for br in claim.get("any_of") or [claim.get("condition", [])]:
         hit = next((i for i, w in _of(steps, "wedge") if _is_wedge(br, w)), None)
@@ -636,6 +649,53 @@ def _region(claim, at, schemes, steps, printed):
         used.append(hit)
     return "confirmed", (f"every printed branch is a wedge (steps {used}) on which ||(1/m S_{n})^{L}|| < 1 (a "
                          f"criterion step on the reduced family in t): C^{n - 1} by Dyn's criterion")
+
+
+def _region_L(claim, at, schemes, steps, printed, n, L, fix=None):
+    """The region at one L: refuted (corrected) by a failing norm step at a point of the printed set, confirmed by a
+    criterion step on an interval holding it (one parameter); None for a confirmed two-parameter region."""
+    cid = claim.get("id")
+    if claim["kind"] == "example_interval":
+        param, (lo_, hi_) = claim.get("param"), claim.get("interval", [None, None])
+        branches = [[f"{lo_} < {param}", f"{param} < {hi_}"]]
+    else:
+        branches, params = claim.get("any_of") or [claim.get("condition", [])], schemes[0].params
+        param = params[0] if len(params) == 1 else None
+    witness = next(((i, s) for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1")
+                    if (pt := _step_point(s)) is not None and _fails(s)
+                    and all(pt.get(k) == v for k, v in (at or {}).items())
+                    and any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches)), None)
+    covered = correction = None
+    one = param is not None and len(branches) == 1  # one interval in the one parameter
+    if one:
+        iv = interval_of(branches[0], param, f"claim {cid}: condition")
+        for i, s in _of(steps, "criterion_on_interval", n=n, L=L):
+            if s.get("param", "p") != param or iv is None:
+                continue
+            lo, hi = quad(s["interval"][0], "interval"), quad(s["interval"][1], "interval")
+            if qle(lo, iv[0]) and qle(iv[1], hi):
+                covered = i
+            elif _correction(s):
+                correction = (i, s["interval"])
+    if witness:
+        said = f"the printed set contains the point {_said(witness[1]['point'])} where"
+        if correction:
+            return "corrected", (f"{said} the L = {L} criterion for C^{n - 1} fails (step {witness[0]}); the criterion "
+                                 f"holds on the interval {correction[1]} (step {correction[0]}), the correction")
+        said += f" ||(1/m S_{n})^{L}|| >= 1 (step {witness[0]})"
+        if any(_correction(s) for s in steps):
+            return "corrected", f"{said}, verified; " + (fix or "the correction's steps hold as stated, but the "
+                                                           "correction's obligation is not bound yet")
+        return "refuted", f"{said}: the L = {L} criterion does not give C^{n - 1} there"
+    if covered is not None:
+        return "confirmed", (f"||(1/m S_{n})^{L}|| < 1 on an interval containing the printed set (step {covered}): "
+                             f"C^{n - 1} by Dyn's criterion")
+    if printed in ("refuted", "corrected"):
+        raise NotDischarged(f"no norm step (n = {n}, L = {L}, relation '<', bound 1, expected to fail) at a point "
+                            "of the printed set: a refutation must be an instance of the printed claim")
+    if one:
+        raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
+    return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
 
 
 def _is_wedge(br, w) -> bool:
@@ -706,7 +766,7 @@ DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives
           "no_solution": _no_solution, "reproduction_rule": _reproduction_rule, "lemma24_lhs": _lemma24_lhs,
           "prescribed_values": _prescribed_values, "design_families": _design_families,
           "effective_parameters": _effective_parameters, "max_reproduction": _max_reproduction,
-          "boundary": _boundary, "region": _region, "norm_classes": _norm_classes}
+          "boundary": _boundary, "region": _region, "example_interval": _region, "norm_classes": _norm_classes}
 
 
 def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
