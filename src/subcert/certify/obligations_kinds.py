@@ -503,11 +503,10 @@ _SQRT = r"sqrt\(\s*([0-9]+(?:/[0-9]+)?)\s*\)"
 
 def _line(text, x) -> tuple | None:
     """(a0, a1, b0, b1, r) with the printed expression = (a0 + a1 x) + (b0 + b1 x)·sqrt(r), or None."""
-    text = str(text)
-    rads = set(re.findall(_SQRT, text))
-    if len(rads) > 1 or text.count("sqrt") != len(re.findall(_SQRT, text)):
+    text, found = str(text), re.findall(_SQRT, str(text))
+    if len(set(found)) > 1 or text.count("sqrt") != len(found):
         return None
-    r = Fraction(rads.pop()) if rads else Fraction(0)
+    r = Fraction(found[0]) if found else Fraction(0)
     n, d = parse_expr(re.sub(_SQRT, "(S_)", text), ["S_", x], "line")
     if set(d) != {(0, 0)}:
         return None
@@ -536,10 +535,7 @@ def _strict(cond) -> list | None:
 
 def _side(cond, x, apex_x) -> int | None:
     """-1 or 1 for a printed 'x < apex_x' or 'x > apex_x' (either way round); None else."""
-    parts = _strict(cond)
-    if parts is None:
-        return None
-    a, rel, b = parts
+    a, rel, b = _strict(cond) or (None, None, None)  # (None: no side)
     s = -1 if rel == "<" else 1
     if b == x:
         a, b, s = b, a, -s
