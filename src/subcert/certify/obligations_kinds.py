@@ -496,7 +496,7 @@ def _max_reproduction(claim, at, schemes, steps, printed):
     raise NotDischarged(f"the nowhere_divides steps (n = {n}) do not cover every point of the parameter space")
 
 
-# ---- lines of a pencil: boundary, and the wedges of a confirmed two-parameter region -----------------------------
+# ---- lines of a pencil: boundary; region and example_interval, a two-parameter region by its wedges ---------------
 
 _SQRT = r"sqrt\(\s*([0-9]+(?:/[0-9]+)?)\s*\)"
 
@@ -648,8 +648,8 @@ def _region(claim, at, schemes, steps, printed):
 
 
 def _region_L(claim, at, schemes, steps, printed, n, L, fix=None):
-    """The region at one L: refuted (corrected) by a failing norm step at a point of the printed set, confirmed by a
-    criterion step on an interval holding it (one parameter); None for a confirmed two-parameter region."""
+    """The region at one L: refuted (corrected; ``fix``: what a bound correction proves) by a failing norm step at a
+    point of the printed set, confirmed by a criterion step on an interval holding it; None: confirmed in two params."""
     cid = claim.get("id")
     if claim["kind"] == "example_interval":
         param, (lo_, hi_) = claim.get("param"), claim.get("interval", [None, None])
