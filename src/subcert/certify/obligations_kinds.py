@@ -166,10 +166,10 @@ def _family_value(claim, S, steps):
     qty = claim["quantity"]
     kind_, k = ("tau", None) if qty == "tau" else ("derivative_at_one", _cint(claim, "order"))
     # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
-    en, ed = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
+    want = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
     for _, s in _of(steps, "family_value", quantity=kind_):
         v = _qstep(s, kind_, k, S.params)
-        if v is None or not _eq(v, (en, ed)):
+        if v is None or not _eq(v, want):
             continue  # a step about another value
         if _fails(s):
             return "refuted", (f"{qty} differs from the printed {claim['expected']} as a rational function of the "
@@ -283,12 +283,12 @@ def _point_in_regions(claim, at, schemes, steps, printed):
     L, got = _cint(claim, "L"), {}
     for lev in claim.get("smoothness", []):
         n = _int(lev, f"claim {claim.get('id')}: smoothness") + 1
-        for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
+        for _, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
             if _step_point(s) in (None, at):
-                got[n - 1] = (i, _fails(s))
+                got[n - 1] = _fails(s)  # whether the last such step fails
         if n - 1 not in got:
             raise NotDischarged(f"no norm step (n = {n}, L = {L}, '<' 1) at the claim's point")
-    bad = [lev for lev, (_, f) in got.items() if f]
+    bad = [lev for lev, fails in got.items() if fails]
     if bad:
         return "refuted", f"at the claim's point ||(1/m S_(n+1))^{L}|| >= 1 for n = {_listed(bad)} (recomputed norms)"
     return "confirmed", (f"at the claim's point ||(1/m S_(n+1))^{L}|| < 1 for n = {_listed(sorted(got))}: C^n by Dyn's "
