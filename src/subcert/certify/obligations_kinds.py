@@ -12,10 +12,11 @@ import re
 from fractions import Fraction
 from functools import reduce
 
-from .kernel import mp_sum_of_products
-from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of, _pdiv,
-                          _region as _region1, _said, _step_point, convergence_proof, convergence_text)
-from .problem import _TOKEN, Scheme, Unreadable, constant, p_add, p_mul, parse_expr
+from .kernel import as_mp, mp_sum_of_products, quad
+from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of,
+                          _pdiv, _said, _step_point, convergence_proof, convergence_text, qle)
+from .problem import (_TOKEN, Scheme, Unreadable, condition_holds, const, constant, interval_of, p_add, p_mul,
+                      parse_expr)
 
 # ---- polynomials {exponents: Fraction} over the parameters, (N, D) rational functions, the scheme's mask --------
 
@@ -38,10 +39,7 @@ def _eq(a, b) -> bool:
 
 def _mp(x, perm=None) -> dict:
     """A certificate's multivariate polynomial [[c, [e...]], ...], its exponents reordered by ``perm``."""
-    out: dict = {}
-    for c, e in x:
-        out = p_add(out, {tuple(e[j] for j in perm) if perm is not None else tuple(e): Fraction(c)})
-    return out
+    return reduce(p_add, ({tuple(e[j] for j in perm) if perm is not None else tuple(e): Fraction(c)} for c, e in x), {})
 
 
 def _ratfunc(x, perm=None) -> tuple:
@@ -72,20 +70,12 @@ def _subst(text, rels: dict) -> str:
 
 def _mask(S, at) -> tuple:
     """(first, [N_j], D, params): the scheme's mask a_(first+j) = N_j/D (at ``at``) over one denominator."""
-    if at:
-        S = S.restrict(at)
-    dens: list = []
-    for _, d in S.coeffs:
-        if d not in dens:
-            dens.append(d)
-    D = reduce(p_mul, dens, {(0,) * len(S.params): Fraction(1)})
+    S = S.restrict(at) if at else S
+    dens = [d for i, (_, d) in enumerate(S.coeffs) if d not in [e for _, e in S.coeffs[:i]]]
+    D = reduce(p_mul, dens, const(1, len(S.params)))
     N = [reduce(p_mul, [x for x in dens if x != d], n) for n, d in S.coeffs]
-    first = S.first
-    while N and not N[0]:
-        N, first = N[1:], first + 1
-    while N and not N[-1]:
-        N.pop()
-    return first, N, D, list(S.params)
+    nz = [j for j, p in enumerate(N) if p] or [len(N)]  # no zero coefficient at either end
+    return S.first + nz[0], N[nz[0]:nz[-1] + 1], D, list(S.params)
 
 
 def _moment(first, N, k) -> dict:
@@ -98,15 +88,11 @@ def _moment(first, N, k) -> dict:
 
 def _quantities(S, at) -> dict:
     """The scheme's exact quantities (at ``at``), as analyze defines them (generically for a family)."""
-    m = S.m
-    first, N, D, params = _mask(S, at)
-    one, m_ = {(0,) * len(params): Fraction(1)}, {(0,) * len(params): Fraction(m)}
+    m, (first, N, D, params) = S.m, _mask(S, at)
+    one, m_ = const(1, len(params)), const(m, len(params))
     k, A = 0, N  # sigma_m^k || sum N_j z^j (sigma_m is monic: exact division)
-    while len(A) >= m:
-        q, rem = _pdiv(A, [Fraction(1)] * m)
-        if any(rem):
-            break
-        k, A = k + 1, q
+    while len(A) >= m and not any((qr := _pdiv(A, [Fraction(1)] * m))[1]):
+        k, A = k + 1, qr[0]
     a1, t1 = (_moment(first, N, 0), D), _moment(first, N, 1)  # tau = t1/(m D)
     mD = {e: m * c for e, c in D.items()}
     rep, fall = -1, m_  # m τ(τ−1)…(τ−j+1) · (mD)^j
@@ -124,7 +110,7 @@ def _quantities(S, at) -> dict:
 
 
 def _where(at) -> str:
-    return (" at " + ", ".join(f"{k} = {v}" for k, v in at.items())) if at else " identically in the parameters"
+    return f" at {_said(at)}" if at else " identically in the parameters"
 
 
 def _refuted(steps, printed, why, tail="; the correction's steps hold as stated"):
@@ -148,10 +134,8 @@ def _value(claim, at, schemes, steps, printed):
     if q in ("norm", "symbol"):
         return (_norm_value if q == "norm" else _symbol)(claim, at, schemes, steps, printed)
     Q, exp = _quantities(S, at), claim.get("expected")
-    got = Q.get(q)
-    if q in ("tau", "a_at_1", "derivative"):
-        if q == "derivative":
-            got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), Q["tau"][1])  # over m D
+    got = (_moment(Q["first"], Q["N"], _cint(claim, "order")), Q["tau"][1]) if q == "derivative" else Q.get(q)
+    if q in ("tau", "a_at_1", "derivative"):  # a derivative over m D
         same = _eq(got, _rf(exp, Q["params"], key))
     elif q in ("sigma_multiplicity", "generation_degree", "reproduction_degree", "approximation_order"):
         same = got == _int(exp, key)
@@ -169,7 +153,7 @@ def _value(claim, at, schemes, steps, printed):
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
     why = f"{what} is {shown}, not the printed {exp}: computed by the checker from the scheme file (exact)"
     if q in STATED:  # the refutation states the true value, and the checker confirms it
-        i = _stated(steps, _encode(q, exp, key), _encode(q, got, key))
+        i = _stated(steps, q, exp, got, key)
         if i is None:
             raise NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
                                 "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
@@ -182,10 +166,10 @@ def _family_value(claim, S, steps):
     qty = claim["quantity"]
     kind_, k = ("tau", None) if qty == "tau" else ("derivative_at_one", _cint(claim, "order"))
     # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
-    en, ed = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
+    want = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
     for _, s in _of(steps, "family_value", quantity=kind_):
         v = _qstep(s, kind_, k, S.params)
-        if v is None or not _eq(v, (en, ed)):
+        if v is None or not _eq(v, want):
             continue  # a step about another value
         if _fails(s):
             return "refuted", (f"{qty} differs from the printed {claim['expected']} as a rational function of the "
@@ -194,19 +178,16 @@ def _family_value(claim, S, steps):
     raise NotDischarged(f"no family_value step states the printed {qty}")
 
 
-def _encode(q, v, key) -> dict:
-    """A STATED value as a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
-    if q == "symmetry" and v not in SYMMETRY_CODE:
+def _stated(steps, q, printed, true, key) -> int | None:
+    """A polynomial_identity step in one variable expecting fails, its lhs the ``printed`` STATED value and its rhs the
+    ``true`` one, each a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
+    if q == "symmetry" and printed not in SYMMETRY_CODE:
         raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
-    vals = [SYMMETRY_CODE[v]] if q == "symmetry" else [_int(x, key) for x in (v if q == "support" else [v])]
-    return {(e,): Fraction(c) for e, c in enumerate(vals) if c}
-
-
-def _stated(steps, printed: dict, true: dict) -> int | None:
-    """A polynomial_identity step in one variable expecting fails, its lhs ``printed`` and rhs ``true``."""
+    sides = [{(e,): Fraction(c) for e, c in enumerate([SYMMETRY_CODE[v]] if q == "symmetry" else
+                                                      [_int(x, key) for x in (v if q == "support" else [v])]) if c}
+             for v in (printed, true)]
     return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
-                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")]
-                 == [printed, true]), None)
+                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")] == sides), None)
 
 
 def _symbol(claim, at, schemes, steps, printed):
@@ -221,9 +202,7 @@ def _symbol(claim, at, schemes, steps, printed):
     pn, pd = parse_expr(claim.get("expected"), ["z"] + params, key)
     if any(e[0] for e in pd):
         raise Unreadable(key, "z in the denominator")
-    A: dict = {}
-    for j, p in enumerate(N):
-        A = p_add(A, {(first + j,) + e: c for e, c in p.items()})
+    A = {(first + j,) + e: c for j, p in enumerate(N) for e, c in p.items()}
     Dz = {(0,) + e: c for e, c in D.items()}
     what = f"the symbol of {S.name or 'the against scheme'}" if S is not schemes[0] else f"the scheme's{_where(at)}"
     if not p_add(p_mul(pn, Dz), p_mul(A, pd), -1):
@@ -247,29 +226,26 @@ def _norm_value(claim, at, schemes, steps, printed):
 def _rules(claim, at, schemes, steps, printed):
     """The printed rules and support against the scheme file's mask (p_(mi+r) = Σ a_(r−m·off) p_(i+off))."""
     S = schemes[0]
-    first, N, _, _ = _mask(S, at)
+    first, N = _mask(S, at)[:2]
     lo, hi = (_int(x, f"claim {claim.get('id')}: support") for x in claim.get("support", [None, None]))
-    why, used, res = None, [], []
+    whys, used, res = [], [], []
     for rule in claim.get("rules", []):
-        r = _int(rule.get("residue"), "rules.residue")
-        res.append(r)
+        res.append(r := _int(rule.get("residue"), "rules.residue"))
         for idx, off in rule.get("terms", []):
-            idx, off = _int(idx, "rules.terms"), _int(off, "rules.terms")
-            if idx != r - S.m * off:
-                why = why or f"rule {S.m}i+{r}: a_{idx} on p_(i{off:+d}), the convention puts a_{r - S.m * off} there"
-            used.append(idx)
-    if why is None and sorted(res) != list(range(S.m)):
-        why = f"the rules do not cover each residue 0..{S.m - 1} once"
-    if why is None and sorted(used) != list(range(lo, hi + 1)):
-        why = f"the rules do not use each index {lo}..{hi} once"
-    if why is None and [lo, hi] != [first, first + len(N) - 1]:
-        why = f"the mask's support is [{first}, {first + len(N) - 1}], not [{lo}, {hi}]"
-    if why is None:
+            used.append(idx := _int(idx, "rules.terms"))
+            if idx != r - S.m * (off := _int(off, "rules.terms")):
+                whys.append(f"rule {S.m}i+{r}: a_{idx} on p_(i{off:+d}), the convention puts a_{r - S.m * off} there")
+    sup = [first, first + len(N) - 1]
+    whys += [w for bad, w in [
+        (sorted(res) != list(range(S.m)), f"the rules do not cover each residue 0..{S.m - 1} once"),
+        (sorted(used) != list(range(lo, hi + 1)), f"the rules do not use each index {lo}..{hi} once"),
+        ([lo, hi] != sup, f"the mask's support is {sup}, not [{lo}, {hi}]")] if bad]
+    if not whys:
         if not _of(steps, "refinement_rules"):
             raise NotDischarged("no refinement_rules step")
         return "confirmed", (f"the printed rules are the scheme file's: support [{lo}, {hi}] = the mask's, each index "
                              "once, where the convention puts it (checked by the checker)")
-    return _refuted(steps, printed, why + " (checked by the checker against the scheme file)")
+    return _refuted(steps, printed, whys[0] + " (checked by the checker against the scheme file)")
 
 
 def _qstep(s, quantity, k, names):
@@ -277,8 +253,7 @@ def _qstep(s, quantity, k, names):
     if s.get("quantity") != quantity or (k is not None and s.get("k") != k):
         return None
     if s.get("kind") == "value":
-        zero = (0,) * len(names)
-        return {zero: Fraction(s["value"])} if Fraction(s["value"]) else {}, {zero: Fraction(1)}
+        return const(Fraction(s["value"]), len(names)), const(1, len(names))
     perm = _perm(s["family"]["vars"], names)
     return None if perm is None else _ratfunc(s["value"], perm)
 
@@ -308,12 +283,12 @@ def _point_in_regions(claim, at, schemes, steps, printed):
     L, got = _cint(claim, "L"), {}
     for lev in claim.get("smoothness", []):
         n = _int(lev, f"claim {claim.get('id')}: smoothness") + 1
-        for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
+        for _, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1"):
             if _step_point(s) in (None, at):
-                got[n - 1] = (i, _fails(s))
+                got[n - 1] = _fails(s)  # whether the last such step fails
         if n - 1 not in got:
             raise NotDischarged(f"no norm step (n = {n}, L = {L}, '<' 1) at the claim's point")
-    bad = [lev for lev, (_, f) in got.items() if f]
+    bad = [lev for lev, fails in got.items() if fails]
     if bad:
         return "refuted", f"at the claim's point ||(1/m S_(n+1))^{L}|| >= 1 for n = {_listed(bad)} (recomputed norms)"
     return "confirmed", (f"at the claim's point ||(1/m S_(n+1))^{L}|| < 1 for n = {_listed(sorted(got))}: C^n by Dyn's "
@@ -329,7 +304,7 @@ def _no_solution(claim, at, schemes, steps, printed):
     S, k = schemes[0], int(mt.group(1))
     want = _rf(rhs, S.params, f"claim {claim.get('id')}: equation", S.m)
     for i, s in _of(steps, "no_solution", quantity="derivative_at_one", k=k):
-        v = _qstep({**s, "kind": "family_value"}, "derivative_at_one", k, S.params)
+        v = _qstep(s, "derivative_at_one", k, S.params)
         if v is None or not _eq(v, want):
             continue
         if _fails(s):
@@ -350,10 +325,8 @@ def _reproduction_rule(claim, at, schemes, steps, printed):
             continue
         d, tau = Q["reproduction_degree"], Fraction(_moment(Q["first"], Q["N"], 1).get((), 0)) / (S.m * Q["D"][()])
         for k in range(d + 1):
-            rhs = Fraction(S.m)
-            for l_ in range(k):
-                rhs *= constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}),
-                                f"claim {claim.get('id')}: factor")
+            rhs = Fraction(S.m) * math.prod(constant(_subst(claim.get("factor"), {"tau": f"({tau})", "l": str(l_)}),
+                                                     f"claim {claim.get('id')}: factor") for l_ in range(k))
             got = Fraction(_moment(Q["first"], Q["N"], k).get((), 0)) / Q["D"][()]
             if got != rhs:
                 return _refuted(steps, printed, (
@@ -381,7 +354,7 @@ def _lemma24_lhs(claim, at, schemes, steps, printed):
     d, names, vals = _design(claim)
     key, m, T = f"claim {claim.get('id')}: expected", _int(d.get("arity"), "design.arity"), _int(d.get("T"), "design.T")
     pn, pd = parse_expr(claim.get("expected"), ["z"] + names, key)
-    rn, rd = {}, {(0,) * (len(names) + 1): Fraction(1)}
+    rn, rd = {}, const(1, len(names) + 1)
     for x, e in vals.items():
         if (x * T).denominator != 1:
             raise Unreadable("design.values", f"{x} is not on the lattice (1/{T})Z")
@@ -401,14 +374,13 @@ def _prescribed_values(claim, at, schemes, steps, printed):
     """The design's values (the printed relations substituted) against φ on the lattice of a convergent scheme."""
     d, names, vals = _design(claim)
     S, rels = schemes[0], claim.get("relations", {})
+    zero = ({}, const(1, len(S.params)))
     for i, s in _of(steps, "limit_values"):
         perm, fam = (_perm(s["family"]["vars"], S.params), True) if "family" in s else ([], False)
         if perm is None:
             continue
-        E = _mp(s["denominator"], perm) if fam else {(): Fraction(1)}
-        phi = {Fraction(x): (_mp(P, perm) if fam else ({(): Fraction(P)} if Fraction(P) else {}), E)
-               for x, P in s["values"]}
-        zero = ({}, {(0,) * len(S.params): Fraction(1)})
+        E = _mp(s["denominator"], perm) if fam else const(1, 0)
+        phi = {Fraction(x): (_mp(P, perm) if fam else const(Fraction(P), 0), E) for x, P in s["values"]}
         proof = convergence_proof(S, at, steps, s)
         if proof is None:  # phi's values are the eigenvector's only for a convergent scheme
             continue
@@ -438,10 +410,10 @@ def _design_why(s, d, vals):
     if set(el) != set(want) or any(not _eq(_ratfunc(el[v]), _rf(want[v], vs, "design.eliminate")) for v in el):
         return "its elimination is not the design's"
     got = {Fraction(x): P for x, P in s["values"]}
-    if set(got) != set(vals) or any(not _eq((_mp(got[x]), {(0,) * len(vs): Fraction(1)}), _rf(vals[x], vs, "design"))
+    if set(got) != set(vals) or any(not _eq((_mp(got[x]), const(1, len(vs))), _rf(vals[x], vs, "design"))
                                     for x in got):
         return "its values are not the design's"
-    A, one = {}, {(0,) * (len(vs) + 1): Fraction(1)}
+    A, one = {}, const(1, len(vs) + 1)
     for prod in s["ansatz"]:
         A = p_add(A, {(e[0] + s["shift"],) + e[1:]: c for e, c in reduce(p_mul, map(_mp, prod), one).items()})
     pn, pd = parse_expr(d.get("ansatz"), ["z"] + vs, "design.ansatz")
@@ -495,15 +467,6 @@ def _max_reproduction(claim, at, schemes, steps, printed):
     """degree d: nowhere_divides steps (σ_m^(d+2)) covering the parameter space: reproduction degree <= d."""
     if printed in ("refuted", "corrected"):
         raise NotDischarged("a refutation of max_reproduction has no step form")
-    try:
-        return _max_reproduction_proof(claim, schemes, steps)
-    except NotDischarged:
-        if printed == "undetermined" and _of(steps, "nowhere_divides"):  # what was tried
-            return "undetermined", "the nowhere_divides steps do not cover the parameter space"
-        raise
-
-
-def _max_reproduction_proof(claim, schemes, steps):
     S, n = schemes[0], _cint(claim, "degree") + 2
     nd = [s for _, s in _of(steps, "nowhere_divides", n=n)]
     full = [s for s in nd if S.same_family(*_fam(s["family"]), None) is None]
@@ -528,21 +491,22 @@ def _max_reproduction_proof(claim, schemes, steps):
             return "confirmed", (f"sigma_m^{n} divides a(z) nowhere: for t = P/Q (every point with {fv[i]} != {x0}, "
                                  f"through the reparametrisation) and on {fv[i]} = {x0}: reproduction degree "
                                  f"<= {n - 2}")
+    if printed == "undetermined" and _of(steps, "nowhere_divides"):  # what was tried
+        return "undetermined", "the nowhere_divides steps do not cover the parameter space"
     raise NotDischarged(f"the nowhere_divides steps (n = {n}) do not cover every point of the parameter space")
 
 
-# ---- lines of a pencil: boundary, and the wedges of a confirmed two-parameter region -----------------------------
+# ---- lines of a pencil: boundary; region and example_interval, a two-parameter region by its wedges ---------------
 
 _SQRT = r"sqrt\(\s*([0-9]+(?:/[0-9]+)?)\s*\)"
 
 
 def _line(text, x) -> tuple | None:
     """(a0, a1, b0, b1, r) with the printed expression = (a0 + a1 x) + (b0 + b1 x)·sqrt(r), or None."""
-    text = str(text)
-    rads = set(re.findall(_SQRT, text))
-    if len(rads) > 1 or text.count("sqrt") != len(re.findall(_SQRT, text)):
+    text, found = str(text), re.findall(_SQRT, str(text))
+    if len(set(found)) > 1 or text.count("sqrt") != len(found):
         return None
-    r = Fraction(rads.pop()) if rads else Fraction(0)
+    r = Fraction(found[0]) if found else Fraction(0)
     n, d = parse_expr(re.sub(_SQRT, "(S_)", text), ["S_", x], "line")
     if set(d) != {(0, 0)}:
         return None
@@ -571,10 +535,7 @@ def _strict(cond) -> list | None:
 
 def _side(cond, x, apex_x) -> int | None:
     """-1 or 1 for a printed 'x < apex_x' or 'x > apex_x' (either way round); None else."""
-    parts = _strict(cond)
-    if parts is None:
-        return None
-    a, rel, b = parts
+    a, rel, b = _strict(cond) or (None, None, None)  # (None: no side)
     s = -1 if rel == "<" else 1
     if b == x:
         a, b, s = b, a, -s
@@ -603,8 +564,7 @@ def _criterion_bound(s, reds, n, L) -> bool:
     """A (nested) criterion step of the printed n and L whose family is one of ``reds``."""
     if s.get("n") != n or s.get("L") != L:
         return False
-    nums = [{(i,): Fraction(c) for i, c in enumerate(q) if Fraction(c)} for q in s["mask"]]
-    den = {(i,): Fraction(c) for i, c in enumerate(s["den"]) if Fraction(c)}
+    nums, den = [as_mp([Fraction(c) for c in q]) for q in s["mask"]], as_mp([Fraction(c) for c in s["den"]])
     return any(R.same_family([s.get("param", "p")], nums, den, None) is None for R in reds)
 
 
@@ -642,32 +602,41 @@ def _boundary(claim, at, schemes, steps, printed):
 
 
 def _region(claim, at, schemes, steps, printed):
-    """region: obligations.py's, and in two parameters confirmed when every printed branch is a wedge step."""
-    S = schemes[0]
-    if len(S.params) == 2 and printed == "undetermined" and claim.get("L") != "auto":
-        try:  # an undetermined print is accepted only when the wedges do not confirm the region
-            return _region(claim, at, schemes, steps, "confirmed")
-        except NotDischarged:
-            got = _region1(claim, at, schemes, steps, printed)
-            if got is None and not _of(steps, "wedge"):
-                raise NotDischarged("no wedge step: nothing was tried on the printed region") from None
-            return got or ("undetermined", "the wedges do not cover the printed region")
-    if len(S.params) != 2 or printed not in ("confirmed", "corrected") or claim.get("L") == "auto":
-        return _region1(claim, at, schemes, steps, printed)
-    n, L = _cint(claim, "smoothness") + 1, _cint(claim, "L")
+    """region (one or two parameters), example_interval: the criterion at the printed L (L = "auto": confirmed at
+    some L <= max_L, else the verdict at L = max_L); in two parameters confirmed when each printed branch is a wedge."""
+    two = claim["kind"] == "region" and len(schemes[0].params) == 2  # (a region's scheme read first)
+    n = _cint(claim, "smoothness") + 1
+    if claim.get("L") == "auto" and claim["kind"] == "region":
+        max_L = _cint(claim, "max_L", 8)
+        if printed == "confirmed":
+            for L in sorted({s["L"] for _, s in _of(steps, "criterion_on_interval", n=n)
+                             if isinstance(s.get("L"), int) and not isinstance(s["L"], bool) and 1 <= s["L"] <= max_L}):
+                try:
+                    got = _region_L(claim, at, schemes, steps, printed, n, L)
+                except NotDischarged:
+                    continue
+                if got and got[0] == "confirmed":
+                    return got[0], f"L = {L} (L = \"auto\", max_L = {max_L}): {got[1]}"
+        got = _region_L(claim, at, schemes, steps, printed, n, max_L)
+        return got and (got[0], f"L = \"auto\" (max_L = {max_L}), the verdict at L = {max_L} (the smaller L "
+                                "are not bound here): " + got[1])
+    L = _cint(claim, "L")
+    if not two or printed not in ("confirmed", "corrected", "undetermined"):
+        return _region_L(claim, at, schemes, steps, printed, n, L)
+    if printed == "undetermined":  # derive has found the confirmed obligation not discharged
+        got = _region_L(claim, at, schemes, steps, printed, n, L)
+        if got is None and not _of(steps, "wedge"):
+            raise NotDischarged("no wedge step: nothing was tried on the printed region")
+        return got or ("undetermined", "the wedges do not cover the printed region")
     crit = _of(steps, "criterion_on_interval")
     if not crit or any(s.get("n") != n or s.get("L") != L for _, s in crit):
         raise NotDischarged(f"the criterion steps are not all of n = {n}, L = {L}")
-    if printed == "corrected":  # the refutation as obligations.py binds it; the correction: its wedges' smoothness
-        got = _region1(claim, at, schemes, steps, printed)
+    if printed == "corrected":  # the refutation as in one parameter; the correction: its wedges' smoothness
         wedges = [i for i, w in _of(steps, "wedge") if _correction(w)]
-        tail = "the correction's steps hold as stated, but the correction's obligation is not bound yet"
-        if got and got[0] == "corrected" and wedges and tail in got[1]:
-            return "corrected", got[1].replace(tail, (
-                f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion "
-                f"step (n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not "
-                "bound)"))
-        return got
+        return _region_L(claim, at, schemes, steps, printed, n, L, (
+            f"the correction: C^{n - 1} on the wedges of steps {wedges}, each inside the interval of a criterion step "
+            f"(n = {n}, L = {L}) on the reduced family in t (that they are the whole true region is not bound)")
+            if wedges else None)
     used = []
     for br in claim.get("any_of") or [claim.get("condition", [])]:
         hit = next((i for i, w in _of(steps, "wedge") if _is_wedge(br, w)), None)
@@ -676,6 +645,53 @@ def _region(claim, at, schemes, steps, printed):
         used.append(hit)
     return "confirmed", (f"every printed branch is a wedge (steps {used}) on which ||(1/m S_{n})^{L}|| < 1 (a "
                          f"criterion step on the reduced family in t): C^{n - 1} by Dyn's criterion")
+
+
+def _region_L(claim, at, schemes, steps, printed, n, L, fix=None):
+    """The region at one L: refuted (corrected; ``fix``: what a bound correction proves) by a failing norm step at a
+    point of the printed set, confirmed by a criterion step on an interval holding it; None: confirmed in two params."""
+    cid = claim.get("id")
+    if claim["kind"] == "example_interval":
+        param, (lo_, hi_) = claim.get("param"), claim.get("interval", [None, None])
+        branches = [[f"{lo_} < {param}", f"{param} < {hi_}"]]
+    else:
+        branches, params = claim.get("any_of") or [claim.get("condition", [])], schemes[0].params
+        param = params[0] if len(params) == 1 else None
+    witness = next(((i, s) for i, s in _of(steps, "norm", n=n, L=L, relation="<", bound="1")
+                    if (pt := _step_point(s)) is not None and _fails(s)
+                    and all(pt.get(k) == v for k, v in (at or {}).items())
+                    and any(all(condition_holds(c, pt, f"claim {cid}: condition") for c in b) for b in branches)), None)
+    covered = correction = None
+    one = param is not None and len(branches) == 1  # one interval in the one parameter
+    if one:
+        iv = interval_of(branches[0], param, f"claim {cid}: condition")
+        for i, s in _of(steps, "criterion_on_interval", n=n, L=L):
+            if s.get("param", "p") != param or iv is None:
+                continue
+            lo, hi = quad(s["interval"][0], "interval"), quad(s["interval"][1], "interval")
+            if qle(lo, iv[0]) and qle(iv[1], hi):
+                covered = i
+            elif _correction(s):
+                correction = (i, s["interval"])
+    if witness:
+        said = f"the printed set contains the point {_said(witness[1]['point'])} where"
+        if correction:
+            return "corrected", (f"{said} the L = {L} criterion for C^{n - 1} fails (step {witness[0]}); the criterion "
+                                 f"holds on the interval {correction[1]} (step {correction[0]}), the correction")
+        said += f" ||(1/m S_{n})^{L}|| >= 1 (step {witness[0]})"
+        if any(_correction(s) for s in steps):
+            return "corrected", f"{said}, verified; " + (fix or "the correction's steps hold as stated, but the "
+                                                           "correction's obligation is not bound yet")
+        return "refuted", f"{said}: the L = {L} criterion does not give C^{n - 1} there"
+    if covered is not None:
+        return "confirmed", (f"||(1/m S_{n})^{L}|| < 1 on an interval containing the printed set (step {covered}): "
+                             f"C^{n - 1} by Dyn's criterion")
+    if printed in ("refuted", "corrected"):
+        raise NotDischarged(f"no norm step (n = {n}, L = {L}, relation '<', bound 1, expected to fail) at a point "
+                            "of the printed set: a refutation must be an instance of the printed claim")
+    if one:
+        raise NotDischarged(f"no criterion step (n = {n}, L = {L}) on an interval containing the printed set")
+    return None  # a confirmed two-parameter region: the wedge obligation is not bound yet
 
 
 def _is_wedge(br, w) -> bool:
@@ -705,7 +721,7 @@ def _is_wedge(br, w) -> bool:
 def _norm_classes(claim, at, schemes, steps, printed):
     """Each legible printed class against the class_sum steps whose terms are exactly it, holding or failing."""
     S, n, L = schemes[0], _cint(claim, "n"), _cint(claim, "L")
-    one = {(0,) * len(S.params): Fraction(1)}
+    one = const(1, len(S.params))
     den = _rf(claim.get("denominator", "1"), S.params, f"claim {claim.get('id')}: denominator")
     ok, bad, open_ = [], [], []
     for ci, spec in enumerate(claim.get("classes", [])):
@@ -716,10 +732,8 @@ def _norm_classes(claim, at, schemes, steps, printed):
             want = [(abs(constant(spec["constant"], "classes.constant")), one, one)]
         else:
             sc = constant(spec.get("scale", "1"), "classes.scale")
-            want = []
-            for w, e in spec.get("terms", []):
-                N, D = _rf(e, S.params, "classes.terms")
-                want.append((abs(sc * Fraction(w)), p_mul(N, den[1]), p_mul(D, den[0])))
+            want = [(abs(sc * Fraction(w)), p_mul(N, den[1]), p_mul(D, den[0]))
+                    for w, (N, D) in ((w, _rf(e, S.params, "classes.terms")) for w, e in spec.get("terms", []))]
         hit = next((s for _, s in _of(steps, "class_sum", n=n, L=L) if _is_class(s, want, S.params)), None)
         (bad if hit and _fails(hit) else ok if hit else open_).append(ci)
     if bad:
@@ -739,18 +753,16 @@ def _is_class(s, want, params) -> bool:
     perm = _perm(s["family"]["vars"], params)
     if perm is None or _correction(s) or len(s["terms"]) != len(want):
         return False
-    for (w, P, Q), (w2, P2, Q2) in zip([(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]], want):
-        wP, wP2 = {e: w * c for e, c in P.items()}, {e: w2 * c for e, c in P2.items()}
-        if not any(not p_add(p_mul(wP, Q2), p_mul(wP2, Q), sg) for sg in (1, -1)):
-            return False
-    return True
+    terms = [(Fraction(w), _mp(P, perm), _mp(Q, perm)) for w, P, Q in s["terms"]]
+    return all(any(not p_add(p_mul({e: w * c for e, c in P.items()}, Q2), p_mul({e: w2 * c for e, c in P2.items()}, Q),
+                             sg) for sg in (1, -1)) for (w, P, Q), (w2, P2, Q2) in zip(terms, want))
 
 
 DERIVE = {**RULES, "value": _value, "rules": _rules, "derivatives": _derivatives, "point_in_regions": _point_in_regions,
           "no_solution": _no_solution, "reproduction_rule": _reproduction_rule, "lemma24_lhs": _lemma24_lhs,
           "prescribed_values": _prescribed_values, "design_families": _design_families,
           "effective_parameters": _effective_parameters, "max_reproduction": _max_reproduction,
-          "boundary": _boundary, "region": _region, "norm_classes": _norm_classes}
+          "boundary": _boundary, "region": _region, "example_interval": _region, "norm_classes": _norm_classes}
 
 
 def derive(claim: dict, at: dict | None, schemes: list, steps: list, printed: str) -> tuple | None:
