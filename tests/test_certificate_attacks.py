@@ -308,8 +308,7 @@ def test_attack_refutation_at_a_point_outside_the_printed_set(lit):
     c = copy.deepcopy(certs["planted-C1-L2-too-wide"])
     assert verdict_of(root, c)[0] == []
     w = F(3, 10)  # the criterion fails there too, but 3/10 is not in the printed 0 < w < 1/4
-    pis, norm = c["steps"]
-    pis["point"], pis["conditions"] = [str(w)], [{"relation": ">", "u": [["1", [1]]]}]  # a condition it chose
+    (norm,) = c["steps"]
     norm["point"] = {"w": str(w)}
     a = [-w, 0, F(1, 2) + w, 1, F(1, 2) + w, 0, -w]
     norm["value"] = str(C.norm_value(a, 2, 2, 2))

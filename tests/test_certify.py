@@ -132,8 +132,7 @@ def all_steps():
         W.norm_step(DD4, 2, 2, 2, "<", 1),
         W.norm_step(CUBIC_BSPLINE, 2, 3, 1, "<", 1),
         W.polynomial_identity_step(["x", "y"], [[x, x]], [[{(2, 0): 1, (1, 1): 2, (0, 2): 1}]]),
-        W.point_in_set_step(["x", "y"], [F(1, 10), F(1, 5)],
-                            [{"u": {(0, 1): 1, (0, 0): F(1, 8)}, "v": {(0, 0): F(-1, 8)}, "r": 5, "relation": ">"}]),
+        W.polynomial_identity_step(["x"], [[{(1,): 1, (0,): 1}, {(1,): 1, (0,): -1}]], [[{(2,): 1, (0,): -1}]]),
         dlg_step(),
         W.criterion_interval_step(DLG, 2, 2, 3, F(1, 100), F(3, 20), param="w"),  # has a free term
         W.spectral_lower_step(DD4, 2, 4, 2, 0, [0], 2, alpha_upper=2),
@@ -535,19 +534,14 @@ def test_tamper_criterion_step(data):
     tamper_property(step, data.draw(mutations(step)))
 
 
-def test_tamper_identity_and_point_steps():
-    ident, point = STEPS[9], STEPS[10]
-    assert (ident["kind"], point["kind"]) == ("polynomial_identity", "point_in_set")
-    for path, v in leaves(ident):
-        if isinstance(v, str) and path[0] in ("lhs", "rhs"):
-            s = copy.deepcopy(ident)
-            set_at(s, path, W.num(fq(v) + 1))
-            assert not accepts(cert(s))
-    s = copy.deepcopy(point)
-    s["point"][1] = "1/10"  # y = 1/10 < (√5 − 1)/8 − ... : 1/10 + 1/8 − √5/8 < 0
-    assert not accepts(cert(s))
-    s["conditions"][0]["relation"] = "<"
-    assert accepts(cert(s))
+def test_tamper_identity_steps():
+    for ident in STEPS[9], STEPS[10]:  # (x + y)^2 = x^2 + 2xy + y^2 and (x + 1)(x - 1) = x^2 - 1
+        assert ident["kind"] == "polynomial_identity" and accepts(cert(ident))
+        for path, v in leaves(ident):
+            if isinstance(v, str) and path[0] in ("lhs", "rhs"):
+                s = copy.deepcopy(ident)
+                set_at(s, path, W.num(fq(v) + 1))
+                assert not accepts(cert(s))
 
 
 # ---- real data: the He–Xue–Zhong–Qi six-ary family (proofs/he2025) -------------------------------------------
@@ -584,18 +578,6 @@ def he():
 def he_t_interval(n):
     (iv,) = he().regions[n]
     return iv.lower, iv.upper
-
-
-def branch_conditions(n, side=1):
-    """point_in_set conditions of the printed branch of C^(n-1) (side 1: omega > -2)."""
-    lower, upper = BRANCH[n] if side == 1 else BRANCH[n][::-1]
-    conds = [{"u": {(1, 0): side, (0, 0): 2 * side}, "relation": ">"}]
-    for kind_, name in (("lower", lower), ("upper", upper)):
-        a0, a1, b0, b1, r = line(name)
-        sgn = 1 if kind_ == "lower" else -1  # y > line:  y - a0 - a1 x - (b0 + b1 x) sqrt(r) > 0
-        conds.append({"u": {(0, 1): sgn, (0, 0): -sgn * a0, (1, 0): -sgn * a1},
-                      "v": {(0, 0): -sgn * b0, (1, 0): -sgn * b1}, "r": r, "relation": ">"})
-    return conds
 
 
 def test_he_family_steps_and_verdicts():
@@ -662,7 +644,6 @@ def he_corrected(n, point):
     lo, hi = he_t_interval(n)
     pt = {"omega": point[0], "mu3": point[1]}
     steps = [
-        W.with_role(W.point_in_set_step(["omega", "mu3"], point, branch_conditions(n)), "witness"),
         W.with_role(W.norm_step(h.fam, 6, n, 1, "<", 1, expect="fails", point=pt), "witness"),
         W.reparametrisation_step(h.fam, h.red, h.eff.invariant),
         W.with_role(W.wedge_step(["omega", "mu3"], h.apex, 1, (lo, hi)), "correction"),
@@ -677,7 +658,7 @@ def test_he_corrected_region_and_swapped_verdicts(n, point):
     c = he_corrected(n, point)
     validate(c)
     assert C.check_certificate(json.loads(W.dumps(c))) == []
-    assert F(c["steps"][1]["value"]) > 1
+    assert F(c["steps"][0]["value"]) > 1
     for v in ("confirmed", "holds", "undetermined"):  # swapped verdicts are rejected
         bad = copy.deepcopy(c)
         bad["subject"]["verdict"] = v
@@ -687,13 +668,13 @@ def test_he_corrected_region_and_swapped_verdicts(n, point):
     bad = copy.deepcopy(c)
     bad["subject"]["verdict"] = "refuted"
     assert accepts(bad)  # a corrected certificate also refutes the print
-    for i in (3, 4):  # without a correction step, "corrected" is not supported
+    for i in (2, 3):  # without a correction step, "corrected" is not supported
         bad = copy.deepcopy(c)
-        for j in (3, 4):
+        for j in (2, 3):
             bad["steps"][j].pop("role")
         assert not accepts(bad)
     bad = copy.deepcopy(c)
-    bad["steps"][1].pop("expect")  # the refuting norm is then a false claim
+    bad["steps"][0].pop("expect")  # the refuting norm is then a false claim
     assert not accepts(bad)
     bad["subject"]["verdict"] = "confirmed"
     assert not accepts(bad)
@@ -724,7 +705,7 @@ def test_verdict_rules_on_small_certificates():
     assert not accepts(cert({k: v for k, v in no.items() if k != "expect"}, verdict="holds"))
     # only negatable kinds may expect "fails"; a correction must hold; unknown marks are malformed
     for bad in [W.divides_step(DD4, 2, 4) | {"expect": "fails"}, no | {"role": "correction"}, ok | {"expect": "no"},
-                ok | {"role": "lemma"}, STEPS[10] | {"expect": "fails"}]:
+                ok | {"role": "lemma"}, STEPS[11] | {"expect": "fails"}]:
         c = cert(ok)
         c["steps"].append(bad)
         with pytest.raises(C.Malformed):
@@ -969,10 +950,6 @@ def lattice_steps():
         W.limit_values_step(DD4, 2, {0: 1}, shift=-3, interpolatory="primal"),
         W.limit_values_step(dlg, 2, {0: 1}, shift=-3, interpolatory="primal"),
         W.limit_values_step(CHAIKIN, 2, B2),
-        W.refinement_rules_step(DD4, 2, [(0, [(2, -1), (0, 0), (-2, 1)]), (1, [(-3, 2), (-1, 1), (1, 0), (3, -1)])],
-                                shift=-3),
-        W.refinement_rules_step(dlg, 2, [(1, [(-3, 2), (-1, 1), (1, 0), (3, -1)]), (0, [(2, -1), (0, 0), (-2, 1)])],
-                                shift=-3),
     ]
 
 
@@ -1002,9 +979,7 @@ def test_holder_and_lattice_builders_refuse_false_statements():
                 lambda: W.holder_order_step(2, ">", (DD4, None, [pu]), (DD4, None, [sl])),
                 lambda: W.limit_values_step(DD4, 2, {0: 1, F(1, 2): 0}, shift=-3),      # not on Z
                 lambda: W.limit_values_step(DD4, 2, {0: F(1, 2), 1: F(1, 2)}, shift=-3),
-                lambda: W.limit_values_step(CHAIKIN, 2, B2, interpolatory="dual"),
-                lambda: W.refinement_rules_step(DD4, 2, [(0, [(2, -1), (0, 0)]), (1, [(-3, 2), (-1, 1), (1, 0),
-                                                                                      (3, -1)])], shift=-3)]:
+                lambda: W.limit_values_step(CHAIKIN, 2, B2, interpolatory="dual")]:
         with pytest.raises(ValueError):
             bad()
 
@@ -1086,10 +1061,6 @@ def lattice_truth(s) -> bool:
     """By the writer's FLINT builders (independent of check.py)."""
     try:
         mask = family_of(s["family"]) if "family" in s else [fq(c) for c in s["mask"]]
-        if s["kind"] == "refinement_rules":
-            W.refinement_rules_step(mask, s["m"], [(r["residue"], [tuple(t) for t in r["terms"]]) for r in s["rules"]],
-                                    shift=s.get("shift", 0))
-            return True
         if "family" in s:
             E = terms_of(s["denominator"])
             vals = {fq(x): (terms_of(p), E) for x, p in s["values"]}
@@ -1105,8 +1076,7 @@ def lattice_truth(s) -> bool:
 
 for _k in ("holder_claim", "holder_order"):
     FAMILY_ORACLES[_k] = holder_truth
-for _k in ("limit_values", "refinement_rules"):
-    FAMILY_ORACLES[_k] = lattice_truth
+FAMILY_ORACLES["limit_values"] = lattice_truth
 
 
 @settings(max_examples=200, deadline=None)
@@ -1389,7 +1359,7 @@ def test_genuine_certificates_of_every_kind_are_accepted(genuine):
         failures, label, statement = C.verify(copy.deepcopy(c), root)
         assert failures == [], (c["subject"]["id"], failures)
         kinds |= {s["kind"] for s in c["steps"]}
-    assert {"holder_claim", "criterion_on_interval", "norm", "point_in_set", "family_value", "limit_values",
+    assert {"holder_claim", "criterion_on_interval", "norm", "family_value", "limit_values",
             "spectral_lower", "polytope_upper", "divides", "not_divides", "value"} <= kinds
 
 
@@ -1447,8 +1417,6 @@ def accepted_mutation_is_true(c, m, path, genuine_statement, statement) -> bool:
     if kind == "holder_claim" and "bounds" in path:
         b = step["bounds"][path[3]] if isinstance(path[3], int) else None
         return b is not None and bound_truth(b) and statement == genuine_statement
-    if kind == "point_in_set":  # the obligation evaluates the printed set itself: this step is not read
-        return statement == genuine_statement
     if kind == "family_value" and path[2:4] == ("value", "denominator"):
         return step["value"]["numerator"] == [] and statement == genuine_statement  # 0/d is 0 for any d != 0
     if kind == "limit_values" and path[2] == "rank_point":

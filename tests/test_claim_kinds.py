@@ -3,12 +3,15 @@ with L = "auto". Each verdict is checked both ways (a true and a false claim), a
 re-checked by `subcert check` (a genuine one accepted, a tampered one rejected)."""
 
 import glob
+import hashlib
 import json
 import os
+import tomllib
 
 import pytest
 
 from subcert.certify import writer as W
+from subcert.certify.problem import claim_digest
 from subcert.cli import main
 
 DLG_SYMBOL = "-w*z^(-3) + (1/2 + w)*z^(-1) + 1 + (1/2 + w)*z - w*z^3"
@@ -294,7 +297,10 @@ def structure_root(tmp_path):
                                                                 ("skew2", "skew2.toml"), ("dlg", "dlg.toml"))), files)
 
 
-def test_refuted_structural_values_have_certificates_stating_the_true_value(capsys, tmp_path):
+def test_refuted_structural_values_have_certificates_the_checker_decides_itself(capsys, tmp_path):
+    """sigma_multiplicity, support and symmetry are computed by the checker from the scheme file: the certificates
+    carry no steps, and the checker's own computation is what confirms or refutes. Both ways: the genuine ones are
+    accepted; the verdict flipped, or the printed value made true (claim and inputs re-hashed), is rejected."""
     root = structure_root(tmp_path)
     certs = root / "certs"
     _, rows = audit(capsys, root, "--certificates", str(certs))
@@ -307,28 +313,37 @@ def test_refuted_structural_values_have_certificates_stating_the_true_value(caps
     assert code == 0 and all(r["ok"] for r in res), res
     reasons = {r["claim"]: r["reason"] for r in res}
     assert "sigma_multiplicity identically in the parameters is 4, not the printed 5" in reasons["sigma-wrong"]
-    assert "states the true value, which the checker confirms" in reasons["support-wrong"]
+    assert "support identically in the parameters is [-3, 3], not the printed [-3, 4]" in reasons["support-wrong"]
     assert "symmetry" in reasons["symmetry-none"] and "is none, not the printed primal" in reasons["symmetry-none"]
+    claims = root / "proofs" / "claims.toml"
+    text = claims.read_text()
+    true = {"sigma-wrong": ("expected = 5", "expected = 4"), "support-wrong": ("expected = [-3, 4]",
+                                                                              "expected = [-3, 3]"),
+            "symmetry-wrong": ('expected = "dual"', 'expected = "primal"'),
+            "symmetry-none": ('expected = "primal"', 'expected = "none"')}
     for cid in ("sigma-wrong", "support-wrong", "symmetry-wrong", "symmetry-none", "sigma-family"):
         cert = json.load(open(paths[cid]))
-        (wit,) = [s for s in cert["steps"] if s["kind"] == "polynomial_identity" and s.get("vars") == ["x"]]
-        assert wit["expect"] == "fails" and wit["role"] == "witness"
-        for name, mutate in (
-                ("no statement of the true value", lambda c: c["steps"].remove(
-                    [s for s in c["steps"] if s.get("vars") == ["x"]][0])),
-                ("a wrong true value", lambda c: [s for s in c["steps"] if s.get("vars") == ["x"]][0].update(
-                    rhs=[[[["7", [0]]]]])),
-                ("confirmed", lambda c: c["subject"].update(verdict="confirmed"))):
-            bad = json.loads(json.dumps(cert))
-            mutate(bad)
-            if not bad["steps"]:
-                continue
-            out = tmp_path / "bad.cert.json"
-            out.write_text(json.dumps(bad))
-            code, res = check(capsys, root, out)
-            assert code == 1 and not res[0]["ok"], (cid, name, res)
-            if name != "confirmed":
-                assert "step" in res[0]["reason"] and "true" in res[0]["reason"], (cid, name, res)
+        assert cert["steps"] == [], cid
+        bad = json.loads(json.dumps(cert))
+        bad["subject"]["verdict"] = "confirmed"
+        out = tmp_path / "bad.cert.json"
+        out.write_text(json.dumps(bad))
+        code, res = check(capsys, root, out)
+        assert code == 1 and "not the printed verdict 'confirmed'" in res[0]["reason"], (cid, res)
+        if cid not in true:
+            continue
+        start = text.index(f'id = "{cid}"')
+        old, repl = true[cid]
+        claims.write_text(text[:start] + text[start:].replace(old, repl, 1))
+        made = json.loads(json.dumps(cert))
+        table = next(c for c in tomllib.loads(claims.read_text())["claim"] if c["id"] == cid)
+        made["subject"]["claim_sha256"] = claim_digest(table)
+        for inp in made["inputs"]:
+            inp["sha256"] = hashlib.sha256((root / inp["path"]).read_bytes()).hexdigest()
+        out.write_text(json.dumps(made))
+        code, res = check(capsys, root, out)
+        claims.write_text(text)
+        assert code == 1 and "the steps prove 'confirmed'" in res[0]["reason"], (cid, res)
 
 
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme

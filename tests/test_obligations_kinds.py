@@ -64,11 +64,15 @@ CHANGE = {
     "dfh-sigma3": ('factor = "(1 + z)^3"', 'factor = "(1 + z)^4"'),
 }
 # the step kind an obligation rests on (deleting those steps must be rejected); the checker computes the others
-KEY_STEPS = {"rules-3.1": "refinement_rules", "norm-S2": "class_sum", "norm-S3": "class_sum",
+KEY_STEPS = {"norm-S2": "class_sum", "norm-S3": "class_sum",
              "families-3": "design_solution", "prescribed-values-3": "limit_values",
              "thm-3.2-no-degree4": "nowhere_divides", "thm-3.2-no-degree4-argument": "no_solution",
              "example-3.3-best": "norm", "parameters-effective": "effective_parameters", "thm-3.1-C0": "wedge",
              "thm-3.1-C1": "norm", "thm-3.1-C0-lower": "boundary_line", "thm-3.1-C1-lower": "boundary_line"}
+
+
+# refutations the checker computes from the claims and scheme files itself: a witness step there only restates it
+RECOMPUTED = ("lemma-2.3", "prescribed-values-3", "symbol-3.1")
 
 
 @pytest.fixture(scope="module")
@@ -179,14 +183,14 @@ def test_deleted_witness_or_key_steps_are_rejected(certs, cid):
         drops.append(lambda s: s.get("kind") == KEY_STEPS[cid])
     if not drops:
         pytest.skip("the checker computes this quantity itself from the scheme file: no step to delete")
-    for drop in drops:
+    for j, drop in enumerate(drops):
         c = copy.deepcopy(c0)
         c["steps"] = [s for s in c["steps"] if not drop(s)]
-        if not c["steps"] and c["subject"]["verdict"] != "undetermined":  # an undetermined one may have none
-            with pytest.raises(C.Malformed):
-                verify(root, c)
-            continue
-        assert verify(root, c)[0], cid
+        got = verify(root, c)
+        if cid in RECOMPUTED and j == 0:  # the witness restated what the checker computes from the problem itself
+            assert not got[0] and got[2] == verify(root, c0)[2], (cid, got)
+        else:
+            assert got[0], cid
 
 
 def test_two_parameter_correction_without_its_witness_does_not_confirm(certs):

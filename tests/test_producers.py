@@ -161,7 +161,7 @@ def test_he_audit_certificates(he_audit):
     lv, conv = certs["title-dual-interpolatory"]["steps"]
     assert lv["interpolatory"] == "dual" and lv["tau"] == "1/2"
     assert conv["kind"] == "norm" and conv["n"] == 1 and conv["point"] == lv["rank_point"]
-    assert [s["kind"] for s in certs["rules-3.1"]["steps"]] == ["refinement_rules"]
+    assert certs["rules-3.1"]["steps"] == []  # the checker compares the printed rules with the mask itself
     pv = certs["prescribed-values-3"]["steps"]
     assert [(s["kind"], s.get("expect", "holds")) for s in pv] == [("limit_values", "holds"), ("norm", "holds"),
                                                                    ("polynomial_identity", "fails")]
@@ -196,11 +196,11 @@ def test_he_audit_certificates(he_audit):
     assert kinds.count("wedge") == 2 and "reparametrisation" in kinds and "criterion_on_interval" in kinds
     c1 = certs["thm-3.1-C1"]
     roles = [(s["kind"], s.get("role", "proof"), s.get("expect", "holds")) for s in c1["steps"]]
-    assert ("point_in_set", "witness", "holds") in roles and ("norm", "witness", "fails") in roles
+    assert ("norm", "witness", "fails") in roles and not any(k == "point_in_set" for k, _, _ in roles)
     assert ("criterion_on_interval", "correction", "holds") in roles
     ex = certs["example-3.3-C0"]
-    assert [s.get("role") for s in ex["steps"]] == ["witness", "witness", "correction"]
-    assert ex["steps"][2]["param"] == "mu3"
+    assert [s.get("role") for s in ex["steps"]] == ["witness", "correction"]
+    assert ex["steps"][1]["param"] == "mu3"
     lem = certs["lemma-2.3"]
     assert any(s.get("expect") == "fails" and s["kind"] == "value" and s["k"] == 1 for s in lem["steps"])
     sym = certs["symbol-3.1"]
@@ -232,8 +232,7 @@ def test_swapped_verdicts_rejected(he_audit, lit_audit):
 def test_witness_moved_into_certified_region_rejected(he_audit, lit_audit):
     # literature: w = 1/5 -> 1/10, inside the certified (0, (sqrt 5 - 1)/8); the norm value updated to the truth
     c = copy.deepcopy(lit_audit[1]["planted-C1-L2-too-wide"])
-    pis, nrm = c["steps"]
-    pis["point"] = ["1/10"]
+    (nrm,) = c["steps"]
     nrm["point"] = {"w": "1/10"}
     fam = W.Family(["w"], [{(i,): F(x) for i, x in enumerate(co)} for co in [[0, -1], [], [F(1, 2), 1], [1],
                                                                             [F(1, 2), 1], [], [0, -1]]])
@@ -247,8 +246,6 @@ def test_witness_moved_into_certified_region_rejected(he_audit, lit_audit):
     t = F(crit["cells"][0]["sample"])
     pt = {"omega": F(-1), "mu3": F(75, 64) + t * (F(-1) + 2)}
     for s in c["steps"]:
-        if s["kind"] == "point_in_set":
-            s["point"] = [W.num(pt["omega"]), W.num(pt["mu3"])]
         if s["kind"] == "norm":
             s["point"] = {k: W.num(v) for k, v in pt.items()}
             fam = W.Family(s["family"]["vars"], [{tuple(e): F(x) for x, e in n} for n in s["family"]["numerators"]],
@@ -275,10 +272,6 @@ def test_holder_statements_tampered_rejected(he_audit, lit_audit):
     # a limit value changed: the refinement equation fails
     c = copy.deepcopy(he_audit[1]["title-dual-interpolatory"])
     c["steps"][0]["values"][0][1][0][0] = W.num(F(c["steps"][0]["values"][0][1][0][0]) + 1)
-    assert not accepts(c)
-    # a printed rule with a term moved to another residue: rejected
-    c = copy.deepcopy(he_audit[1]["rules-3.1"])
-    c["steps"][0]["rules"][0]["terms"][0][1] += 1
     assert not accepts(c)
 
 

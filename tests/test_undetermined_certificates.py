@@ -260,11 +260,7 @@ def test_verdict_word_changed_is_rejected(audit, cid):
     for v in ("confirmed", "refuted", "corrected"):
         bad = copy.deepcopy(certs[cid])
         bad["subject"]["verdict"] = v
-        if not bad["steps"]:  # a decided verdict needs a step: not even a certificate
-            with pytest.raises(C.Malformed):
-                verify(root, bad)
-            continue
-        assert verify(root, bad)[0], (cid, v)
+        assert verify(root, bad)[0], (cid, v)  # stepless: only a verdict the checker derives itself could hold
 
 
 def _falsify(step):
@@ -339,9 +335,9 @@ def test_a_decided_print_behind_an_undetermined_certificate_is_rejected(audit, t
     bad["inputs"] = W.inputs(files, str(moved))
     failures = verify(str(moved), bad)[0]
     assert failures and "the steps prove 'refuted'" in failures[0], failures
-    bad["subject"]["verdict"] = "refuted"  # and a refutation needs a step
-    with pytest.raises(C.Malformed):
-        verify(str(moved), bad)
+    bad["subject"]["verdict"] = "refuted"  # the checker's own computation on the witness scheme refutes it
+    failures, _, statement = verify(str(moved), bad)
+    assert failures == [] and "computed by the checker from the scheme file" in statement, (failures, statement)
 
 
 @pytest.mark.parametrize("cid", CONFIRMED)
@@ -368,15 +364,20 @@ def test_a_confirmed_certificate_without_its_proving_step(audit):
     assert "the steps prove 'confirmed'" in verify(root, bad)[0][0]
 
 
-def test_writer_and_format_allow_no_step_only_when_undetermined():
-    sub = W.subject("audit-claim", "x", "s", "confirmed")
+def test_writer_and_format_allow_no_step_only_when_undetermined_or_an_audit_claim():
+    """No step: an undetermined verdict, or an audit claim (whose obligation the checker may derive itself); a
+    stepless decided certificate whose obligation is not derived fails."""
     with pytest.raises(ValueError):
-        W.certificate(sub, [], [])
+        W.certificate(W.subject("fact", "x", "s", "holds"), [], [])
     c = W.certificate(W.subject("audit-claim", "x", "s", "undetermined"), [], [])
     C.check_header(c)
-    c["subject"]["verdict"] = "confirmed"
+    c["subject"].update(kind="fact", verdict="holds")
     with pytest.raises(C.Malformed):
         C.check_header(c)
+    c = W.certificate(W.subject("audit-claim", "x", "s", "confirmed"), [], [])
+    C.check_header(c)  # the format allows it; read as stated (no claims file), nothing proves it
+    assert C.check_certificate(c) == ["verdict confirmed: no step, and no obligation of the claim derived by the "
+                                      "checker"]
 
 
 def test_an_engine_error_while_building_what_was_tried_gives_no_steps(audit, monkeypatch):

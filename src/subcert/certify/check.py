@@ -166,22 +166,6 @@ def check_polynomial_identity(s, key):
         raise Refuted("lhs and rhs differ after expansion")
 
 
-def check_point_in_set(s, key):
-    keys(s, key, ("kind", "vars", "point", "conditions"), ("note",))
-    nv, pt = len(variables(s, key)), rationals(s["point"], f"{key}.point")
-    if len(pt) != nv:
-        raise Malformed(f"{key}.point", f"expected {nv} coordinates")
-    for i, c in enumerate(lst(s["conditions"], f"{key}.conditions", 1)):
-        k = f"{key}.conditions[{i}]"
-        keys(c, k, ("u", "relation"), ("v", "r"))
-        u, v = (mp_eval(mpoly(c.get(f, []), f"{k}.{f}", nv), pt) for f in ("u", "v"))
-        if (r := num(c.get("r", "0"), f"{k}.r")) < 0:
-            raise Malformed(f"{k}.r", "the radicand must be >= 0")
-        rel = relation(c["relation"], f"{k}.relation")
-        if not holds(qsign(u, v, r), rel, 0):
-            raise Fails(f"condition {i} (u + v*sqrt(r) {rel} 0) is false at the point")
-
-
 def criterion_terms(s, key):
     """(D, [[N_e, ...] per residue], lo, hi) with c_e = N_e(p)/D(p) the coefficients of Π_l a^(n)(z^(m^l))/m
     on the step's interval [lo, hi]."""
@@ -791,29 +775,6 @@ def check_limit_values(s, key):
                                                 + " (identically; at the rank point it is)" * bad[0][0])
 
 
-def check_refinement_rules(s, key):
-    keys(s, key, ("kind", "m", "rules"), ("mask", "family", "shift", "note"))
-    m = integer(s["m"], f"{key}.m", *ARITY)
-    shift = integer(s.get("shift", 0), f"{key}.shift", -LIMIT, LIMIT)
-    N = coefficient_polys(s, key)[1]
-    if not N[0] or not N[-1]:
-        raise Fails("the first and the last coefficient must not vanish (identically)")
-    residues, used = [], []
-    for i, rule in enumerate(lst(s["rules"], f"{key}.rules", 1)):
-        k = f"{key}.rules[{i}]"
-        keys(rule, k, ("residue", "terms"))
-        residues.append(r := integer(rule["residue"], f"{k}.residue", 0, m - 1))
-        for t, term in enumerate(lst(rule["terms"], f"{k}.terms")):
-            idx, off = integers(pair(term, f"{k}.terms[{t}]", "[index, offset]"), f"{k}.terms[{t}]", -LIMIT, LIMIT)
-            if idx != r - m * off:
-                raise Fails(f"rule {m}i+{r}: a_{idx} multiplies p_(i{off:+d}), the convention puts a_{r - m * off}")
-            used.append(idx)
-    if sorted(residues) != list(range(m)):
-        raise Fails(f"the rules do not cover each residue 0..{m - 1} once")
-    if sorted(used) != list(range(shift, shift + len(N))):
-        raise Fails(f"the rules do not use each index {shift}..{shift + len(N) - 1} exactly once")
-
-
 def substitute(p: dict, rels: dict) -> dict:
     """Π_i Q_i^(d_i) · p(x_i = P_i/Q_i for i in rels), d_i = deg_(x_i) p: a polynomial, zero iff p vanishes
     identically under the substitution (the Q_i are not identically zero)."""
@@ -874,12 +835,12 @@ def check_design_solution(s, key):
 STEPS = {
     "holder_interval": check_holder_step, "divides": check_divides, "not_divides": check_divides,
     "value": check_value, "norm": check_norm, "polynomial_identity": check_polynomial_identity,
-    "point_in_set": check_point_in_set, "criterion_on_interval": check_criterion_on_interval,
+    "criterion_on_interval": check_criterion_on_interval,
     "spectral_lower": check_spectral_lower, "polytope_upper": check_polytope_upper,
     "norms_upper": check_norms_upper, "family_divides": check_family_divides, "family_value": check_family_value,
     "reparametrisation": check_reparametrisation, "wedge": check_wedge, "holder_claim": check_holder_claim,
     "holder_order": check_holder_order, "limit_values": check_limit_values,
-    "refinement_rules": check_refinement_rules, "criterion_fails_on_interval": check_criterion_fails_on_interval,
+    "criterion_fails_on_interval": check_criterion_fails_on_interval,
     "boundary_line": check_boundary_line, "no_solution": check_no_solution,
     "nowhere_divides": check_nowhere_divides, "effective_parameters": check_effective_parameters,
     "class_sum": check_class_sum, "design_solution": check_design_solution,
@@ -910,7 +871,8 @@ def check_header(obj) -> None:
     keys(tool, "tool", ("subcert", "python-flint", "python"))
     if not all(isinstance(v, str) for v in tool.values()):
         raise Malformed("tool", "expected version strings")
-    lst(obj["steps"], "steps", int(sub["verdict"] != "undetermined"))  # undetermined: nothing computed, no step
+    # no step: an undetermined verdict (nothing computed), or a claim the checker decides from the problem itself
+    lst(obj["steps"], "steps", int(sub["verdict"] != "undetermined" and sub["kind"] != "audit-claim"))
 
 
 def read_input(root: str, rel, key: str) -> bytes:
@@ -935,7 +897,7 @@ def read_input(root: str, rel, key: str) -> bytes:
 
 # ---- the problem: the claims and scheme files the certificate names, read and parsed here ---------------------
 
-SHIFTED = ("value", "family_value", "limit_values", "refinement_rules", "no_solution")  # the shift matters
+SHIFTED = ("value", "family_value", "limit_values", "no_solution")  # the shift matters
 
 
 class Problem:
@@ -1140,7 +1102,7 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     check_header(obj)
     reset_work()
     if root is None:
-        return _verify_steps(obj, [], first_only, obj["subject"]["id"], UNBOUND)
+        return _verify_steps(obj, [], first_only, obj["subject"]["id"], UNBOUND, False)
     try:
         return _verify_bound(obj, root, first_only)
     except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
@@ -1149,7 +1111,7 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
 
 def _verify_bound(obj, root, first_only):
     """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
-    failures, label, statement = [], obj["subject"]["id"], UNBOUND
+    failures, label, statement, derived = [], obj["subject"]["id"], UNBOUND, False
     try:
         prob = Problem(obj, root)
         failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
@@ -1158,14 +1120,15 @@ def _verify_bound(obj, root, first_only):
     else:
         label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
         try:  # an unreadable claim field (Unreadable) is a Malformed: exit 2
-            statement = obligation_statement(obj, prob)
+            statement, derived = obligation_statement(obj, prob)
         except NotDischarged as exc:
             failures.append(f"obligation: {exc}")
-    return _verify_steps(obj, failures, first_only, label, statement)
+    return _verify_steps(obj, failures, first_only, label, statement, derived)
 
 
-def _verify_steps(obj, failures, first_only, label, statement):
-    """Check every step (after the subject's failures so far): (failures, label, statement)."""
+def _verify_steps(obj, failures, first_only, label, statement, derived):
+    """Check every step (after the subject's failures so far): (failures, label, statement). Where the obligation
+    is not ``derived`` from the claim, the steps' expect/role marks must support the verdict (verdict_problem)."""
     marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
@@ -1183,7 +1146,9 @@ def _verify_steps(obj, failures, first_only, label, statement):
     problem = verdict_problem(obj["subject"]["verdict"],
                               [("fails" if st.get("kind") == "holder_interval" and st.get("verdict") == "above"
                                 and m[1] == "witness" else m[0], m[1]) for st, m in zip(obj["steps"], marks)])
-    if problem:
+    if not derived and not obj["steps"] and obj["subject"]["verdict"] != "undetermined":
+        problem = "no step, and no obligation of the claim derived by the checker"
+    if problem and not derived:
         failures.append(f"verdict {obj['subject']['verdict']}: {problem}")
     for i, step in enumerate(obj["steps"]):
         if failures and first_only:
@@ -1231,30 +1196,30 @@ def smoothness_statement(obj, prob: Problem) -> str:
     return f"{prob.schemes[0].name}{fixed}: " + "; ".join(said) + " (every step's family is the scheme file's)"
 
 
-def obligation_statement(obj, prob: Problem) -> str:
-    """What a holding certificate proves about its problem (the obligation layer)."""
+def obligation_statement(obj, prob: Problem) -> tuple:
+    """(what a holding certificate proves about its problem, whether that is an obligation derived from a claim)."""
     sub = obj["subject"]
     if prob.claim is None and sub["kind"] == "fact":
-        return UNBOUND
+        return UNBOUND, False
     if prob.claim is None and sub["kind"] == "smoothness":
-        return smoothness_statement(obj, prob)
+        return smoothness_statement(obj, prob), False
     if prob.claim is None:
         bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} "
                          f"{b.get('alpha_upper', b.get('alpha_lower'))}" for b in obj["steps"]
                          if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
         said = f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip()
         return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
-                "each states (docs/certificates.md)" + (said if bounds else ""))
+                "each states (docs/certificates.md)" + (said if bounds else "")), False
     got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) \
         if prob.schemes or "scheme" not in prob.claim else None  # a kind naming no scheme is bound too
     if got is None:
         return (f"claim {prob.label} (kind {prob.claim.get('kind')}): every mask bound to the claims and scheme "
                 f"files; the obligation of this kind is not bound yet: the verdict {sub['verdict']} rests on the "
-                "steps' expect/role marks")
+                "steps' expect/role marks"), False
     if got[0] != sub["verdict"]:
         raise NotDischarged(f"the steps prove '{got[0]}' about the printed claim ({got[1]}), not the printed "
                             f"verdict '{sub['verdict']}'")
-    return f"{got[0]}: {got[1]}"
+    return f"{got[0]}: {got[1]}", True
 
 
 # ---- reading a certificate file ---------------------------------------------------------------------------

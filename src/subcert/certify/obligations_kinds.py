@@ -12,7 +12,7 @@ import re
 from fractions import Fraction
 from functools import reduce
 
-from .kernel import as_mp, mp_sum_of_products, quad
+from .kernel import as_mp, quad
 from .obligations import (NO_CONVERGENCE, RULES, NotDischarged, Untried, _cint, _correction, _fails, _int, _of,
                           _pdiv, _said, _step_point, convergence_proof, convergence_text, qle)
 from .problem import (_TOKEN, Scheme, Unreadable, condition_holds, const, constant, interval_of, p_add, p_mul,
@@ -122,9 +122,6 @@ def _refuted(steps, printed, why, tail="; the correction's steps hold as stated"
 
 # ---- value: every quantity, computed by the checker from the scheme file ---------------------------------------
 
-STATED = ("sigma_multiplicity", "support", "symmetry")  # refuted by a step stating the true value
-SYMMETRY_CODE = {"none": 0, "primal": 1, "dual": 2}
-
 
 def _value(claim, at, schemes, steps, printed):
     """The printed quantity against the checker's own exact value (at ``at``; a family: generically)."""
@@ -143,6 +140,8 @@ def _value(claim, at, schemes, steps, printed):
         raise Unreadable(key, "expected a boolean")
     elif q == "support" and (not isinstance(exp, list) or len(exp) != 2):
         raise Unreadable(key, "expected [first, last]")
+    elif q == "symmetry" and exp not in ("none", "primal", "dual"):
+        raise Unreadable(key, "expected one of ['dual', 'none', 'primal']")
     elif q in ("sum_rules", "support", "symmetry"):
         same = got == ([_int(x, key) for x in exp] if q == "support" else exp)
     else:
@@ -151,14 +150,8 @@ def _value(claim, at, schemes, steps, printed):
     shown = got if not isinstance(got, tuple) else "the checker's exact value"
     if same:
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
-    why = f"{what} is {shown}, not the printed {exp}: computed by the checker from the scheme file (exact)"
-    if q in STATED:  # the refutation states the true value, and the checker confirms it
-        i = _stated(steps, q, exp, got, key)
-        if i is None:
-            raise NotDischarged(f"no step states the true {q} {shown} against the printed {exp} (a "
-                                "polynomial_identity 'printed = true' expecting fails, docs/certificates.md)")
-        why += f"; step {i} states the true value, which the checker confirms"
-    return _refuted(steps, printed, why)
+    return _refuted(steps, printed, f"{what} is {shown}, not the printed {exp}: computed by the checker from the "
+                    "scheme file (exact)")
 
 
 def _family_value(claim, S, steps):
@@ -176,18 +169,6 @@ def _family_value(claim, S, steps):
                                "parameters")
         return "confirmed", f"{qty} = {claim['expected']} identically in the parameters"
     raise NotDischarged(f"no family_value step states the printed {qty}")
-
-
-def _stated(steps, q, printed, true, key) -> int | None:
-    """A polynomial_identity step in one variable expecting fails, its lhs the ``printed`` STATED value and its rhs the
-    ``true`` one, each a polynomial in x: sigma_multiplicity k: k; support [f, l]: f + l x; symmetry: 0/1/2."""
-    if q == "symmetry" and printed not in SYMMETRY_CODE:
-        raise Unreadable(key, f"expected one of {sorted(SYMMETRY_CODE)}")
-    sides = [{(e,): Fraction(c) for e, c in enumerate([SYMMETRY_CODE[v]] if q == "symmetry" else
-                                                      [_int(x, key) for x in (v if q == "support" else [v])]) if c}
-             for v in (printed, true)]
-    return next((i for i, s in _of(steps, "polynomial_identity") if _fails(s) and len(s.get("vars", [])) == 1
-                 and [mp_sum_of_products(s[side], f"steps[{i}].{side}", 1) for side in ("lhs", "rhs")] == sides), None)
 
 
 def _symbol(claim, at, schemes, steps, printed):
@@ -241,8 +222,6 @@ def _rules(claim, at, schemes, steps, printed):
         (sorted(used) != list(range(lo, hi + 1)), f"the rules do not use each index {lo}..{hi} once"),
         ([lo, hi] != sup, f"the mask's support is {sup}, not [{lo}, {hi}]")] if bad]
     if not whys:
-        if not _of(steps, "refinement_rules"):
-            raise NotDischarged("no refinement_rules step")
         return "confirmed", (f"the printed rules are the scheme file's: support [{lo}, {hi}] = the mask's, each index "
                              "once, where the convention puts it (checked by the checker)")
     return _refuted(steps, printed, whys[0] + " (checked by the checker against the scheme file)")

@@ -333,26 +333,6 @@ def polynomial_identity_step(vars: Sequence[str], lhs, rhs, *, expect: str = "ho
     return step if expect == "holds" else {**step, "expect": "fails"}
 
 
-def point_in_set_step(vars: Sequence[str], point: Sequence, conditions: Iterable[dict]) -> dict:
-    """The rational ``point`` satisfies every condition u(point) + v(point)·sqrt(r) <relation> 0; each
-    condition is a dict with 'u' (and optionally 'v', 'r') as polynomials in ``vars`` (dict or fmpq_mpoly)
-    and 'relation'. Verified exactly before writing."""
-    pt = [q(x) for x in point]
-    out = []
-    for c in conditions:
-        u = _mp_eval(c["u"], pt)
-        v = _mp_eval(c.get("v", {}), pt)
-        r = q(c.get("r", 0))
-        s = Quad(u, v, r).sign()
-        if not _REL[c["relation"]](s, 0):
-            raise ValueError(f"the point does not satisfy {c}")
-        d = {"u": mpoly_json(c["u"]), "relation": c["relation"]}
-        if c.get("v"):
-            d["v"], d["r"] = mpoly_json(c["v"]), num(r)
-        out.append(d)
-    return {"kind": "point_in_set", "vars": list(vars), "point": [num(x) for x in pt], "conditions": out}
-
-
 def _mp_eval(p, pt) -> fmpq:
     d = p.to_dict() if hasattr(p, "to_dict") else p
     tot = fmpq(0)
@@ -876,26 +856,6 @@ def limit_values_step(mask, m: int, values: Mapping, *, shift: int = 0, rank_poi
     if interpolatory is not None:
         step["interpolatory"] = interpolatory
     return step if expect == "holds" else {**step, "expect": "fails"}
-
-
-def refinement_rules_step(mask, m: int, rules: Sequence, shift: int = 0) -> dict:
-    """The printed rules p^(k+1)_(m i + r) = Σ_(idx, off) a_idx p^k_(i + off) (``rules``: [(r, [(idx, off), ...])])
-    are the convention's p^(k+1)_i = Σ_j a_(i − m j) p^k_j: idx = r − m·off, each residue once, each index of
-    the mask (a_shift..a_(shift+s), ends nonzero) exactly once. ValueError otherwise."""
-    ctx, N, _ = _coefficient_polys(mask)
-    if N[0] == 0 or N[-1] == 0:
-        raise ValueError("the end coefficients must not vanish")
-    used = [idx for r, terms in rules for idx, off in terms if idx == r - m * off]
-    if sorted(r for r, _ in rules) != list(range(m)) or len(used) != sum(len(t) for _, t in rules) \
-            or sorted(used) != list(range(shift, shift + len(N))):
-        raise ValueError("the rules are not the convention's rules for this mask")
-    step = {"kind": "refinement_rules", "m": m, "shift": shift,
-            "rules": [{"residue": int(r), "terms": [[int(i), int(o)] for i, o in terms]} for r, terms in rules]}
-    if ctx is not None:
-        step["family"] = mask.json()
-    else:
-        step["mask"] = [num(c) for c in N]
-    return step
 
 
 def _substitute(p: fmpq_mpoly, rels: Mapping, ctx) -> fmpq_mpoly:
@@ -1631,10 +1591,12 @@ def verdict_problem(verdict: str, steps: list[dict]) -> str | None:
 
 
 def certificate(subject: dict, inputs: list[dict], steps: list[dict]) -> dict:
-    """The certificate object (format subcert-certificate/1). It holds iff every step holds."""
-    if not steps and subject["verdict"] != "undetermined":  # an undetermined one may have computed nothing
+    """The certificate object (format subcert-certificate/1). It holds iff every step holds. No step: an
+    undetermined verdict (nothing computed), or a claim whose verdict the checker derives from the problem itself
+    (then it is that computation alone that proves or refutes)."""
+    if not steps and subject["verdict"] != "undetermined" and subject["kind"] != "audit-claim":
         raise ValueError("a certificate needs at least one step")
-    problem = verdict_problem(subject["verdict"], steps)
+    problem = verdict_problem(subject["verdict"], steps) if steps else None
     if problem:
         raise ValueError(f"verdict {subject['verdict']!r}: {problem}")
     return {"format": FORMAT, "subject": dict(subject), "inputs": list(inputs), "tool": tool_versions(),

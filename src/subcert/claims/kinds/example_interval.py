@@ -54,8 +54,8 @@ def check_example_interval(claim: Claim, ctx) -> Verdict:
     """The printed decimal interval for one parameter (others fixed) against the exact criterion region.
 
     Proof, confirmed: the criterion ||(1/m S_(n+1))^L|| < 1 on the printed interval (a criterion_on_interval step
-    of the member). Corrected: the witness point lies in the printed interval (point_in_set) and the criterion
-    fails there (both witnesses), and the exact interval that meets the print as the correction. Refuted (the
+    of the member). Corrected: the criterion fails at a witness point of the printed interval (a witness; the
+    checker reads the interval itself), and the exact interval that meets the print as the correction. Refuted (the
     criterion holds nowhere on this line): no rational witness, no steps. Undetermined (the witness lies in
     another certified interval): the criterion steps of the exact intervals that meet the print, none containing
     it. An engine error is an undetermined verdict with its message as the reason and no steps."""
@@ -158,14 +158,8 @@ def _corrected(claim, c, counterexample, host):
     if set(counterexample) != set(s.params):
         return unproved("the refutation has no rational witness point")
     pt = {v: Fraction(str(counterexample[v])) for v in s.params}
-    fam, _ = W.family_from_laurent(s.symbol)
-    conds = [{"u": {tuple(int(v == name) for v in fam.vars): 1, (0,) * len(fam.vars): -Fraction(val)},
-              "relation": "="} for name, val in c.at.items()]
-    e_p = tuple(int(v == c.p) for v in fam.vars)
-    conds += [{"u": {e_p: 1, (0,) * len(fam.vars): -c.lo}, "relation": ">"},
-              {"u": {e_p: 1, (0,) * len(fam.vars): -c.hi}, "relation": "<"}]
-    steps = [witness(W.point_in_set_step(list(fam.vars), [pt[v] for v in fam.vars], conds)),
-             witness(W.norm_step(fam, s.arity, c.n + 1, c.L, "<", 1, expect="fails", point=pt))]
+    fam, _ = W.family_from_laurent(s.symbol)  # the checker reads the printed interval and at point itself
+    steps = [witness(W.norm_step(fam, s.arity, c.n + 1, c.L, "<", 1, expect="fails", point=pt))]
     if not (_quad_ok(host.lower) and _quad_ok(host.upper)):
         return unproved("the exact interval has an unbounded end or an end of degree > 2")
     return proved(steps + [correction(c.criterion(mfam, host.lower, host.upper))], [claim.scheme])

@@ -1,7 +1,7 @@
 """The ``region`` kind: "the scheme is C^n on the printed set by the norm criterion ||(1/m S_(n+1))^L|| < 1",
 decided exactly in the invariant t of a pencil family (or on the exact criterion region of a one-parameter
-family), a refutation by an exact witness point; the verdict carries the wedge, criterion, point_in_set and norm
-steps of the L it is about."""
+family), a refutation by an exact witness point; the verdict carries the wedge, criterion and norm steps of the
+L it is about."""
 
 from __future__ import annotations
 
@@ -18,7 +18,6 @@ from ...errors import DomainError, InputError
 from ...exact import expr as _expr
 from ...exact.algebraic import RealAlgebraic, simplest_between
 from ...exact.ratfunc import to_fmpq
-from ...exact.sqrt_polys import SqrtPolys
 from ...options import parse_window
 from ..conditions import Undecided
 from ..lines import Line, line_through
@@ -108,7 +107,7 @@ def check_region(claim: Claim, ctx) -> Verdict:
     evidence["verdicts_by_L"] the verdict at each L tried.
 
     Proof (at the L of the verdict): one parameter, confirmed: a criterion step on each printed interval; refuted:
-    the witness point in a printed branch (point_in_set) and the criterion failing there (witnesses). A pencil
+    the criterion failing at a witness point of a printed branch (the checker evaluates the branch there). A pencil
     family, confirmed: a reparametrisation step, each printed branch as a wedge through the apex (wedge step) and
     the criterion on its t-interval; refuted: the witnesses; corrected: the witnesses, and the exact region in t
     as wedges and criterion steps (corrections). Undetermined: a pencil family's exact criterion region in t (no
@@ -415,26 +414,6 @@ def _point_of(ev: Mapping, names) -> dict[str, Fraction] | None:
     return {v: Fraction(str(ce[v])) for v in names}
 
 
-def _condition_json(cond, vars: list[str]) -> dict:
-    """A printed condition lhs OP rhs as a point_in_set condition u + v·sqrt(r) OP 0 (u, v polynomials over
-    ``vars``), read exactly from its parse tree in Q[vars](sqrt r); ValueError when it is not of that form (a
-    variable in a denominator, two radicands, '!=')."""
-    if cond.op not in ("<", "<=", "=", ">=", ">"):
-        raise ValueError(f"relation {cond.op!r} has no point_in_set form")
-    alg = SqrtPolys(list(vars), cond.text)
-    terms, r = alg.sub(_expr.evaluate(cond.lhs, alg), _expr.evaluate(cond.rhs, alg))
-    u = {e[:-1]: c for e, c in terms.items() if not e[-1]}
-    v = {e[:-1]: c for e, c in terms.items() if e[-1]}
-    out = {"u": u, "relation": cond.op}
-    if v:
-        out["v"], out["r"] = v, Fraction(r)
-    return out
-
-
-def _point_in_set(vars, point: Mapping, conds) -> dict:
-    return W.point_in_set_step(list(vars), [point[v] for v in vars], [_condition_json(c, list(vars)) for c in conds])
-
-
 # -- regions ----------------------------------------------------------------------------------------------------
 
 def _made(claim, verdict, ctx):
@@ -507,11 +486,9 @@ def _regionwitness(verdict, s, branches, fam, m, n, L):
     pt = _point_of(verdict.evidence, s.params)
     if pt is None:
         return _No("the refutation has no rational witness point")
-    conds = next((c for c in branches if all(x.holds_at(pt) for x in c)), None)
-    if conds is None:
+    if not any(all(x.holds_at(pt) for x in c) for c in branches):  # the checker evaluates the branches itself
         return _No("the witness lies in no printed branch")
-    return [witness(_point_in_set(s.params, pt, conds)),
-            witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
+    return [witness(W.norm_step(fam, m, n + 1, L, "<", 1, expect="fails", point=pt))]
 
 
 def _quad_ok(e) -> bool:
