@@ -220,8 +220,10 @@ def test_every_undetermined_verdict_has_a_certificate(audit):
     for c in certs.values():
         assert not list(validator.iter_errors(c)), c["subject"]["id"]
     bad = copy.deepcopy(certs["dd4-C1"])
-    bad["steps"] = []
-    assert list(validator.iter_errors(bad))  # only an undetermined certificate may have no step
+    bad["steps"] = []  # an audit claim may have none: the checker derives its obligation, or rejects it
+    assert not [e for e in validator.iter_errors(bad) if e.validator == "minItems"]
+    bad["subject"].update(kind="regularity", verdict="holds")  # a decided result about a scheme needs a step
+    assert [e for e in validator.iter_errors(bad) if e.validator == "minItems"]
 
 
 @pytest.mark.parametrize("cid", UNDETERMINED)
