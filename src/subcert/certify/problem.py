@@ -12,8 +12,9 @@ import json
 import math
 import re
 from fractions import Fraction
+from functools import reduce
 
-from .kernel import Malformed, mp_add as p_add, mp_eval, mp_mul, qmul, qsign  # noqa: F401 (p_add, qsign: public names)
+from .kernel import Malformed, mp_add as p_add, mp_eval, mp_mul, qmul, qsign
 
 MAX_EXPR = 20_000   # characters of one expression
 MAX_POWER = 60      # an exponent in an expression
@@ -54,36 +55,33 @@ def const(c, n: int) -> dict:
 class _Parser:
     """expr := term (('+'|'-') term)*;  term := unary (('*'|'/') unary)*;  unary := ('-'|'+') unary | power;
     power := atom (('^'|'**') unary)?;  atom := number | name | '(' expr ')'. The grammar only: a subclass
-    gives the values and their exact operations (add, mul, div, neg, one, const, exponent, name)."""
+    gives the values and their exact operations (add, mul, div, neg, const, exponent, name)."""
 
     def __init__(self, text: str, names: list, key: str):
         if not isinstance(text, str) or len(text) > MAX_EXPR:
             raise Unreadable(key, f"expected an expression of at most {MAX_EXPR} characters")
-        self.names, self.key, self.n = names, key, len(names)
-        self.toks, pos = [], 0
+        self.names, self.key, self.n, self.toks, pos = names, key, len(names), [], 0
         while text[pos:].strip():
             mt = _TOKEN.match(text, pos)
             if not mt:
                 raise Unreadable(key, f"unexpected character {text[pos:].strip()[0]!r} in an expression")
             self.toks.append(mt.group(1) or mt.group(2) or mt.group(3))
             pos = mt.end()
-        self.i = 0
+        self.toks.reverse()  # the next token last: take() pops it
 
     def parse(self):
         v = self.expr()
-        if self.i != len(self.toks):
-            raise Unreadable(self.key, f"unexpected {self.toks[self.i]!r} in an expression")
+        if self.toks:
+            raise Unreadable(self.key, f"unexpected {self.toks[-1]!r} in an expression")
         return v
 
     def peek(self):
-        return self.toks[self.i] if self.i < len(self.toks) else None
+        return self.toks[-1] if self.toks else None
 
     def take(self):
-        t = self.peek()
-        if t is None:
+        if not self.toks:
             raise Unreadable(self.key, "the expression ends too early")
-        self.i += 1
-        return t
+        return self.toks.pop()
 
     def expr(self):
         v = self.term()
@@ -95,26 +93,24 @@ class _Parser:
     def term(self):
         v = self.unary()
         while self.peek() in ("*", "/"):
-            op, w = self.take(), self.unary()
-            v = self.mul(v, w) if op == "*" else self.div(v, w)
+            op = self.mul if self.take() == "*" else self.div
+            v = op(v, self.unary())
         return v
 
     def unary(self):
-        if self.peek() in ("-", "+"):
-            c = -1 if self.take() == "-" else 1
-            return self.neg(self.unary(), c)
-        return self.power()
+        if self.peek() not in ("-", "+"):
+            return self.power()
+        c = -1 if self.take() == "-" else 1
+        return self.neg(self.unary(), c)
 
     def power(self):
         v = self.atom()
-        if self.peek() in ("^", "**"):
-            self.take()
-            x = self.exponent(self.unary())
-            out = self.one()
-            for _ in range(abs(x)):
-                out = self.mul(out, v)
-            return self.div(self.one(), out) if x < 0 else out
-        return v
+        if self.peek() not in ("^", "**"):
+            return v
+        self.take()
+        x = self.exponent(self.unary())
+        out = reduce(self.mul, [v] * abs(x), self.const(Fraction(1)))
+        return self.div(self.const(Fraction(1)), out) if x < 0 else out
 
     def atom(self):
         t = self.take()
@@ -123,15 +119,12 @@ class _Parser:
             if self.take() != ")":
                 raise Unreadable(self.key, "expected ')' in an expression")
             return v
-        if t[0].isdigit():
-            whole, _, frac = t.partition(".")
-            if len(t) > 1000:
-                raise Unreadable(self.key, "a number of more than 1000 digits")
-            return self.const(Fraction(int(whole + frac), 10 ** len(frac)))
-        return self.name(t)
-
-    def one(self):
-        return self.const(Fraction(1))
+        if not t[0].isdigit():
+            return self.name(t)
+        if len(t) > 1000:
+            raise Unreadable(self.key, "a number of more than 1000 digits")
+        whole, _, frac = t.partition(".")
+        return self.const(Fraction(int(whole + frac), 10 ** len(frac)))
 
     def unknown(self, t):
         raise Unreadable(self.key, f"unknown name {t!r} in an expression (allowed: {', '.join(self.names)})")
@@ -178,9 +171,8 @@ class _PolyParser(_Parser):
     def name(self, t):
         if t not in self.names:
             self.unknown(t)
-        e = [0] * self.n
-        e[self.names.index(t)] = 1
-        return {tuple(e): Fraction(1)}, const(1, self.n)
+        i = self.names.index(t)
+        return {tuple(int(j == i) for j in range(self.n)): Fraction(1)}, const(1, self.n)
 
 
 def parse_expr(text, names: list, key: str) -> tuple:
@@ -220,11 +212,9 @@ class Scheme:
     def __init__(self, data: dict, key: str):
         if not isinstance(data, dict) or not isinstance(data.get("arity"), int) or data["arity"] < 2:
             raise Unreadable(f"{key}: arity", "expected an integer >= 2")
-        self.name, self.m = str(data.get("name", "")), data["arity"]
-        self.params = list(data.get("parameters", []))
+        self.name, self.m, self.params = str(data.get("name", "")), data["arity"], list(data.get("parameters", []))
         if not all(isinstance(p, str) and re.fullmatch(r"[A-Za-z_]\w*", p) and p != "z" for p in self.params):
             raise Unreadable(f"{key}: parameters", "expected a list of names other than z")
-        n = len(self.params)
         if "symbol" in data:
             num, den = parse_expr(data["symbol"], ["z"] + self.params, f"{key}: symbol")
             den = {e[1:]: c for e, c in den.items()}
@@ -233,10 +223,9 @@ class Scheme:
             lo, hi = min(e[0] for e in num), max(e[0] for e in num)
             coeffs = [({e[1:]: c for e, c in num.items() if e[0] == j}, den) for j in range(lo, hi + 1)]
         elif isinstance(data.get("mask"), dict) and isinstance(data["mask"].get("coefficients"), list):
-            lo = data["mask"].get("first", 0)
+            lo, coeffs = data["mask"].get("first", 0), []
             if not isinstance(lo, int):
                 raise Unreadable(f"{key}: mask.first", "expected an integer")
-            coeffs = []
             for i, c in enumerate(data["mask"]["coefficients"]):
                 nm, dn = parse_expr(c, ["z"] + self.params, f"{key}: mask.coefficients[{i}]")
                 if any(e[0] for e in list(nm) + list(dn)):
@@ -247,7 +236,7 @@ class Scheme:
         coeffs, lo = _strip(coeffs, lo)
         if not coeffs:
             raise Unreadable(key, "the zero mask")
-        self.first, self.coeffs, self.n = lo, coeffs, n
+        self.first, self.coeffs, self.n = lo, coeffs, len(self.params)
 
     @classmethod
     def of_family(cls, vs: list, nums: list, den: dict) -> "Scheme":
@@ -278,13 +267,10 @@ class Scheme:
     def at(self, point: dict) -> tuple:
         """(first, [a_j]) exact at ``point`` {param: Fraction}; None where a denominator vanishes."""
         xs = [point[p] for p in self.params]
-        out = []
-        for nm, dn in self.coeffs:
-            d = mp_eval(dn, xs)
-            if not d:
-                return None
-            out.append(mp_eval(nm, xs) / d)
-        return _strip(out, self.first, lambda c: not c)[::-1]
+        values = [(mp_eval(nm, xs), mp_eval(dn, xs)) for nm, dn in self.coeffs]
+        if any(not d for _, d in values):
+            return None
+        return _strip([nm / dn for nm, dn in values], self.first, lambda c: not c)[::-1]
 
     def same_family(self, vs: list, nums: list, den: dict, shift: int | None) -> str | None:
         """Why the family N_i/D over ``vs`` (a_i at exponent i + shift; shift None: up to a power of z) is
@@ -292,16 +278,13 @@ class Scheme:
         if sorted(vs) != sorted(self.params):
             return f"its variables {vs} are not the scheme's parameters {self.params}"
         perm = [vs.index(p) for p in self.params]
-
-        def re_order(p):
-            return {tuple(e[j] for j in perm): c for e, c in p.items()}
-        nums, lead = _strip([re_order(p) for p in nums], 0, lambda c: not c)
-        den = re_order(den)
+        # in the scheme's order of variables, with integer coefficients (the same ratios): cheaper products
+        *nums, den = _integral([{tuple(e[j] for j in perm): c for e, c in p.items()} for p in nums + [den]])
+        nums, lead = _strip(nums, 0, lambda c: not c)
         if shift is not None and shift + lead != self.first:
             return f"its first coefficient has exponent {shift + lead}, the scheme's {self.first}"
         if len(nums) != len(self.coeffs):
             return f"it has {len(nums)} coefficients, the scheme {len(self.coeffs)}"
-        *nums, den = _integral(nums + [den])  # the same ratios with integer coefficients: cheaper products
         for i, (p, (q, d)) in enumerate(zip(nums, self.coeffs)):
             q, d = _integral([q, d])
             if p_add(p_mul(p, d), p_mul(q, den), -1):
@@ -378,11 +361,10 @@ _REL = re.compile(r"(<=|>=|!=|<|>|=)")
 
 def condition_holds(text, point: dict, key: str) -> bool:
     """Whether the printed condition (a chain "a < w < b" is two conditions) holds at ``point``, exactly."""
-    parts = _REL.split(str(text))
-    if len(parts) < 3 or len(parts) % 2 == 0:
+    parts = _REL.split(str(text))  # lhs, REL, rhs, REL, rhs, ...
+    if len(parts) < 3:
         raise Unreadable(key, f"expected a condition 'lhs REL rhs', got {text!r}")
-    for i in range(0, len(parts) - 2, 2):
-        a, rel, b = parts[i], parts[i + 1], parts[i + 2]
+    for a, rel, b in zip(parts[::2], parts[1::2], parts[2::2]):
         x, y = qvalue(a, point, key), qvalue(b, point, key)
         if x[1] and y[1] and x[2] != y[2]:
             raise Unreadable(key, "two radicands in one condition")
@@ -400,8 +382,7 @@ def interval_of(conditions: list, param: str, key: str, relations: tuple = ("<",
         parts = [p.strip() for p in _REL.split(str(c))]
         if len(parts) < 3:
             return None
-        for i in range(0, len(parts) - 2, 2):
-            a, rel, b = parts[i], parts[i + 1], parts[i + 2]
+        for a, rel, b in zip(parts[::2], parts[1::2], parts[2::2]):
             if rel not in relations:
                 return None
             if rel in (">", ">="):
