@@ -42,8 +42,7 @@ def claim_digest(table: dict) -> str:
 
 def p_mul(p: dict, q: dict) -> dict:
     """p q, refused (ValueError, reported as Unreadable) beyond MAX_POLY terms."""
-    out = mp_mul(p, q)
-    if len(out) > MAX_POLY:
+    if len(out := mp_mul(p, q)) > MAX_POLY:
         raise ValueError(f"a polynomial of more than {MAX_POLY} terms (limit MAX_POLY)")
     return out
 
@@ -62,8 +61,7 @@ class _Parser:
             raise Unreadable(key, f"expected an expression of at most {MAX_EXPR} characters")
         self.names, self.key, self.n, self.toks, pos = names, key, len(names), [], 0
         while text[pos:].strip():
-            mt = _TOKEN.match(text, pos)
-            if not mt:
+            if not (mt := _TOKEN.match(text, pos)):
                 raise Unreadable(key, f"unexpected character {text[pos:].strip()[0]!r} in an expression")
             self.toks.append(mt.group(1) or mt.group(2) or mt.group(3))
             pos = mt.end()
@@ -75,39 +73,35 @@ class _Parser:
             raise Unreadable(self.key, f"unexpected {self.toks[-1]!r} in an expression")
         return v
 
-    def peek(self):
-        return self.toks[-1] if self.toks else None
-
     def take(self):
         if not self.toks:
             raise Unreadable(self.key, "the expression ends too early")
         return self.toks.pop()
 
+    def accept(self, *ops):
+        """The next token, taken, if it is one of ``ops``; else None (nothing taken)."""
+        return self.toks.pop() if self.toks and self.toks[-1] in ops else None
+
     def expr(self):
         v = self.term()
-        while self.peek() in ("+", "-"):
-            c = 1 if self.take() == "+" else -1
-            v = self.add(v, self.term(), c)
+        while op := self.accept("+", "-"):
+            v = self.add(v, self.term(), 1 if op == "+" else -1)
         return v
 
     def term(self):
         v = self.unary()
-        while self.peek() in ("*", "/"):
-            op = self.mul if self.take() == "*" else self.div
-            v = op(v, self.unary())
+        while op := self.accept("*", "/"):
+            v = (self.mul if op == "*" else self.div)(v, self.unary())
         return v
 
     def unary(self):
-        if self.peek() not in ("-", "+"):
-            return self.power()
-        c = -1 if self.take() == "-" else 1
-        return self.neg(self.unary(), c)
+        op = self.accept("-", "+")
+        return self.power() if op is None else self.neg(self.unary(), -1 if op == "-" else 1)
 
     def power(self):
         v = self.atom()
-        if self.peek() not in ("^", "**"):
+        if not self.accept("^", "**"):
             return v
-        self.take()
         x = self.exponent(self.unary())
         out = reduce(self.mul, [v] * abs(x), self.const(Fraction(1)))
         return self.div(self.const(Fraction(1)), out) if x < 0 else out
@@ -314,8 +308,7 @@ class _QParser(_Parser):
         return qmul(v, w, self.r)
 
     def div(self, v, w):
-        d = w[0] * w[0] - w[1] * w[1] * self.r
-        if not d:
+        if not (d := w[0] * w[0] - w[1] * w[1] * self.r):
             raise Unreadable(self.key, "division by zero in an expression")
         return self.mul(v, (w[0] / d, -w[1] / d))
 
@@ -361,8 +354,7 @@ _REL = re.compile(r"(<=|>=|!=|<|>|=)")
 
 def condition_holds(text, point: dict, key: str) -> bool:
     """Whether the printed condition (a chain "a < w < b" is two conditions) holds at ``point``, exactly."""
-    parts = _REL.split(str(text))  # lhs, REL, rhs, REL, rhs, ...
-    if len(parts) < 3:
+    if len(parts := _REL.split(str(text))) < 3:  # lhs, REL, rhs, REL, rhs, ...
         raise Unreadable(key, f"expected a condition 'lhs REL rhs', got {text!r}")
     for a, rel, b in zip(parts[::2], parts[1::2], parts[2::2]):
         x, y = qvalue(a, point, key), qvalue(b, point, key)
@@ -379,8 +371,7 @@ def interval_of(conditions: list, param: str, key: str, relations: tuple = ("<",
     (chains allowed, ends free of it), each with one of ``relations`` (their strictness is the caller's), else None."""
     lo = hi = None
     for c in conditions:
-        parts = [p.strip() for p in _REL.split(str(c))]
-        if len(parts) < 3:
+        if len(parts := [p.strip() for p in _REL.split(str(c))]) < 3:
             return None
         for a, rel, b in zip(parts[::2], parts[1::2], parts[2::2]):
             if rel not in relations:
