@@ -849,28 +849,30 @@ STEPS = {
 
 # ---- certificates -----------------------------------------------------------------------------------------------
 
+def require(ok, key: str, why: str) -> None:
+    """Malformed(key, why) unless ``ok``."""
+    if not ok:
+        raise Malformed(key, why)
+
+
 def check_header(obj) -> None:
+    """Malformed unless ``obj`` has a certificate's format, subject, inputs, tool and steps (docs/certificates.md)."""
     keys(obj, "(top)", ("format", "subject", "inputs", "tool", "steps"))
-    if obj["format"] != FORMAT:
-        raise Malformed("format", f"expected {FORMAT!r}")
+    require(obj["format"] == FORMAT, "format", f"expected {FORMAT!r}")
     sub = obj["subject"]
     keys(sub, "subject", ("kind", "id", "statement", "verdict"), ("claim_sha256",))
-    if sub["kind"] not in SUBJECT_KINDS:
-        raise Malformed("subject.kind", f"expected one of {SUBJECT_KINDS}")
+    require(sub["kind"] in SUBJECT_KINDS, "subject.kind", f"expected one of {SUBJECT_KINDS}")
     allowed = {"audit-claim": VERDICTS[:4], "fact": VERDICTS}.get(sub["kind"], ("holds",))
-    if sub["verdict"] not in allowed:  # a claim's verdict, or "holds" for a result about a scheme
-        raise Malformed("subject.verdict", f"expected one of {allowed} for a {sub['kind']} certificate")
+    require(sub["verdict"] in allowed,  # a claim's verdict, or "holds" for a result about a scheme
+            "subject.verdict", f"expected one of {allowed} for a {sub['kind']} certificate")
     for k in ("id", "statement"):
-        if not isinstance(sub[k], str):
-            raise Malformed(f"subject.{k}", "expected a string")
+        require(isinstance(sub[k], str), f"subject.{k}", "expected a string")
     for i, inp in enumerate(lst(obj["inputs"], "inputs")):
         keys(inp, f"inputs[{i}]", ("path", "sha256"))
-        if not isinstance(inp["path"], str) or not re.fullmatch(r"[0-9a-f]{64}", str(inp["sha256"])):
-            raise Malformed(f"inputs[{i}]", "expected a path and a lowercase hex SHA-256")
-    tool = obj["tool"]
-    keys(tool, "tool", ("subcert", "python-flint", "python"))
-    if not all(isinstance(v, str) for v in tool.values()):
-        raise Malformed("tool", "expected version strings")
+        require(isinstance(inp["path"], str) and re.fullmatch(r"[0-9a-f]{64}", str(inp["sha256"])), f"inputs[{i}]",
+                "expected a path and a lowercase hex SHA-256")
+    keys(obj["tool"], "tool", ("subcert", "python-flint", "python"))
+    require(all(isinstance(v, str) for v in obj["tool"].values()), "tool", "expected version strings")
     # no step: an undetermined verdict (nothing computed), or a claim the checker decides from the problem itself
     lst(obj["steps"], "steps", int(sub["verdict"] != "undetermined" and sub["kind"] != "audit-claim"))
 
@@ -878,18 +880,16 @@ def check_header(obj) -> None:
 def read_input(root: str, rel, key: str) -> bytes:
     """The bytes of the input file ``rel`` under ``root``: Malformed unless rel is relative, its real path lies
     inside the real path of root and names a regular file of at most MAX_BYTES bytes (nothing else is opened)."""
-    if not isinstance(rel, str) or not rel or "\0" in rel or os.path.isabs(rel):
-        raise Malformed(key, "expected a relative path inside the root")
+    require(isinstance(rel, str) and rel and "\0" not in rel and not os.path.isabs(rel), key,
+            "expected a relative path inside the root")
     base = os.path.realpath(root)
     real = os.path.realpath(os.path.join(base, rel))
-    if os.path.commonpath([base, real]) != base or real == base:
-        raise Malformed(key, f"{rel!r} lies outside the root {root!r}")
+    require(os.path.commonpath([base, real]) == base and real != base, key, f"{rel!r} lies outside the root {root!r}")
     try:
         st = os.stat(real)
     except OSError as exc:
         raise Malformed(key, f"{rel!r}: missing input ({exc.strerror})") from None
-    if not stat.S_ISREG(st.st_mode):
-        raise Malformed(key, f"{rel!r} is not a regular file")
+    require(stat.S_ISREG(st.st_mode), key, f"{rel!r} is not a regular file")
     limit(st.st_size, MAX_BYTES, "MAX_BYTES", key, "size in bytes")
     with open(real, "rb") as fh:
         return fh.read(MAX_BYTES + 1)
@@ -906,8 +906,8 @@ class Problem:
     Fraction}, or None) and ``changed`` (the inputs whose SHA-256 differs: failures)."""
 
     def __init__(self, obj, root: str):
-        sub, self.claim, self.schemes, self.at, self.changed = obj["subject"], None, [], None, []
-        self.label, files = sub["id"], {}
+        sub, self.claim, self.schemes, self.at, self.changed, files = obj["subject"], None, [], None, [], {}
+        self.label = sub["id"]
         for i, inp in enumerate(obj["inputs"]):
             data = read_input(root, inp["path"], f"inputs[{i}].path")
             if hashlib.sha256(data).hexdigest() != inp["sha256"]:
@@ -918,27 +918,22 @@ class Problem:
                 raise Malformed(f"inputs[{i}].path", f"{inp['path']}: not TOML ({exc})") from None
         claims = [(p, d) for p, d in files.items() if isinstance(d.get("claim"), list)]
         if sub["kind"] == "audit-claim":
-            if len(claims) != 1:
-                raise Malformed("inputs", "an audit-claim certificate names exactly one claims file")
-            path, data = claims[0]
-            found = [c for c in data["claim"] if isinstance(c, dict) and c.get("id") == sub["id"]]
-            if len(found) != 1:
+            require(len(claims) == 1, "inputs", "an audit-claim certificate names exactly one claims file")
+            (path, data), = claims
+            if len(found := [c for c in data["claim"] if isinstance(c, dict) and c.get("id") == sub["id"]]) != 1:
                 raise Fails(f"subject.id {sub['id']!r} is not a claim id of {path}")
-            self.claim = found[0]
-            if sub.get("claim_sha256") != claim_digest(found[0]):  # bound to this claim's table, not a copy's
+            c = found[0]
+            if sub.get("claim_sha256") != claim_digest(c):  # bound to this claim's table, not a copy's
                 raise Fails(f"subject.claim_sha256 is not the SHA-256 of claim {sub['id']!r} of {path} (its table "
                             "as canonical JSON): a certificate of another claim, or of none")
             designs = {d.get("id"): d for d in data.get("design", []) if isinstance(d, dict)}
-            if "design" in self.claim:  # the obligation reads the claim's [[design]] table itself
-                self.claim = {**self.claim, "design": designs.get(self.claim["design"])}
-            tables = {t.get("id"): t for t in data.get("scheme", []) if isinstance(t, dict)}
-            c = self.claim
+            if "design" in c:  # the obligation reads the claim's [[design]] table itself
+                c = {**c, "design": designs.get(c["design"])}
+            self.claim, tables = c, {t.get("id"): t for t in data.get("scheme", []) if isinstance(t, dict)}
             names = [c[k] for k in ("scheme", "against") if isinstance(c.get(k), str)]
-            names += [w for w in c.get("witnesses", []) if isinstance(w, str)]
-            for name in names:
-                t = tables.get(name)
-                if not t or not isinstance(t.get("file"), str):
-                    raise Malformed("inputs", f"the claim names scheme {name!r}, which the claims file lacks")
+            for name in names + [w for w in c.get("witnesses", []) if isinstance(w, str)]:
+                require((t := tables.get(name)) and isinstance(t.get("file"), str), "inputs",
+                        f"the claim names scheme {name!r}, which the claims file lacks")
                 sp = os.path.normpath(os.path.join(os.path.dirname(path), t["file"]))
                 if sp in files:  # a witness the certificate does not use need not be an input
                     self.schemes.append(Scheme(files[sp], sp))
@@ -947,19 +942,19 @@ class Problem:
             if isinstance(c.get("at"), dict):
                 self.at = {k: constant(v, f"claim {sub['id']}: at.{k}") for k, v in c["at"].items()}
         elif sub["kind"] in ("analysis", "region", "regularity", "smoothness"):
-            if len(files) != 1 or claims:
-                raise Malformed("inputs", f"a {sub['kind']} certificate names exactly one scheme file")
+            require(len(files) == 1 and not claims, "inputs",
+                    f"a {sub['kind']} certificate names exactly one scheme file")
             (path, data), = files.items()
-            self.schemes.append(Scheme(data, path))
-            name = self.schemes[0].name  # a region result's id also names its smoothness and L
-            at = re.fullmatch(re.escape(name) + r" at ((?:\w+=-?[0-9]+(?:/[0-9]+)?(?:, )?)+)", sub["id"])
+            S = Scheme(data, path)
+            self.schemes, self.label = [S], S.name  # a region result's id also names its smoothness and L
+            at = re.fullmatch(re.escape(S.name) + r" at ((?:\w+=-?[0-9]+(?:/[0-9]+)?(?:, )?)+)", sub["id"])
             if at and sub["kind"] != "region":  # a result at a point: "NAME at p=v, q=v"
                 self.at = {k: num(v, "subject.id") for k, v in (x.split("=") for x in at.group(1).split(", "))}
-                free = set(self.schemes[0].params) - set(self.at)
-                if not set(self.at) <= set(self.schemes[0].params) or len(free) != (sub["kind"] == "smoothness"):
+                free = set(S.params) - set(self.at)
+                if not set(self.at) <= set(S.params) or len(free) != (sub["kind"] == "smoothness"):
                     raise Fails("subject.id: the point must fix every parameter of the scheme"
                                 + (" but one" if sub["kind"] == "smoothness" else ""))
-            elif sub["id"] != name and not re.fullmatch(re.escape(name) + r"-C\d+-L\d+", sub["id"]):
+            elif sub["id"] != S.name and not re.fullmatch(re.escape(S.name) + r"-C\d+-L\d+", sub["id"]):
                 raise Fails(f"subject.id {sub['id']!r} is not the name of the scheme in {path}")
 
 
@@ -980,11 +975,11 @@ def step_family(s, key, kind):
 def bind(obj, prob: Problem) -> list:
     """The failures of binding every step's mask to the problem: it must be the mask of a scheme file the
     claim names (at the claim's ``at``), or the reduced family of a reparametrisation step."""
-    out, reduced = [], []
+    steps, out, reduced, fams = obj["steps"], [], {}, {}
     arities = {S.m for S in prob.schemes}
-    for i, s in enumerate(obj["steps"]):
+    for i, s in enumerate(steps):
         if s.get("kind") == "reparametrisation":
-            reduced.append(family(s["reduced"], f"steps[{i}].reduced"))
+            reduced[i] = Scheme.of_family(*family(s["reduced"], f"steps[{i}].reduced"))
         fam = s.get("family") if s.get("kind") == "holder_interval" else None  # every object with an arity:
         nested = [s] + ([fam] if isinstance(fam, dict) else [])
         nested += [b for b in s.get("bounds", []) if isinstance(b, dict)]
@@ -993,25 +988,22 @@ def bind(obj, prob: Problem) -> list:
                 nested += [s[side]] + s[side].get("bounds", [])
         if arities and any("m" in x and x["m"] not in arities for x in nested):
             out.append(f"step {i} ({s.get('kind')}): its arity m is not the scheme's ({sorted(arities)})")
-    for i, s in enumerate(obj["steps"]):
-        kind, key = s.get("kind"), f"steps[{i}]"
-        fam = step_family(s, key, kind)
+    for i, s in enumerate(steps):
+        fam = fams[i] = step_family(s, f"steps[{i}]", s.get("kind"))
         if fam is None:
             continue
-        vs, nums, den, shift = fam
-        why = mask_mismatch(prob, vs, nums, den, shift, s.get("point"), key)
-        if why:  # a family in one combination t of the parameters: a reparametrisation step's reduced family
-            for rv, rn, rd in reduced:
-                if Scheme.of_family(rv, rn, rd).same_family(vs, nums, den, None) is None:
-                    why = None
+        why = mask_mismatch(prob, *fam, s.get("point"), f"steps[{i}]")
+        # a family in one combination t of the parameters: a reparametrisation step's reduced family
+        if why and None in [R.same_family(*fam[:3], None) for R in reduced.values()]:
+            why = None
         if why:
-            out.append(f"step {i} ({kind}): its mask is not the problem's: {why}")
-    return out + wedge_links(obj["steps"])
+            out.append(f"step {i} ({s.get('kind')}): its mask is not the problem's: {why}")
+    return out + wedge_links(steps, fams, reduced)
 
 
-def wedge_links(steps) -> list:
+def wedge_links(steps, fams: dict, reduced: dict) -> list:
     """The failures of linking every wedge to a criterion step whose interval contains its t-interval, on the
-    reduced family of a reparametrisation with t = (y − y*)/(x − x*) at its apex (every such pair is tried)."""
+    reduced family (``reduced``, by step) of a reparametrisation with t = (y − y*)/(x − x*) at its apex."""
     def unit(k, c0, nv):  # the polynomial v_k − c0 in nv variables
         return mp_add({tuple(int(t == k) for t in range(nv)): Fraction(1)}, {(0,) * nv: Fraction(c0)}, -1)
 
@@ -1029,19 +1021,15 @@ def wedge_links(steps) -> list:
             clo, chi = (quad(e, f"steps[{j}].interval") for e in c["interval"])
             if not (qcmp(clo, lo) <= 0 and qcmp(hi, chi) <= 0):
                 continue
-            cv, cn, cd, _ = step_family(c, f"steps[{j}]", "criterion_on_interval")
-            for r, rp in enumerate(steps):
-                if rp.get("kind") != "reparametrisation":
-                    continue
-                fv = variables(rp["family"], f"steps[{r}].family")
+            for r, R in reduced.items():
+                fv = variables(steps[r]["family"], f"steps[{r}].family")
                 if sorted(fv) != sorted(vs):
                     continue
-                P, Q = ratfunc(rp["t"], f"steps[{r}].t", len(fv))
+                P, Q = ratfunc(steps[r]["t"], f"steps[{r}].t", len(fv))
                 ix, iy = fv.index(vs[0]), fv.index(vs[1])
                 if mp_add(mp_mul(P, unit(ix, x0, len(fv))), mp_mul(Q, unit(iy, y0, len(fv))), -1):
                     continue
-                rv, rn, rd = family(rp["reduced"], f"steps[{r}].reduced")
-                if Scheme.of_family(rv, rn, rd).same_family(cv, cn, cd, None) is None:
+                if R.same_family(*fams[j][:3], None) is None:
                     ok = True
         if not ok:
             out.append(f"step {i} (wedge): its t-interval is not inside the interval of a criterion step on the "
@@ -1077,15 +1065,19 @@ def mask_mismatch(prob: Problem, vs, nums, den, shift, point, key) -> str | None
     return "; ".join(whys) or "the claim names no scheme"
 
 
-def verdict_problem(verdict: str, marks: list) -> str | None:
-    """Why the steps' (expect, role) marks do not support the verdict, or None: refuted, fails and corrected
-    need a step expecting "fails" (corrected also one with role "correction"), the other verdicts none."""
-    fails = any(e == "fails" for e, _ in marks)
+def verdict_problem(verdict: str, steps: list) -> str | None:
+    """Why the steps' marks do not support the verdict, or None: a verdict other than undetermined needs a step;
+    confirmed, holds and undetermined allow no refuting step (expect "fails", or a holder_interval witness "above":
+    it proves "not C^n"); refuted, fails and corrected need one, corrected also a step with role "correction"."""
+    if not steps and verdict != "undetermined":
+        return "no step, and no obligation of the claim derived by the checker"
+    fails = any(s.get("expect") == "fails" or s["kind"] == "holder_interval" and s.get("verdict") == "above"
+                and s.get("role") == "witness" for s in steps)
     if verdict in ("confirmed", "holds", "undetermined") and fails:
         return "a step expects its statement to fail, which contradicts this verdict"
     if verdict in ("refuted", "fails", "corrected") and not fails:
         return "no step refutes the printed statement (expect = 'fails')"
-    if verdict == "corrected" and not any(r == "correction" for _, r in marks):
+    if verdict == "corrected" and not any(s.get("role") == "correction" for s in steps):
         return "no step has role 'correction'"
     return None
 
@@ -1102,69 +1094,55 @@ def verify(obj, root: str | None = None, first_only: bool = True) -> tuple:
     check_header(obj)
     reset_work()
     if root is None:
-        return _verify_steps(obj, [], first_only, obj["subject"]["id"], UNBOUND, False)
+        return _verify_steps(obj, first_only, [], obj["subject"]["id"], UNBOUND, False)
     try:
-        return _verify_bound(obj, root, first_only)
+        return _verify_steps(obj, first_only, *_bound(obj, root))
     except (TypeError, KeyError, IndexError, ValueError, AttributeError) as exc:
         raise Malformed("steps", f"unexpected data ({type(exc).__name__}: {exc})") from None
 
 
-def _verify_bound(obj, root, first_only):
-    """``verify`` with the problem read under ``root``: the subject and masks bound, the obligation derived."""
-    failures, label, statement, derived = [], obj["subject"]["id"], UNBOUND, False
+def _bound(obj, root) -> tuple:
+    """(failures, label, statement, derived) of the problem read under ``root``: the subject and masks bound, the
+    obligation derived or not (an unreadable claim field, Unreadable, is a Malformed: exit 2)."""
     try:
         prob = Problem(obj, root)
-        failures += prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
+        failures = prob.changed or (bind(obj, prob) if obj["subject"]["kind"] != "fact" else [])
     except Fails as exc:
-        failures.append(f"subject: {exc}")
-    else:
-        label = prob.label if prob.claim is not None or obj["subject"]["kind"] == "fact" else prob.schemes[0].name
-        try:  # an unreadable claim field (Unreadable) is a Malformed: exit 2
-            statement, derived = obligation_statement(obj, prob)
-        except NotDischarged as exc:
-            failures.append(f"obligation: {exc}")
-    return _verify_steps(obj, failures, first_only, label, statement, derived)
+        return [f"subject: {exc}"], obj["subject"]["id"], UNBOUND, False
+    try:
+        return failures, prob.label, *obligation_statement(obj, prob)
+    except NotDischarged as exc:
+        return failures + [f"obligation: {exc}"], prob.label, UNBOUND, False
 
 
-def _verify_steps(obj, failures, first_only, label, statement, derived):
+def _verify_steps(obj, first_only, failures, label, statement, derived):
     """Check every step (after the subject's failures so far): (failures, label, statement). Where the obligation
     is not ``derived`` from the claim, the steps' expect/role marks must support the verdict (verdict_problem)."""
-    marks = []
     for i, step in enumerate(obj["steps"]):
         key = f"steps[{i}]"
-        if not isinstance(step, dict) or not isinstance(step.get("kind"), str) or step["kind"] not in STEPS:
-            raise Malformed(f"{key}.kind", f"expected one of {sorted(STEPS)}")
+        require(isinstance(step, dict) and isinstance(step.get("kind"), str) and step["kind"] in STEPS,
+                f"{key}.kind", f"expected one of {sorted(STEPS)}")
         e, r = step.get("expect", "holds"), step.get("role", "proof")
-        if e not in EXPECTS or r not in ROLES:
-            raise Malformed(f"{key}.expect" if e not in EXPECTS else f"{key}.role",
-                            f"expected expect in {EXPECTS} and role in {ROLES}")
-        if e == "fails" and (step["kind"] not in NEGATABLE or r == "correction"):
-            raise Malformed(f"{key}.expect", f"only {', '.join(NEGATABLE)} steps that are not corrections "
-                            "may expect 'fails'")
-        marks.append((e, r))
-    # a holder_interval witness with verdict "above" holds and proves "not C^n" on its piece: a refuting mark
-    problem = verdict_problem(obj["subject"]["verdict"],
-                              [("fails" if st.get("kind") == "holder_interval" and st.get("verdict") == "above"
-                                and m[1] == "witness" else m[0], m[1]) for st, m in zip(obj["steps"], marks)])
-    if not derived and not obj["steps"] and obj["subject"]["verdict"] != "undetermined":
-        problem = "no step, and no obligation of the claim derived by the checker"
-    if problem and not derived:
+        require(e in EXPECTS and r in ROLES, f"{key}.expect" if e not in EXPECTS else f"{key}.role",
+                f"expected expect in {EXPECTS} and role in {ROLES}")
+        require(e != "fails" or step["kind"] in NEGATABLE and r != "correction", f"{key}.expect",
+                f"only {', '.join(NEGATABLE)} steps that are not corrections may expect 'fails'")
+    if not derived and (problem := verdict_problem(obj["subject"]["verdict"], obj["steps"])):
         failures.append(f"verdict {obj['subject']['verdict']}: {problem}")
     for i, step in enumerate(obj["steps"]):
         if failures and first_only:
             break
-        key, expect = f"steps[{i}]", marks[i][0]
         try:
             try:
-                STEPS[step["kind"]]({k: v for k, v in step.items() if k not in ("expect", "role")}, key)
+                STEPS[step["kind"]]({k: v for k, v in step.items() if k not in ("expect", "role")}, f"steps[{i}]")
             except Refuted:
-                if expect == "holds":
+                if step.get("expect") != "fails":
                     raise
-            else:
-                if expect == "fails":
-                    raise Fails("expected to fail (expect = 'fails'), but the statement holds")
+                continue
+            if step.get("expect") == "fails":
+                raise Fails("expected to fail (expect = 'fails'), but the statement holds")
         except (TypeError, KeyError, IndexError, ValueError) as exc:
-            raise Malformed(key, f"unexpected data ({type(exc).__name__}: {exc})") from None
+            raise Malformed(f"steps[{i}]", f"unexpected data ({type(exc).__name__}: {exc})") from None
         except Fails as exc:
             failures.append(f"step {i} ({step['kind']}): {exc}")
         except (ArithmeticError, RecursionError, MemoryError) as exc:
@@ -1177,8 +1155,7 @@ def smoothness_statement(obj, prob: Problem) -> str:
     steps = [st for st in obj["steps"] if st.get("kind") == "holder_interval"]
     if len(steps) != len(obj["steps"]) or not steps:
         raise NotDischarged("a smoothness result consists of holder_interval steps only")
-    n = {st.get("smoothness") for st in steps}
-    if len(n) != 1:
+    if len(n := {st.get("smoothness") for st in steps}) != 1:
         raise NotDischarged("the steps are about different orders of smoothness")
     (n,) = n
     param = steps[0]["family"].get("param", "p")
@@ -1186,29 +1163,24 @@ def smoothness_statement(obj, prob: Problem) -> str:
     pieces = {"below": [], "above": []}
     for st in steps:
         pieces.get(st.get("verdict"), []).append([num(st["lower"], "lower"), num(st["upper"], "upper")])
-    # adjacent pieces of one side joined: the statement reads as intervals
-    parts = {side: [f"[{lo}, {hi}]" for lo, hi in join(ivs)] for side, ivs in pieces.items()}
     said = []
-    if parts["below"]:
-        said.append(f"C^{n} (the scheme converges to C^{n} limits) for {param} in " + " u ".join(parts["below"]))
-    if parts["above"]:
-        said.append(f"not C^{n} for {param} in " + " u ".join(parts["above"]))
+    for side, what in (("below", f"C^{n} (the scheme converges to C^{n} limits)"), ("above", f"not C^{n}")):
+        if pieces[side]:  # adjacent pieces of one side joined: the statement reads as intervals
+            said.append(f"{what} for {param} in " + " u ".join(f"[{lo}, {hi}]" for lo, hi in join(pieces[side])))
     return f"{prob.schemes[0].name}{fixed}: " + "; ".join(said) + " (every step's family is the scheme file's)"
 
 
 def obligation_statement(obj, prob: Problem) -> tuple:
     """(what a holding certificate proves about its problem, whether that is an obligation derived from a claim)."""
     sub = obj["subject"]
-    if prob.claim is None and sub["kind"] == "fact":
-        return UNBOUND, False
-    if prob.claim is None and sub["kind"] == "smoothness":
-        return smoothness_statement(obj, prob), False
+    if sub["kind"] in ("fact", "smoothness"):  # a fact's steps are not bound; a smoothness result's are its pieces
+        return UNBOUND if sub["kind"] == "fact" else smoothness_statement(obj, prob), False
     if prob.claim is None:
         bounds = sorted({f"alpha {'<=' if b['kind'] == 'spectral_lower' else '>='} "
                          f"{b.get('alpha_upper', b.get('alpha_lower'))}" for b in obj["steps"]
                          if b.get("kind") in ALPHA_STEPS and ("alpha_upper" in b or "alpha_lower" in b)})
         said = f"; certified: {', '.join(bounds)} {STABILITY if any('<=' in x for x in bounds) else ''}".rstrip()
-        return (f"{sub['kind']} of {prob.label}: every step's mask is the scheme file's; the steps prove what "
+        return (f"{sub['kind']} of {sub['id']}: every step's mask is the scheme file's; the steps prove what "
                 "each states (docs/certificates.md)" + (said if bounds else "")), False
     got = derive(prob.claim, prob.at, prob.schemes, obj["steps"], sub["verdict"]) \
         if prob.schemes or "scheme" not in prob.claim else None  # a kind naming no scheme is bound too
@@ -1237,8 +1209,7 @@ def _json_int(x: str) -> int:
 def _unique_keys(pairs: list) -> dict:
     out: dict = {}
     for k, v in pairs:
-        if k in out:
-            raise Malformed(k, "duplicate key (every key must appear once per object)")
+        require(k not in out, k, "duplicate key (every key must appear once per object)")
         out[k] = v
     return out
 
@@ -1259,8 +1230,7 @@ def parse(text: str):
 
 def load(path: str):
     """Parse a certificate file (see ``parse``); a regular file of at most MAX_BYTES bytes."""
-    if not os.path.isfile(path):  # a FIFO or device is refused before it is opened
-        raise Malformed("(file)", "not a regular file")
+    require(os.path.isfile(path), "(file)", "not a regular file")  # a FIFO or device is refused before it is opened
     with open(path, "rb") as fh:
         data = fh.read(MAX_BYTES + 1)
     limit(len(data), MAX_BYTES, "MAX_BYTES", "(file)", "size in bytes")
@@ -1281,33 +1251,29 @@ def _scan(x, key, depth):
             _scan(v, f"{key}[{i}]", depth + 1)
 
 
-USAGE = "usage: python -m subcert.certify.check [--root DIR] [--json] CERT.cert.json ..."
-
-
 def main(argv=None) -> int:
     """Check every certificate named; exit 0 all hold, 1 some step fails (the first failing certificate and
     step are named), 2 a file is not a certificate or an input is missing (one line on stderr)."""
     argv = sys.argv[1:] if argv is None else list(argv)
-    root, as_json, files = None, False, []
+    root, as_json, files = ".", False, []
     while argv:
         a = argv.pop(0)
         if a in ("--root", "--inputs") and argv:
             root = argv.pop(0)
         elif a == "--json":
             as_json = True
-        elif a in ("-h", "--help") or a.startswith("--"):
-            files = []
-            break
+        elif a == "-h" or a.startswith("--"):  # a request for help or an unknown option: the usage only
+            files, argv = [], []
         else:
             files.append(a)
-    if not files:  # no certificate, a request for help or an unknown option
-        print(USAGE, file=sys.stderr)
+    if not files:
+        print("usage: python -m subcert.certify.check [--root DIR] [--json] CERT.cert.json ...", file=sys.stderr)
         return 2
-    status, results = 0, []
+    results = []
     for path in files:
         try:
             obj = load(path)
-            failures, label, statement = verify(obj, "." if root is None else root)
+            failures, label, statement = verify(obj, root)
         except Malformed as exc:
             print(f"subcert: error: {path}: {exc}", file=sys.stderr)
             return 2
@@ -1322,12 +1288,11 @@ def main(argv=None) -> int:
             return 2
         results.append({"certificate": path, "claim": label, "verdict": obj["subject"]["verdict"], "ok": not failures,
                         "reason": failures[0] if failures else statement})
-        status = 1 if failures else status
         if not as_json:
             print(f"{path}: FAILS: {failures[0]}" if failures else f"{path}: ok")
     if as_json:
         print(json.dumps(results, indent=1))
-    return status
+    return 0 if all(r["ok"] for r in results) else 1
 
 
 if __name__ == "__main__":
