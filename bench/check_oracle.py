@@ -109,7 +109,7 @@ def mutate(obj, rng, step=None):
     if step is not None:
         base = ("steps", step)
     else:
-        base = ("steps", rng.randrange(len(steps))) if rng.random() < 0.93 else ()
+        base = ("steps", rng.randrange(len(steps))) if steps and rng.random() < 0.93 else ()  # stepless: the header
     where = get(obj, base)
     path, val = rng.choice(list(nodes(where, base)))
     parent = get(obj, path[:-1]) if path else None
