@@ -281,12 +281,11 @@ def test_checker_imports_only_the_standard_library():
         total += len(src.splitlines())
     assert {"problem", "obligations", "obligations_kinds", "holder_interval", "kernel", "stability"} <= seen, seen
     # A ratchet, not the goal: the bound is 2,000 lines for everything the checker imports (aim 1,200). Now
-    # check.py (the 26 step rules and the format), kernel.py (arithmetic, validation), problem.py, obligations.py
+    # check.py (the 24 step rules and the format), kernel.py (arithmetic, validation), problem.py, obligations.py
     # and obligations_kinds.py (every claim kind bound), holder_interval.py and stability.py (the exact
-    # stable-shift test): 4,046 lines with the claim binding, the convergence obligation, the stated true values,
-    # the measured resource limits, both verdicts of interpolation claims and the one rule of undetermined
-    # certificates, points and lists in its messages as a reader writes them; the bound is not met.
-    assert total <= 4046, total
+    # stable-shift test): 3,716 lines, with one division by sigma_m, one remainder sequence and no step that only
+    # restates the problem; the bound is not met.
+    assert total <= 3716, total
 
 
 def test_schema_rejects_what_the_checker_rejects():
