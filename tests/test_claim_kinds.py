@@ -346,6 +346,42 @@ def test_refuted_structural_values_have_certificates_the_checker_decides_itself(
         assert code == 1 and "the steps prove 'confirmed'" in res[0]["reason"], (cid, res)
 
 
+STEPLESS_VALUES = (value_claim("gen-right", "dd4", "generation_degree", 3),
+                   value_claim("gen-wrong", "dd4", "generation_degree", 2),
+                   value_claim("rules-right", "dd4", "sum_rules", "true"),
+                   value_claim("rules-wrong", "dd4", "sum_rules", "false"),
+                   value_claim("order-none", "dd4", "approximation_order", 0),
+                   value_claim("norm-at", "dlg", "norm", '"3/4"') + 'n = 2\nL = 2\nat = { w = "1/16" }\n',
+                   value_claim("norm-at-wrong", "dlg", "norm", '"1/2"') + 'n = 2\nL = 2\nat = { w = "1/16" }\n')
+
+
+def test_values_the_checker_computes_have_certificates(capsys, tmp_path):
+    """generation_degree, sum_rules and a reproduction degree below 0 get certificates without steps (the checker
+    computes them from the scheme file), a norm value at a point the member's norm step; every one is accepted,
+    and with its verdict flipped rejected."""
+    root = make_root(tmp_path, claims_toml(*STEPLESS_VALUES, schemes=(("dd4", "dd4.toml"), ("dlg", "dlg.toml"))),
+                     {"dd4.toml": DD4_TOML, "dlg.toml": scheme_toml(DLG_SYMBOL)})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    want = {"gen-right": "confirmed", "gen-wrong": "refuted", "rules-right": "confirmed", "rules-wrong": "refuted",
+            "order-none": "refuted", "norm-at": "confirmed", "norm-at-wrong": "refuted"}
+    assert {k: r["verdict"] for k, r in rows.items()} == want
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    assert sorted(paths) == sorted(want)
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    for cid, path in paths.items():
+        cert = json.load(open(path))
+        kinds = [st["kind"] for st in cert["steps"]]
+        assert kinds == (["norm"] if cid.startswith("norm") else []), (cid, kinds)
+        bad = json.loads(json.dumps(cert))
+        bad["subject"]["verdict"] = "refuted" if want[cid] == "confirmed" else "confirmed"
+        out = tmp_path / "bad.cert.json"
+        out.write_text(json.dumps(bad))
+        code, res = check(capsys, root, out)
+        assert code == 1 and "not the printed verdict" in res[0]["reason"], (cid, res)
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

@@ -5,6 +5,7 @@ analysed scheme and the same exact values the comparison used."""
 
 from __future__ import annotations
 
+from ...certify import writer as W
 from ...errors import DomainError, InputError
 from ...exact import expr as _expr
 from ...exact.ratfunc import RatFunc, to_fraction
@@ -30,10 +31,12 @@ def check_value(claim: Claim, ctx) -> Verdict:
     Proof: tau, a_at_1, derivative: a value step (a family_value step for a family) 'quantity = printed'
     (a^(k)(1) = m x the printed value), holding where the print is exact; else that step expecting fails
     (witness) and the exact value (correction). sigma_multiplicity, support, symmetry, reproduction_degree,
-    approximation_order, symbol: the steps of their modules. An undetermined norm value (a family without every
-    parameter fixed): no steps, the statement says so. Every other verdict: no certificate form, and why (the
-    checker computes generation_degree, sum_rules and the undetermined quantities itself). An engine error
-    (Undecided, DomainError) is an undetermined verdict with its message as the reason."""
+    approximation_order, symbol: the steps of their modules. generation_degree and sum_rules: no steps (the
+    checker computes them from the scheme file). A norm value at a point: the norm step of the member (the checker
+    recomputes the norm) stating 'norm = printed', expecting fails where it is not. An undetermined norm value (a
+    family without every parameter fixed): no steps, the statement says so. Every other verdict: no certificate
+    form, and why (the checker computes the undetermined quantities itself). An engine error (Undecided,
+    DomainError) is an undetermined verdict with its message as the reason."""
     try:
         return _decide(claim, ctx)
     except (Undecided, DomainError) as exc:
@@ -71,12 +74,16 @@ def _decide(claim: Claim, ctx) -> Verdict:
             return Verdict("undetermined", reason, {}, proof=_undetermined(claim, reason))
         got, exp = nf.value(), _expr.constant(str(f["expected"]))
         ok = to_fraction(got) == exp
+        is_fam, mask, _ = fam_or_mask(at_an.scheme)  # the member at `at`: every parameter fixed
+        step = None if is_fam else W.norm_step(mask, s.arity, n, L, "=", exp, expect="holds" if ok else "fails")
+        proof = unproved("a norm value needs every parameter fixed by 'at'") if step is None else \
+            proved([step if ok else witness(step)], [claim.scheme])  # the norm, and 'norm = printed' (fails)
         return Verdict("confirmed" if ok else "refuted",
                        f"||(1/m S_{n})^{L}||_inf = {got} exactly" + ("" if ok else f", not {exp}"),
                        {"computed": str(got)} if ok else {"computed": str(got),
                                                           "counterexample": {k: str(v) for k, v in at.items()},
                                                           "value": str(got)},
-                       proof=unproved("a norm value claim needs 'at'"))
+                       proof=proof)
     if q == "symbol":  # with its polynomial identities (symbol.py)
         return check_symbol(claim, ctx, an)
     if q in QUANTITIES:  # a quantity of claims/quantities.py without steps of its own
@@ -86,10 +93,13 @@ def _decide(claim: Claim, ctx) -> Verdict:
 
 
 def _stepless(claim: Claim, verdict: Verdict) -> Verdict:
-    """A verdict of a quantity without a step form, with the reason it has no certificate."""
+    """A verdict of a quantity without a step form: a certificate without steps where the checker computes the
+    quantity itself (generation_degree, sum_rules), else the reason it has no certificate."""
     q = claim.fields["quantity"]
     if verdict.verdict == "undetermined":
         verdict.proof = _undetermined(claim, verdict.reason)
+    elif q in ("generation_degree", "sum_rules") and verdict.verdict in ("confirmed", "refuted"):
+        verdict.proof = proved([], [claim.scheme])  # the checker computes it from the scheme file
     else:
         verdict.proof = unproved(f"no certificate form for value claims of quantity {q} yet")
     return verdict
