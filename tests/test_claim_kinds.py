@@ -382,6 +382,26 @@ def test_values_the_checker_computes_have_certificates(capsys, tmp_path):
         assert code == 1 and "not the printed verdict" in res[0]["reason"], (cid, res)
 
 
+def test_a_symbol_that_is_no_multiple_of_the_true_one_is_certified(capsys, tmp_path):
+    """A printed symbol of another shape (the ratio to the true one depends on z): corrected, with a certificate
+    (the witness identity, and the true symbol's a(1) = m as the correction); with its verdict flipped, rejected."""
+    claim = value_claim("chaikin-for-dd4", "dd4", "symbol", '"(1 + z)^3 / (4*z)"')
+    root = make_root(tmp_path, claims_toml(claim, schemes=(("dd4", "dd4.toml"),)), {"dd4.toml": DD4_TOML})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["chaikin-for-dd4"]["verdict"] == "corrected"
+    (path,) = glob.glob(str(certs / "*.cert.json"))
+    code, res = check(capsys, root, path)
+    assert code == 0 and res[0]["ok"] and res[0]["reason"].startswith("corrected: the printed symbol differs")
+    bad = json.load(open(path))
+    assert [st.get("role") for st in bad["steps"]] == ["witness", "correction"]
+    bad["subject"]["verdict"] = "confirmed"
+    out = tmp_path / "bad.cert.json"
+    out.write_text(json.dumps(bad))
+    code, res = check(capsys, root, out)
+    assert code == 1 and not res[0]["ok"], res
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

@@ -10,7 +10,7 @@ from ...exact.laurent import Laurent
 from ...exact.ratfunc import RatFunc
 from ..model import Claim, Verdict
 from ..quantities import witness_point
-from .common import correction, poly_dict, proved, unproved, witness
+from .common import correction, poly_dict, proved, quantity_step, unproved, witness
 
 
 def check_symbol(claim: Claim, ctx, an) -> Verdict:
@@ -19,8 +19,8 @@ def check_symbol(claim: Claim, ctx, an) -> Verdict:
 
     Proof: printed = target as polynomial identities over (z, parameters), Np z^(sp−s0) Dt = Nt z^(st−s0) Dp
     with s0 = min(sp, st): holding, or expecting fails (witness) with, where the print breaks the sum rule,
-    a(1) = m expecting fails; a correction states printed = ratio x target for a ratio free of z, and
-    a(1) = m of the target. No steps when the two symbols have different parameters."""
+    a(1) = m expecting fails; a correction states printed = ratio x target where the ratio is free of z, and
+    a(1) = m of the target. No certificate when the two symbols have different parameters."""
     f = claim.fields
     ring = an.scheme.ring
     printed = Laurent.from_ratfunc(RatFunc.parse(ring, str(f["expected"]))).reduced()
@@ -63,17 +63,22 @@ def _identities(claim, ctx, s, printed, verdict: str):
     steps = [{**witness(W.polynomial_identity_step(vars_, [P], [Tt], expect="fails")),
               "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
                       "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
-    pfam, pshift = W.family_from_laurent(printed)
-    tfam, tshift = W.family_from_laurent(target)
     if not (printed.value_at_one() == s.arity):
-        steps.append({**witness(W.family_value_step("mask_at_one", pfam, s.arity, s.arity, shift=pshift,
-                                                    expect="fails")),
+        is_fam, obj, shift = _mask(printed)
+        steps.append({**witness(quantity_step(is_fam, obj, s.arity, "mask_at_one", s.arity, shift, expect="fails")),
                       "note": "the printed symbol violates the sum rule a(1) = m"})
     ratio = printed.to_ratfunc() / target.to_ratfunc()
-    if not ring.is_z_free(ratio.num) or not ring.is_z_free(ratio.den):
-        return unproved("the printed symbol is not a parameter multiple of the actual one")
-    steps.append({**correction(W.polynomial_identity_step(
-        vars_, [P + [poly_dict(ratio.den)]], [Tt + [poly_dict(ratio.num)]])),
-        "note": f"printed = ({ratio}) x the scheme's symbol"})
-    steps.append(correction(W.family_value_step("mask_at_one", tfam, t.arity, t.arity, shift=tshift)))
+    if ring.is_z_free(ratio.num) and ring.is_z_free(ratio.den):  # else the correction is the target's a(1) = m
+        steps.append({**correction(W.polynomial_identity_step(
+            vars_, [P + [poly_dict(ratio.den)]], [Tt + [poly_dict(ratio.num)]])),
+            "note": f"printed = ({ratio}) x the scheme's symbol"})
+    is_fam, obj, shift = _mask(target)
+    steps.append(correction(quantity_step(is_fam, obj, t.arity, "mask_at_one", t.arity, shift)))
     return proved(steps, [claim.scheme, target_id])
+
+
+def _mask(symbol) -> tuple:
+    """(is a family, the Family or the rational coefficients, shift) of a Laurent symbol, as the steps take it."""
+    if symbol.ring.params:
+        return (True, *W.family_from_laurent(symbol))
+    return False, [c.constant_value() for c in symbol.coefficients()], symbol.support()[0]
