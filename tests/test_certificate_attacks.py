@@ -325,7 +325,7 @@ def test_attack_refuting_another_value_than_the_printed_one(lit):
     c["steps"][0]["expect"] = "fails"
     assert C.check_certificate(c) == []
     failures, _ = verdict_of(root, c)
-    assert failures and "no family_value step states the printed tau" in failures[0]
+    assert failures and "the steps prove 'confirmed'" in failures[0]  # the checker computes tau itself
 
 
 def test_attack_region_confirmed_by_a_criterion_on_a_smaller_interval(lit):

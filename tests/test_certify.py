@@ -283,9 +283,9 @@ def test_checker_imports_only_the_standard_library():
     # A ratchet, not the goal: the bound is 2,000 lines for everything the checker imports (aim 1,200). Now
     # check.py (the 24 step rules and the format), kernel.py (arithmetic, validation), problem.py, obligations.py
     # and obligations_kinds.py (every claim kind bound), holder_interval.py and stability.py (the exact
-    # stable-shift test): 3,716 lines, with one division by sigma_m, one remainder sequence and no step that only
+    # stable-shift test): 3,701 lines, with one division by sigma_m, one remainder sequence and no step that only
     # restates the problem; the bound is not met.
-    assert total <= 3716, total
+    assert total <= 3701, total
 
 
 def test_schema_rejects_what_the_checker_rejects():

@@ -402,6 +402,38 @@ def test_a_symbol_that_is_no_multiple_of_the_true_one_is_certified(capsys, tmp_p
     assert code == 1 and not res[0]["ok"], res
 
 
+TERN_TOML = 'name = "tern"\narity = 3\nsymbol = "(1 + z + z^2)^2/(3*z^2)"\n'
+POINT_SCHEMES = (value_claim("tau-right", "dd4", "tau", '"0"'), value_claim("tau-wrong", "tern", "tau", '"1/2"'),
+                 value_claim("d2-wrong", "dd4", "derivative", '"1/8"') + "order = 2\n",
+                 value_claim("symbol-sum-rule", "tern", "symbol", '"(1 + z)^2/(2*z)"'),
+                 'id = "maxrep-right"\nkind = "max_reproduction"\nscheme = "dd4"\ndegree = 3\n',
+                 'id = "maxrep-wrong"\nkind = "max_reproduction"\nscheme = "tern"\ndegree = 0\n')
+
+
+def test_values_of_schemes_without_parameters_are_certified(capsys, tmp_path):
+    """tau and a^(k)(1)/m of a scheme without parameters (value steps, no family), a printed symbol that breaks
+    the sum rules without being a scheme file, and max_reproduction of one scheme: every verdict certified and
+    accepted (they were rejected or had none); a confirmed one flipped to refuted and back, rejected."""
+    root = make_root(tmp_path, claims_toml(*POINT_SCHEMES, schemes=(("dd4", "dd4.toml"), ("tern", "tern.toml"))),
+                     {"dd4.toml": DD4_TOML, "tern.toml": TERN_TOML})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    want = {"tau-right": "confirmed", "tau-wrong": "corrected", "d2-wrong": "corrected",
+            "symbol-sum-rule": "corrected", "maxrep-right": "confirmed", "maxrep-wrong": "refuted"}
+    assert {k: r["verdict"] for k, r in rows.items()} == want
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    assert sorted(paths) == sorted(want)
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    for cid in ("tau-right", "maxrep-right", "maxrep-wrong"):
+        bad = json.load(open(paths[cid]))
+        bad["subject"]["verdict"] = "refuted" if want[cid] == "confirmed" else "confirmed"
+        out = tmp_path / "bad.cert.json"
+        out.write_text(json.dumps(bad))
+        code, res = check(capsys, root, out)
+        assert code == 1 and not res[0]["ok"], (cid, res)
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

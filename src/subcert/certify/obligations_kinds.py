@@ -126,8 +126,6 @@ def _refuted(steps, printed, why, tail="; the correction's steps hold as stated"
 def _value(claim, at, schemes, steps, printed):
     """The printed quantity against the checker's own exact value (at ``at``; a family: generically)."""
     q, S, key = claim.get("quantity"), schemes[0], f"claim {claim.get('id')}: expected"
-    if q in ("tau", "derivative") and not at:
-        return _family_value(claim, S, steps)
     if q in ("norm", "symbol"):
         return (_norm_value if q == "norm" else _symbol)(claim, at, schemes, steps, printed)
     Q, exp = _quantities(S, at), claim.get("expected")
@@ -152,23 +150,6 @@ def _value(claim, at, schemes, steps, printed):
         return "confirmed", f"{what} = {exp}: computed by the checker from the scheme file (exact)"
     return _refuted(steps, printed, f"{what} is {shown}, not the printed {exp}: computed by the checker from the "
                     "scheme file (exact)")
-
-
-def _family_value(claim, S, steps):
-    """tau or a^(k)(1)/m of a family without ``at``: a family_value step stating the printed rational function."""
-    qty = claim["quantity"]
-    kind_, k = ("tau", None) if qty == "tau" else ("derivative_at_one", _cint(claim, "order"))
-    # the claims format: `derivative` states a^(k)(1)/m; the step states a^(k)(1)
-    want = _rf(claim.get("expected"), S.params, f"claim {claim.get('id')}: expected", S.m if k is not None else 1)
-    for _, s in _of(steps, "family_value", quantity=kind_):
-        v = _qstep(s, kind_, k, S.params)
-        if v is None or not _eq(v, want):
-            continue  # a step about another value
-        if _fails(s):
-            return "refuted", (f"{qty} differs from the printed {claim['expected']} as a rational function of the "
-                               "parameters")
-        return "confirmed", f"{qty} = {claim['expected']} identically in the parameters"
-    raise NotDischarged(f"no family_value step states the printed {qty}")
 
 
 def _symbol(claim, at, schemes, steps, printed):
@@ -444,9 +425,13 @@ def _effective_parameters(claim, at, schemes, steps, printed):
 
 def _max_reproduction(claim, at, schemes, steps, printed):
     """degree d: nowhere_divides steps (σ_m^(d+2)) covering the parameter space: reproduction degree <= d."""
+    S, n = schemes[0], _cint(claim, "degree") + 2
+    if not S.params:  # a scheme without parameters: its reproduction degree, computed by the checker
+        rep = _quantities(S, None)["reproduction_degree"]
+        return ("confirmed" if rep <= n - 2 else "refuted"), (f"the reproduction degree is {rep} (computed by the "
+                                                             "checker from the scheme file)")
     if printed in ("refuted", "corrected"):
         raise NotDischarged("a refutation of max_reproduction has no step form")
-    S, n = schemes[0], _cint(claim, "degree") + 2
     nd = [s for _, s in _of(steps, "nowhere_divides", n=n)]
     full = [s for s in nd if S.same_family(*_fam(s["family"]), None) is None]
     if len(S.params) == 1 and any(not s.get("fix") for s in full):

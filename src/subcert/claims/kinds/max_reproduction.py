@@ -20,8 +20,9 @@ def check_max_reproduction(claim: Claim, ctx) -> Verdict:
     jump conditions (exact polynomials) must have no common real zero; decided in the invariant t of a pencil.
 
     Proof of a confirmed verdict (a verified pencil family): σ_m^(d+1) | a identically, the reparametrisation in
-    t, σ_m^(d+2) dividing the member at no real t, nor on the line x = x* (t = infinity). A refuted verdict has
-    no certificate form here."""
+    t, σ_m^(d+2) dividing the member at no real t, nor on the line x = x* (t = infinity). A refuted verdict of a
+    family has no certificate form here. A scheme without parameters: decided by its reproduction degree, the
+    certificate without steps (the checker computes that degree itself)."""
     d = int(claim.fields["degree"])
     s = ctx.scheme(claim)
     eff = ctx.effective(claim.scheme)
@@ -30,6 +31,10 @@ def check_max_reproduction(claim: Claim, ctx) -> Verdict:
     ev: dict[str, Any] = {"generic_reproduction_degree": an.reproduction_degree,
                           "generic_generation_degree": an.generation_degree}
     refuted = unproved("verdict refuted")
+    if not s.is_parametric:  # one scheme: its reproduction degree is exact, and the checker computes it itself
+        ok = an.reproduction_degree <= d
+        return Verdict("confirmed" if ok else "refuted", f"the reproduction degree is {an.reproduction_degree}", ev,
+                       proof=proved([], [claim.scheme]))
     if an.reproduction_degree > d:
         return Verdict("refuted", f"generically the reproduction degree is {an.reproduction_degree}", ev,
                        proof=refuted)
