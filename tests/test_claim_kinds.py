@@ -434,6 +434,28 @@ def test_values_of_schemes_without_parameters_are_certified(capsys, tmp_path):
         assert code == 1 and not res[0]["ok"], (cid, res)
 
 
+def test_one_effective_parameter_of_a_pencil_is_certified_with_its_reparametrisation(capsys, tmp_path):
+    """count = 1 for the two-parameter pencil family of proofs/he2025: confirmed by a nonzero derivative (at
+    least one) and the reparametrisation through t (at most one); without the reparametrisation step the
+    checker finds nothing bounding the count from above."""
+    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
+    claim = 'id = "one"\nkind = "effective_parameters"\nscheme = "he"\ncount = 1\n'
+    root = make_root(tmp_path, claims_toml(claim, schemes=(("he", "he.toml"),)), {"he.toml": he})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["one"]["verdict"] == "confirmed"
+    (path,) = glob.glob(str(certs / "*.cert.json"))
+    code, res = check(capsys, root, path)
+    assert code == 0 and "a reparametrisation through one combination" in res[0]["reason"], res
+    bad = json.load(open(path))
+    assert [st["kind"] for st in bad["steps"]] == ["effective_parameters", "reparametrisation"]
+    bad["steps"].pop()
+    out = tmp_path / "bad.cert.json"
+    out.write_text(json.dumps(bad))
+    code, res = check(capsys, root, out)
+    assert code == 1 and "nothing bounds the count from above" in res[0]["reason"], res
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

@@ -16,7 +16,8 @@ from .common import correction, pencil, probe_point, proved, unproved, witness
 def check_effective(claim: Claim, ctx) -> Verdict:
     """The printed number of parameters the mask depends on, against the rank of its exact Jacobian.
 
-    Proof: confirmed, a nonzero count x count Jacobian minor at a rational point; refuted (count >= 2, rank 1),
+    Proof: confirmed, a nonzero count x count Jacobian minor at a rational point (with fewer than all parameters,
+    also the pencil's reparametrisation, which bounds the count from above); refuted (count >= 2, rank 1),
     the reparametrisation a_i(x, y) = c_i(t) through the invariant t (the Jacobian has rank <= 1), and for a
     correction also a nonzero derivative (one effective parameter) and the reparametrisation step."""
     eff = ctx.effective(claim.scheme)
@@ -27,9 +28,8 @@ def check_effective(claim: Claim, ctx) -> Verdict:
     n = int(claim.fields["count"])
     fam, _ = W.family_from_laurent(ctx.scheme(claim).symbol)
     if eff.rank == n:
-        st = _minor(fam, n)
         return Verdict("confirmed", f"the mask depends on {n} independent parameters ({eff.proof})", ev,
-                       proof=proved([st], [claim.scheme]) if st else unproved("no nonzero Jacobian minor found"))
+                       proof=_confirmation(ctx, claim, fam, n, eff))
     why = f"the mask depends on the {n} printed parameters only through {eff.rank} combination(s): {eff.proof}"
     if eff.invariant is not None:
         why += (f"; substituting {eff.params[1]} = {eff.apex[eff.params[1]]} + t ({eff.params[0]} - "
@@ -39,6 +39,20 @@ def check_effective(claim: Claim, ctx) -> Verdict:
                                   f"the line {eff.params[0]} = {eff.apex[eff.params[0]]} is the member t = infinity",
                        proof=_refutation(ctx, claim, fam, n, eff, corrected=True))
     return Verdict("refuted", why, ev, proof=_refutation(ctx, claim, fam, n, eff, corrected=False))
+
+
+def _confirmation(ctx, claim, fam, n: int, eff):
+    """A nonzero n x n minor (at least n); fewer than all parameters, also the pencil's reparametrisation through
+    its one invariant t (at most one)."""
+    st = _minor(fam, n)
+    if st is None:
+        return unproved("no nonzero Jacobian minor found")
+    if n == len(fam.vars):
+        return proved([st], [claim.scheme])
+    pen = pencil(ctx, claim.scheme)
+    if pen is None or n != 1:
+        return unproved("an upper bound below the number of parameters needs the reparametrisation of a pencil")
+    return proved([st, W.reparametrisation_step(fam, pen[2], eff.invariant)], [claim.scheme])
 
 
 def _minor(fam, k: int):
