@@ -14,6 +14,7 @@ from fractions import Fraction
 from itertools import combinations
 from typing import Mapping
 
+from ..errors import DomainError
 from ..exact.laurent import Laurent
 from ..exact.ratfunc import RatFunc, Ring
 from .limit import _nullspace_field, lattice_indices
@@ -51,10 +52,24 @@ class Design:
 
 
 def substitute_all(exprs: list[RatFunc], ring: Ring, relations: Mapping[str, RatFunc]) -> tuple[list[RatFunc], Ring]:
-    """Substitute var = expr for each relation (expressions over the remaining variables)."""
-    target = ring.sub(p for p in ring.params if p not in relations)
-    images = {k: lift_to_ring(v, target) for k, v in relations.items()}
+    """Substitute var = expr for each relation, into the ring of the remaining variables. An expression may use
+    another relation's variable (b1 = 216 - b0 beside a relation for b0): it is resolved through that relation
+    first. DomainError when the relations use one another in a cycle."""
+    rel = resolved(ring, relations)
+    target = ring.sub(p for p in ring.params if p not in rel)
+    images = {k: lift_to_ring(v, target) for k, v in rel.items()}
     return [e.substitute(target, images) for e in exprs], target
+
+
+def resolved(ring: Ring, relations: Mapping[str, RatFunc]) -> dict[str, RatFunc]:
+    """The relations var = expr (in ``ring``) with every expression free of the relations' variables, each used
+    one resolved through the relation for it; DomainError when they use one another in a cycle."""
+    rel = {k: lift_to_ring(v, ring) for k, v in relations.items()}
+    for _ in range(len(rel) + 1):
+        if not any(not v.derivative(x).is_zero() for v in rel.values() for x in rel):
+            return rel
+        rel = {k: v.substitute(ring, {x: e for x, e in rel.items() if x != k}) for k, v in rel.items()}
+    raise DomainError(f"the relations {', '.join(sorted(rel))} use one another in a cycle")
 
 
 def lift_to_ring(r: RatFunc, target: Ring) -> RatFunc:

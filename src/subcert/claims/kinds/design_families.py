@@ -7,7 +7,7 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any
 
-from ...analysis.design import first_nonzero_point, fix_one_relation, lift_to_ring, solve_missing, substitute_all
+from ...analysis.design import first_nonzero_point, fix_one_relation, resolved, solve_missing, substitute_all
 from ...certify import writer as W
 from ...exact import expr as _expr
 from ...exact.ratfunc import RatFunc, RatFuncAlgebra, Ring, to_fraction
@@ -62,7 +62,7 @@ def check_design_families(claim: Claim, ctx) -> Verdict:
             missing = solve_missing(eqs, ring, rel, [p for p in params if p not in rel])
             if missing is not None:
                 row["correction"] = "add " + ", ".join(f"{k} = {v}" for k, v in missing.items())
-                good = {**rel, **{k: lift_to_ring(v, ring) for k, v in missing.items()}}
+                good = resolved(ring, {**rel, **missing})  # a printed relation may use a solved variable
         if "correction" in row:
             corrections.append(f"family {name}: {row['correction']}")
         rows.append(row)
