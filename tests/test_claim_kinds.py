@@ -7,6 +7,7 @@ import hashlib
 import json
 import os
 import tomllib
+from fractions import Fraction as F
 
 import pytest
 
@@ -454,6 +455,35 @@ def test_one_effective_parameter_of_a_pencil_is_certified_with_its_reparametrisa
     out.write_text(json.dumps(bad))
     code, res = check(capsys, root, out)
     assert code == 1 and "nothing bounds the count from above" in res[0]["reason"], res
+
+
+FAR = ('id = "far-interval"\nkind = "example_interval"\nscheme = "he"\nat = { omega = "9.003" }\nparam = "mu3"\n'
+       'interval = ["0.3672", "0.3893"]\nsmoothness = 0\nL = 1\n',
+       'id = "far-smooth"\nkind = "smoothness"\nscheme = "he"\nat = { omega = "9.003" }\n'
+       'condition = ["0.3733 < mu3 < 0.3735"]\nsmoothness = 2\nwindow = { mu3 = "0.3725:0.3745" }\n')
+
+
+def test_a_print_far_from_the_true_region_is_refuted_at_a_point_of_it(capsys, tmp_path):
+    """At omega = 9.003 the printed mu3-intervals of Example 3.3 meet no exact criterion interval and no C^2 piece:
+    each is refuted by a witness inside the printed interval (an earlier witness lay outside it, and a
+    correction to no interval had no certificate); both certificates accepted, flipped to confirmed rejected."""
+    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
+    root = make_root(tmp_path, claims_toml(*FAR, schemes=(("he", "he.toml"),)), {"he.toml": he})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert {k: r["verdict"] for k, r in rows.items()} == {"far-interval": "refuted", "far-smooth": "refuted"}
+    (mu,) = [F(rows["far-interval"]["evidence"]["counterexample"]["mu3"])]
+    assert F("0.3672") < mu < F("0.3893")
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res) and len(res) == 2, res
+    for path in paths.values():
+        bad = json.load(open(path))
+        bad["subject"]["verdict"] = "confirmed"
+        out = tmp_path / "bad.cert.json"
+        out.write_text(json.dumps(bad))
+        code, res = check(capsys, root, out)
+        assert code == 1 and not res[0]["ok"], res
 
 
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme

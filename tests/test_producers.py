@@ -688,3 +688,16 @@ def test_every_verdict_of_a_mini_audit_has_a_checked_certificate(tmp_path):
         if r is und:
             assert c["steps"] and "[undetermined: the certified bounds of alpha" in c["subject"]["statement"]
             assert {st["kind"] for st in c["steps"]} <= {"spectral_lower", "polytope_upper", "norms_upper"}
+
+
+def test_steps_that_do_not_support_the_verdict_give_no_certificate_not_a_crash(tmp_path):
+    """A kind whose steps contradict its verdict (a defect of its check) costs that verdict its certificate, with
+    the reason; the audit goes on (it stopped with an internal error)."""
+    root, claims = _mini_root(tmp_path, MINI)
+    report = run_audit(claims)
+    r = copy.copy(next(r for r in report.results if r.claim.id == "b4-C1"))
+    good = r.verdict.proof
+    assert P.claim_certificate(r, report, claims)  # as the check made it: a certificate
+    r.verdict = Verdict("refuted", "a verdict its steps do not support", {}, proof=good)
+    c = P.claim_certificate(r, report, claims)
+    assert not c and "the steps do not support the verdict" in c.reason, c

@@ -348,8 +348,11 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
         statement += f" [{scope}]"
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
-    return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
-                         _inputs(files), steps)
+    try:  # steps that do not support the verdict are a defect of the kind's check: reported, not fatal
+        return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
+                             _inputs(files), steps)
+    except ValueError as exc:
+        return NoCertificate(f"the steps do not support the verdict ({exc})")
 
 
 def _named_schemes(claim) -> list:

@@ -14,6 +14,7 @@ from ...analysis.region1d import criterion_region
 from ...certify import writer as W
 from ...errors import DomainError
 from ...exact import expr as _expr
+from ...exact.algebraic import simplest_between
 from ...exact.ratfunc import to_fmpq, to_fraction
 from ..conditions import Undecided
 from ..model import Claim, Verdict
@@ -55,8 +56,9 @@ def check_example_interval(claim: Claim, ctx) -> Verdict:
 
     Proof, confirmed: the criterion ||(1/m S_(n+1))^L|| < 1 on the printed interval (a criterion_on_interval step
     of the member). Corrected: the criterion fails at a witness point of the printed interval (a witness; the
-    checker reads the interval itself), and the exact interval that meets the print as the correction. Refuted (the
-    criterion holds nowhere on this line): no rational witness, no steps. Undetermined (the witness lies in
+    checker reads the interval itself), and the exact interval that meets the print as the correction. Refuted,
+    the printed interval meeting no exact interval: the criterion failing at a witness point of it; the criterion
+    holding nowhere on this line: no rational witness, no steps. Undetermined (the witness lies in
     another certified interval): the criterion steps of the exact intervals that meet the print, none containing
     it. An engine error is an undetermined verdict with its message as the reason and no steps."""
     try:
@@ -82,16 +84,25 @@ def _decide(claim: Claim, ctx) -> Verdict:
     if host is None:
         return Verdict("refuted", "the criterion holds nowhere on this line", ev,
                        proof=_no_witness(c))
-    # a rational witness in the printed interval outside the certified one
-    if host.lower is not None and host.lower.cmp_rational(to_fmpq(lo)) > 0:
-        wq = _between(lo, host.lower)
+    # a rational witness in the printed interval outside the certified one (all of it, when they do not meet)
+    below = host.lower is not None and host.lower.cmp_rational(to_fmpq(lo)) > 0
+    meets = (host.lower is None or host.lower.cmp_rational(to_fmpq(hi)) < 0) and \
+        (host.upper is None or host.upper.cmp_rational(to_fmpq(lo)) > 0)
+    if not meets:
+        wq = to_fraction(simplest_between(to_fmpq(lo), to_fmpq(hi)))
     else:
-        wq = _between_upper(host.upper, hi)
+        wq = _between(lo, host.lower) if below else _between_upper(host.upper, hi)
     v = to_fraction(analyze(c.member.at({p: wq}), max_L=L, max_n=n + 1).norm(n + 1, L).value())
     if v < 1:  # the witness must fail the criterion exactly; never report one that does not
         reason = (f"the printed interval leaves the exact one, but {p} = {wq} is in another certified interval")
         return Verdict("undetermined", reason, ev, proof=_tried(claim, c, reason))
-    digits = max(len(str(claim.fields["interval"][0]).split(".")[-1]), len(str(claim.fields["interval"][1]).split(".")[-1]))
+    if not meets:  # no exact interval to correct the print to: refuted at the witness
+        ev["counterexample"] = {p: str(wq), **{k: str(v2) for k, v2 in at.items()}}
+        ev["value"] = str(v)
+        return Verdict("refuted", f"{p} = {wq} lies in the printed interval, which meets no exact criterion interval, "
+                       f"and the exact norm there is {v} >= 1", ev,
+                       proof=_witnessed(claim, c, ev["counterexample"]))
+    digits = max(len(str(e).split(".")[-1]) for e in claim.fields["interval"])
     inward = (_round_up(host.lower, digits), _round_down(host.upper, digits))
     while not Fraction(inward[0]) < Fraction(inward[1]):  # as many digits as a nonempty inward interval needs
         digits += 1
@@ -149,17 +160,26 @@ def _tried_steps(claim, c, reason):
                   "none of which contains the printed one")
 
 
+def _witnessed(claim, c, counterexample):
+    """[the criterion failing at the witness in the printed set] (the checker reads the printed interval and at
+    point itself)."""
+    s = c.s
+    if set(counterexample) != set(s.params):
+        return unproved("the refutation has no rational witness point")
+    pt = {v: Fraction(str(counterexample[v])) for v in s.params}
+    fam, _ = W.family_from_laurent(s.symbol)
+    return proved([witness(W.norm_step(fam, s.arity, c.n + 1, c.L, "<", 1, expect="fails", point=pt))], [claim.scheme])
+
+
 def _corrected(claim, c, counterexample, host):
     """[the witness in the printed set, the criterion failing there (witnesses), the exact interval (correction)]."""
     mfam = c.member_family()
     if isinstance(mfam, str):
         return unproved(mfam)
-    s = c.s
-    if set(counterexample) != set(s.params):
-        return unproved("the refutation has no rational witness point")
-    pt = {v: Fraction(str(counterexample[v])) for v in s.params}
-    fam, _ = W.family_from_laurent(s.symbol)  # the checker reads the printed interval and at point itself
-    steps = [witness(W.norm_step(fam, s.arity, c.n + 1, c.L, "<", 1, expect="fails", point=pt))]
+    wit = _witnessed(claim, c, counterexample)
+    if wit.reason is not None:
+        return wit
+    steps = list(wit.steps)
     if not (_quad_ok(host.lower) and _quad_ok(host.upper)):
         return unproved("the exact interval has an unbounded end or an end of degree > 2")
     return proved(steps + [correction(c.criterion(mfam, host.lower, host.upper))], [claim.scheme])

@@ -11,7 +11,8 @@ Verdicts (each printed interval taken closed, [lo, hi]):
 * corrected: a refuted interval meets a printed one (an exact point there is in the evidence) and every
   crossing of the window is located (undecided length ≤ tol, not partial): the correction is the true
   region on the window, its ends as intervals;
-* refuted: as corrected, but the search was partial, so only the witness is certain;
+* refuted: as corrected, but the search was partial, so only the witness is certain, or C^n is proved on no
+  interval of the window (nothing to correct the print to);
 * undetermined: otherwise (a printed end lies in an undecided interval, or the budget ran out).
 
 Each verdict carries the holder_interval steps of the decided pieces of the very region it was decided on (see
@@ -90,6 +91,8 @@ def _steps(claim, ctx, verdict: str, region, printed):
         elif verdict == "corrected" and st["verdict"] == "below":
             st = W.with_role(st, "correction")
         steps.append(st)
+    if verdict == "corrected" and not any(st.get("role") == "correction" for st in steps):
+        return unproved("the correction (C^n on no interval of the window) has no step form")
     if claim.fields.get("invariant") is True:
         eff = ctx.effective(claim.scheme)
         if eff.reduced is None or eff.invariant is None:
@@ -169,6 +172,8 @@ def _decide(claim: Claim, ctx):
                 ev["refuted_interval"] = _iv(x0, x1)
                 why = (f"C^{n} is refuted on [{x0}, {x1}] inside the printed interval "
                        f"(e.g. at {p} = {pt}: rho > {r.threshold})")
+                if not r.partial and not r.proved:  # nothing to correct the print to: refuted at the witness
+                    return Verdict("refuted", why + f"; C^{n} is proved on no interval of the window", ev), r, printed
                 if not r.partial:  # every undecided gap is within the tolerance
                     corr = ("C^" + str(n) + " exactly on " + (", ".join(f"[{x}, {y}]" for x, y in r.proved) or "no interval")
                             + f" of the window [{r.window[0]}, {r.window[1]}], not C^{n} on "
