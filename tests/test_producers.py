@@ -178,10 +178,8 @@ def test_he_audit_certificates(he_audit):
                                                                            "nowhere_divides", "nowhere_divides"]
     assert certs["norm-S3"]["subject"]["verdict"] == "undetermined"
     assert [st["kind"] for st in certs["norm-S3"]["steps"]] == ["class_sum"] * 3
-    (lhs,) = certs["lhs-3"]["steps"]
-    assert lhs["kind"] == "polynomial_identity" and lhs.get("expect", "holds") == "holds"
-    assert len(lhs["rhs"]) == 7 and "handed over" in lhs["note"]
-    assert "handed over" in certs["lhs-3"]["subject"]["statement"]
+    assert certs["lhs-3"]["steps"] == []  # the checker builds the sum from the claims file's [[design]] table
+    assert "builds the sum from the [[design]] table itself" in certs["lhs-3"]["subject"]["statement"]
     fam = certs["families-3"]
     assert [(st["kind"], st.get("expect", "holds"), st.get("role", "proof")) for st in fam["steps"]] == [
         ("design_solution", "fails", "witness"), ("design_solution", "holds", "correction")] * 2 + [
@@ -378,10 +376,6 @@ def test_design_certificates_tampered_rejected(he_audit):
     # the ansatz's sigma_6^4 made sigma_6^3: the sum rules fail for every family
     c = copy.deepcopy(certs["families-3"])
     c["steps"][4]["ansatz"][0].pop(1)
-    assert not accepts(c)
-    # the Lemma 2.4 identity with one prescribed value changed: the two sides differ
-    c = copy.deepcopy(certs["lhs-3"])
-    c["steps"][0]["rhs"][0][0][0][0] = W.num(F(c["steps"][0]["rhs"][0][0][0][0]) + 1)
     assert not accepts(c)
 
 

@@ -1,16 +1,16 @@
 """The ``lemma24_lhs`` kind: the printed left-hand side of Lemma 2.4 against (1/T) Σ_x φ(x) z^(mT x) built from
-the values a [[design]] table prescribes, with the polynomial identity of the same sum as its certificate."""
+the values a [[design]] table prescribes. The checker builds the same sum from the claims file itself, so the
+certificate carries no steps."""
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from ...certify import writer as W
 from ...exact.laurent import Laurent
 from ...exact.ratfunc import RatFunc
 from ..model import Claim, Verdict
 from ..registry import kind
-from .common import first_point, poly_dict, proved, unproved, witness
+from .common import first_point, proved
 
 
 def design_values(ctx, did: str, design) -> dict | str:
@@ -27,14 +27,15 @@ def design_values(ctx, did: str, design) -> dict | str:
     return values
 
 
+PROOF = proved([], [], "the checker builds the sum from the [[design]] table itself")
+
+
 @kind("lemma24_lhs", required={"design", "expected"})
 def check_lemma24_lhs(claim: Claim, ctx) -> Verdict:
     """The printed left-hand side of Lemma 2.4 against (1/T) Σ_x φ(x) z^(mT x) built from the prescribed values.
 
-    Proof: the polynomial identity printed = (1/T) Σ_x φ(x) z^(mT x) (x = j/T, so z^(m j)) after multiplying by
-    z^(-s0) and by the printed denominator, φ(x) handed over as the [[design]] table prescribes them (the scope
-    says so); holding when confirmed, expecting fails (a witness) when refuted."""
-    did = str(claim.fields["design"])
+    Proof, confirmed or refuted: a certificate without steps; the checker builds (1/T) Σ_x φ(x) z^(mT x) from the
+    claims file's [[design]] table and compares it with the print itself (docs/certificates.md)."""
     design, _ = ctx.design(claim.fields["design"])
     ring = design.ring
     z = RatFunc(ring, ring.z(), reduced=True)
@@ -48,36 +49,10 @@ def check_lemma24_lhs(claim: Claim, ctx) -> Verdict:
         zeros = [str(Fraction(j, design.T)) for j in range(-max(design.values), max(design.values) + 1)
                  if j not in design.values]
         return Verdict("confirmed", f"equals (1/T) sum_x phi(x) z^({mT} x) exactly; it prescribes phi = 0 at "
-                       f"x = {', '.join(zeros)}", ev, proof=_identity(ctx, did, design, printed, "confirmed"))
+                       f"x = {', '.join(zeros)}", ev, proof=PROOF)
     diff = printed - built
     w = first_point(diff)
     if w:
         ev["counterexample"], ev["value"] = w
     return Verdict("refuted", "differs from (1/T) sum_x phi(x) z^(mT x)", ev,
-                   proof=_identity(ctx, did, design, printed, "refuted"))
-
-
-def _identity(ctx, did, design, printed_rf, verdict: str):
-    """The polynomial identity of check_lemma24_lhs for the printed RatFunc ``printed_rf``."""
-    values = design_values(ctx, did, design)
-    if isinstance(values, str):
-        return unproved(values)
-    ring, m, T = design.ring, design.m, design.T
-    printed = Laurent.from_ratfunc(printed_rf).reduced()
-    vars_ = ["z", *ring.params]
-    zk = lambda k: {(k,) + (0,) * len(ring.params): 1}  # noqa: E731
-    s0 = min([printed.shift] + [int(m * x * T) for x in values])
-    lhs = [[poly_dict(printed.num), zk(printed.shift - s0)]]
-    rhs = [[poly_dict(p), {(0,) * len(vars_): Fraction(1, T)}, zk(int(m * x * T) - s0), poly_dict(printed.den)]
-           for x, p in values.items()]
-    try:
-        step = W.polynomial_identity_step(vars_, lhs, rhs, expect="holds" if verdict == "confirmed" else "fails")
-    except ValueError as exc:
-        return unproved(f"the identity does not agree with the verdict ({exc})")
-    step["note"] = (f"z^({-s0}) times: lhs = the printed z^{printed.shift} N/D as N z^(shift - s0) (D = "
-                    f"{ring.to_str(printed.den)} moved to the right); rhs = the sum over the prescribed points x of "
-                    f"phi(x) * (1/{T}) * z^({m}*{T}*x - s0) * D, phi(x) handed over as written in the [[design]] table "
-                    f"(x = {', '.join(str(x) for x in values)}; phi = 0 at every other lattice point)")
-    if verdict != "confirmed":
-        step = witness(step)
-    return proved([step], [], "the prescribed values phi(x) are handed over in the step, as in the [[design]] table")
+                   proof=PROOF)
