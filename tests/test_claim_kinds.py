@@ -486,6 +486,35 @@ def test_a_print_far_from_the_true_region_is_refuted_at_a_point_of_it(capsys, tm
         assert code == 1 and not res[0]["ok"], res
 
 
+CLOSED = ('id = "closed-at-0"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\nL = 2\n'
+          'condition = ["0 <= w", "w < 1/8"]\n',
+          'id = "open-at-0"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\nL = 2\n'
+          'condition = ["0 < w", "w < 1/8"]\n',
+          'id = "closed-inside"\nkind = "region"\nscheme = "dlg"\nsmoothness = 1\nL = 2\n'
+          'condition = ["1/100 <= w", "w <= 1/8"]\n')
+
+
+def test_a_closed_printed_end_on_the_criterion_regions_end_is_refuted_there(capsys, tmp_path):
+    """The DLG C^1 region of the L = 2 criterion is open at w = 0 (the norm is 1 there): printed 0 <= w is refuted
+    at w = 0 (it was confirmed), 0 < w confirmed, and closed ends inside the region confirmed; the refutation's
+    certificate is accepted, flipped to confirmed rejected."""
+    root = make_root(tmp_path, claims_toml(*CLOSED))
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert {k: r["verdict"] for k, r in rows.items()} == {"closed-at-0": "refuted", "open-at-0": "confirmed",
+                                                          "closed-inside": "confirmed"}
+    assert rows["closed-at-0"]["evidence"]["counterexample"] == {"w": "0"}
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    bad = json.load(open(paths["closed-at-0"]))
+    bad["subject"]["verdict"] = "confirmed"
+    out = tmp_path / "bad.cert.json"
+    out.write_text(json.dumps(bad))
+    code, res = check(capsys, root, out)
+    assert code == 1 and not res[0]["ok"], res
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

@@ -37,7 +37,14 @@ def line_of(tree, x) -> Line:
 def printed_interval(conds, p: str, cid: str):
     """A printed conjunction of constant bounds on the one parameter p as (lo, hi): exact numbers of degree
     <= 2, None for a missing side. InputError for a condition that is not a constant bound on p."""
+    return printed_bounds(conds, p, cid)[:2]
+
+
+def printed_bounds(conds, p: str, cid: str):
+    """(lo, hi, lo_closed, hi_closed): ``printed_interval`` with whether each binding bound is non-strict (<=, >=):
+    the printed set then holds that end."""
     lo = hi = None
+    lo_closed = hi_closed = False
     for c in conds:
         if c.lhs == ("name", p) and p not in _expr.names_in(c.rhs):
             bound, is_upper = c.rhs, c.op in ("<", "<=")
@@ -46,9 +53,14 @@ def printed_interval(conds, p: str, cid: str):
         else:
             raise InputError(f"expected bounds on {p}, got {c.text!r}", key=cid)
         line = line_of(bound, p)
-        v = quadratic_number(line.a0, line.b0, line.r)
+        v, closed = quadratic_number(line.a0, line.b0, line.r), c.op in ("<=", ">=")
         if is_upper:
-            hi = v if hi is None or v < hi else hi
-        else:
-            lo = v if lo is None or v > lo else lo
-    return lo, hi
+            if hi is None or v < hi:
+                hi, hi_closed = v, closed
+            elif not hi < v:  # the same end twice: closed only if both are
+                hi_closed = hi_closed and closed
+        elif lo is None or v > lo:
+            lo, lo_closed = v, closed
+        elif not v < lo:
+            lo_closed = lo_closed and closed
+    return lo, hi, lo_closed, hi_closed

@@ -24,7 +24,7 @@ from ..lines import Line, line_through
 from ..model import Claim, Verdict
 from ..registry import kind
 from ..schema import MAX_AUTO_L
-from .branches import claim_branches, line_of, printed_interval
+from .branches import claim_branches, line_of, printed_bounds, printed_interval
 from .common import apex_str as _apex
 from .common import correction, criterion_at, interval_evidence, pencil, proved, unproved, witness
 from .holder import holder_at_witness
@@ -256,17 +256,18 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
     an = ctx.analysis(claim.scheme, max_L=L, max_n=n + 1)
     reg = criterion_region(an.norm(n + 1, L))
     ev["certified"] = [interval_evidence(iv) for iv in reg.intervals]
-    claimed = []
+    claimed, closed = [], []
     for conds in branches:
-        lo, hi = printed_interval(conds, p, claim.id)
+        lo, hi, lo_closed, hi_closed = printed_bounds(conds, p, claim.id)
         if lo is None or hi is None or not lo < hi:
             return Verdict("undetermined", "a printed interval is unbounded or empty", ev)
         claimed.append((lo, hi))
+        closed.append((lo_closed, hi_closed))
     ev["claimed"] = [[str(a), str(b)] for a, b in claimed]
     ev["length_on_window"] = _lengths(claim, p, [(iv.lower, iv.upper) for iv in reg.intervals], claimed)
     beyond = _beyond_1d(claim, ctx, n, claimed, ev)
-    for lo, hi in claimed:
-        if any(_contains(iv, lo, hi) for iv in reg.intervals):
+    for (lo, hi), (lo_closed, hi_closed) in zip(claimed, closed):
+        if any(_contains(iv, lo, hi, lo_closed, hi_closed) for iv in reg.intervals):
             continue
         # a rational in (lo, hi) outside the certified set: between lo (or hi) and the nearest certified end
         cuts = sorted([e for iv in reg.intervals for e in (iv.lower, iv.upper) if e is not None and lo < e < hi]
@@ -279,6 +280,16 @@ def _region_1d(claim, ctx, s, branches, n, L, ev) -> Verdict:
                 ev["value"] = str(v)
                 return Verdict("refuted", f"{p} = {q} lies in the printed interval but the exact norm there is {v} "
                                ">= 1 (or a pole)" + beyond, ev)
+        # no interior point fails: a closed printed end is an end of the (open) criterion region
+        end = lo if lo_closed and not any(_contains(iv, lo, lo, True, True) for iv in reg.intervals) else hi
+        if not end.is_rational():
+            return Verdict("undetermined", f"the printed set holds its end {p} = {end}, an end of the exact criterion "
+                           "region where the criterion fails, and that end has no rational witness", ev)
+        q = end.lo
+        v = an.norm(n + 1, L).value({p: q})
+        ev["counterexample"], ev["value"] = {p: str(q)}, str(v)
+        return Verdict("refuted", f"{p} = {q}, a closed end of the printed interval, is an end of the exact criterion "
+                       f"region: the exact norm there is {v} >= 1 (or a pole)" + beyond, ev)
     return Verdict("confirmed", "every printed interval lies inside the exact criterion region", ev)
 
 
@@ -336,9 +347,10 @@ def _lengths(claim, p: str, certified, claimed) -> dict:
             "printed_not_certified": length(minus(claimed, certified))}
 
 
-def _contains(iv, a, b) -> bool:
-    lo_ok = iv.lower is None or not (a < iv.lower)
-    hi_ok = iv.upper is None or not (iv.upper < b)
+def _contains(iv, a, b, a_closed: bool = False, b_closed: bool = False) -> bool:
+    """The printed interval from a to b (each end in it when closed) inside the open criterion interval ``iv``."""
+    lo_ok = iv.lower is None or (iv.lower < a if a_closed else not a < iv.lower)
+    hi_ok = iv.upper is None or (b < iv.upper if b_closed else not iv.upper < b)
     return lo_ok and hi_ok
 
 
@@ -468,6 +480,8 @@ def _region_one(claim, verdict, ctx, s, branches, n, L):
             iv = _printed_interval(conds, s.params[0])
             if iv is None:
                 return _No("a printed interval is not a bounded conjunction of constant bounds")
+            if any(printed_bounds(conds, s.params[0], "")[2:]):
+                return _No("a printed interval with a closed end has no certificate form yet")
             steps.append(W.criterion_interval_step(fam, m, n + 1, L, iv[0], iv[1]))
         return steps, [claim.scheme]
     if verdict.verdict in ("refuted", "corrected"):
