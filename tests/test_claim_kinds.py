@@ -11,6 +11,7 @@ from fractions import Fraction as F
 
 import pytest
 
+from subcert.certify import assemble, kernel
 from subcert.certify import writer as W
 from subcert.certify.problem import claim_digest
 from subcert.cli import main
@@ -513,6 +514,31 @@ def test_a_closed_printed_end_on_the_criterion_regions_end_is_refuted_there(caps
     out.write_text(json.dumps(bad))
     code, res = check(capsys, root, out)
     assert code == 1 and not res[0]["ok"], res
+
+
+def test_a_printed_symbol_against_another_scheme_breaking_the_sum_rules_is_certified(capsys, tmp_path):
+    """DLG at w = 0 against the linear B-spline, printed with a(1) != 2: corrected, and the certificate has no
+    a(1) witness about the printed symbol (it is no scheme file: its mask would be bound to nothing, and the
+    checker rejected it); accepted."""
+    lin = 'name = "lin"\narity = 2\nsymbol = "(1 + z)^2/(2*z)"\n'
+    claim = ('id = "lin-at-0"\nkind = "value"\nquantity = "symbol"\nscheme = "dlg"\nat = { w = "0" }\n'
+             'against = "lin"\nexpected = "(1 + z)^2/(3*z)"\n')
+    root = make_root(tmp_path, claims_toml(claim, schemes=(("dlg", "dlg.toml"), ("lin", "lin.toml"))),
+                     {"dlg.toml": scheme_toml(DLG_SYMBOL), "lin.toml": lin})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["lin-at-0"]["verdict"] == "corrected"
+    (path,) = glob.glob(str(certs / "*.cert.json"))
+    code, res = check(capsys, root, path)
+    assert code == 0 and res[0]["ok"], res
+
+
+def test_a_certificate_above_the_checkers_size_limit_is_not_written():
+    step = {**W.norm_step([F(1, 2), F(1), F(1, 2)], 2, 1, 1, "<=", 1), "note": "x" * kernel.MAX_BYTES}
+    got = assemble._sized(W.certificate(W.subject("fact", "big", "s", "holds"), [], [step]))
+    assert not got and "above the checker's limit MAX_BYTES" in got.reason
+    small = W.certificate(W.subject("fact", "small", "s", "holds"), [], [{**step, "note": "x"}])
+    assert assemble._sized(small) is small
 
 
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme

@@ -43,6 +43,7 @@ from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.holder import holder_steps
 from . import writer as W
+from .kernel import MAX_BYTES
 
 __all__ = [
     "NoCertificate",
@@ -194,7 +195,7 @@ def analysis_certificate(scheme, analysis, path: str | None = None) -> dict | No
             said.append("; ".join(ders) + f" (reproduction degree {analysis.reproduction_degree} generically)")
         said.append("norms of the family are not certified")
     statement = f"{name} ({m}-ary): " + "; ".join(said)
-    return W.certificate(W.subject("analysis", name, statement, "holds"), _inputs([path]), steps)
+    return _sized(W.certificate(W.subject("analysis", name, statement, "holds"), _inputs([path]), steps))
 
 
 def _non_dividing_point(fam: W.Family, m: int, n: int) -> dict | None:
@@ -248,7 +249,7 @@ def regularity_certificate(scheme, result, path: str | None = None) -> dict | No
     if not hs.steps:
         return NoCertificate("neither bound of the engine's certificate has a checker step")
     statement = f"{name} ({m}-ary, sigma_{m}^{k} || a): " + hs.summary()
-    return W.certificate(W.subject("regularity", name, statement, "holds"), _inputs([path]), hs.steps)
+    return _sized(W.certificate(W.subject("regularity", name, statement, "holds"), _inputs([path]), hs.steps))
 
 
 # ---- 3. one-parameter regions ------------------------------------------------------------------------------
@@ -293,8 +294,8 @@ def region_certificate(scheme, region, path: str | None = None, n: int | None = 
                  f"for every {p} in " + " and in ".join(done))
     if skipped:
         statement += "; not certified: " + "; ".join(skipped)
-    return W.certificate(W.subject("region", f"{name}-C{region.n - 1}-L{region.L}", statement, "holds"),
-                         _inputs([path]), steps)
+    return _sized(W.certificate(W.subject("region", f"{name}-C{region.n - 1}-L{region.L}", statement, "holds"),
+                                _inputs([path]), steps))
 
 
 def _end(e, inf: str) -> str:
@@ -349,10 +350,21 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
     folder = os.path.dirname(os.path.abspath(claims_path))
     files = [claims_path] + [os.path.join(folder, report.schemes[sid]) for sid in used if sid in report.schemes]
     try:  # steps that do not support the verdict are a defect of the kind's check: reported, not fatal
-        return W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
+        cert = W.certificate(W.subject("audit-claim", claim.id, statement, verdict.verdict, claims=claims_path),
                              _inputs(files), steps)
     except ValueError as exc:
         return NoCertificate(f"the steps do not support the verdict ({exc})")
+    return _sized(cert)
+
+
+def _sized(cert: dict) -> dict | NoCertificate:
+    """The certificate, or NoCertificate when it is larger than the checker reads (MAX_BYTES): not written at
+    all, and why."""
+    size = len(W.dumps(cert).encode())
+    if size > MAX_BYTES:
+        return NoCertificate(f"the certificate would be {size:,} bytes, above the checker's limit MAX_BYTES = "
+                             f"{MAX_BYTES:,}")
+    return cert
 
 
 def _named_schemes(claim) -> list:

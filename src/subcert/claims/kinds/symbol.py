@@ -63,7 +63,7 @@ def _identities(claim, ctx, s, printed, verdict: str):
     steps = [{**witness(W.polynomial_identity_step(vars_, [P], [Tt], expect="fails")),
               "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
                       "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
-    if not (printed.value_at_one() == s.arity) and "against" in claim.fields:  # the printed symbol is a scheme file
+    if not (printed.value_at_one() == s.arity) and printed.to_ratfunc() == s.symbol.to_ratfunc():  # the scheme's
         is_fam, obj, shift = _mask(printed)
         steps.append({**witness(quantity_step(is_fam, obj, s.arity, "mask_at_one", s.arity, shift, expect="fails")),
                       "note": "the printed symbol violates the sum rule a(1) = m"})
