@@ -541,6 +541,34 @@ def test_a_certificate_above_the_checkers_size_limit_is_not_written():
     assert assemble._sized(small) is small
 
 
+def test_a_wrong_constant_residue_class_is_corrected_not_a_crash(capsys, tmp_path):
+    """A printed residue-class sum written as a constant that is none of the exact ones: corrected with the
+    differences (the audit stopped with an internal error: constant classes had no terms to compare)."""
+    claim = 'id = "classes"\nkind = "norm_classes"\nscheme = "dlg"\nn = 1\nL = 1\nclasses = [{ constant = "7" }]\n'
+    root = make_root(tmp_path, claims_toml(claim))
+    _, rows = audit(capsys, root)
+    assert rows["classes"]["verdict"] == "corrected" and rows["classes"]["evidence"]["not_matching"] == [0]
+
+
+def test_a_boundary_at_an_l_whose_region_ends_are_not_quadratic_is_decided(capsys, tmp_path):
+    """Theorem 3.1's C^1 upper boundary printed for L = 2, where the exact region's ends in t have degree > 2: the
+    printed lines are not on the boundary and no line of degree <= 2 is offered as the correction (the audit
+    stopped with an internal error computing such a line); its certificate, if any, is accepted."""
+    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
+    text = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "claims.toml")).read()
+    start = text.index('kind = "boundary"', text.index('id = "thm-3.1-C1-upper"'))
+    block = 'id = "thm-3.1-C1-upper"\n' + text[start:text.index("[[claim]]", start)].replace(
+        "L = 1", "L = 2").replace('"family4"', '"he"')
+    root = make_root(tmp_path, claims_toml(block, schemes=(("he", "he.toml"),)), {"he.toml": he})
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    assert rows["thm-3.1-C1-upper"]["verdict"] in ("refuted", "corrected", "undetermined"), rows
+    paths = glob.glob(str(certs / "*.cert.json"))
+    if paths:
+        code, res = check(capsys, root, *paths)
+        assert code == 0 and all(r["ok"] for r in res), res
+
+
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
 DD4_SYMBOL = "-1/16*z^(-3) + 9/16*z^(-1) + 1 + 9/16*z - 1/16*z^3"  # the 4-point scheme at w = 1/16 (C^1)
 CUBIC_SYMBOL = "1/8*z^(-2) + 1/2*z^(-1) + 3/4 + 1/2*z + 1/8*z^2"  # the cubic B-spline: not interpolatory

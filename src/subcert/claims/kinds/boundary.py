@@ -60,8 +60,9 @@ def check_boundary(claim: Claim, ctx) -> Verdict:
             entry["verdict"] = "on the boundary"
         else:
             # the boundary line the print most likely meant: same radicand first, then the nearest slope
-            nearest = min(ends, key=lambda e: (line_through(eff.apex[x], eff.apex[y], e).r != line.r,
-                                               abs(float(e) - float(slope)))) if ends else None
+            lines = [e for e in ends if e.degree <= 2]  # a line through the apex needs a slope of degree <= 2
+            nearest = min(lines, key=lambda e: (line_through(eff.apex[x], eff.apex[y], e).r != line.r,
+                                                abs(float(e) - float(slope)))) if lines else None
             entry["verdict"] = "not on the boundary"
             if nearest is not None:
                 good = line_through(eff.apex[x], eff.apex[y], nearest)

@@ -92,6 +92,7 @@ def check_norm_classes(claim: Claim, ctx) -> Verdict:
         if "constant" in spec:
             c = RatFunc.parse(ring, str(spec["constant"]), allow_z=False)
             terms = [c]
+            printed_raw[i] = [(c * den, Fraction(1))]  # as the other classes: e * weight / den
             if fam is not None:
                 printed_steps.append((i, [(abs(F(c.constant_value())), 1, 1)]))
         else:
