@@ -539,6 +539,10 @@ def test_a_certificate_above_the_checkers_size_limit_is_not_written():
     assert not got and "above the checker's limit MAX_BYTES" in got.reason
     small = W.certificate(W.subject("fact", "small", "s", "holds"), [], [{**step, "note": "x"}])
     assert assemble._sized(small) is small
+    # a step the checker refuses for a limit (here a norm step whose m^L exceeds MAX_CLASSES): not written either
+    over = W.certificate(W.subject("fact", "over", "s", "holds"), [], [{**step, "note": "x", "L": 13}])
+    got = assemble._sized(over)
+    assert not got and "the checker would refuse it" in got.reason and "exceeds the limit" in got.reason, got
 
 
 def test_a_wrong_constant_residue_class_is_corrected_not_a_crash(capsys, tmp_path):

@@ -42,6 +42,7 @@ from ..claims.kinds.common import norm_ops as _norm_ops
 from ..claims.kinds.common import numeric_mask as _numeric_mask
 from ..claims.kinds.common import rel as _rel
 from ..claims.kinds.holder import holder_steps
+from . import check as C
 from . import writer as W
 from .kernel import MAX_BYTES
 
@@ -358,12 +359,19 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
 
 
 def _sized(cert: dict) -> dict | NoCertificate:
-    """The certificate, or NoCertificate when it is larger than the checker reads (MAX_BYTES): not written at
-    all, and why."""
-    size = len(W.dumps(cert).encode())
-    if size > MAX_BYTES:
-        return NoCertificate(f"the certificate would be {size:,} bytes, above the checker's limit MAX_BYTES = "
-                             f"{MAX_BYTES:,}")
+    """The certificate, or NoCertificate when the checker would refuse it for one of its resource limits (its
+    size, MAX_BYTES, or a limit of a step, read by the checker itself on the steps as stated): not written at all,
+    and why."""
+    text = W.dumps(cert)
+    if len(text.encode()) > MAX_BYTES:
+        return NoCertificate(f"the certificate would be {len(text.encode()):,} bytes, above the checker's limit "
+                             f"MAX_BYTES = {MAX_BYTES:,}")
+    try:
+        C.verify(C.parse(text), None)
+    except C.Malformed as exc:
+        if "exceeds the limit" in str(exc):
+            return NoCertificate(f"the checker would refuse it: {exc}")
+        raise
     return cert
 
 
