@@ -30,7 +30,7 @@ def check_max_reproduction(claim: Claim, ctx) -> Verdict:
     an = analyze(fam, max_L=1, max_n=0)
     ev: dict[str, Any] = {"generic_reproduction_degree": an.reproduction_degree,
                           "generic_generation_degree": an.generation_degree}
-    refuted = unproved("verdict refuted")
+    refuted = unproved("a refuted max_reproduction of a family has no certificate form yet")
     if not s.is_parametric:  # one scheme: its reproduction degree is exact, and the checker computes it itself
         ok = an.reproduction_degree <= d
         return Verdict("confirmed" if ok else "refuted", f"the reproduction degree is {an.reproduction_degree}", ev,

@@ -61,7 +61,8 @@ def check_no_solution(claim: Claim, ctx) -> Verdict:
     roots = [r for r in solutions if not any(r == q for q in pole_roots)]
     if not roots:
         return Verdict("confirmed", "no real admissible solution (exact root isolation in t)", ev,
-                       proof=unproved("verdict confirmed"))
+                       proof=unproved("no certificate form yet for no solution found in the invariant t (a step "
+                                      "on the reduced family says nothing where t is undefined)"))
     r0 = roots[0]
     ev["counterexample"] = {"t": str(r0), "line": f"{y} = {eff.apex[y]} + t ({x} - ({eff.apex[x]}))"}
     ev["value"] = "0"

@@ -30,7 +30,7 @@ def check_prescribed_values(claim: Claim, ctx) -> Verdict:
     lv = an.lattice
     if lv is None or lv.values is None:
         return Verdict("undetermined", "the lattice eigenvector is not determined", {},
-                       proof=unproved("verdict undetermined"))
+                       proof=unproved("the verdict is undetermined: nothing was computed to certify"))
     rel = {k: RatFunc.parse(design.ring, str(v), allow_z=False) for k, v in claim.fields["relations"].items()}
     ratios = {}
     mismatch = None
@@ -41,7 +41,7 @@ def check_prescribed_values(claim: Claim, ctx) -> Verdict:
                 for i, e in enumerate(mono) if i and e}
         if not used <= set(s.ring.params):
             return Verdict("undetermined", "the prescribed values involve variables the scheme does not have", {},
-                           proof=unproved("verdict undetermined"))
+                           proof=unproved("the verdict is undetermined: nothing was computed to certify"))
         pv_s = pv_s.substitute(s.ring, {})
         if not phi.is_zero():
             ratios[str(Fraction(j, lv.T))] = str(pv_s / phi)
@@ -50,7 +50,7 @@ def check_prescribed_values(claim: Claim, ctx) -> Verdict:
     ev = {"prescribed_over_actual": ratios}
     if mismatch is None:
         return Verdict("confirmed", "the prescribed values are exactly the values of phi on the lattice", ev,
-                       proof=unproved("verdict confirmed"))
+                       proof=unproved("a confirmed prescribed_values has no certificate form yet"))
     j, pv, phi = mismatch
     w = first_point(pv - phi)
     if w:

@@ -48,7 +48,7 @@ def _proof(claim, verdict, an):
         steps += [quantity_step(is_fam, obj, m, "derivative_at_one", falling(j), shift, j) for j in range(d + 1)]
         return proved(steps, [claim.scheme])
     if verdict.verdict != "refuted":
-        return unproved(f"verdict {verdict.verdict}")
+        return unproved(f"a {verdict.verdict} reproduction degree has no certificate form (the checker computes it)")
     for j in range(d + 1):
         actual = s.symbol.derivative_at_one(j)
         if not (actual == falling(j)):
