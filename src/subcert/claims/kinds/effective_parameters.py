@@ -30,7 +30,9 @@ def check_effective(claim: Claim, ctx) -> Verdict:
     if eff.rank == n:
         return Verdict("confirmed", f"the mask depends on {n} independent parameters ({eff.proof})", ev,
                        proof=_confirmation(ctx, claim, fam, n, eff))
-    why = f"the mask depends on the {n} printed parameters only through {eff.rank} combination(s): {eff.proof}"
+    why = (f"the mask depends on the {n} printed parameters only through {eff.rank} combination(s): {eff.proof}"
+           if eff.rank < n else f"the mask depends on {eff.rank} independent parameters, not the printed {n}: "
+           f"{eff.proof}")
     if eff.invariant is not None:
         why += (f"; substituting {eff.params[1]} = {eff.apex[eff.params[1]]} + t ({eff.params[0]} - "
                 f"({eff.apex[eff.params[0]]})) leaves every coefficient free of {eff.params[0]} (checked exactly)")
