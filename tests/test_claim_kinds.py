@@ -543,6 +543,10 @@ def test_a_certificate_above_the_checkers_size_limit_is_not_written():
     over = W.certificate(W.subject("fact", "over", "s", "holds"), [], [{**step, "note": "x", "L": 13}])
     got = assemble._sized(over)
     assert not got and "the checker would refuse it" in got.reason and "exceeds the limit" in got.reason, got
+    # nor one with a field the checker refuses (a defect of a kind's steps): a reason, not an internal error
+    odd = W.certificate(W.subject("fact", "odd", "s", "holds"), [], [{**step, "note": "x", "m": 1}])
+    got = assemble._sized(odd)
+    assert not got and "the checker would refuse it" in got.reason and "steps[0].m" in got.reason, got
 
 
 def test_a_wrong_constant_residue_class_is_corrected_not_a_crash(capsys, tmp_path):

@@ -359,19 +359,17 @@ def claim_certificate(result, report, claims_path: str) -> dict | NoCertificate:
 
 
 def _sized(cert: dict) -> dict | NoCertificate:
-    """The certificate, or NoCertificate when the checker would refuse it for one of its resource limits (its
-    size, MAX_BYTES, or a limit of a step, read by the checker itself on the steps as stated): not written at all,
-    and why."""
+    """The certificate, or NoCertificate when the checker would refuse it as malformed, for one of its resource
+    limits above all (its size, MAX_BYTES, or a limit of a step, read by the checker itself on the steps as
+    stated): not written at all, and why."""
     text = W.dumps(cert)
     if len(text.encode()) > MAX_BYTES:
         return NoCertificate(f"the certificate would be {len(text.encode()):,} bytes, above the checker's limit "
                              f"MAX_BYTES = {MAX_BYTES:,}")
-    try:
+    try:  # a limit exceeded, or (a defect of the kind's steps) a field the checker refuses
         C.verify(C.parse(text), None)
     except C.Malformed as exc:
-        if "exceeds the limit" in str(exc):
-            return NoCertificate(f"the checker would refuse it: {exc}")
-        raise
+        return NoCertificate(f"the checker would refuse it: {exc}")
     return cert
 
 
