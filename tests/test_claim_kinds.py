@@ -55,6 +55,42 @@ def check(capsys, root, *paths):
     return code, json.loads(out)
 
 
+def certified(capsys, root):
+    """Audit the claims of ``root`` writing certificates and check every one written: (audit rows, {claim id:
+    certificate path}, {claim id: the checker's reason}); every certificate written must be accepted."""
+    certs = root / "certs"
+    _, rows = audit(capsys, root, "--certificates", str(certs))
+    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
+    if not paths:
+        return rows, paths, {}
+    code, res = check(capsys, root, *paths.values())
+    assert code == 0 and all(r["ok"] for r in res), res
+    return rows, paths, {r["claim"]: r["reason"] for r in res}
+
+
+def check_object(capsys, tmp_path, root, cert):
+    """check's (exit code, rows) for the certificate object ``cert``, written to a file under ``tmp_path``."""
+    out = tmp_path / "bad.cert.json"
+    out.write_text(json.dumps(cert))
+    return check(capsys, root, out)
+
+
+def with_verdict(path, verdict):
+    """The certificate at ``path`` printing ``verdict`` instead of its own."""
+    cert = json.load(open(path))
+    cert["subject"]["verdict"] = verdict
+    return cert
+
+
+HE_NORMALISED = os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")
+
+
+def he_root(tmp_path, *claims):
+    """A root whose claims file holds ``claims`` about the he2025 family (scheme id "he")."""
+    schemes, files = (("he", "he.toml"),), {"he.toml": open(HE_NORMALISED).read()}
+    return make_root(tmp_path, claims_toml(*claims, schemes=schemes), files)
+
+
 # ---------------------------------------------------------------------------------------- divides at
 DIVIDES = (
     'id = "quartic-at-1/16"\nkind = "divides"\nscheme = "dlg"\nfactor = "(1+z)^4"\nat = { w = "1/16" }\n',
@@ -304,16 +340,11 @@ def test_refuted_structural_values_have_certificates_the_checker_decides_itself(
     carry no steps, and the checker's own computation is what confirms or refutes. Both ways: the genuine ones are
     accepted; the verdict flipped, or the printed value made true (claim and inputs re-hashed), is rejected."""
     root = structure_root(tmp_path)
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    rows, paths, reasons = certified(capsys, root)
     assert {k: r["verdict"] for k, r in rows.items()} == {
         "sigma-wrong": "refuted", "sigma-low": "refuted", "support-wrong": "refuted", "symmetry-wrong": "refuted",
         "symmetry-none": "refuted", "sigma-family": "refuted", "support-right": "confirmed"}
-    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
     assert sorted(paths) == sorted(rows)
-    code, res = check(capsys, root, *paths.values())
-    assert code == 0 and all(r["ok"] for r in res), res
-    reasons = {r["claim"]: r["reason"] for r in res}
     assert "sigma_multiplicity identically in the parameters is 4, not the printed 5" in reasons["sigma-wrong"]
     assert "support identically in the parameters is [-3, 3], not the printed [-3, 4]" in reasons["support-wrong"]
     assert "symmetry" in reasons["symmetry-none"] and "is none, not the printed primal" in reasons["symmetry-none"]
@@ -326,11 +357,7 @@ def test_refuted_structural_values_have_certificates_the_checker_decides_itself(
     for cid in ("sigma-wrong", "support-wrong", "symmetry-wrong", "symmetry-none", "sigma-family"):
         cert = json.load(open(paths[cid]))
         assert cert["steps"] == [], cid
-        bad = json.loads(json.dumps(cert))
-        bad["subject"]["verdict"] = "confirmed"
-        out = tmp_path / "bad.cert.json"
-        out.write_text(json.dumps(bad))
-        code, res = check(capsys, root, out)
+        code, res = check_object(capsys, tmp_path, root, with_verdict(paths[cid], "confirmed"))
         assert code == 1 and "not the printed verdict 'confirmed'" in res[0]["reason"], (cid, res)
         if cid not in true:
             continue
@@ -342,8 +369,7 @@ def test_refuted_structural_values_have_certificates_the_checker_decides_itself(
         made["subject"]["claim_sha256"] = claim_digest(table)
         for inp in made["inputs"]:
             inp["sha256"] = hashlib.sha256((root / inp["path"]).read_bytes()).hexdigest()
-        out.write_text(json.dumps(made))
-        code, res = check(capsys, root, out)
+        code, res = check_object(capsys, tmp_path, root, made)
         claims.write_text(text)
         assert code == 1 and "the steps prove 'confirmed'" in res[0]["reason"], (cid, res)
 
@@ -363,24 +389,16 @@ def test_values_the_checker_computes_have_certificates(capsys, tmp_path):
     and with its verdict flipped rejected."""
     root = make_root(tmp_path, claims_toml(*STEPLESS_VALUES, schemes=(("dd4", "dd4.toml"), ("dlg", "dlg.toml"))),
                      {"dd4.toml": DD4_TOML, "dlg.toml": scheme_toml(DLG_SYMBOL)})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    rows, paths, _ = certified(capsys, root)
     want = {"gen-right": "confirmed", "gen-wrong": "refuted", "rules-right": "confirmed", "rules-wrong": "refuted",
             "order-none": "refuted", "norm-at": "confirmed", "norm-at-wrong": "refuted"}
     assert {k: r["verdict"] for k, r in rows.items()} == want
-    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
     assert sorted(paths) == sorted(want)
-    code, res = check(capsys, root, *paths.values())
-    assert code == 0 and all(r["ok"] for r in res), res
     for cid, path in paths.items():
-        cert = json.load(open(path))
-        kinds = [st["kind"] for st in cert["steps"]]
+        kinds = [st["kind"] for st in json.load(open(path))["steps"]]
         assert kinds == (["norm"] if cid.startswith("norm") else []), (cid, kinds)
-        bad = json.loads(json.dumps(cert))
-        bad["subject"]["verdict"] = "refuted" if want[cid] == "confirmed" else "confirmed"
-        out = tmp_path / "bad.cert.json"
-        out.write_text(json.dumps(bad))
-        code, res = check(capsys, root, out)
+        bad = with_verdict(path, "refuted" if want[cid] == "confirmed" else "confirmed")
+        code, res = check_object(capsys, tmp_path, root, bad)
         assert code == 1 and "not the printed verdict" in res[0]["reason"], (cid, res)
 
 
@@ -389,18 +407,12 @@ def test_a_symbol_that_is_no_multiple_of_the_true_one_is_certified(capsys, tmp_p
     (the witness identity, and the true symbol's a(1) = m as the correction); with its verdict flipped, rejected."""
     claim = value_claim("chaikin-for-dd4", "dd4", "symbol", '"(1 + z)^3 / (4*z)"')
     root = make_root(tmp_path, claims_toml(claim, schemes=(("dd4", "dd4.toml"),)), {"dd4.toml": DD4_TOML})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    rows, paths, reasons = certified(capsys, root)
     assert rows["chaikin-for-dd4"]["verdict"] == "corrected"
-    (path,) = glob.glob(str(certs / "*.cert.json"))
-    code, res = check(capsys, root, path)
-    assert code == 0 and res[0]["ok"] and res[0]["reason"].startswith("corrected: the printed symbol differs")
-    bad = json.load(open(path))
+    assert reasons["chaikin-for-dd4"].startswith("corrected: the printed symbol differs")
+    bad = with_verdict(paths["chaikin-for-dd4"], "confirmed")
     assert [st.get("role") for st in bad["steps"]] == ["witness", "correction"]
-    bad["subject"]["verdict"] = "confirmed"
-    out = tmp_path / "bad.cert.json"
-    out.write_text(json.dumps(bad))
-    code, res = check(capsys, root, out)
+    code, res = check_object(capsys, tmp_path, root, bad)
     assert code == 1 and not res[0]["ok"], res
 
 
@@ -418,21 +430,14 @@ def test_values_of_schemes_without_parameters_are_certified(capsys, tmp_path):
     accepted (they were rejected or had none); a confirmed one flipped to refuted and back, rejected."""
     root = make_root(tmp_path, claims_toml(*POINT_SCHEMES, schemes=(("dd4", "dd4.toml"), ("tern", "tern.toml"))),
                      {"dd4.toml": DD4_TOML, "tern.toml": TERN_TOML})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    rows, paths, _ = certified(capsys, root)
     want = {"tau-right": "confirmed", "tau-wrong": "corrected", "d2-wrong": "corrected",
             "symbol-sum-rule": "corrected", "maxrep-right": "confirmed", "maxrep-wrong": "refuted"}
     assert {k: r["verdict"] for k, r in rows.items()} == want
-    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
     assert sorted(paths) == sorted(want)
-    code, res = check(capsys, root, *paths.values())
-    assert code == 0 and all(r["ok"] for r in res), res
     for cid in ("tau-right", "maxrep-right", "maxrep-wrong"):
-        bad = json.load(open(paths[cid]))
-        bad["subject"]["verdict"] = "refuted" if want[cid] == "confirmed" else "confirmed"
-        out = tmp_path / "bad.cert.json"
-        out.write_text(json.dumps(bad))
-        code, res = check(capsys, root, out)
+        bad = with_verdict(paths[cid], "refuted" if want[cid] == "confirmed" else "confirmed")
+        code, res = check_object(capsys, tmp_path, root, bad)
         assert code == 1 and not res[0]["ok"], (cid, res)
 
 
@@ -440,21 +445,15 @@ def test_one_effective_parameter_of_a_pencil_is_certified_with_its_reparametrisa
     """count = 1 for the two-parameter pencil family of proofs/he2025: confirmed by a nonzero derivative (at
     least one) and the reparametrisation through t (at most one); without the reparametrisation step the
     checker finds nothing bounding the count from above."""
-    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
     claim = 'id = "one"\nkind = "effective_parameters"\nscheme = "he"\ncount = 1\n'
-    root = make_root(tmp_path, claims_toml(claim, schemes=(("he", "he.toml"),)), {"he.toml": he})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    root = he_root(tmp_path, claim)
+    rows, paths, reasons = certified(capsys, root)
     assert rows["one"]["verdict"] == "confirmed"
-    (path,) = glob.glob(str(certs / "*.cert.json"))
-    code, res = check(capsys, root, path)
-    assert code == 0 and "a reparametrisation through one combination" in res[0]["reason"], res
-    bad = json.load(open(path))
+    assert "a reparametrisation through one combination" in reasons["one"], reasons
+    bad = json.load(open(paths["one"]))
     assert [st["kind"] for st in bad["steps"]] == ["effective_parameters", "reparametrisation"]
     bad["steps"].pop()
-    out = tmp_path / "bad.cert.json"
-    out.write_text(json.dumps(bad))
-    code, res = check(capsys, root, out)
+    code, res = check_object(capsys, tmp_path, root, bad)
     assert code == 1 and "nothing bounds the count from above" in res[0]["reason"], res
 
 
@@ -468,22 +467,14 @@ def test_a_print_far_from_the_true_region_is_refuted_at_a_point_of_it(capsys, tm
     """At omega = 9.003 the printed mu3-intervals of Example 3.3 meet no exact criterion interval and no C^2 piece:
     each is refuted by a witness inside the printed interval (an earlier witness lay outside it, and a
     correction to no interval had no certificate); both certificates accepted, flipped to confirmed rejected."""
-    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
-    root = make_root(tmp_path, claims_toml(*FAR, schemes=(("he", "he.toml"),)), {"he.toml": he})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    root = he_root(tmp_path, *FAR)
+    rows, paths, _ = certified(capsys, root)
     assert {k: r["verdict"] for k, r in rows.items()} == {"far-interval": "refuted", "far-smooth": "refuted"}
     (mu,) = [F(rows["far-interval"]["evidence"]["counterexample"]["mu3"])]
     assert F("0.3672") < mu < F("0.3893")
-    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
-    code, res = check(capsys, root, *paths.values())
-    assert code == 0 and all(r["ok"] for r in res) and len(res) == 2, res
+    assert sorted(paths) == ["far-interval", "far-smooth"]
     for path in paths.values():
-        bad = json.load(open(path))
-        bad["subject"]["verdict"] = "confirmed"
-        out = tmp_path / "bad.cert.json"
-        out.write_text(json.dumps(bad))
-        code, res = check(capsys, root, out)
+        code, res = check_object(capsys, tmp_path, root, with_verdict(path, "confirmed"))
         assert code == 1 and not res[0]["ok"], res
 
 
@@ -500,19 +491,11 @@ def test_a_closed_printed_end_on_the_criterion_regions_end_is_refuted_there(caps
     at w = 0 (it was confirmed), 0 < w confirmed, and closed ends inside the region confirmed; the refutation's
     certificate is accepted, flipped to confirmed rejected."""
     root = make_root(tmp_path, claims_toml(*CLOSED))
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    rows, paths, _ = certified(capsys, root)
     assert {k: r["verdict"] for k, r in rows.items()} == {"closed-at-0": "refuted", "open-at-0": "confirmed",
                                                           "closed-inside": "confirmed"}
     assert rows["closed-at-0"]["evidence"]["counterexample"] == {"w": "0"}
-    paths = {json.load(open(p))["subject"]["id"]: p for p in glob.glob(str(certs / "*.cert.json"))}
-    code, res = check(capsys, root, *paths.values())
-    assert code == 0 and all(r["ok"] for r in res), res
-    bad = json.load(open(paths["closed-at-0"]))
-    bad["subject"]["verdict"] = "confirmed"
-    out = tmp_path / "bad.cert.json"
-    out.write_text(json.dumps(bad))
-    code, res = check(capsys, root, out)
+    code, res = check_object(capsys, tmp_path, root, with_verdict(paths["closed-at-0"], "confirmed"))
     assert code == 1 and not res[0]["ok"], res
 
 
@@ -525,12 +508,8 @@ def test_a_printed_symbol_against_another_scheme_breaking_the_sum_rules_is_certi
              'against = "lin"\nexpected = "(1 + z)^2/(3*z)"\n')
     root = make_root(tmp_path, claims_toml(claim, schemes=(("dlg", "dlg.toml"), ("lin", "lin.toml"))),
                      {"dlg.toml": scheme_toml(DLG_SYMBOL), "lin.toml": lin})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
-    assert rows["lin-at-0"]["verdict"] == "corrected"
-    (path,) = glob.glob(str(certs / "*.cert.json"))
-    code, res = check(capsys, root, path)
-    assert code == 0 and res[0]["ok"], res
+    rows, paths, _ = certified(capsys, root)
+    assert rows["lin-at-0"]["verdict"] == "corrected" and sorted(paths) == ["lin-at-0"]
 
 
 def test_a_certificate_above_the_checkers_size_limit_is_not_written():
@@ -562,19 +541,13 @@ def test_a_boundary_at_an_l_whose_region_ends_are_not_quadratic_is_decided(capsy
     """Theorem 3.1's C^1 upper boundary printed for L = 2, where the exact region's ends in t have degree > 2: the
     printed lines are not on the boundary and no line of degree <= 2 is offered as the correction (the audit
     stopped with an internal error computing such a line); its certificate, if any, is accepted."""
-    he = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "scheme-normalised.toml")).read()
-    text = open(os.path.join(os.path.dirname(__file__), "..", "proofs", "he2025", "claims.toml")).read()
+    text = open(os.path.join(os.path.dirname(HE_NORMALISED), "claims.toml")).read()
     start = text.index('kind = "boundary"', text.index('id = "thm-3.1-C1-upper"'))
     block = 'id = "thm-3.1-C1-upper"\n' + text[start:text.index("[[claim]]", start)].replace(
         "L = 1", "L = 2").replace('"family4"', '"he"')
-    root = make_root(tmp_path, claims_toml(block, schemes=(("he", "he.toml"),)), {"he.toml": he})
-    certs = root / "certs"
-    _, rows = audit(capsys, root, "--certificates", str(certs))
+    root = he_root(tmp_path, block)
+    rows, _, _ = certified(capsys, root)  # its certificate, if any, accepted
     assert rows["thm-3.1-C1-upper"]["verdict"] in ("refuted", "corrected", "undetermined"), rows
-    paths = glob.glob(str(certs / "*.cert.json"))
-    if paths:
-        code, res = check(capsys, root, *paths)
-        assert code == 0 and all(r["ok"] for r in res), res
 
 
 # ---------------------------------------------------------------------------------------- interpolatory, a point scheme
