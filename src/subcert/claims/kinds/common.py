@@ -58,11 +58,15 @@ def correction(step: dict) -> dict:
 
 def fam_or_mask(s):
     """(True, Family, shift) of a family or (False, coefficients, shift) of a scheme without parameters."""
-    if s.is_parametric:
-        fam, shift = W.family_from_laurent(s.symbol)
-        return True, fam, shift
-    mask, shift = numeric_mask(s)
-    return False, mask, shift
+    return symbol_mask(s.symbol)
+
+
+def symbol_mask(symbol):
+    """``fam_or_mask`` of a Laurent symbol: (True, Family, shift) over parameters, (False, coefficients, shift)
+    without them."""
+    if symbol.ring.params:
+        return (True, *W.family_from_laurent(symbol))
+    return False, [c.constant_value() for c in symbol.coefficients()], symbol.support()[0]
 
 
 def quantity_step(is_fam, obj, m, quantity, value, shift, k=None, expect="holds"):

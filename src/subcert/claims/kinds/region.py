@@ -24,7 +24,7 @@ from ..lines import Line, line_through
 from ..model import Claim, Verdict
 from ..registry import kind
 from ..schema import MAX_AUTO_L
-from .branches import claim_branches, line_of, printed_bounds, printed_interval
+from .branches import claim_branches, line_of, printed_bounds
 from .common import apex_str as _apex
 from .common import correction, criterion_at, interval_evidence, pencil, proved, unproved, witness
 from .holder import holder_at_witness
@@ -463,12 +463,13 @@ def _region_tried(claim, verdict, ctx, s):
 
 
 def _printed_interval(conds, p):
-    """The printed conjunction of constant bounds on p as (lo, hi) RealAlgebraic numbers (degree <= 2), or None."""
+    """The printed conjunction of constant bounds on p as (lo, hi, lo_closed, hi_closed), the ends RealAlgebraic
+    numbers (degree <= 2), or None."""
     try:
-        lo, hi = printed_interval(conds, p, "")
+        lo, hi, lo_closed, hi_closed = printed_bounds(conds, p, "")
     except InputError:
         return None
-    return (lo, hi) if lo is not None and hi is not None and lo < hi else None
+    return (lo, hi, lo_closed, hi_closed) if lo is not None and hi is not None and lo < hi else None
 
 
 def _region_one(claim, verdict, ctx, s, branches, n, L):
@@ -480,7 +481,7 @@ def _region_one(claim, verdict, ctx, s, branches, n, L):
             iv = _printed_interval(conds, s.params[0])
             if iv is None:
                 return _No("a printed interval is not a bounded conjunction of constant bounds")
-            if any(printed_bounds(conds, s.params[0], "")[2:]):
+            if any(iv[2:]):
                 return _No("a printed interval with a closed end has no certificate form yet")
             steps.append(W.criterion_interval_step(fam, m, n + 1, L, iv[0], iv[1]))
         return steps, [claim.scheme]

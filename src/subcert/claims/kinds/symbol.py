@@ -10,7 +10,7 @@ from ...exact.laurent import Laurent
 from ...exact.ratfunc import RatFunc
 from ..model import Claim, Verdict
 from ..quantities import witness_point
-from .common import correction, poly_dict, proved, quantity_step, unproved, witness
+from .common import correction, poly_dict, proved, quantity_step, symbol_mask, unproved, witness
 
 
 def check_symbol(claim: Claim, ctx, an) -> Verdict:
@@ -64,7 +64,7 @@ def _identities(claim, ctx, s, printed, verdict: str):
               "note": "the printed symbol z^sp Np/Dp differs from the scheme's z^st Nt/Dt: Np z^(sp-s0) Dt != "
                       "Nt z^(st-s0) Dp, s0 = min(sp, st)"}]
     if not (printed.value_at_one() == s.arity) and printed.to_ratfunc() == s.symbol.to_ratfunc():  # the scheme's
-        is_fam, obj, shift = _mask(printed)
+        is_fam, obj, shift = symbol_mask(printed)
         steps.append({**witness(quantity_step(is_fam, obj, s.arity, "mask_at_one", s.arity, shift, expect="fails")),
                       "note": "the printed symbol violates the sum rule a(1) = m"})
     ratio = printed.to_ratfunc() / target.to_ratfunc()
@@ -72,13 +72,7 @@ def _identities(claim, ctx, s, printed, verdict: str):
         steps.append({**correction(W.polynomial_identity_step(
             vars_, [P + [poly_dict(ratio.den)]], [Tt + [poly_dict(ratio.num)]])),
             "note": f"printed = ({ratio}) x the scheme's symbol"})
-    is_fam, obj, shift = _mask(target)
+    is_fam, obj, shift = symbol_mask(target)
     steps.append(correction(quantity_step(is_fam, obj, t.arity, "mask_at_one", t.arity, shift)))
     return proved(steps, [claim.scheme, target_id])
 
-
-def _mask(symbol) -> tuple:
-    """(is a family, the Family or the rational coefficients, shift) of a Laurent symbol, as the steps take it."""
-    if symbol.ring.params:
-        return (True, *W.family_from_laurent(symbol))
-    return False, [c.constant_value() for c in symbol.coefficients()], symbol.support()[0]
